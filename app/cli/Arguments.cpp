@@ -1,0 +1,100 @@
+#include "Arguments.h"
+
+#include <cstdlib>
+
+#include "parley/base/Error.h"
+
+namespace parley::cli {
+
+void Arguments::ensureUsed() {
+    if (used_.size() != args_.size()) used_.assign(args_.size(), false);
+}
+
+bool Arguments::helpRequested() const {
+    for (const auto& a : args_)
+        if (a == "--help" || a == "-h") return true;
+    return false;
+}
+
+bool Arguments::flag(const std::string& name) {
+    ensureUsed();
+    bool found = false;
+    for (std::size_t i = 0; i < args_.size(); ++i)
+        if (!used_[i] && args_[i] == "--" + name) used_[i] = found = true;
+    return found;
+}
+
+std::vector<std::string> Arguments::repeated(const std::string& name) {
+    ensureUsed();
+    std::vector<std::string> values;
+    const std::string key = "--" + name, keyEq = key + "=";
+    for (std::size_t i = 0; i < args_.size(); ++i) {
+        if (used_[i]) continue;
+        if (args_[i] == key) {
+            if (i + 1 >= args_.size()) throw Error("option " + key + " needs a value");
+            used_[i] = used_[i + 1] = true;
+            values.push_back(args_[i + 1]);
+            ++i;
+        } else if (args_[i].rfind(keyEq, 0) == 0) {
+            used_[i] = true;
+            values.push_back(args_[i].substr(keyEq.size()));
+        }
+    }
+    return values;
+}
+
+std::optional<std::string> Arguments::option(const std::string& name) {
+    auto values = repeated(name);
+    if (values.empty()) return std::nullopt;
+    if (values.size() > 1) throw Error("option --" + name + " given more than once");
+    return values.front();
+}
+
+std::string Arguments::option(const std::string& name, const std::string& fallback) {
+    auto v = option(name);
+    return v ? *v : fallback;
+}
+
+std::string Arguments::required(const std::string& name) {
+    auto v = option(name);
+    if (!v) throw Error("missing required option --" + name);
+    return *v;
+}
+
+double Arguments::number(const std::string& name, double fallback) {
+    auto v = option(name);
+    if (!v) return fallback;
+    char* end = nullptr;
+    double d = std::strtod(v->c_str(), &end);
+    if (v->empty() || *end != '\0') throw Error("option --" + name + " expects a number, got '" + *v + "'");
+    return d;
+}
+
+long Arguments::integer(const std::string& name, long fallback) {
+    auto v = option(name);
+    if (!v) return fallback;
+    char* end = nullptr;
+    long n = std::strtol(v->c_str(), &end, 10);
+    if (v->empty() || *end != '\0') throw Error("option --" + name + " expects an integer, got '" + *v + "'");
+    return n;
+}
+
+std::vector<std::string> Arguments::positionals() {
+    ensureUsed();
+    std::vector<std::string> out;
+    for (std::size_t i = 0; i < args_.size(); ++i) {
+        if (used_[i]) continue;
+        if (args_[i].size() > 1 && args_[i][0] == '-' && args_[i] != "-") continue;
+        used_[i] = true;
+        out.push_back(args_[i]);
+    }
+    return out;
+}
+
+void Arguments::finish() {
+    ensureUsed();
+    for (std::size_t i = 0; i < args_.size(); ++i)
+        if (!used_[i]) throw Error("unknown argument '" + args_[i] + "' (see --help)");
+}
+
+}  // namespace parley::cli

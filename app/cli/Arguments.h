@@ -1,0 +1,33 @@
+#pragma once
+// A small strict argument parser: `--name value`, `--name=value`, repeatable options, flags and
+// positionals. Unknown or unused options are an error, so a typo never silently does nothing.
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace parley::cli {
+
+class Arguments {
+public:
+    explicit Arguments(std::vector<std::string> args) : args_(std::move(args)) {}
+
+    bool flag(const std::string& name);                                   // --name
+    std::optional<std::string> option(const std::string& name);           // --name VALUE
+    std::string option(const std::string& name, const std::string& fallback);
+    std::string required(const std::string& name);                        // throws if absent
+    double number(const std::string& name, double fallback);
+    long integer(const std::string& name, long fallback);
+    std::vector<std::string> repeated(const std::string& name);           // --name A --name B
+    std::vector<std::string> positionals();                                // after options are taken
+    // Call after taking everything: throws parley::Error naming any argument nobody asked for.
+    void finish();
+    bool helpRequested() const;
+
+private:
+    std::vector<std::string> args_;
+    std::vector<bool> used_;
+    void ensureUsed();
+};
+
+}  // namespace parley::cli

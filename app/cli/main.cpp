@@ -1,0 +1,50 @@
+// parley-cli: the command-line face of Parley's core. Every verb prints its own --help;
+// errors go to stderr naming the file and the problem, with exit status 1 (2 for usage errors).
+#include <iostream>
+
+#include "CommandRegistry.h"
+#include "parley/base/Error.h"
+
+namespace {
+
+void printOverview() {
+    std::cout << "parley-cli - speech-driven 3D face animation (Parley " PARLEY_VERSION ")\n\n"
+                 "usage: parley-cli VERB [OPTIONS]\n\nverbs:\n";
+    for (const auto* c : parley::cli::CommandRegistry::instance().sorted())
+        std::cout << "  " << c->name << std::string(c->name.size() < 10 ? 10 - c->name.size() : 1, ' ') << c->summary
+                  << "\n";
+    std::cout << "\nRun 'parley-cli VERB --help' for the options of one verb.\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h" ||
+        std::string(argv[1]) == "help") {
+        printOverview();
+        return argc < 2 ? 2 : 0;
+    }
+    if (std::string(argv[1]) == "--version") {
+        std::cout << "parley-cli " PARLEY_VERSION "\n";
+        return 0;
+    }
+    const auto* command = parley::cli::CommandRegistry::instance().find(argv[1]);
+    if (!command) {
+        std::cerr << "parley-cli: unknown verb '" << argv[1] << "' (see parley-cli --help)\n";
+        return 2;
+    }
+    parley::cli::Arguments args(std::vector<std::string>(argv + 2, argv + argc));
+    if (args.helpRequested()) {
+        std::cout << command->usage << "\n";
+        return 0;
+    }
+    try {
+        return command->run(args);
+    } catch (const parley::Cancelled&) {
+        std::cerr << "parley-cli " << command->name << ": cancelled\n";
+        return 130;
+    } catch (const std::exception& e) {
+        std::cerr << "parley-cli " << command->name << ": error: " << e.what() << "\n";
+        return 1;
+    }
+}

@@ -1,0 +1,51 @@
+# Parley's core: plain C++17, no Qt anywhere. One static library per area so a change in one
+# area rebuilds only that area; parley::core links them all.
+include(ParleyTorch)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SNDFILE REQUIRED IMPORTED_TARGET sndfile)
+pkg_check_modules(SAMPLERATE REQUIRED IMPORTED_TARGET samplerate)
+pkg_check_modules(ESPEAKNG REQUIRED IMPORTED_TARGET espeak-ng)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(OpenMesh REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+# parley_area(NAME DIR): a static library of every .cpp under src/DIR.
+function(parley_area name dir)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${dir}/*.cpp)
+  add_library(${name} STATIC ${sources})
+  target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                     PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  parley_warnings(${name})
+endfunction()
+
+# Data layer: audio, meshes, npy/pickle, datasets, exports, metrics.
+parley_area(parley_base base)
+target_link_libraries(parley_base
+  PUBLIC Eigen3::Eigen
+  PRIVATE PkgConfig::SNDFILE PkgConfig::SAMPLERATE nlohmann_json::nlohmann_json)
+target_link_libraries(parley_base PRIVATE OpenMeshCore)
+get_target_property(_om_inc OpenMeshCore INTERFACE_INCLUDE_DIRECTORIES)
+if(_om_inc)
+  target_include_directories(parley_base SYSTEM PRIVATE ${_om_inc})
+endif()
+target_compile_definitions(parley_base PRIVATE _USE_MATH_DEFINES)
+
+# The procedural head, its rig and the espeak-ng driven synthetic corpus.
+parley_area(parley_synth synth)
+target_link_libraries(parley_synth PUBLIC parley_base
+  PRIVATE PkgConfig::ESPEAKNG nlohmann_json::nlohmann_json)
+
+# HuBERT / wav2vec 2.0 in libtorch and the safetensors reader.
+parley_area(parley_hubert hubert)
+target_link_libraries(parley_hubert PUBLIC parley_base parley::torch PRIVATE nlohmann_json::nlohmann_json)
+target_precompile_headers(parley_hubert PRIVATE <torch/torch.h>)
+
+# The paper's network, training, inference, checkpoints. Public headers never include
+# torch (pimpl), so widgets/ and the GUI never compile torch headers.
+parley_area(parley_model model)
+target_link_libraries(parley_model PUBLIC parley_base PRIVATE parley_hubert parley::torch nlohmann_json::nlohmann_json)
+target_precompile_headers(parley_model PRIVATE <torch/torch.h>)
+
+add_library(parley_core INTERFACE)
+target_link_libraries(parley_core INTERFACE parley_base parley_synth parley_model)
+add_library(parley::core ALIAS parley_core)

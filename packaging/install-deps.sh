@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package Parley needs to build, test and run.
+# Idempotent: when everything is present it only checks and exits (no apt-get update).
+#   packaging/install-deps.sh          everything (core, CLI, GUI, tests)
+#   packaging/install-deps.sh --no-gui core + CLI + tests only (no Qt)
+set -euo pipefail
+
+core_pkgs=(
+  build-essential cmake ninja-build ccache pkg-config git
+  libeigen3-dev libsndfile1-dev libsamplerate0-dev libopenmesh-dev libglm-dev
+  nlohmann-json3-dev libespeak-ng-dev espeak-ng-data
+  libtorch-dev libopenblas0-pthread
+  libgtest-dev libgmock-dev libbenchmark-dev
+)
+gui_pkgs=(
+  qt6-base-dev qt6-base-dev-tools libqt6opengl6-dev libqt6openglwidgets6
+  qt6-multimedia-dev qt6-charts-dev libgl-dev libgl1-mesa-dri
+  xvfb xauth
+  qt6-qpa-plugins
+)
+pkgs=("${core_pkgs[@]}")
+if [[ "${1:-}" != "--no-gui" ]]; then pkgs+=("${gui_pkgs[@]}"); fi
+
+missing=()
+for p in "${pkgs[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+if [[ ${#missing[@]} -eq 0 ]]; then
+  echo "install-deps: all ${#pkgs[@]} packages present"
+  exit 0
+fi
+echo "install-deps: installing ${missing[*]}"
+SUDO=""
+if [[ $(id -u) -ne 0 ]]; then SUDO="sudo"; fi
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
