@@ -1,6 +1,7 @@
 # One GoogleTest executable per area (tests/<area>/*.cpp). Fixtures are made inside the tests;
 # data paths come from CMake (PARLEY_TEST_DATA_DIR, PARLEY_RESOURCE_DIR), never from the cwd.
-# Labels: unit (fast), slow (trains or synthesises), gl (needs a display: run under xvfb-run).
+# Each suite is labelled with its area (base, synth, model, hubert, cli, widgets); GL tests are
+# labelled gl and need a display (run under xvfb-run).
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -24,11 +25,11 @@ function(parley_test_suite name dir label)
   gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-parley_test_suite(parley_tests_base base unit parley_base)
-parley_test_suite(parley_tests_synth synth unit parley_synth)
-parley_test_suite(parley_tests_model model unit parley_model parley_synth)
-parley_test_suite(parley_tests_hubert hubert unit parley_hubert parley::torch)
-parley_test_suite(parley_tests_cli cli unit parley_base)
+parley_test_suite(parley_tests_base base base parley_base)
+parley_test_suite(parley_tests_synth synth synth parley_synth)
+parley_test_suite(parley_tests_model model model parley_model parley_synth)
+parley_test_suite(parley_tests_hubert hubert hubert parley_hubert parley::torch)
+parley_test_suite(parley_tests_cli cli cli parley_base)
 if(TARGET parley_tests_cli)
   add_dependencies(parley_tests_cli parley-cli)
 endif()

@@ -1,0 +1,94 @@
+#pragma once
+// Inference with a trained checkpoint, torch-free for its users (pimpl): the GUI and the CLI
+// include only this. Audio features are computed once per clip and reused while the style mix
+// or regional gains change, so re-decoding on every slider move stays cheap.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "parley/base/Audio.h"
+#include "parley/base/Mesh.h"
+#include "parley/base/Progress.h"
+#include "parley/base/VertexSequence.h"
+
+namespace parley::model {
+
+// Opaque per-clip audio features at the mesh frame rate (the projected encoder output).
+class AudioFeatures {
+public:
+    AudioFeatures();
+    ~AudioFeatures();
+    AudioFeatures(AudioFeatures&&) noexcept;
+    AudioFeatures& operator=(AudioFeatures&&) noexcept;
+    std::size_t frames() const;
+    double fps() const;
+    struct Impl;
+    std::unique_ptr<Impl> impl;
+};
+
+// Style statistics of one reference clip (the composite nature): the modulation parameters
+// (sigma_pred, mu_pred; C channels each) it produces. Mixing is a weighted mean of these.
+struct StyleStats {
+    std::vector<float> sigma;
+    std::vector<float> mu;
+};
+
+struct WeightedStyle {
+    StyleStats style;
+    float weight = 1.f;
+};
+
+// Per-element gains on the predicted motion features Z_pred (the regional nature): 1 = as
+// predicted; "brows x1.5" becomes gains > 1 on the elements of W that drive the brows.
+using ElementGains = std::vector<float>;
+
+struct CheckpointInfo {
+    std::string path;
+    std::string preset;            // "default", "paper", "tiny" or a config file name
+    std::string audioEncoder;      // "mel" | "hubert"
+    std::size_t vertexCount = 0;
+    std::size_t channels = 0;      // C (256 in the paper)
+    double fps = 30.0;
+    std::string topologyFingerprint;
+    bool composite = true;         // false for the "w/o Composite" ablation
+    double beta = 1e-4;            // L1 weight; 0 for "w/o Regional"
+    long epochs = 0, steps = 0;
+};
+
+class Animator {
+public:
+    // Loads a checkpoint; throws parley::Error naming the file on any problem.
+    explicit Animator(const std::string& checkpointPath);
+    ~Animator();
+    Animator(const Animator&) = delete;
+    Animator& operator=(const Animator&) = delete;
+
+    const CheckpointInfo& info() const;
+    const Mesh& defaultTemplate() const;   // the template stored in the checkpoint
+
+    // Throws if the mesh's vertex count differs from the checkpoint's (message names both).
+    void checkTopology(const Mesh& mesh) const;
+
+    AudioFeatures encodeAudio(const AudioClip& audio, const Progress& progress = {}) const;
+    StyleStats styleOf(const VertexSequence& referenceClip) const;   // throws for clips too short
+    StyleStats neutralStyle() const;                                 // stored in the checkpoint
+    static StyleStats mix(const std::vector<WeightedStyle>& styles); // weights normalised to sum 1
+
+    // template + alpha * W^T (gains ⊙ Z_pred) for every frame. Empty gains = all ones.
+    VertexSequence decode(const AudioFeatures& features, const StyleStats& style, const Mesh& templ,
+                          const ElementGains& gains = {}, const Progress& progress = {}) const;
+
+    // Convenience: encode + decode, windowed for long audio (overlap + crossfade, flat memory).
+    VertexSequence animate(const AudioClip& audio, const StyleStats& style, const Mesh& templ,
+                           const ElementGains& gains = {}, const Progress& progress = {}) const;
+
+    // The regional inspector: per element c, the per-vertex magnitude sqrt(Wx^2+Wy^2+Wz^2),
+    // row-major C x N.
+    std::vector<float> elementMagnitudes() const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace parley::model

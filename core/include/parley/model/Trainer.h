@@ -1,0 +1,49 @@
+#pragma once
+// Training, torch-free for its users. The caller owns the thread: run() blocks, reporting each
+// step to the sink and polling the cancel flag in Progress; pause is the caller's (it simply
+// stops calling run() after a cancel and resumes from the last checkpoint with resume = true).
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "parley/base/Progress.h"
+
+namespace parley::model {
+
+struct TrainOptions {
+    std::string dataDir;
+    std::string runDir;
+    std::string config = "default";  // "paper" | "default" | "tiny" | path to a JSON config
+    long epochs = -1;                // -1 = the preset's
+    bool resume = false;
+    bool noComposite = false;        // ablation: no style modulation
+    bool noRegional = false;         // ablation: beta = 0
+    std::string styleReference = "target";  // "target" | "same-speaker"
+    std::string hubertWeights;       // for the hubert encoder
+    unsigned seed = 0;
+    int threads = 0;                 // 0 = from the hardware
+};
+
+struct LossPoint {
+    long step = 0;
+    double epoch = 0;
+    double total = 0, reconstruction = 0, l1 = 0;
+};
+
+struct ValidationPoint {
+    long step = 0;
+    double epoch = 0;
+    double lipMax = 0, lipMean = 0, upperMean = 0, faceMean = 0;
+};
+
+struct TrainEvents {
+    std::function<void(const LossPoint&)> onLoss;
+    std::function<void(const ValidationPoint&)> onValidation;
+    std::function<void(const std::string& checkpointPath)> onCheckpoint;
+};
+
+// Blocks until done or cancelled (then saves a checkpoint and returns normally).
+// Returns the path of the last checkpoint written.
+std::string train(const TrainOptions& options, const TrainEvents& events, const Progress& progress);
+
+}  // namespace parley::model

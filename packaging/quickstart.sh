@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# From a fresh Debian 12 machine: installs what is missing, builds Parley (Release), and runs its
+# main job on the embedded default — the procedural head spoken by the bundled default model —
+# then opens the GUI on it when a display is available.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+packaging/install-deps.sh
+export CCACHE_DIR="${CCACHE_DIR:-$HOME/.cache/ccache}"
+cmake --preset release >/dev/null
+cmake --build --preset release -j "$(nproc)"
+
+cli=build/release/app/cli/parley-cli
+out=build/release/quickstart
+mkdir -p "$out"
+"$cli" demo --out "$out"
+if [[ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" && -x build/release/app/gui/parley && -z "${CI:-}" ]]; then
+  build/release/app/gui/parley
+fi

@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Runs Parley's whole test suite from a clean checkout on Debian 12:
+# installs what is missing, builds both ways (with the GUI, and core + CLI without Qt),
+# and runs every test; GL tests run under xvfb-run.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+packaging/install-deps.sh
+export CCACHE_DIR="${CCACHE_DIR:-$HOME/.cache/ccache}"
+export CCACHE_MAXSIZE="${CCACHE_MAXSIZE:-5G}"
+jobs=$(nproc)
+
+echo "== build: release (core, CLI, GUI, tests)"
+cmake --preset release >/dev/null
+cmake --build --preset release -j "$jobs"
+
+echo "== build: core (no Qt)"
+cmake --preset core >/dev/null
+cmake --build --preset core -j "$jobs"
+
+echo "== tests: core build (no Qt), CLI suite"
+ctest --preset core -L 'base|cli'
+
+echo "== tests: release build, all suites"
+if command -v xvfb-run >/dev/null; then
+  xvfb-run -a -s "-screen 0 1280x1024x24" ctest --preset release
+else
+  ctest --preset release -LE gl
+fi
