@@ -30,9 +30,14 @@ if(_om_inc)
 endif()
 target_compile_definitions(parley_base PRIVATE _USE_MATH_DEFINES)
 
+# Offscreen CPU rendering (software rasteriser, PNG output) for the CLI, docs and thumbnails.
+find_package(ZLIB REQUIRED)
+parley_area(parley_render render)
+target_link_libraries(parley_render PUBLIC parley_base PRIVATE ZLIB::ZLIB)
+
 # The procedural head, its rig and the espeak-ng driven synthetic corpus.
 parley_area(parley_synth synth)
-target_link_libraries(parley_synth PUBLIC parley_base
+target_link_libraries(parley_synth PUBLIC parley_base parley_render
   PRIVATE PkgConfig::ESPEAKNG nlohmann_json::nlohmann_json)
 
 # HuBERT / wav2vec 2.0 in libtorch and the safetensors reader.
@@ -47,5 +52,5 @@ target_link_libraries(parley_model PUBLIC parley_base PRIVATE parley_hubert parl
 target_precompile_headers(parley_model PRIVATE <torch/torch.h>)
 
 add_library(parley_core INTERFACE)
-target_link_libraries(parley_core INTERFACE parley_base parley_synth parley_model)
+target_link_libraries(parley_core INTERFACE parley_base parley_render parley_synth parley_hubert parley_model)
 add_library(parley::core ALIAS parley_core)

@@ -8,7 +8,7 @@ set -euo pipefail
 core_pkgs=(
   build-essential cmake ninja-build ccache pkg-config git
   libeigen3-dev libsndfile1-dev libsamplerate0-dev libopenmesh-dev libglm-dev
-  nlohmann-json3-dev libespeak-ng-dev espeak-ng-data
+  nlohmann-json3-dev libespeak-ng-dev espeak-ng-data zlib1g-dev
   libtorch-dev libopenblas0-pthread
   libgtest-dev libgmock-dev libbenchmark-dev
 )

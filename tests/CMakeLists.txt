@@ -3,6 +3,7 @@
 # Each suite is labelled with its area (base, synth, model, hubert, cli, widgets); GL tests are
 # labelled gl and need a display (run under xvfb-run).
 find_package(GTest REQUIRED)
+find_package(nlohmann_json 3 QUIET)  # imported targets are directory-scoped: core's find is not visible here
 include(GoogleTest)
 
 set(PARLEY_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
@@ -27,12 +28,37 @@ endfunction()
 
 parley_test_suite(parley_tests_base base base parley_base)
 parley_test_suite(parley_tests_synth synth synth parley_synth)
-parley_test_suite(parley_tests_model model model parley_model parley_synth)
+parley_test_suite(parley_tests_model model model parley_model parley_synth parley::torch)
+if(TARGET parley_tests_model)
+  # Model tests check internals (the modulation math, the loss) through core/src/model headers.
+  target_include_directories(parley_tests_model PRIVATE ${CMAKE_SOURCE_DIR}/core/src)
+  target_link_libraries(parley_tests_model PRIVATE nlohmann_json::nlohmann_json)
+endif()
 parley_test_suite(parley_tests_hubert hubert hubert parley_hubert parley::torch)
 parley_test_suite(parley_tests_cli cli cli parley_base)
 if(TARGET parley_tests_cli)
   add_dependencies(parley_tests_cli parley-cli)
 endif()
-if(PARLEY_WITH_GUI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/widgets)
-  include(${CMAKE_CURRENT_SOURCE_DIR}/widgets/Tests.cmake OPTIONAL)
+# GUI suites: widget tests run offscreen (label unit); GL tests need a display with OpenGL 3.3
+# core — run them under `xvfb-run -a ctest -L gl`; without one they skip and say so.
+if(PARLEY_WITH_GUI AND TARGET parley_widgets)
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets Test)
+  # parley_gui_test_suite(NAME DIR LABEL ENVIRONMENT LIBS...)
+  function(parley_gui_test_suite name dir label environment)
+    file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
+    if(NOT sources)
+      return()
+    endif()
+    # Test sources declare no Q_OBJECT classes, so no moc: they compile without waiting for core.
+    add_executable(${name} ${sources})
+    target_link_libraries(${name} PRIVATE parley_widgets ${ARGN} Qt6::Test GTest::gtest GTest::gtest_main)
+    target_compile_definitions(${name} PRIVATE
+      PARLEY_RESOURCE_DIR="${PARLEY_RESOURCE_DIR}"
+      PARLEY_BINARY_DIR="${CMAKE_BINARY_DIR}"
+      PARLEY_GL_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/gl/baselines")
+    parley_warnings(${name})
+    gtest_discover_tests(${name} PROPERTIES LABELS ${label} ENVIRONMENT "${environment}" DISCOVERY_TIMEOUT 60)
+  endfunction()
+  parley_gui_test_suite(parley_tests_widgets widgets unit "QT_QPA_PLATFORM=offscreen")
+  parley_gui_test_suite(parley_tests_gl gl gl "QT_QPA_PLATFORM=xcb" parley_synth)
 endif()

@@ -24,6 +24,10 @@ struct SequenceWriteOptions {
 };
 
 // `topology` supplies faces and UVs for OBJ output (required there, ignored elsewhere).
+// OBJ output goes to a pattern as given, to dir/name_0001.obj... for "dir/name.obj", or into a
+// folder with files named after it. Frames are written into a hidden staging folder and moved
+// into place only when all succeeded: on error or cancel (Cancelled) the target is unchanged.
+// After a successful export, older frames of the same name beyond the new range are removed.
 void writeSequence(const std::string& path, const VertexSequence& sequence, const Mesh* topology = nullptr,
                    const SequenceWriteOptions& options = {}, const Progress& progress = {});
 // Reads any of the formats. `fps` applies where the file has none (npy, obj); PC2/MDD carry theirs.
@@ -31,6 +35,14 @@ VertexSequence readSequence(const std::string& path, double fps = 30.0, std::siz
 
 void writePc2(const std::string& path, const VertexSequence& s, float startFrame = 0.f);
 void writeMdd(const std::string& path, const VertexSequence& s);
+// PC2 stores no rate, only frames per sample: the result's fps is `fps` / that sample rate.
+VertexSequence readPc2(const std::string& path, double fps = 30.0, std::size_t expectedVertices = 0);
+// MDD stores each frame's time: the fps comes from them (`fallbackFps` for a single frame).
+VertexSequence readMdd(const std::string& path, double fallbackFps = 30.0, std::size_t expectedVertices = 0);
+// A single .obj file (one frame), a folder of numbered .obj files, a pattern (face_####.obj,
+// face_%04d.obj), or name.obj naming the sequence name_0001.obj ... that writeSequence makes.
+// Frames are ordered by number; a gap or a vertex count that changes is an Error naming the file.
+VertexSequence readObjSequence(const std::string& path, double fps = 30.0, std::size_t expectedVertices = 0);
 // Writes name_0001.obj ... into `folder` (created); names are zero-padded to at least 4 digits.
 void writeObjSequence(const std::string& folder, const std::string& baseName, const VertexSequence& s,
                       const Mesh& topology, const Progress& progress = {});

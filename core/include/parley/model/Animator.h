@@ -71,6 +71,8 @@ public:
 
     AudioFeatures encodeAudio(const AudioClip& audio, const Progress& progress = {}) const;
     StyleStats styleOf(const VertexSequence& referenceClip) const;   // throws for clips too short
+    // The same, for configs that remove the template instead of the clip mean (style_mean template).
+    StyleStats styleOf(const VertexSequence& referenceClip, const Mesh& templ) const;
     StyleStats neutralStyle() const;                                 // stored in the checkpoint
     static StyleStats mix(const std::vector<WeightedStyle>& styles); // weights normalised to sum 1
 
@@ -86,9 +88,17 @@ public:
     // row-major C x N.
     std::vector<float> elementMagnitudes() const;
 
+    // Window length (mesh frames) for long clips; smaller values only cost speed. Default 900.
+    void setWindowFrames(std::size_t frames);
+    std::size_t windowFrames() const;
+
 private:
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };
+
+// The bundled default model: the first `<dir>/models/default.parleymodel` among `searchDirs`.
+// Throws parley::Error listing the places searched when none exists.
+std::string findDefaultModel(const std::vector<std::string>& searchDirs);
 
 }  // namespace parley::model

@@ -22,6 +22,9 @@ struct TrainOptions {
     std::string hubertWeights;       // for the hubert encoder
     unsigned seed = 0;
     int threads = 0;                 // 0 = from the hardware
+    long maxSteps = -1;              // stop after this many optimizer steps in total (-1 = none)
+    std::string shipPath;            // also write an fp16 inference-only copy here when done
+    long keepEvery = 0;              // > 0: also keep RUN/checkpoint-step<N>.parleymodel every N steps
 };
 
 struct LossPoint {
@@ -34,6 +37,7 @@ struct ValidationPoint {
     long step = 0;
     double epoch = 0;
     double lipMax = 0, lipMean = 0, upperMean = 0, faceMean = 0;
+    double loss = 0;                 // reconstruction loss on the validation clips (normalised units)
 };
 
 struct TrainEvents {
@@ -45,5 +49,15 @@ struct TrainEvents {
 // Blocks until done or cancelled (then saves a checkpoint and returns normally).
 // Returns the path of the last checkpoint written.
 std::string train(const TrainOptions& options, const TrainEvents& events, const Progress& progress);
+
+// The checkpoint a run directory holds (RUN/checkpoint.parleymodel).
+std::string runCheckpointPath(const std::string& runDir);
+
+// Writes an inference-only copy of a checkpoint (no optimizer/RNG state), fp16 if asked: the
+// form Parley ships its default model in. Atomic.
+void exportCheckpoint(const std::string& from, const std::string& to, bool fp16);
+
+// Sets libtorch's intra-op thread count (0 = std::thread::hardware_concurrency()); returns it.
+int setComputeThreads(int threads);
 
 }  // namespace parley::model

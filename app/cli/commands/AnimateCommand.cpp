@@ -1,0 +1,141 @@
+// parley-cli animate: speech in, vertex animation out, with the bundled default model unless
+// --model names another checkpoint.
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+
+#include "CommandRegistry.h"
+#include "parley/base/Audio.h"
+#include "parley/base/Error.h"
+#include "parley/base/MeshIO.h"
+#include "parley/base/SequenceIO.h"
+#include "parley/model/Animator.h"
+#include "parley/model/Trainer.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string executableDir() {
+    std::error_code ec;
+    auto p = fs::read_symlink("/proc/self/exe", ec);
+    return ec ? std::string() : p.parent_path().string();
+}
+
+std::string defaultModel() {
+    std::vector<std::string> dirs;
+    if (const char* env = std::getenv("PARLEY_RESOURCE_DIR")) dirs.push_back(env);
+    dirs.push_back(PARLEY_RESOURCE_DIR);
+    dirs.push_back(PARLEY_INSTALLED_RESOURCE_DIR);
+    const std::string exe = executableDir();
+    if (!exe.empty()) {
+        dirs.push_back((fs::path(exe) / "resources").string());
+        dirs.push_back((fs::path(exe) / ".." / "share" / "parley").string());
+        dirs.push_back((fs::path(exe) / ".." / "resources").string());
+    }
+    return parley::model::findDefaultModel(dirs);
+}
+
+// CLIP or CLIP:WEIGHT (the weight is the part after the last ':' if it is a number).
+std::pair<std::string, float> parseStyle(const std::string& spec) {
+    const auto colon = spec.rfind(':');
+    if (colon != std::string::npos && colon + 1 < spec.size()) {
+        const std::string w = spec.substr(colon + 1);
+        char* end = nullptr;
+        const double v = std::strtod(w.c_str(), &end);
+        if (end && *end == '\0') {
+            if (v < 0) throw parley::Error("--style " + spec + ": the weight must be >= 0");
+            return {spec.substr(0, colon), float(v)};
+        }
+    }
+    return {spec, 1.f};
+}
+
+// One gain per element: whitespace/comma separated numbers, or a JSON array of them.
+std::vector<float> readGains(const std::string& path, std::size_t channels) {
+    std::ifstream in(path);
+    if (!in) throw parley::Error(path, "cannot open gains file");
+    std::stringstream text;
+    text << in.rdbuf();
+    std::string s = text.str();
+    for (char& c : s)
+        if (c == ',' || c == '[' || c == ']') c = ' ';
+    std::istringstream values(s);
+    std::vector<float> gains;
+    std::string token;
+    while (values >> token) {
+        char* end = nullptr;
+        const float v = std::strtof(token.c_str(), &end);
+        if (!end || *end != '\0') throw parley::Error(path, "not a number: '" + token + "'");
+        gains.push_back(v);
+    }
+    if (gains.size() != channels)
+        throw parley::Error(path, "has " + std::to_string(gains.size()) + " gains, the model has " +
+                                      std::to_string(channels) + " elements");
+    return gains;
+}
+
+int runAnimate(parley::cli::Arguments& args) {
+    const std::string audioPath = args.required("audio");
+    const std::string outPath = args.required("out");
+    const std::string modelPath = args.option("model", "");
+    const std::string templatePath = args.option("template", "");
+    const auto styles = args.repeated("style");
+    const std::string gainsPath = args.option("gains", "");
+    const int threads = int(args.integer("threads", 0));
+    args.finish();
+
+    parley::model::setComputeThreads(threads);
+    const std::string checkpoint = modelPath.empty() ? defaultModel() : modelPath;
+    parley::model::Animator animator(checkpoint);
+    const parley::Mesh templ = templatePath.empty() ? animator.defaultTemplate() : parley::readMesh(templatePath);
+    animator.checkTopology(templ);
+
+    parley::model::StyleStats style = animator.neutralStyle();
+    if (!styles.empty()) {
+        std::vector<parley::model::WeightedStyle> mix;
+        for (const auto& spec : styles) {
+            auto [path, weight] = parseStyle(spec);
+            const auto clip = parley::readSequence(path, animator.info().fps, animator.info().vertexCount);
+            mix.push_back({animator.styleOf(clip, templ), weight});
+        }
+        style = parley::model::Animator::mix(mix);
+    }
+    const auto gains = gainsPath.empty() ? parley::model::ElementGains{} : readGains(gainsPath, animator.info().channels);
+
+    const parley::AudioClip audio = parley::loadAudio(audioPath);
+    const auto sequence = animator.animate(audio, style, templ, gains);
+    parley::writeSequence(outPath, sequence, &templ);
+    std::cout << "wrote " << outPath << ": " << sequence.frames << " frames at " << sequence.fps << " fps, "
+              << sequence.vertices << " vertices (model " << checkpoint << ")\n";
+    return 0;
+}
+
+const parley::cli::RegisterCommand reg{{
+    "animate",
+    "animate a face mesh from speech",
+    "usage: parley-cli animate --audio WAV --out FILE [options]\n"
+    "\n"
+    "Runs a trained model on speech and writes the vertex animation. The output format follows the\n"
+    "extension: .npy (T x 3N float32), .pc2, .mdd, or anything else as a folder of OBJ frames.\n"
+    "Any audio libsndfile reads, at any rate; long audio runs in overlapping windows.\n"
+    "\n"
+    "options:\n"
+    "  --audio FILE          speech to animate (required)\n"
+    "  --out FILE            output sequence (required)\n"
+    "  --model CKPT          checkpoint (default: the bundled resources/models/default.parleymodel,\n"
+    "                        searched in $PARLEY_RESOURCE_DIR, the build's and the installed share dir,\n"
+    "                        and beside the executable)\n"
+    "  --template MESH       the face to animate (default: the checkpoint's template); same vertex\n"
+    "                        count and order as the training data\n"
+    "  --style CLIP[:W]      a reference clip (.npy/.pc2/.mdd/OBJ sequence) whose talking style to use,\n"
+    "                        repeatable: styles mix by weight W (default 1). Without one: the\n"
+    "                        checkpoint's neutral style (the mean over its training set)\n"
+    "  --gains FILE          one gain per motion element (C numbers; JSON array or plain list)\n"
+    "  --threads N           compute threads (default: all cores)\n",
+    runAnimate}};
+
+}  // namespace

@@ -1,0 +1,98 @@
+// parley-cli synth: writes the synthetic talking-face corpus (procedural heads driven by
+// espeak-ng phoneme timings) in the FaceFormer layout.
+#include <chrono>
+#include <iostream>
+#include <sstream>
+#include <thread>
+
+#include "CommandRegistry.h"
+#include "parley/base/Error.h"
+#include "parley/synth/CorpusGenerator.h"
+#include "parley/synth/SentenceBank.h"
+
+namespace {
+
+using namespace parley;
+
+const char* kUsage = R"(usage: parley-cli synth --out DIR [--speakers K] [--sentences M] [--seed S]
+                        [--languages en,de,...] [--fps 30] [--jobs N] [--quiet]
+
+Generates Parley's synthetic 4D speech corpus: K speakers with their own procedural head
+(identity), talking style (mouth amplitude, asymmetry, articulation, brow activity, blink
+rate, resting expression) and espeak-ng voice each say M sentences. Mouth motion follows
+espeak-ng's phoneme events (coarticulated visemes); brows and blinks run independently of
+the jaw. The same options always give byte-identical files.
+
+  --out DIR           output folder (created); existing files of the same names are replaced
+  --speakers K        number of speakers (default 12)
+  --sentences M       sentences per speaker (default 40; at most the language's list)
+  --seed S            random seed (default 1)
+  --languages LIST    comma-separated espeak-ng languages; speakers take them in turn
+                      (default en; available: %LANGS%)
+  --fps F             motion frame rate (default 30)
+  --jobs N            threads (default: all cores); espeak-ng speaks on one, the others
+                      animate and write clips
+  --quiet             no progress output
+
+Writes wav/<subject>_<sentence>.wav (22050 Hz), vertices_npy/<subject>_<sentence>.npy
+(T x 3N float32, metres), templates/<subject>.obj, masks/<region>.txt and
+parley-corpus.json (splits with held-out speakers and sentences, every speaker's
+parameters, every clip's text and phoneme timings).
+
+example:
+  parley-cli synth --out corpus --speakers 12 --sentences 40 --seed 1 --languages en,de,fr,es)";
+
+std::string usage() {
+    std::string text = kUsage, langs;
+    for (const auto& l : synth::sentenceLanguages()) langs += (langs.empty() ? "" : ", ") + l;
+    text.replace(text.find("%LANGS%"), 7, langs);
+    return text;
+}
+
+std::vector<std::string> splitList(const std::string& text) {
+    std::vector<std::string> items;
+    std::istringstream in(text);
+    std::string item;
+    while (std::getline(in, item, ','))
+        if (!item.empty()) items.push_back(item);
+    return items;
+}
+
+int run(cli::Arguments& args) {
+    synth::CorpusOptions o;
+    o.outDir = args.required("out");
+    o.speakers = int(args.integer("speakers", 12));
+    o.sentences = int(args.integer("sentences", 40));
+    const long seed = args.integer("seed", 1);
+    if (seed < 0) throw Error("option --seed must not be negative");
+    o.seed = std::uint64_t(seed);
+    o.languages = splitList(args.option("languages", "en"));
+    o.fps = args.number("fps", 30.0);
+    const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+    o.workers = int(args.integer("jobs", long(cores)));
+    if (o.workers < 1) throw Error("option --jobs must be at least 1");
+    const bool quiet = args.flag("quiet");
+    args.finish();
+
+    const auto start = std::chrono::steady_clock::now();
+    int lastPercent = -1;
+    Progress progress(
+        [&](double fraction, const std::string& message) {
+            const int percent = int(fraction * 100);
+            if (quiet || percent == lastPercent) return;
+            lastPercent = percent;
+            std::cerr << "\r[" << percent << "%] " << message << "          " << std::flush;
+        },
+        nullptr);
+    const auto summary = synth::generateCorpus(o, progress);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (!quiet) std::cerr << "\n";
+    std::cout << "wrote " << summary.clips << " clips (" << summary.frames << " frames, " << summary.audioSeconds
+              << " s of speech, " << summary.vertexCount << " vertices) to " << o.outDir << " in " << seconds << " s\n";
+    return 0;
+}
+
+const cli::RegisterCommand reg{{"synth", "generate the synthetic talking-face corpus (espeak-ng + procedural heads)",
+                                usage(), run}};
+
+}  // namespace

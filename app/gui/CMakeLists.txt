@@ -1,0 +1,19 @@
+# parley: the desktop application. Only wiring lives here (main, main window, command line);
+# everything reusable is in parley_widgets. As in widgets/, the sources compile as an object
+# library that needs core's headers only, so they build while core (and libtorch) still compile.
+find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets Multimedia Charts)
+file(GLOB gui_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
+add_library(parley_gui_objects OBJECT ${gui_sources})
+set_target_properties(parley_gui_objects PROPERTIES AUTOMOC ON)
+target_include_directories(parley_gui_objects PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(parley_gui_objects PRIVATE parley_widgets_objects)
+target_compile_definitions(parley_gui_objects PRIVATE PARLEY_VERSION="${PROJECT_VERSION}")
+parley_warnings(parley_gui_objects)
+
+add_executable(parley $<TARGET_OBJECTS:parley_gui_objects>)
+target_link_libraries(parley PRIVATE parley_widgets parley_synth)
+install(TARGETS parley RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The embedded default (model, sample line, icons) travels with the app.
+install(DIRECTORY ${PARLEY_RESOURCE_DIR}/samples ${PARLEY_RESOURCE_DIR}/icons
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/parley OPTIONAL)
+install(DIRECTORY ${PARLEY_RESOURCE_DIR}/models DESTINATION ${CMAKE_INSTALL_DATADIR}/parley OPTIONAL)

@@ -1,0 +1,563 @@
+#include "MainWindow.h"
+
+#include <QAction>
+#include <QActionGroup>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QHBoxLayout>
+#include <QKeySequence>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QProgressBar>
+#include <QStatusBar>
+#include <QStyle>
+#include <QToolBar>
+#include <QToolButton>
+#include <QUndoView>
+#include <QVBoxLayout>
+
+#include "common/Resources.h"
+#include "document/Autosave.h"
+#include "document/RecentFiles.h"
+#include "engine/AnimationEngine.h"
+#include "engine/StyleMixing.h"
+#include "export/ExportDialog.h"
+#include "inspector/InspectorPanel.h"
+#include "library/LibraryPanel.h"
+#include "mixer/MixerPanel.h"
+#include "parley/model/Animator.h"
+#include "parley/synth/HeadAppearance.h"
+#include "parley/synth/ProceduralHead.h"
+#include "timeline/AudioPlayer.h"
+#include "timeline/TimelineWidget.h"
+#include "training/TrainingMonitor.h"
+#include "viewport/Viewport.h"
+
+namespace parley::gui {
+using namespace parley::widgets;
+
+namespace {
+const QStringList kAudioSuffixes = {QStringLiteral("wav"), QStringLiteral("flac"), QStringLiteral("mp3"), QStringLiteral("ogg"),
+                                    QStringLiteral("opus"), QStringLiteral("aiff"), QStringLiteral("aif")};
+
+// The procedural head, built once: the template when there is no model, and the source of the
+// per-vertex colours (skin, lips, brows, eyes) for any mesh of its topology.
+const parley::synth::HeadModel& proceduralHead() {
+    static const parley::synth::HeadModel head = parley::synth::buildHead();
+    return head;
+}
+}  // namespace
+
+MainWindow::MainWindow()
+    : engine_(new AnimationEngine(this)), player_(new AudioPlayer(this)), recent_(new RecentFiles(this)),
+      autosave_(new Autosave(&doc_, Autosave::defaultRecoveryDir(), this)) {
+    setAcceptDrops(true);
+    resize(1600, 1000);
+    engine_->setFallbackTemplate([] { return proceduralHead().mesh; });
+
+    viewport_ = new Viewport;
+    setCentralWidget(viewport_);
+    buildDocks();
+    buildActions();
+
+    fpsLabel_ = new QLabel;
+    latencyLabel_ = new QLabel;
+    frameLabel_ = new QLabel;
+    busy_ = new QProgressBar;
+    busy_->setRange(0, 1000);
+    busy_->setMaximumWidth(180);
+    busy_->setMaximumHeight(14);
+    busy_->setTextVisible(false);
+    busy_->hide();
+    statusBar()->addPermanentWidget(busy_);
+    statusBar()->addPermanentWidget(latencyLabel_);
+    statusBar()->addPermanentWidget(frameLabel_);
+    statusBar()->addPermanentWidget(fpsLabel_);
+
+    connect(&doc_, &ProjectDocument::changed, this, &MainWindow::onDocumentChanged);
+    connect(&doc_, &ProjectDocument::modifiedChanged, this, &MainWindow::updateTitle);
+    connect(&doc_, &ProjectDocument::filePathChanged, this, &MainWindow::updateTitle);
+
+    connect(engine_, &AnimationEngine::templateChanged, this, [this] {
+        auto t = engine_->templateMesh();
+        viewport_->setMesh(t);
+        const auto& head = proceduralHead();
+        viewport_->setVertexColors(t && t->vertexCount() == head.mesh.vertexCount() ? parley::synth::headColors(head)
+                                                                                     : std::vector<float>{});
+        auto a = engine_->animator();
+        inspector_->setModel(engine_->elementMagnitudes(), a ? a->info().channels : 0, t);
+        QMap<QString, QVector<int>> presets;
+        if (t && t->vertexCount() == head.mesh.vertexCount())
+            for (const auto& [name, indices] : parley::synth::headRegionMasks(head))
+                if (name != "face") presets.insert(QString::fromStdString(name), QVector<int>(indices.begin(), indices.end()));
+        inspector_->setRegionPresets(presets);
+    });
+    connect(engine_, &AnimationEngine::modelChanged, this, [this] {
+        auto a = engine_->animator();
+        inspector_->setModel(engine_->elementMagnitudes(), a ? a->info().channels : 0, engine_->templateMesh());
+        if (!a) statusBar()->showMessage(tr("No model loaded: showing the template; audio plays without animation."), 8000);
+    });
+    connect(engine_, &AnimationEngine::audioChanged, this, [this] {
+        player_->setAudio(engine_->audio());
+        timeline_->setAudio(engine_->audio());
+    });
+    connect(engine_, &AnimationEngine::animationChanged, this, [this](double ms) {
+        auto anim = engine_->animation();
+        viewport_->setAnimation(anim);
+        if (anim) {
+            timeline_->setFps(anim->fps);
+            timeline_->setDuration(std::max(anim->duration(), player_->duration()));
+            latencyLabel_->setText(tr("decode %1 ms").arg(ms, 0, 'f', 0));
+            mixer_->setLatency(ms);
+            qInfo("parley: new animation (%zu frames) %.1f ms after the request", anim->frames, ms);
+        }
+        viewport_->setTime(player_->position());
+    });
+    connect(engine_, &AnimationEngine::busyChanged, this, [this](bool b) {
+        busy_->setVisible(b);
+        if (!b) busy_->setValue(0);
+    });
+    connect(engine_, &AnimationEngine::progressChanged, this, [this](double f, const QString& m) {
+        busy_->setValue(int(f * 1000));
+        if (!m.isEmpty()) statusBar()->showMessage(m, 3000);
+    });
+    connect(engine_, &AnimationEngine::failed, this, &MainWindow::showError);
+
+    connect(player_, &AudioPlayer::positionChanged, this, [this](double t) {
+        timeline_->setPosition(t);
+        viewport_->setTime(t);
+        frameLabel_->setText(tr("%1 s · frame %2").arg(t, 0, 'f', 2).arg(viewport_->frame()));
+    });
+    connect(player_, &AudioPlayer::playingChanged, this, [this](bool on) {
+        playAction_->setChecked(on);
+        playAction_->setIcon(style()->standardIcon(on ? QStyle::SP_MediaPause : QStyle::SP_MediaPlay));
+    });
+    connect(player_, &AudioPlayer::notice, this, [this](const QString& m) { statusBar()->showMessage(m, 10000); });
+    connect(timeline_, &TimelineWidget::scrubbed, player_, &AudioPlayer::seek);
+    // The display rate means something only while frames are requested continuously.
+    connect(viewport_, &Viewport::displayFpsChanged, this, [this](double fps) {
+        fpsLabel_->setText(player_->isPlaying() ? tr("viewport %1 fps").arg(fps, 0, 'f', 0) : QString());
+    });
+
+    connect(library_, &LibraryPanel::addToMixRequested, this, [this](const QVector<StyleEntry>& e) { doc_.addStyleClips(e); });
+    connect(library_, &LibraryPanel::previewRequested, this,
+            [this](const LibraryClip& c) { previewClip(c.path, c.name, c.fps, c.stride); });
+    connect(library_, &LibraryPanel::failed, this, &MainWindow::showError);
+    connect(inspector_, &InspectorPanel::failed, this, &MainWindow::showError);
+    connect(recent_, &RecentFiles::changed, this, &MainWindow::updateRecentMenu);
+    updateRecentMenu();
+    updateTitle();
+}
+
+MainWindow::~MainWindow() = default;
+
+void MainWindow::buildDocks() {
+    auto dock = [this](const QString& title, const QString& name, QWidget* w, Qt::DockWidgetArea area) {
+        auto* d = new QDockWidget(title, this);
+        d->setObjectName(name);
+        d->setWidget(w);
+        d->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable | QDockWidget::DockWidgetClosable);
+        addDockWidget(area, d);
+        return d;
+    };
+    library_ = new LibraryPanel;
+    mixer_ = new MixerPanel(&doc_);
+    inspector_ = new InspectorPanel(&doc_);
+    timeline_ = new TimelineWidget;
+    libraryDock_ = dock(tr("Style Library"), QStringLiteral("library"), library_, Qt::LeftDockWidgetArea);
+    mixerDock_ = dock(tr("Style Mixer"), QStringLiteral("mixer"), mixer_, Qt::RightDockWidgetArea);
+    inspectorDock_ = dock(tr("W Inspector"), QStringLiteral("inspector"), inspector_, Qt::RightDockWidgetArea);
+    timelineDock_ = dock(tr("Timeline"), QStringLiteral("timeline"), timeline_, Qt::BottomDockWidgetArea);
+    tabifyDockWidget(mixerDock_, inspectorDock_);
+    mixerDock_->raise();
+    setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
+    resizeDocks({libraryDock_, mixerDock_}, {300, 480}, Qt::Horizontal);
+    resizeDocks({timelineDock_}, {170}, Qt::Vertical);
+}
+
+void MainWindow::buildActions() {
+    QStyle* s = style();
+    QMenu* file = menuBar()->addMenu(tr("&File"));
+    file->addAction(tr("&New Project"), QKeySequence::New, this, [this] {
+        if (maybeSave()) newDefaultProject();
+    });
+    file->addAction(s->standardIcon(QStyle::SP_DialogOpenButton), tr("&Open…"), QKeySequence::Open, this, &MainWindow::openDialog);
+    recentMenu_ = file->addMenu(tr("Open &Recent"));
+    QAction* saveAct = file->addAction(s->standardIcon(QStyle::SP_DialogSaveButton), tr("&Save"), QKeySequence::Save, this, &MainWindow::save);
+    file->addAction(tr("Save &As…"), QKeySequence::SaveAs, this, &MainWindow::saveAs);
+    file->addSeparator();
+    QAction* audioAct = file->addAction(s->standardIcon(QStyle::SP_MediaVolume), tr("Import &Audio…"), QKeySequence(tr("Ctrl+I")), this,
+                                        &MainWindow::importAudioDialog);
+    audioAct->setIconText(tr("Audio"));
+    file->addAction(tr("Set &Template Mesh…"), this, &MainWindow::setTemplateDialog);
+    file->addAction(tr("Set &Model…"), this, &MainWindow::setModelDialog);
+    file->addAction(tr("Use Default &Model"), this, [this] { doc_.setCheckpointPath(defaultCheckpointPath()); });
+    file->addSeparator();
+    QAction* exportAct = file->addAction(s->standardIcon(QStyle::SP_ArrowRight), tr("&Export Animation…"), QKeySequence(tr("Ctrl+E")), this,
+                                         &MainWindow::showExportDialog);
+    exportAct->setIconText(tr("Export"));
+    file->addSeparator();
+    file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+
+    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+    QAction* undo = doc_.undoStack()->createUndoAction(this, tr("&Undo"));
+    undo->setShortcuts(QKeySequence::Undo);
+    undo->setIcon(s->standardIcon(QStyle::SP_ArrowBack));
+    QAction* redo = doc_.undoStack()->createRedoAction(this, tr("&Redo"));
+    redo->setShortcuts(QKeySequence::Redo);
+    redo->setIcon(s->standardIcon(QStyle::SP_ArrowForward));
+    edit->addAction(undo);
+    edit->addAction(redo);
+    edit->addSeparator();
+    edit->addAction(tr("Undo &History"), this, [this] {
+        auto* v = new QUndoView(doc_.undoStack());
+        v->setAttribute(Qt::WA_DeleteOnClose);
+        v->setWindowTitle(tr("Undo History"));
+        v->resize(320, 420);
+        v->show();
+    });
+
+    QMenu* view = menuBar()->addMenu(tr("&View"));
+    modeGroup_ = new QActionGroup(this);
+    shadedAction_ = view->addAction(tr("&Shaded"));
+    motionAction_ = view->addAction(tr("&Motion Magnitude"));
+    motionAction_->setIconText(tr("Motion"));
+    for (QAction* a : {shadedAction_, motionAction_}) {
+        a->setCheckable(true);
+        modeGroup_->addAction(a);
+    }
+    shadedAction_->setChecked(true);
+    shadedAction_->setShortcut(QKeySequence(tr("Ctrl+1")));
+    motionAction_->setShortcut(QKeySequence(tr("Ctrl+2")));
+    motionAction_->setToolTip(tr("Heat map of each vertex's motion (std over time)"));
+    connect(shadedAction_, &QAction::triggered, this, [this] { viewport_->setDisplayMode(Viewport::DisplayMode::Shaded); });
+    connect(motionAction_, &QAction::triggered, this, [this] { viewport_->setDisplayMode(Viewport::DisplayMode::MotionHeat); });
+    wireAction_ = view->addAction(tr("&Wireframe"));
+    wireAction_->setCheckable(true);
+    wireAction_->setShortcut(QKeySequence(tr("W")));
+    connect(wireAction_, &QAction::toggled, viewport_, &Viewport::setWireframe);
+    sideAction_ = view->addAction(tr("Side by Side with &Reference"));
+    sideAction_->setIconText(tr("Side by Side"));
+    sideAction_->setCheckable(true);
+    sideAction_->setToolTip(tr("Show the reference clip (double-click one in the library) beside the prediction"));
+    connect(sideAction_, &QAction::toggled, viewport_, &Viewport::setSideBySide);
+    view->addSeparator();
+    view->addAction(tr("&Frame All"), QKeySequence(tr("F")), viewport_, &Viewport::frameAll);
+    view->addAction(tr("F&ront View"), QKeySequence(tr("1")), this, [this] { viewport_->setView(Camera::View::Front); });
+    view->addAction(tr("Si&de View"), QKeySequence(tr("3")), this, [this] { viewport_->setView(Camera::View::Right); });
+    view->addSeparator();
+    for (QDockWidget* d : {libraryDock_, mixerDock_, inspectorDock_, timelineDock_}) view->addAction(d->toggleViewAction());
+
+    QMenu* play = menuBar()->addMenu(tr("&Playback"));
+    playAction_ = play->addAction(s->standardIcon(QStyle::SP_MediaPlay), tr("&Play / Pause"));
+    playAction_->setIconText(tr("Play"));
+    playAction_->setCheckable(true);
+    playAction_->setShortcut(QKeySequence(Qt::Key_Space));
+    connect(playAction_, &QAction::triggered, player_, &AudioPlayer::togglePlay);
+    loopAction_ = play->addAction(tr("&Loop"));
+    loopAction_->setCheckable(true);
+    loopAction_->setShortcut(QKeySequence(tr("L")));
+    connect(loopAction_, &QAction::toggled, player_, &AudioPlayer::setLoop);
+    QAction* toStart = play->addAction(s->standardIcon(QStyle::SP_MediaSkipBackward), tr("To &Start"), QKeySequence(Qt::Key_Home), this,
+                                       [this] { player_->seek(0); });
+    play->addAction(tr("&Next Frame"), QKeySequence(Qt::Key_Right), this, [this] {
+        const double fps = engine_->animation() ? engine_->animation()->fps : 30.0;
+        player_->seek(player_->position() + 1.0 / fps);
+    });
+    play->addAction(tr("P&revious Frame"), QKeySequence(Qt::Key_Left), this, [this] {
+        const double fps = engine_->animation() ? engine_->animation()->fps : 30.0;
+        player_->seek(player_->position() - 1.0 / fps);
+    });
+
+    QMenu* tools = menuBar()->addMenu(tr("&Tools"));
+    QAction* trainAct = tools->addAction(tr("&Training Monitor…"), this, [this] {
+        trainingMonitor()->show();
+        trainingMonitor()->raise();
+    });
+    tools->addAction(tr("Open &Dataset in Library…"), library_, &LibraryPanel::chooseDataset);
+    tools->addAction(tr("&Compare Checkpoint in Inspector…"), this, [this] {
+        const QString f = QFileDialog::getOpenFileName(this, tr("Compare with Checkpoint"), {}, tr("Parley models (*.parleymodel);;All files (*)"));
+        if (!f.isEmpty()) {
+            inspector_->compareWith(f);
+            inspectorDock_->raise();
+        }
+    });
+    QMenu* help = menuBar()->addMenu(tr("&Help"));
+    help->addAction(tr("&About Parley"), this, [this] {
+        QMessageBox::about(this, tr("About Parley"),
+                           tr("<h3>Parley %1</h3><p>Speech-driven 3D face animation with composite and regional facial movements "
+                              "(after Wu et al., ACM MM 2023).</p><p>Drop an audio file on the window to animate it; drag reference "
+                              "clips into the mixer to steer the style; scale regions in the W inspector.</p>")
+                               .arg(QStringLiteral(PARLEY_VERSION)));
+    });
+
+    QToolBar* tb = addToolBar(tr("Main"));
+    tb->setObjectName(QStringLiteral("mainToolbar"));
+    tb->setMovable(false);
+    tb->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+    tb->addAction(file->actions().at(1));
+    tb->addAction(saveAct);
+    tb->addAction(audioAct);
+    tb->addAction(exportAct);
+    tb->addSeparator();
+    tb->addAction(undo);
+    tb->addAction(redo);
+    tb->addSeparator();
+    tb->addAction(toStart);
+    tb->addAction(playAction_);
+    tb->addAction(loopAction_);
+    tb->addSeparator();
+    tb->addAction(shadedAction_);
+    tb->addAction(motionAction_);
+    tb->addAction(wireAction_);
+    tb->addAction(sideAction_);
+    tb->addSeparator();
+    trainAct->setIconText(tr("Training"));
+    tb->addAction(trainAct);
+}
+
+QWidget* MainWindow::panel(const QString& name) {
+    if (name == QLatin1String("library")) return libraryDock_;
+    if (name == QLatin1String("mixer")) {
+        mixerDock_->raise();
+        return mixerDock_;
+    }
+    if (name == QLatin1String("inspector")) {
+        inspectorDock_->raise();
+        return inspectorDock_;
+    }
+    if (name == QLatin1String("timeline")) return timelineDock_;
+    if (name == QLatin1String("viewport")) return viewport_;
+    if (name == QLatin1String("training")) return trainingMonitor();
+    return nullptr;
+}
+
+TrainingMonitor* MainWindow::trainingMonitor() {
+    if (!training_) {
+        training_ = new TrainingMonitor(this);
+        connect(training_, &TrainingMonitor::loadCheckpointRequested, this, [this](const QString& p) {
+            doc_.setCheckpointPath(p);
+            statusBar()->showMessage(tr("Loaded checkpoint %1").arg(p), 5000);
+        });
+        connect(library_, &LibraryPanel::datasetOpened, training_, &TrainingMonitor::setDatasetFolder);
+    }
+    return training_;
+}
+
+void MainWindow::onDocumentChanged(const DocumentChange& c) {
+    const ProjectState& s = doc_.state();
+    switch (c.kind) {
+    case DocumentChange::Checkpoint: engine_->setCheckpoint(s.checkpointPath); break;
+    case DocumentChange::Template: engine_->setTemplate(s.templatePath); break;
+    case DocumentChange::Audio: engine_->setAudio(s.audioPath); break;
+    case DocumentChange::StyleMix:
+    case DocumentChange::StyleWeight: engine_->setStyleMix(s.styleMix); break;
+    case DocumentChange::Regions:
+    case DocumentChange::RegionGain: engine_->setRegions(s.regions); break;
+    case DocumentChange::ExportSettings: break;
+    case DocumentChange::Everything:
+        engine_->setInputs({s.checkpointPath, s.templatePath, s.audioPath, s.styleMix, s.regions});
+        break;
+    }
+}
+
+void MainWindow::newDefaultProject(const QString& audio) {
+    ProjectState s;
+    s.checkpointPath = defaultCheckpointPath();
+    s.audioPath = audio.isEmpty() ? defaultSampleAudioPath() : QFileInfo(audio).absoluteFilePath();
+    doc_.reset(s);
+}
+
+bool MainWindow::openProject(const QString& path) {
+    try {
+        doc_.load(path);
+        recent_->add(path);
+        return true;
+    } catch (const std::exception& e) {
+        showError(QString::fromUtf8(e.what()));
+        recent_->remove(path);
+        return false;
+    }
+}
+
+void MainWindow::offerRecovery() {
+    const QList<RecoveryCandidate> found = autosave_->candidates();
+    if (found.isEmpty()) return;
+    const RecoveryCandidate& c = found.front();
+    const QString what = c.originalPath.isEmpty() ? tr("an untitled project") : QFileInfo(c.originalPath).fileName();
+    const auto answer = QMessageBox::question(
+        this, tr("Recover Unsaved Work?"),
+        tr("Parley did not close normally. Autosaved changes to %1 from %2 were found. Recover them?").arg(what, c.savedAt),
+        QMessageBox::Yes | QMessageBox::Discard, QMessageBox::Yes);
+    if (answer == QMessageBox::Yes) {
+        try {
+            autosave_->recover(c);
+        } catch (const std::exception& e) {
+            showError(QString::fromUtf8(e.what()));
+        }
+    } else {
+        for (const RecoveryCandidate& r : found) {
+            QFile::remove(r.recoveryFile);
+            QFile::remove(r.recoveryFile + QStringLiteral(".json"));
+        }
+    }
+}
+
+void MainWindow::setViewMode(const QString& mode) {
+    if (mode == QLatin1String("motion")) motionAction_->trigger();
+    else if (mode == QLatin1String("wireframe")) wireAction_->setChecked(true);
+    else if (mode == QLatin1String("side-by-side")) sideAction_->setChecked(true);
+    else shadedAction_->trigger();
+}
+
+void MainWindow::updateTitle() {
+    setWindowTitle(tr("%1%2 — Parley").arg(doc_.displayName(), doc_.isModified() ? QStringLiteral(" •") : QString()));
+    setWindowModified(doc_.isModified());
+}
+
+void MainWindow::updateRecentMenu() {
+    recentMenu_->clear();
+    for (const QString& f : recent_->files())
+        recentMenu_->addAction(QFileInfo(f).fileName(), this, [this, f] {
+            if (maybeSave()) openProject(f);
+        })->setToolTip(f);
+    if (!recent_->files().isEmpty()) {
+        recentMenu_->addSeparator();
+        recentMenu_->addAction(tr("Clear List"), recent_, &RecentFiles::clear);
+    }
+    recentMenu_->setEnabled(!recent_->files().isEmpty());
+}
+
+bool MainWindow::maybeSave() {
+    if (!doc_.isModified()) return true;
+    const auto answer = QMessageBox::warning(this, tr("Unsaved Changes"), tr("Save the changes to %1?").arg(doc_.displayName()),
+                                             QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+    if (answer == QMessageBox::Save) return save();
+    if (answer == QMessageBox::Discard) {
+        autosave_->discard();
+        return true;
+    }
+    return false;
+}
+
+bool MainWindow::save() {
+    if (doc_.filePath().isEmpty()) return saveAs();
+    try {
+        doc_.save(doc_.filePath());
+        recent_->add(doc_.filePath());
+        statusBar()->showMessage(tr("Saved %1").arg(doc_.filePath()), 4000);
+        return true;
+    } catch (const std::exception& e) {
+        showError(QString::fromUtf8(e.what()));
+        return false;
+    }
+}
+
+bool MainWindow::saveAs() {
+    QString path = QFileDialog::getSaveFileName(this, tr("Save Project"), doc_.filePath(), tr("Parley projects (*.parley)"));
+    if (path.isEmpty()) return false;
+    if (QFileInfo(path).suffix().isEmpty()) path += QStringLiteral(".parley");
+    try {
+        doc_.save(path);
+        recent_->add(path);
+        return true;
+    } catch (const std::exception& e) {
+        showError(QString::fromUtf8(e.what()));
+        return false;
+    }
+}
+
+void MainWindow::openDialog() {
+    if (!maybeSave()) return;
+    const QString f = QFileDialog::getOpenFileName(this, tr("Open Project"), {}, tr("Parley projects (*.parley);;All files (*)"));
+    if (!f.isEmpty()) openProject(f);
+}
+
+void MainWindow::importAudioDialog() {
+    const QString f = QFileDialog::getOpenFileName(this, tr("Import Audio"), {}, tr("Audio (*.wav *.flac *.mp3 *.ogg *.opus);;All files (*)"));
+    if (!f.isEmpty()) doc_.setAudioPath(f);
+}
+
+void MainWindow::setTemplateDialog() {
+    const QString f = QFileDialog::getOpenFileName(this, tr("Template Mesh"), {}, tr("Meshes (*.obj *.ply *.off *.stl);;All files (*)"));
+    if (!f.isEmpty()) doc_.setTemplatePath(f);
+}
+
+void MainWindow::setModelDialog() {
+    const QString f = QFileDialog::getOpenFileName(this, tr("Model Checkpoint"), {}, tr("Parley models (*.parleymodel);;All files (*)"));
+    if (!f.isEmpty()) doc_.setCheckpointPath(f);
+}
+
+void MainWindow::showExportDialog() {
+    auto* dialog = new ExportDialog(&doc_, engine_->animation(), engine_->templateMesh(), this);
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    connect(dialog, &ExportDialog::exported, this, [this](const QString& p) { statusBar()->showMessage(tr("Exported %1").arg(p), 6000); });
+    dialog->open();
+}
+
+void MainWindow::previewClip(const QString& path, const QString& name, double fps, int stride) {
+    try {
+        StyleEntry e;
+        e.path = path;
+        e.fps = fps;
+        e.stride = stride;
+        auto seq = std::make_shared<parley::VertexSequence>(loadStyleClip(e));
+        viewport_->setReference(seq, name);
+        sideAction_->setChecked(true);
+    } catch (const std::exception& ex) {
+        showError(QString::fromUtf8(ex.what()));
+    }
+}
+
+void MainWindow::showError(const QString& message) {
+    qWarning("parley: %s", qPrintable(message));
+    statusBar()->showMessage(message, 12000);
+}
+
+void MainWindow::closeEvent(QCloseEvent* e) {
+    if (training_ && training_->session()->isActive()) {
+        if (!training_->close()) {   // asks, then stops training cleanly
+            e->ignore();
+            return;
+        }
+    }
+    if (!maybeSave()) {
+        e->ignore();
+        return;
+    }
+    autosave_->discard();
+    e->accept();
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* e) {
+    for (const QUrl& u : e->mimeData()->urls())
+        if (u.isLocalFile() && (kAudioSuffixes.contains(QFileInfo(u.toLocalFile()).suffix().toLower()) ||
+                                QFileInfo(u.toLocalFile()).suffix() == QLatin1String("parley"))) {
+            e->acceptProposedAction();
+            return;
+        }
+}
+
+void MainWindow::dropEvent(QDropEvent* e) {
+    for (const QUrl& u : e->mimeData()->urls()) {
+        const QString f = u.toLocalFile();
+        const QString suffix = QFileInfo(f).suffix().toLower();
+        if (suffix == QLatin1String("parley")) {
+            if (maybeSave()) openProject(f);
+        } else if (kAudioSuffixes.contains(suffix)) {
+            doc_.setAudioPath(f);   // undoable; the engine re-encodes in the background
+            statusBar()->showMessage(tr("Animating %1…").arg(QFileInfo(f).fileName()));
+        } else {
+            continue;
+        }
+        e->acceptProposedAction();
+        return;
+    }
+}
+
+}  // namespace parley::gui

@@ -1,0 +1,85 @@
+// parley: the desktop application.
+#include <QApplication>
+#include <QFileInfo>
+#include <QSurfaceFormat>
+#include <QTimer>
+
+#include "CommandLine.h"
+#include "MainWindow.h"
+#include "MixerBenchmark.h"
+#include "ScreenshotDriver.h"
+#include "common/AppIcon.h"
+#include "common/DarkTheme.h"
+#include "library/LibraryPanel.h"
+#include "library/StyleLibraryModel.h"
+#include "timeline/AudioPlayer.h"
+#include "training/TrainingMonitor.h"
+
+int main(int argc, char** argv) {
+    // Core profile 3.3 for every GL context, set before the application creates any.
+    QSurfaceFormat format;
+    format.setVersion(3, 3);
+    format.setProfile(QSurfaceFormat::CoreProfile);
+    format.setDepthBufferSize(24);
+    format.setSamples(4);
+    QSurfaceFormat::setDefaultFormat(format);
+    QApplication::setAttribute(Qt::AA_ShareOpenGLContexts);
+
+    QApplication app(argc, argv);
+    QApplication::setApplicationName(QStringLiteral("Parley"));
+    QApplication::setOrganizationName(QStringLiteral("Parley"));
+    QApplication::setApplicationVersion(QStringLiteral(PARLEY_VERSION));
+    parley::widgets::applyDarkTheme(app);
+    QApplication::setWindowIcon(parley::widgets::appIcon());
+
+    const parley::gui::CommandLine cmd = parley::gui::parseCommandLine(app.arguments());
+    parley::gui::MainWindow window;
+
+    if (!cmd.input.isEmpty() && QFileInfo(cmd.input).suffix().toLower() == QLatin1String("parley")) {
+        if (!window.openProject(cmd.input)) return 1;
+    } else {
+        window.newDefaultProject(cmd.input);   // an audio file, or nothing: the embedded default
+    }
+    if (!cmd.viewMode.isEmpty()) window.setViewMode(cmd.viewMode);
+    if (!cmd.dataset.isEmpty()) {
+        auto* library = window.library();
+        const QStringList mix = cmd.mix;
+        const QString reference = cmd.reference;
+        QObject::connect(library, &parley::widgets::LibraryPanel::datasetOpened, &window, [&window, library, mix, reference] {
+            auto find = [library](const QString& text) -> const parley::widgets::LibraryClip* {
+                for (int r = 0; r < library->model()->rowCount(); ++r) {
+                    const auto& clip = library->model()->clip(r);
+                    if (clip.name.contains(text, Qt::CaseInsensitive) || clip.id.contains(text, Qt::CaseInsensitive)) return &clip;
+                }
+                return nullptr;
+            };
+            QVector<parley::widgets::StyleEntry> entries;
+            for (const QString& text : mix)
+                if (const auto* clip = find(text)) entries.append(clip->toStyleEntry());
+            if (!entries.isEmpty()) window.document()->addStyleClips(entries);
+            if (!reference.isEmpty())
+                if (const auto* clip = find(reference)) window.previewClip(clip->path, clip->name, clip->fps, clip->stride);
+        });
+        library->openDataset(cmd.dataset);
+    }
+    window.show();
+    if (!cmd.noRecovery) QTimer::singleShot(0, &window, [&window] { window.offerRecovery(); });
+
+    if (!cmd.train.isEmpty()) {
+        parley::widgets::TrainingMonitor* monitor = window.trainingMonitor();
+        monitor->setDatasetFolder(QFileInfo(cmd.train).absoluteFilePath());
+        monitor->setPreset(cmd.trainPreset);
+        monitor->show();
+        monitor->startTraining();
+    }
+    if (cmd.benchMixer > 0) {
+        window.player()->setForceSilent(true);
+        (new parley::gui::MixerBenchmark(&window, cmd.benchMixer))->start();
+    } else if (!cmd.screenshot.isEmpty()) {
+        auto* driver = new parley::gui::ScreenshotDriver(&window, cmd);
+        driver->start();
+    } else if (cmd.time >= 0) {
+        window.player()->seek(cmd.time);
+    }
+    return app.exec();
+}

@@ -1,0 +1,62 @@
+#pragma once
+// `parley-cli synth`: the synthetic talking-face corpus, in the FaceFormer layout.
+//
+//   DIR/wav/<subject>_<sentence>.wav            16-bit mono at espeak-ng's rate (22050 Hz)
+//   DIR/vertices_npy/<subject>_<sentence>.npy   float32 (T, 3N), metres, at `fps`
+//   DIR/templates/<subject>.obj                 each speaker's neutral head (same topology)
+//   DIR/masks/{lips,upper,eyelids,eyes,face}.txt  comma-separated vertex indices
+//   DIR/parley-corpus.json                      the description below
+//
+// parley-corpus.json (keys in this order; read by the dataset layer for kind = Synthetic):
+//   "generator":   "parley-synth <version>"
+//   "fps":         motion frame rate (number);  "sampleRate": audio rate (22050)
+//   "seed":        the corpus seed;             "vertexCount": N
+//   "languages":   ["en", ...];  "sentencesPerSpeaker": M
+//   "splits": {"train": {"subjects": [...], "sentences": [1, Mtrain]},
+//              "val":   {"subjects": [...], "sentences": [Mtrain+1, M]},
+//              "test":  {"subjects": [...], "sentences": [Mtrain+1, M]}}
+//       speakers are held out for val/test, and so are the sentences numbered Mtrain+1..M
+//       (the last fifth): no train clip says them. Sentence numbers are the digits of
+//       "sentenceNN". With fewer than 5 sentences every split uses all of them.
+//   "heldOutSentences": [names of the sentences only val/test use]
+//   "masks": {"lips": "masks/lips.txt", ...}
+//   "speakers": [{"name", "language", "voice": {"name", "variant", "pitch", "range", "rate"},
+//                 "identity": {...HeadIdentity fields}, "style": {...TalkingStyle fields}}]
+//   "clips": [{"subject", "sentence", "text", "language", "frames", "samples",
+//              "phonemes": [{"phoneme" (IPA), "startSample", "endSample", "startTime" (s)}]}]
+// Files are byte-identical for the same options: no timestamps, fixed iteration order, and
+// every random stream is seeded from (seed, speaker, sentence).
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "parley/base/Progress.h"
+#include "parley/synth/SyntheticSpeaker.h"
+
+namespace parley::synth {
+
+struct CorpusOptions {
+    std::string outDir;
+    int speakers = 12;
+    int sentences = 40;
+    std::uint64_t seed = 1;
+    std::vector<std::string> languages{"en"};  // speakers take them in turn
+    double fps = 30.0;
+    // Threads that animate and write clips while espeak-ng (a global, single-threaded library)
+    // speaks the next ones on the calling thread. 1 = everything on the calling thread.
+    int workers = 1;
+};
+
+struct CorpusSummary {
+    std::size_t clips = 0;
+    std::size_t frames = 0;
+    double audioSeconds = 0;
+    std::size_t vertexCount = 0;
+};
+
+// Throws parley::Error for bad options (naming them) and parley::Cancelled when cancelled.
+CorpusSummary generateCorpus(const CorpusOptions& options, const Progress& progress = {});
+
+inline constexpr const char* kSynthGeneratorVersion = "parley-synth 1";
+
+}  // namespace parley::synth

@@ -1,0 +1,22 @@
+#pragma once
+// A synthetic speaker: identity (its head), talking style and voice, drawn deterministically
+// from the corpus seed and the speaker's index.
+#include <cstdint>
+#include <string>
+
+#include "parley/synth/Espeak.h"
+#include "parley/synth/HeadIdentity.h"
+#include "parley/synth/TalkingStyle.h"
+
+namespace parley::synth {
+
+struct SyntheticSpeaker {
+    std::string name;  // "Speaker01": no underscore, so <subject>_<sentence> splits cleanly
+    HeadIdentity identity;
+    TalkingStyle style;
+    VoiceSettings voice;
+};
+
+SyntheticSpeaker makeSpeaker(std::uint64_t seed, int index, const std::string& language);
+
+}  // namespace parley::synth

@@ -1,0 +1,194 @@
+// Audio in through libsndfile, resampling through libsamplerate, WAV out by hand (a 44-byte
+// header and 16-bit samples are simpler to get exactly right than a virtual-IO sndfile handle).
+#include "parley/base/Audio.h"
+
+#include <samplerate.h>
+#include <sndfile.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+
+#include "base/AudioFormatName.h"
+#include "parley/base/AtomicFile.h"
+#include "parley/base/Error.h"
+
+namespace parley {
+namespace {
+
+struct SndfileCloser {
+    void operator()(SNDFILE* f) const { sf_close(f); }
+};
+using SndfilePtr = std::unique_ptr<SNDFILE, SndfileCloser>;
+
+SndfilePtr openForReading(const std::string& path, SF_INFO& info) {
+    std::error_code ec;
+    if (!std::filesystem::exists(path, ec)) throw Error(path, "no such file");
+    if (std::filesystem::is_directory(path, ec)) throw Error(path, "is a folder, not an audio file");
+    info = SF_INFO{};
+    SNDFILE* file = sf_open(path.c_str(), SFM_READ, &info);
+    if (!file) {
+        if (!std::ifstream(path, std::ios::binary)) throw Error(path, "cannot open for reading (permission denied?)");
+        // libsndfile's own text for a file it cannot parse is sometimes "file does not exist",
+        // which misleads when it plainly does; say what the code means instead.
+        const int code = sf_error(nullptr);
+        const std::string detail = sf_strerror(nullptr);
+        const std::string reason = code == SF_ERR_UNRECOGNISED_FORMAT   ? "format not recognised"
+                                   : code == SF_ERR_MALFORMED_FILE      ? "malformed file"
+                                   : code == SF_ERR_UNSUPPORTED_ENCODING ? "unsupported encoding"
+                                   : detail.find("not exist") != std::string::npos
+                                       ? "format not recognised or file corrupt"
+                                       : "format not recognised or file corrupt: " + detail;
+        throw Error(path, "not a readable audio file (" + reason + ")");
+    }
+    if (info.channels <= 0 || info.samplerate <= 0) {
+        sf_close(file);
+        throw Error(path, "audio header has no channels or no sample rate");
+    }
+    return SndfilePtr(file);
+}
+
+void appendLittleEndian(std::string& out, std::uint32_t value, int bytes) {
+    for (int i = 0; i < bytes; ++i) out.push_back(static_cast<char>((value >> (8 * i)) & 0xFF));
+}
+
+}  // namespace
+
+AudioClip loadAudio(const std::string& path, double minSeconds) {
+    SF_INFO info;
+    SndfilePtr file = openForReading(path, info);
+    AudioClip clip;
+    clip.path = path;
+    clip.originalRate = info.samplerate;
+    clip.channels = info.channels;
+    // Read in chunks until the decoder runs dry: some formats (MP3, Ogg) report estimated lengths.
+    constexpr sf_count_t kChunkFrames = 1 << 16;
+    std::vector<float> chunk(static_cast<std::size_t>(kChunkFrames) * info.channels);
+    if (info.frames > 0 && info.frames < (sf_count_t(1) << 31))
+        clip.original.reserve(static_cast<std::size_t>(info.frames) * info.channels);
+    for (;;) {
+        const sf_count_t got = sf_readf_float(file.get(), chunk.data(), kChunkFrames);
+        if (got <= 0) break;
+        clip.original.insert(clip.original.end(), chunk.begin(), chunk.begin() + got * info.channels);
+    }
+    // A decoder error after some audio (a damaged MP3 tail) keeps what was decoded; with no audio
+    // at all the file is unusable and the decoder's reason is the most useful message.
+    if (clip.original.empty()) {
+        if (sf_error(file.get()) != SF_ERR_NO_ERROR)
+            throw Error(path, std::string("audio data is corrupt (") + sf_strerror(file.get()) + ")");
+        throw Error(path, "audio file is empty (no samples)");
+    }
+    if (clip.duration() < minSeconds) {
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "audio is too short (%.3f s; at least %.3f s needed)", clip.duration(),
+                      minSeconds);
+        throw Error(path, buf);
+    }
+    // Decoders may overshoot [-1, 1] slightly (lossy codecs, float WAVs); the model expects the range.
+    std::vector<float> mono = toMono(clip.original, clip.channels);
+    for (float& s : mono) s = std::clamp(s, -1.f, 1.f);
+    try {
+        clip.mono16k = resample(mono, clip.originalRate, kModelSampleRate);
+    } catch (const Error& e) {
+        throw Error(path, e.what());
+    }
+    return clip;
+}
+
+AudioInfo probeAudio(const std::string& path) {
+    SF_INFO info;
+    SndfilePtr file = openForReading(path, info);
+    AudioInfo result;
+    result.sampleRate = info.samplerate;
+    result.channels = info.channels;
+    result.frames = info.frames;
+    result.format = audioFormatName(info.format);
+    return result;
+}
+
+std::vector<float> toMono(const std::vector<float>& interleaved, int channels) {
+    if (channels <= 0) throw Error("toMono: channel count must be positive");
+    if (channels == 1) return interleaved;
+    const std::size_t frames = interleaved.size() / static_cast<std::size_t>(channels);
+    std::vector<float> mono(frames);
+    const float scale = 1.f / static_cast<float>(channels);
+    for (std::size_t i = 0; i < frames; ++i) {
+        const float* frame = interleaved.data() + i * channels;
+        float sum = 0.f;
+        for (int c = 0; c < channels; ++c) sum += frame[c];
+        mono[i] = sum * scale;
+    }
+    return mono;
+}
+
+std::vector<float> resample(const std::vector<float>& mono, int fromRate, int toRate) {
+    if (fromRate <= 0 || toRate <= 0) throw Error("resample: sample rates must be positive");
+    if (fromRate == toRate || mono.empty()) return mono;
+    const double ratio = double(toRate) / double(fromRate);
+    if (!src_is_valid_ratio(ratio)) throw Error("resample: unsupported rate conversion " + std::to_string(fromRate) +
+                                                " Hz -> " + std::to_string(toRate) + " Hz");
+    int err = 0;
+    std::unique_ptr<SRC_STATE, SRC_STATE* (*)(SRC_STATE*)> state(src_new(SRC_SINC_BEST_QUALITY, 1, &err), src_delete);
+    if (!state) throw Error(std::string("resample: ") + src_strerror(err));
+
+    const std::size_t expected = static_cast<std::size_t>(std::llround(double(mono.size()) * ratio));
+    std::vector<float> out;
+    out.reserve(expected + 16);
+    // Chunked so memory stays bounded and a long file never needs one huge output buffer.
+    constexpr std::size_t kChunk = 1 << 15;
+    std::vector<float> buffer(static_cast<std::size_t>(std::ceil(kChunk * ratio)) + 256);
+    std::size_t position = 0;
+    for (;;) {
+        const std::size_t remaining = mono.size() - position;
+        const std::size_t take = std::min(kChunk, remaining);
+        SRC_DATA data{};
+        data.data_in = mono.data() + position;
+        data.input_frames = static_cast<long>(take);
+        data.data_out = buffer.data();
+        data.output_frames = static_cast<long>(buffer.size());
+        data.end_of_input = (position + take == mono.size()) ? 1 : 0;
+        data.src_ratio = ratio;
+        if ((err = src_process(state.get(), &data)) != 0) throw Error(std::string("resample: ") + src_strerror(err));
+        position += static_cast<std::size_t>(data.input_frames_used);
+        out.insert(out.end(), buffer.begin(), buffer.begin() + data.output_frames_gen);
+        if (data.end_of_input && data.input_frames_used == data.input_frames && data.output_frames_gen == 0) break;
+    }
+    // The converter's flush may differ from round(n * ratio) by a sample; fix the length so
+    // audio-to-frame alignment downstream is exact and reproducible.
+    out.resize(expected, 0.f);
+    return out;
+}
+
+void writeWav(const std::string& path, const std::vector<float>& mono, int sampleRate) {
+    if (sampleRate <= 0) throw Error(path, "cannot write WAV with a non-positive sample rate");
+    const std::uint64_t dataBytes = std::uint64_t(mono.size()) * 2;
+    if (dataBytes > 0xFFFFFFFFull - 36) throw Error(path, "audio too long for a WAV file (over 4 GiB)");
+    std::string bytes;
+    bytes.reserve(44 + dataBytes);
+    bytes += "RIFF";
+    appendLittleEndian(bytes, static_cast<std::uint32_t>(36 + dataBytes), 4);
+    bytes += "WAVEfmt ";
+    appendLittleEndian(bytes, 16, 4);                                           // fmt chunk size
+    appendLittleEndian(bytes, 1, 2);                                            // PCM
+    appendLittleEndian(bytes, 1, 2);                                            // mono
+    appendLittleEndian(bytes, static_cast<std::uint32_t>(sampleRate), 4);
+    appendLittleEndian(bytes, static_cast<std::uint32_t>(sampleRate) * 2, 4);  // byte rate
+    appendLittleEndian(bytes, 2, 2);                                            // block align
+    appendLittleEndian(bytes, 16, 2);                                           // bits per sample
+    bytes += "data";
+    appendLittleEndian(bytes, static_cast<std::uint32_t>(dataBytes), 4);
+    for (float s : mono) {
+        const float clamped = std::isfinite(s) ? std::clamp(s, -1.f, 1.f) : 0.f;
+        const auto v = static_cast<std::int16_t>(std::lround(clamped * 32767.f));
+        appendLittleEndian(bytes, static_cast<std::uint16_t>(v), 2);
+    }
+    AtomicFile file(path);
+    file.write(bytes);
+    file.commit();
+}
+
+}  // namespace parley

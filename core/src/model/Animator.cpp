@@ -1,0 +1,251 @@
+// Inference from a checkpoint: audio features once per clip, then any number of decodes with
+// different styles or gains. Long clips run in overlapping windows (Windowing.h).
+#include "parley/model/Animator.h"
+
+#include <cmath>
+#include <filesystem>
+
+#include "model/Checkpoint.h"
+#include "model/FaceModel.h"
+#include "model/Windowing.h"
+#include "parley/base/Error.h"
+
+namespace parley::model {
+
+struct AudioFeatures::Impl {
+    torch::Tensor z;  // (1, C, T) projected features at the mesh rate
+    double fps = 30.0;
+};
+
+AudioFeatures::AudioFeatures() = default;
+AudioFeatures::~AudioFeatures() = default;
+AudioFeatures::AudioFeatures(AudioFeatures&&) noexcept = default;
+AudioFeatures& AudioFeatures::operator=(AudioFeatures&&) noexcept = default;
+std::size_t AudioFeatures::frames() const { return impl ? std::size_t(impl->z.size(2)) : 0; }
+double AudioFeatures::fps() const { return impl ? impl->fps : 0.0; }
+
+struct Animator::Impl {
+    std::string path;
+    CheckpointMeta meta;
+    FaceModel model{nullptr};
+    CheckpointInfo info;
+    int64_t windowFrames = 900;
+};
+
+namespace {
+
+torch::Tensor vectorTensor(const std::vector<float>& v) {
+    return torch::from_blob(const_cast<float*>(v.data()), {1, int64_t(v.size())}, torch::kFloat32).clone();
+}
+
+}  // namespace
+
+Animator::Animator(const std::string& checkpointPath) : impl_(std::make_unique<Impl>()) {
+    impl_->path = checkpointPath;
+    impl_->model = loadModel(checkpointPath, &impl_->meta);
+    const auto& m = impl_->meta;
+    auto& i = impl_->info;
+    i.path = checkpointPath;
+    i.preset = m.config.preset;
+    i.audioEncoder = m.config.encoder;
+    i.vertexCount = std::size_t(m.vertexCount);
+    i.channels = std::size_t(m.config.channels);
+    i.fps = m.fps;
+    i.topologyFingerprint = m.topology;
+    i.composite = m.config.composite;
+    i.beta = m.config.beta;
+    i.epochs = long(m.epoch);
+    i.steps = long(m.step);
+}
+
+Animator::~Animator() = default;
+
+const CheckpointInfo& Animator::info() const { return impl_->info; }
+const Mesh& Animator::defaultTemplate() const { return impl_->meta.templ; }
+
+void Animator::checkTopology(const Mesh& mesh) const {
+    if (mesh.vertexCount() != std::size_t(impl_->meta.vertexCount))
+        throw Error(impl_->path, "the model was trained for meshes with " + std::to_string(impl_->meta.vertexCount) +
+                                     " vertices, but the template has " + std::to_string(mesh.vertexCount()));
+}
+
+AudioFeatures Animator::encodeAudio(const AudioClip& audio, const Progress& progress) const {
+    torch::NoGradGuard guard;
+    auto& enc = impl_->model->audioEncoder();
+    const double seconds = double(audio.mono16k.size()) / kModelSampleRate;
+    const auto frames = int64_t(std::lround(seconds * impl_->meta.fps));
+    if (frames < 1) throw Error(audio.path, "audio too short to animate (under one frame)");
+    auto samples = torch::from_blob(const_cast<float*>(audio.mono16k.data()), {int64_t(audio.mono16k.size())},
+                                    torch::kFloat32);
+    const torch::Tensor input = enc.prepare(samples);  // (D, F)
+    const int per = enc.inputPerOutput(), extra = enc.inputExtra();
+    const int64_t total50 = std::max<int64_t>(1, (input.size(1) - extra) / per);
+    // 50 Hz windows of 30 s with the encoder's receptive field as margin.
+    WindowPlan plan(total50, 1500, enc.contextFrames(), 8);
+    torch::Tensor out, weightSum = torch::zeros({total50});
+    for (std::size_t w = 0; w < plan.windows().size(); ++w) {
+        progress.checkCancelled();
+        const Window win = plan.windows()[w];
+        const int64_t b = win.begin * per, n = std::min(input.size(1) - b, (win.end - win.begin) * per + extra);
+        auto y = enc.forward(input.narrow(1, b, n).unsqueeze(0))[0];  // (Cf, ~len)
+        const int64_t len = std::min<int64_t>(y.size(1), win.end - win.begin);
+        if (!out.defined()) out = torch::zeros({y.size(0), total50});
+        auto weights = torch::empty({len});
+        for (int64_t i = 0; i < len; ++i) weights[i] = plan.weight(w, i);
+        out.narrow(1, win.begin, len).add_(y.narrow(1, 0, len) * weights);
+        weightSum.narrow(0, win.begin, len).add_(weights);
+        progress.report(double(w + 1) / plan.windows().size(), "audio features");
+    }
+    out = out / weightSum.clamp_min(1e-6);
+    AudioFeatures f;
+    f.impl = std::make_unique<AudioFeatures::Impl>();
+    f.impl->z = impl_->model->project(out.unsqueeze(0), frames);
+    f.impl->fps = impl_->meta.fps;
+    return f;
+}
+
+StyleStats Animator::styleOf(const VertexSequence& clip) const { return styleOf(clip, impl_->meta.templ); }
+
+StyleStats Animator::styleOf(const VertexSequence& clip, const Mesh& templ) const {
+    torch::NoGradGuard guard;
+    const auto& m = impl_->meta;
+    if (clip.vertices != std::size_t(m.vertexCount))
+        throw Error(impl_->path, "the style clip has " + std::to_string(clip.vertices) +
+                                     " vertices, but the model was trained for " + std::to_string(m.vertexCount));
+    checkTopology(templ);
+    if (clip.frames < std::size_t(StyleEncoderImpl::kMinFrames))
+        throw Error("style reference clip too short: " + std::to_string(clip.frames) + " frames, need at least " +
+                    std::to_string(StyleEncoderImpl::kMinFrames));
+    StyleStats s;
+    if (!m.config.composite) {
+        s.sigma.assign(std::size_t(m.config.channels), 1.f);
+        s.mu.assign(std::size_t(m.config.channels), 0.f);
+        return s;
+    }
+    auto frames = m.normalisation.fromData(clip.data.data(), {1, int64_t(clip.frames), int64_t(clip.vertices * 3)});
+    auto t = m.normalisation.fromData(templ.positions.data(), {1, int64_t(templ.positions.size())});
+    auto [sigma, mu] = impl_->model->style(frames, t);
+    sigma = sigma.contiguous();
+    mu = mu.contiguous();
+    s.sigma.assign(sigma.data_ptr<float>(), sigma.data_ptr<float>() + sigma.numel());
+    s.mu.assign(mu.data_ptr<float>(), mu.data_ptr<float>() + mu.numel());
+    return s;
+}
+
+StyleStats Animator::neutralStyle() const { return {impl_->meta.neutralSigma, impl_->meta.neutralMu}; }
+
+StyleStats Animator::mix(const std::vector<WeightedStyle>& styles) {
+    if (styles.empty()) throw Error("style mix: no styles given");
+    double total = 0;
+    for (const auto& s : styles) {
+        if (s.weight < 0) throw Error("style mix: negative weight");
+        if (s.style.sigma.size() != styles[0].style.sigma.size() || s.style.mu.size() != styles[0].style.sigma.size())
+            throw Error("style mix: styles of different sizes");
+        total += s.weight;
+    }
+    if (total <= 0) throw Error("style mix: the weights sum to zero");
+    // The style statistics map to (sigma, mu) through one linear layer, so mixing the
+    // modulation parameters with weights summing to 1 equals mixing the statistics, then mapping.
+    StyleStats out;
+    out.sigma.assign(styles[0].style.sigma.size(), 0.f);
+    out.mu.assign(styles[0].style.mu.size(), 0.f);
+    for (const auto& s : styles) {
+        const float w = float(s.weight / total);
+        for (std::size_t c = 0; c < out.sigma.size(); ++c) {
+            out.sigma[c] += w * s.style.sigma[c];
+            out.mu[c] += w * s.style.mu[c];
+        }
+    }
+    return out;
+}
+
+VertexSequence Animator::decode(const AudioFeatures& features, const StyleStats& style, const Mesh& templ,
+                                const ElementGains& gains, const Progress& progress) const {
+    torch::NoGradGuard guard;
+    checkTopology(templ);
+    if (!features.impl) throw Error("decode: empty audio features");
+    const auto& m = impl_->meta;
+    auto& model = *impl_->model;
+    const auto C = std::size_t(m.config.channels);
+    if (style.sigma.size() != C || style.mu.size() != C)
+        throw Error(impl_->path, "style has " + std::to_string(style.sigma.size()) + " channels, the model " +
+                                     std::to_string(C));
+    if (!gains.empty() && gains.size() != C)
+        throw Error(impl_->path, "element gains have " + std::to_string(gains.size()) + " entries, the model has " +
+                                     std::to_string(C) + " elements");
+    const torch::Tensor& z = features.impl->z;
+    const int64_t T = z.size(2);
+    auto t = m.normalisation.fromData(templ.positions.data(), {1, int64_t(templ.positions.size())});
+    torch::Tensor sigma, mu;
+    if (m.config.composite) {
+        sigma = vectorTensor(style.sigma);
+        mu = vectorTensor(style.mu);
+    } else {
+        std::tie(sigma, mu) = model.identityStyle(1);
+    }
+    // Z_audio's statistics over the whole clip, so every window is modulated alike.
+    auto fused = model.fuse(z, timeStats(z, m.config.adainEps), sigma, mu, t);
+    torch::Tensor gain = gains.empty() ? torch::Tensor() : vectorTensor(gains).unsqueeze(2);
+
+    VertexSequence out(std::size_t(T), templ.vertexCount(), m.fps);
+    std::vector<float> weightSum(std::size_t(T), 0.f);
+    const int64_t D = int64_t(templ.positions.size());
+    WindowPlan plan(T, impl_->windowFrames, model.decoderContext(), 8);
+    for (std::size_t w = 0; w < plan.windows().size(); ++w) {
+        progress.checkCancelled();
+        const Window win = plan.windows()[w];
+        auto zPred = model.decode(fused.narrow(2, win.begin, win.end - win.begin));
+        if (gain.defined()) zPred = zPred * gain;
+        auto verts = m.normalisation.invert(model.toVertices(zPred, t))[0].contiguous();  // (len, 3N)
+        const float* src = verts.data_ptr<float>();
+        for (int64_t i = 0; i < win.end - win.begin; ++i) {
+            const float wgt = plan.weight(w, i);
+            if (wgt <= 0.f) continue;
+            float* dst = out.frame(std::size_t(win.begin + i));
+            const float* row = src + i * D;
+            for (int64_t k = 0; k < D; ++k) dst[k] += wgt * row[k];
+            weightSum[std::size_t(win.begin + i)] += wgt;
+        }
+        progress.report(double(w + 1) / plan.windows().size(), "decoding");
+    }
+    for (std::size_t f = 0; f < out.frames; ++f) {
+        const float inv = 1.f / std::max(weightSum[f], 1e-6f);
+        float* dst = out.frame(f);
+        if (inv != 1.f)
+            for (int64_t k = 0; k < D; ++k) dst[k] *= inv;
+    }
+    return out;
+}
+
+VertexSequence Animator::animate(const AudioClip& audio, const StyleStats& style, const Mesh& templ,
+                                 const ElementGains& gains, const Progress& progress) const {
+    checkTopology(templ);
+    auto features = encodeAudio(audio, progress.sub(0.0, 0.3));
+    return decode(features, style, templ, gains, progress.sub(0.3, 1.0));
+}
+
+std::vector<float> Animator::elementMagnitudes() const {
+    torch::NoGradGuard guard;
+    const auto& W = impl_->model->embedding();
+    auto mag = W.view({W.size(0), -1, 3}).pow(2).sum(2).sqrt().contiguous();
+    return std::vector<float>(mag.data_ptr<float>(), mag.data_ptr<float>() + mag.numel());
+}
+
+void Animator::setWindowFrames(std::size_t frames) {
+    impl_->windowFrames = std::max<int64_t>(int64_t(frames), 2 * impl_->model->decoderContext() + 9);
+}
+std::size_t Animator::windowFrames() const { return std::size_t(impl_->windowFrames); }
+
+std::string findDefaultModel(const std::vector<std::string>& searchDirs) {
+    std::string searched;
+    for (const auto& dir : searchDirs) {
+        if (dir.empty()) continue;
+        const auto p = std::filesystem::path(dir) / "models" / "default.parleymodel";
+        if (std::filesystem::exists(p)) return p.string();
+        searched += (searched.empty() ? "" : ", ") + p.string();
+    }
+    throw Error("no default model found (searched " + (searched.empty() ? std::string("nowhere") : searched) +
+                "); pass --model CKPT");
+}
+
+}  // namespace parley::model

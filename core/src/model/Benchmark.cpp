@@ -1,0 +1,107 @@
+#include "parley/model/Benchmark.h"
+
+#include <chrono>
+#include <fstream>
+
+#include <torch/torch.h>
+
+#include "model/FaceModel.h"
+#include "model/Loss.h"
+#include "model/Modulation.h"
+#include "parley/model/Trainer.h"
+
+namespace parley::model {
+
+namespace {
+
+// Mean wall time of fn over enough repetitions to fill ~1 s (at least 3), after one warm-up.
+template <typename Fn>
+double timeIt(Fn&& fn) {
+    fn();
+    int reps = 0;
+    const auto t0 = std::chrono::steady_clock::now();
+    double elapsed = 0;
+    while (reps < 3 || elapsed < 1.0) {
+        fn();
+        ++reps;
+        elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    }
+    return elapsed / reps;
+}
+
+}  // namespace
+
+std::string cpuModel() {
+    std::ifstream in("/proc/cpuinfo");
+    std::string line;
+    while (std::getline(in, line))
+        if (line.rfind("model name", 0) == 0) {
+            const auto colon = line.find(':');
+            return colon == std::string::npos ? line : line.substr(line.find_first_not_of(' ', colon + 1));
+        }
+    return "unknown CPU";
+}
+
+BenchResult benchmark(const BenchOptions& o) {
+    BenchResult r;
+    r.preset = o.preset;
+    r.threads = setComputeThreads(o.threads);
+    r.vertices = o.vertices;
+    r.seconds = o.seconds;
+    ModelConfig config = ModelConfig::resolve(o.preset);
+    torch::manual_seed(0);
+    FaceModel model(config, int64_t(o.vertices));
+    for (const auto& p : model->parameters()) r.parameters += long(p.numel());
+    const double fps = 30.0;
+    const auto frames = int64_t(std::lround(o.seconds * fps));
+    auto audio = torch::randn({int64_t(o.seconds * 16000)}) * 0.1;
+    auto templ = torch::randn({1, int64_t(3 * o.vertices)});
+    auto [sigma, mu] = model->identityStyle(1);
+
+    {
+        torch::NoGradGuard guard;
+        model->eval();
+        auto input = model->audioEncoder().prepare(audio).unsqueeze(0);
+        auto z = model->encodeAudio(input, frames);
+        const double dec = timeIt([&] {
+            auto fused = model->fuse(z, timeStats(z, config.adainEps), sigma, mu, templ);
+            auto v = model->toVertices(model->decode(fused), templ);
+            (void)v;
+        });
+        const double all = timeIt([&] {
+            auto in = model->audioEncoder().prepare(audio).unsqueeze(0);
+            auto za = model->encodeAudio(in, frames);
+            auto fused = model->fuse(za, timeStats(za, config.adainEps), sigma, mu, templ);
+            auto v = model->toVertices(model->decode(fused), templ);
+            (void)v;
+        });
+        r.decoderPerSecond = dec / o.seconds;
+        r.endToEndPerSecond = all / o.seconds;
+    }
+
+    // Training: the preset's batch, cropped to its crop cap (4 s when the preset has none).
+    model->train();
+    r.batch = config.batch;
+    r.cropFrames = config.maxCropFrames > 0 ? config.maxCropFrames : 120;
+    const double cropSeconds = r.cropFrames / fps;
+    auto wave = torch::randn({int64_t(cropSeconds * 16000)}) * 0.1;
+    auto one = model->audioEncoder().prepare(wave);
+    auto inputs = one.unsqueeze(0).repeat({config.batch, 1, 1});
+    auto target = torch::randn({config.batch, r.cropFrames, int64_t(3 * o.vertices)});
+    auto templates = templ.repeat({config.batch, 1});
+    torch::optim::Adam opt(model->parameters(), torch::optim::AdamOptions(config.lr));
+    auto step = [&] {
+        opt.zero_grad();
+        auto pred = model->forward(inputs, r.cropFrames, target, templates);
+        trainingLoss(*model, pred, target).total.backward();
+        opt.step();
+    };
+    step();
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int i = 0; i < o.trainSteps; ++i) step();
+    const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    r.trainStepsPerSecond = o.trainSteps / t;
+    return r;
+}
+
+}  // namespace parley::model

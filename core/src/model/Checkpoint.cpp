@@ -1,0 +1,210 @@
+#include "model/Checkpoint.h"
+
+#include <cstdio>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+
+#include "parley/base/AtomicFile.h"
+#include "parley/base/Error.h"
+
+namespace parley::model {
+
+namespace {
+
+constexpr const char* kFormat = "parley-model/1";
+
+torch::Tensor floatVector(const std::vector<float>& v) {
+    return torch::from_blob(const_cast<float*>(v.data()), {int64_t(v.size())}, torch::kFloat32).clone();
+}
+std::vector<float> toFloats(const torch::Tensor& t) {
+    auto c = t.to(torch::kFloat32).contiguous();
+    return std::vector<float>(c.data_ptr<float>(), c.data_ptr<float>() + c.numel());
+}
+torch::Tensor uintVector(const std::vector<std::uint32_t>& v) {
+    auto t = torch::empty({int64_t(v.size())}, torch::kInt64);
+    auto* p = t.data_ptr<int64_t>();
+    for (std::size_t i = 0; i < v.size(); ++i) p[i] = v[i];
+    return t;
+}
+std::vector<std::uint32_t> toUints(const torch::Tensor& t) {
+    auto c = t.to(torch::kInt64).contiguous();
+    std::vector<std::uint32_t> v(std::size_t(c.numel()));
+    for (std::size_t i = 0; i < v.size(); ++i) v[i] = std::uint32_t(c.data_ptr<int64_t>()[i]);
+    return v;
+}
+
+}  // namespace
+
+std::string topologyFingerprint(const Mesh& mesh) {
+    // FNV-1a over the face offsets and indices: equal faces, equal fingerprint.
+    std::uint64_t h = 1469598103934665603ull;
+    auto mix = [&h](std::uint32_t x) {
+        for (int b = 0; b < 4; ++b) {
+            h ^= (x >> (8 * b)) & 0xffu;
+            h *= 1099511628211ull;
+        }
+    };
+    mix(std::uint32_t(mesh.vertexCount()));
+    for (auto x : mesh.faceStart) mix(x);
+    for (auto x : mesh.faceVertices) mix(x);
+    char buf[17];
+    std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+    return buf;
+}
+
+void saveCheckpoint(const std::string& path, const CheckpointWrite& what) {
+    const CheckpointMeta& m = *what.meta;
+    torch::serialize::OutputArchive archive;
+    archive.write("format", c10::IValue(std::string(kFormat)));
+    archive.write("config", c10::IValue(m.config.toJson().dump()));
+    archive.write("epoch", c10::IValue(m.epoch));
+    archive.write("step", c10::IValue(m.step));
+    archive.write("norm_mean", torch::tensor({m.normalisation.mean[0], m.normalisation.mean[1], m.normalisation.mean[2]}));
+    archive.write("norm_std", c10::IValue(double(m.normalisation.std)));
+    archive.write("vertex_count", c10::IValue(m.vertexCount));
+    archive.write("topology", c10::IValue(m.topology));
+    archive.write("fps", c10::IValue(m.fps));
+    archive.write("dataset", c10::IValue(m.dataset));
+    archive.write("fp16", c10::IValue(what.fp16));
+    archive.write("template_positions", floatVector(m.templ.positions));
+    archive.write("template_face_start", uintVector(m.templ.faceStart));
+    archive.write("template_faces", uintVector(m.templ.faceVertices));
+    archive.write("neutral_sigma", floatVector(m.neutralSigma));
+    archive.write("neutral_mu", floatVector(m.neutralMu));
+
+    torch::serialize::OutputArchive weights;
+    torch::NoGradGuard guard;
+    auto store = [&](const std::string& name, const torch::Tensor& t, bool buffer) {
+        auto v = t.detach();
+        if (what.fp16 && v.is_floating_point()) v = v.to(torch::kFloat16);
+        weights.write(name, v, buffer);
+    };
+    for (const auto& p : what.model->named_parameters()) store(p.key(), p.value(), false);
+    for (const auto& b : what.model->named_buffers()) store(b.key(), b.value(), true);
+    archive.write("model", weights);
+
+    if (what.optimizer && what.training) {
+        torch::serialize::OutputArchive opt;
+        what.optimizer->save(opt);
+        archive.write("optimizer", opt);
+        archive.write("rng", c10::IValue(what.training->rng));
+        archive.write("torch_rng", what.training->torchRng);
+        archive.write("permutation", torch::tensor(what.training->permutation, torch::kInt64));
+        archive.write("position", c10::IValue(what.training->position));
+    }
+
+    std::ostringstream bytes;
+    archive.save_to(bytes);
+    writeFileAtomically(path, bytes.str());
+}
+
+CheckpointReader::CheckpointReader(const std::string& path) : path_(path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw Error(path, "cannot open model checkpoint");
+    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (bytes.empty()) throw Error(path, "empty file, not a Parley model checkpoint");
+    try {
+        archive_.load_from(bytes.data(), bytes.size());
+    } catch (const std::exception&) {
+        throw Error(path, "not a Parley model checkpoint (corrupt or truncated file)");
+    }
+    try {
+        c10::IValue v;
+        if (!archive_.try_read("format", v) || !v.isString() || v.toStringRef() != kFormat)
+            throw Error(path, "not a Parley model checkpoint (unknown format)");
+        archive_.read("config", v);
+        meta_.config = ModelConfig::fromJson(nlohmann::json::parse(v.toStringRef()));
+        archive_.read("epoch", v);
+        meta_.epoch = v.toInt();
+        archive_.read("step", v);
+        meta_.step = v.toInt();
+        torch::Tensor t;
+        archive_.read("norm_mean", t);
+        auto mean = toFloats(t);
+        if (mean.size() != 3) throw Error(path, "bad normalisation statistics");
+        for (int a = 0; a < 3; ++a) meta_.normalisation.mean[a] = mean[a];
+        archive_.read("norm_std", v);
+        meta_.normalisation.std = float(v.toDouble());
+        archive_.read("vertex_count", v);
+        meta_.vertexCount = v.toInt();
+        archive_.read("topology", v);
+        meta_.topology = v.toStringRef();
+        archive_.read("fps", v);
+        meta_.fps = v.toDouble();
+        archive_.read("dataset", v);
+        meta_.dataset = v.toStringRef();
+        archive_.read("fp16", v);
+        meta_.fp16 = v.toBool();
+        archive_.read("template_positions", t);
+        meta_.templ.positions = toFloats(t);
+        archive_.read("template_face_start", t);
+        meta_.templ.faceStart = toUints(t);
+        archive_.read("template_faces", t);
+        meta_.templ.faceVertices = toUints(t);
+        archive_.read("neutral_sigma", t);
+        meta_.neutralSigma = toFloats(t);
+        archive_.read("neutral_mu", t);
+        meta_.neutralMu = toFloats(t);
+    } catch (const Error&) {
+        throw;
+    } catch (const std::exception& e) {
+        throw Error(path, std::string("damaged Parley model checkpoint: ") + e.what());
+    }
+    if (meta_.templ.vertexCount() != std::size_t(meta_.vertexCount) ||
+        meta_.neutralSigma.size() != std::size_t(meta_.config.channels) ||
+        meta_.neutralMu.size() != std::size_t(meta_.config.channels))
+        throw Error(path, "inconsistent Parley model checkpoint (template or neutral style has the wrong size)");
+}
+
+void CheckpointReader::loadModel(FaceModelImpl& model) {
+    torch::serialize::InputArchive weights;
+    try {
+        archive_.read("model", weights);
+    } catch (const std::exception&) {
+        throw Error(path_, "checkpoint has no model weights");
+    }
+    torch::NoGradGuard guard;
+    auto fill = [&](const std::string& name, torch::Tensor& target, bool buffer) {
+        torch::Tensor t;
+        if (!weights.try_read(name, t, buffer)) throw Error(path_, "checkpoint lacks tensor '" + name + "'");
+        if (t.sizes() != target.sizes())
+            throw Error(path_, "tensor '" + name + "' has the wrong shape for this network");
+        target.copy_(t);
+    };
+    for (auto& p : model.named_parameters()) fill(p.key(), p.value(), false);
+    for (auto& b : model.named_buffers()) fill(b.key(), b.value(), true);
+}
+
+bool CheckpointReader::hasTrainingState() {
+    c10::IValue v;
+    return archive_.try_read("rng", v);
+}
+
+void CheckpointReader::loadTraining(torch::optim::Optimizer& optimizer, TrainingState& state) {
+    if (!hasTrainingState()) throw Error(path_, "checkpoint has no training state (an inference-only copy?)");
+    torch::serialize::InputArchive opt;
+    archive_.read("optimizer", opt);
+    optimizer.load(opt);
+    c10::IValue v;
+    archive_.read("rng", v);
+    state.rng = v.toStringRef();
+    archive_.read("torch_rng", state.torchRng);
+    torch::Tensor perm;
+    archive_.read("permutation", perm);
+    perm = perm.contiguous();
+    state.permutation.assign(perm.data_ptr<int64_t>(), perm.data_ptr<int64_t>() + perm.numel());
+    archive_.read("position", v);
+    state.position = v.toInt();
+}
+
+FaceModel loadModel(const std::string& path, CheckpointMeta* metaOut) {
+    CheckpointReader reader(path);
+    FaceModel model(reader.meta().config, reader.meta().vertexCount);
+    reader.loadModel(*model);
+    model->eval();
+    if (metaOut) *metaOut = reader.meta();
+    return model;
+}
+
+}  // namespace parley::model

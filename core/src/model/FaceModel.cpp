@@ -1,0 +1,71 @@
+#include "model/FaceModel.h"
+
+#include <cmath>
+
+#include "model/ResidualUnit.h"
+
+namespace parley::model {
+
+namespace nn = torch::nn;
+namespace F = torch::nn::functional;
+
+FaceModelImpl::FaceModelImpl(const ModelConfig& config, int64_t vertexCount, const std::string& hubertWeights)
+    : config_(config), vertexCount_(vertexCount) {
+    config_.validate();
+    const int C = config.channels;
+    // W maps a 3N frame to C features; std 1/sqrt(3N) keeps embeddings of unit-scale frames O(1).
+    W_ = register_parameter("W", torch::randn({C, 3 * vertexCount}) / std::sqrt(double(3 * vertexCount)));
+    audio_ = register_module("audio", makeAudioEncoder(config, hubertWeights));
+    projection_ = register_module("projection", nn::Conv1d(nn::Conv1dOptions(audio_->featureChannels(), C, 1)));
+    projectionBn_ = register_module("projection_bn", nn::BatchNorm1d(C));
+    style_ = register_module("style", StyleEncoder(config));
+    decoder_ = register_module("decoder", nn::Sequential());
+    for (int i = 0; i < config.decoderBlocks; ++i) decoder_->push_back(ResidualUnit(C, C));
+}
+
+torch::Tensor FaceModelImpl::project(const torch::Tensor& features50, int64_t frames) {
+    auto z = projectionBn_(projection_(features50));
+    if (z.size(2) == frames) return z;
+    return F::interpolate(z, F::InterpolateFuncOptions()
+                                 .size(std::vector<int64_t>{frames})
+                                 .mode(torch::kLinear)
+                                 .align_corners(false));
+}
+
+torch::Tensor FaceModelImpl::encodeAudio(const torch::Tensor& inputs, int64_t frames) {
+    return project(audio_->forward(inputs), frames);
+}
+
+std::pair<torch::Tensor, torch::Tensor> FaceModelImpl::style(const torch::Tensor& clips, const torch::Tensor& templates) {
+    // Paper Eq. 1: remove the clip's own mean face so only motion remains (option: the template).
+    auto reference = config_.styleMean == StyleMean::Clip ? clips.mean(1, /*keepdim=*/true) : templates.unsqueeze(1);
+    auto embedded = torch::matmul(clips - reference, W_.t());  // (B, T', C)
+    return style_(embedded.transpose(1, 2));
+}
+
+std::pair<torch::Tensor, torch::Tensor> FaceModelImpl::identityStyle(int64_t batch) const {
+    return {torch::ones({batch, config_.channels}), torch::zeros({batch, config_.channels})};
+}
+
+torch::Tensor FaceModelImpl::fuse(const torch::Tensor& zAudio, const TimeStats& stats, const torch::Tensor& sigma,
+                                  const torch::Tensor& mu, const torch::Tensor& templates) {
+    auto fused = applyModulation(zAudio, stats, sigma, mu, config_.modulation);
+    auto templEmbedding = torch::matmul(templates, W_.t());  // (B, C)
+    return fused + templEmbedding.unsqueeze(2);
+}
+
+torch::Tensor FaceModelImpl::decode(const torch::Tensor& fused) { return decoder_->forward(fused); }
+
+torch::Tensor FaceModelImpl::toVertices(const torch::Tensor& zPred, const torch::Tensor& templates) {
+    return templates.unsqueeze(1) + config_.alpha * torch::matmul(zPred.transpose(1, 2), W_);
+}
+
+torch::Tensor FaceModelImpl::forward(const torch::Tensor& inputs, int64_t frames, const torch::Tensor& styleClips,
+                                     const torch::Tensor& templates) {
+    auto zAudio = encodeAudio(inputs, frames);
+    auto [sigma, mu] = config_.composite ? style(styleClips, templates) : identityStyle(inputs.size(0));
+    auto fused = fuse(zAudio, timeStats(zAudio, config_.adainEps), sigma, mu, templates);
+    return toVertices(decode(fused), templates);
+}
+
+}  // namespace parley::model

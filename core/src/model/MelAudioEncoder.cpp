@@ -1,0 +1,28 @@
+#include "model/MelAudioEncoder.h"
+
+namespace parley::model {
+
+namespace nn = torch::nn;
+
+MelAudioEncoderImpl::MelAudioEncoderImpl(const ModelConfig& config)
+    : mel_(config.melBins), channels_(config.melChannels), blocks_(config.melBlocks) {
+    inputNorm_ = register_module("input_norm", nn::BatchNorm1d(config.melBins));
+    stem_ = register_module("stem", nn::Conv1d(nn::Conv1dOptions(config.melBins, channels_, 3).padding(1).bias(false)));
+    stemBn_ = register_module("stem_bn", nn::BatchNorm1d(channels_));
+    stemAct_ = register_module("stem_act", nn::PReLU());
+    units_ = register_module("units", nn::Sequential());
+    for (int i = 0; i < blocks_; ++i) units_->push_back(ResidualUnit(channels_, channels_));
+    initConv(*stem_);
+}
+
+torch::Tensor MelAudioEncoderImpl::prepare(const torch::Tensor& samples) const {
+    torch::NoGradGuard guard;
+    return mel_(samples).squeeze(0);
+}
+
+torch::Tensor MelAudioEncoderImpl::forward(const torch::Tensor& inputs) {
+    auto x = stemAct_(stemBn_(stem_(inputNorm_(inputs))));
+    return blocks_ > 0 ? units_->forward(x) : x;
+}
+
+}  // namespace parley::model

@@ -1,0 +1,26 @@
+#pragma once
+// Log-mel filterbank of 16 kHz mono audio at 50 frames/s (25 ms Hann window, hop 320 samples,
+// centred frames with reflect padding), computed with plain torch ops: framing by unfold, a DFT
+// as a matrix product, an HTK-scale triangular filterbank, log with a small floor.
+#include <torch/torch.h>
+
+namespace parley::model {
+
+class MelSpectrogram {
+public:
+    static constexpr int kHop = 320;      // 20 ms at 16 kHz -> 50 Hz frames
+    static constexpr int kWindow = 400;   // 25 ms
+    explicit MelSpectrogram(int bins, int sampleRate = 16000);
+
+    // (S) or (B, S) samples -> (B, bins, 1 + S / hop) log-mel frames.
+    torch::Tensor operator()(const torch::Tensor& samples) const;
+    int bins() const { return bins_; }
+    // The filterbank itself (fft bins x mel bins), for tests.
+    const torch::Tensor& filterbank() const { return filterbank_; }
+
+private:
+    int bins_;
+    torch::Tensor window_, cosBasis_, sinBasis_, filterbank_;
+};
+
+}  // namespace parley::model

@@ -1,0 +1,170 @@
+#include "model/ModelConfig.h"
+
+#include <fstream>
+
+#include "parley/base/Error.h"
+
+namespace parley::model {
+
+ModelConfig ModelConfig::fromPreset(const std::string& name) {
+    ModelConfig c;
+    c.preset = name;
+    if (name == "paper") return c;  // the defaults above are the paper's / reference impl.'s sizes
+    if (name == "default") {
+        // Sized to train on the synthetic corpus on 2 CPU cores in about 20 minutes.
+        c.channels = 64;
+        c.styleChannels = 64;
+        c.decoderBlocks = 4;
+        c.melChannels = 96;
+        c.melBlocks = 3;
+        c.epochs = 50;
+        c.lr = 1e-3;
+        c.validationInterval = 250;
+        c.maxCropFrames = 60;
+        c.lrNote = "lr 1e-3 instead of the paper's 1e-4: a small corpus and a 20-minute CPU budget "
+                   "(about 2k steps) need the larger step; Adam stays stable at this size. Crops capped "
+                   "at 60 frames (2 s) to bound the cost of a step.";
+        return c;
+    }
+    if (name == "tiny") {
+        c.channels = 16;
+        c.styleChannels = 16;
+        c.styleBlocks = 2;
+        c.decoderBlocks = 2;
+        c.melBins = 20;
+        c.melChannels = 16;
+        c.melBlocks = 1;
+        c.batch = 4;
+        c.epochs = 10;
+        c.lr = 3e-3;
+        c.validationInterval = 20;
+        c.maxCropFrames = 40;
+        c.lrNote = "tests: a large lr so a few dozen steps show the loss falling";
+        return c;
+    }
+    throw Error("unknown model preset '" + name + "' (expected paper, default, tiny or a .json file)");
+}
+
+ModelConfig ModelConfig::resolve(const std::string& nameOrFile) {
+    if (nameOrFile == "paper" || nameOrFile == "default" || nameOrFile == "tiny") return fromPreset(nameOrFile);
+    std::ifstream in(nameOrFile);
+    if (!in) throw Error(nameOrFile, "cannot open model config (not a preset name either)");
+    nlohmann::json j;
+    try {
+        in >> j;
+    } catch (const std::exception& e) {
+        throw Error(nameOrFile, std::string("invalid JSON: ") + e.what());
+    }
+    try {
+        ModelConfig c = fromJson(j);
+        if (!j.contains("preset")) c.preset = nameOrFile;
+        c.validate();
+        return c;
+    } catch (const Error& e) {
+        throw Error(nameOrFile, e.what());
+    }
+}
+
+nlohmann::json ModelConfig::toJson() const {
+    return {{"preset", preset},
+            {"channels", channels},
+            {"style_channels", styleChannels},
+            {"style_blocks", styleBlocks},
+            {"style_diff_std", styleDiffStd},
+            {"decoder_blocks", decoderBlocks},
+            {"alpha", alpha},
+            {"beta", beta},
+            {"composite", composite},
+            {"modulation", modulation == Modulation::AdaIN ? "adain" : "reference"},
+            {"style_mean", styleMean == StyleMean::Clip ? "clip" : "template"},
+            {"adain_eps", adainEps},
+            {"encoder", encoder},
+            {"mel_bins", melBins},
+            {"mel_channels", melChannels},
+            {"mel_blocks", melBlocks},
+            {"hubert_layer", hubertLayer},
+            {"hubert_weighted_sum", hubertWeightedSum},
+            {"hubert_freeze_epochs", hubertFreezeEpochs},
+            {"lr", lr},
+            {"batch", batch},
+            {"epochs", epochs},
+            {"validation_interval", validationInterval},
+            {"max_crop_frames", maxCropFrames},
+            {"lr_note", lrNote}};
+}
+
+ModelConfig ModelConfig::fromJson(const nlohmann::json& j) {
+    if (!j.is_object()) throw Error("model config must be a JSON object");
+    // A file may start from a preset and override some keys.
+    ModelConfig c = j.contains("preset") && j["preset"].is_string() &&
+                            (j["preset"] == "paper" || j["preset"] == "default" || j["preset"] == "tiny")
+                        ? fromPreset(j["preset"].get<std::string>())
+                        : ModelConfig{};
+    static const char* known[] = {"preset", "channels", "style_channels", "style_blocks", "style_diff_std",
+                                  "decoder_blocks", "alpha", "beta", "composite", "modulation", "style_mean",
+                                  "adain_eps", "encoder", "mel_bins", "mel_channels", "mel_blocks",
+                                  "hubert_layer", "hubert_weighted_sum", "hubert_freeze_epochs", "lr", "batch",
+                                  "epochs", "validation_interval", "max_crop_frames", "lr_note"};
+    for (auto it = j.begin(); it != j.end(); ++it) {
+        bool ok = false;
+        for (const char* k : known) ok = ok || it.key() == k;
+        if (!ok) throw Error("unknown model config key '" + it.key() + "'");
+    }
+    try {
+        auto get = [&](const char* key, auto& field) {
+            if (j.contains(key)) field = j[key].get<std::decay_t<decltype(field)>>();
+        };
+        get("preset", c.preset);
+        get("channels", c.channels);
+        get("style_channels", c.styleChannels);
+        get("style_blocks", c.styleBlocks);
+        get("style_diff_std", c.styleDiffStd);
+        get("decoder_blocks", c.decoderBlocks);
+        get("alpha", c.alpha);
+        get("beta", c.beta);
+        get("composite", c.composite);
+        if (j.contains("modulation")) {
+            const auto m = j["modulation"].get<std::string>();
+            if (m != "adain" && m != "reference") throw Error("modulation must be 'adain' or 'reference'");
+            c.modulation = m == "adain" ? Modulation::AdaIN : Modulation::Reference;
+        }
+        if (j.contains("style_mean")) {
+            const auto m = j["style_mean"].get<std::string>();
+            if (m != "clip" && m != "template") throw Error("style_mean must be 'clip' or 'template'");
+            c.styleMean = m == "clip" ? StyleMean::Clip : StyleMean::Template;
+        }
+        get("adain_eps", c.adainEps);
+        get("encoder", c.encoder);
+        get("mel_bins", c.melBins);
+        get("mel_channels", c.melChannels);
+        get("mel_blocks", c.melBlocks);
+        get("hubert_layer", c.hubertLayer);
+        get("hubert_weighted_sum", c.hubertWeightedSum);
+        get("hubert_freeze_epochs", c.hubertFreezeEpochs);
+        get("lr", c.lr);
+        get("batch", c.batch);
+        get("epochs", c.epochs);
+        get("validation_interval", c.validationInterval);
+        get("max_crop_frames", c.maxCropFrames);
+        get("lr_note", c.lrNote);
+    } catch (const nlohmann::json::exception& e) {
+        throw Error(std::string("model config: wrong type: ") + e.what());
+    }
+    c.validate();
+    return c;
+}
+
+void ModelConfig::validate() const {
+    auto need = [](bool ok, const std::string& what) {
+        if (!ok) throw Error("model config: " + what);
+    };
+    need(channels > 0 && styleChannels > 0 && melChannels > 0 && melBins > 0, "channel counts must be positive");
+    need(styleBlocks >= 1 && decoderBlocks >= 1 && melBlocks >= 0, "block counts out of range");
+    need(alpha > 0, "alpha must be positive");
+    need(beta >= 0, "beta must be >= 0");
+    need(encoder == "mel" || encoder == "hubert", "encoder must be 'mel' or 'hubert'");
+    need(lr > 0 && batch >= 1 && epochs >= 0 && validationInterval >= 1, "training settings out of range");
+    need(adainEps > 0, "adain_eps must be positive");
+}
+
+}  // namespace parley::model

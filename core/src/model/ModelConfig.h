@@ -1,0 +1,51 @@
+#pragma once
+// The network's and the training's configuration as data: presets (paper, default, tiny) or a
+// JSON file, saved verbatim in every checkpoint so a checkpoint alone rebuilds its network.
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace parley::model {
+
+enum class Modulation { AdaIN, Reference };     // paper Eq. 2 | Z*sigma + mu on batch-normed Z
+enum class StyleMean { Clip, Template };        // paper Eq. 1 | the reference implementation
+
+struct ModelConfig {
+    std::string preset = "default";
+    // Network.
+    int channels = 256;            // C: motion-feature channels, rows of W
+    int styleChannels = 512;       // C_face of the style encoder
+    int styleBlocks = 4;           // residual units in the style encoder (units 1 and 3 stride 2)
+    bool styleDiffStd = false;     // reference impl.: also the std of the first difference
+    int decoderBlocks = 8;
+    double alpha = 0.1;
+    double beta = 1e-4;            // L1 weight on W; 0 = "w/o Regional"
+    bool composite = true;         // false = "w/o Composite" (sigma 1, mu 0)
+    Modulation modulation = Modulation::AdaIN;
+    StyleMean styleMean = StyleMean::Clip;
+    double adainEps = 1e-5;
+    // Audio encoder.
+    std::string encoder = "mel";   // "mel" | "hubert"
+    int melBins = 80;
+    int melChannels = 256;         // width of the learned conv encoder over log-mel frames
+    int melBlocks = 4;
+    int hubertLayer = -1;          // -1 = last transformer layer
+    bool hubertWeightedSum = false;
+    int hubertFreezeEpochs = 10;
+    // Training.
+    double lr = 1e-4;
+    int batch = 8;
+    int epochs = 120;
+    int validationInterval = 200;  // steps
+    int maxCropFrames = 0;         // 0 = no cap beyond the shortest clip of the batch
+    std::string lrNote;            // why a preset deviates from the paper's lr
+
+    static ModelConfig fromPreset(const std::string& name);  // throws for unknown names
+    // A preset name or a JSON file (which may name a "preset" to start from).
+    static ModelConfig resolve(const std::string& nameOrFile);
+    nlohmann::json toJson() const;
+    static ModelConfig fromJson(const nlohmann::json& j);  // missing keys keep defaults
+    void validate() const;                                  // throws parley::Error on nonsense
+};
+
+}  // namespace parley::model

@@ -1,0 +1,81 @@
+#include "model/TrainingSet.h"
+
+#include <cmath>
+
+#include "parley/base/Audio.h"
+#include "parley/base/Error.h"
+
+namespace parley::model {
+
+torch::Tensor prepareAudio(const AudioEncoderImpl& encoder, const std::vector<float>& mono16k, std::size_t count) {
+    auto samples = torch::zeros({int64_t(count)});
+    const std::size_t n = std::min(count, mono16k.size());
+    if (n > 0) std::copy(mono16k.begin(), mono16k.begin() + long(n), samples.data_ptr<float>());
+    return encoder.prepare(samples);
+}
+
+torch::Tensor cropInput(const AudioEncoderImpl& encoder, const torch::Tensor& input, double t0, double seconds) {
+    const double rate = encoder.inputRate();
+    const int per = encoder.inputPerOutput();
+    // Start on an output-frame boundary so 50 Hz frames line up with the whole-clip pass.
+    const int64_t start = int64_t(std::lround(t0 * 50.0)) * per;
+    const int64_t count = int64_t(std::lround(seconds * rate)) + encoder.inputExtra();
+    const int64_t available = input.size(1);
+    const int64_t take = std::max<int64_t>(0, std::min(count, available - start));
+    auto out = torch::zeros({input.size(0), count}, input.options());
+    if (take > 0) out.narrow(1, 0, take).copy_(input.narrow(1, start, take));
+    return out;
+}
+
+Normalisation TrainingSet::statistics(const Dataset& data, Split split, const Progress& progress) {
+    Normalisation::Accumulator acc;
+    const auto& clips = data.splits().get(split);
+    if (clips.empty()) throw Error(data.root(), "the training split is empty");
+    for (std::size_t i = 0; i < clips.size(); ++i) {
+        progress.checkCancelled();
+        auto seq = data.loadVertices(clips[i]);
+        acc.add(seq.data.data(), seq.data.size());
+        progress.report(double(i + 1) / clips.size(), "normalisation statistics");
+    }
+    return acc.finish();
+}
+
+TrainingSet::TrainingSet(const Dataset& data, Split split, const AudioEncoderImpl& encoder, const Normalisation& norm,
+                         const Progress& progress, std::size_t limit) {
+    const auto& refs = data.splits().get(split);
+    const std::size_t n = limit > 0 ? std::min(limit, refs.size()) : refs.size();
+    for (std::size_t i = 0; i < n; ++i) {
+        progress.checkCancelled();
+        const ClipRef& ref = refs[i];
+        auto seq = data.loadVertices(ref);
+        if (seq.frames < 2) continue;
+        PreparedClip clip;
+        clip.ref = ref;
+        clip.frames = int64_t(seq.frames);
+        clip.vertices = norm.fromData(seq.data.data(), {clip.frames, int64_t(seq.vertices * 3)});
+        const AudioClip audio = loadAudio(ref.audioPath);
+        const auto samples = std::size_t(std::lround(seq.frames / data.fps() * kModelSampleRate));
+        clip.input = prepareAudio(encoder, audio.mono16k, samples);
+        if (!templates_.count(ref.subject)) {
+            const Mesh& m = data.templateOf(ref.subject);
+            templates_[ref.subject] = norm.fromData(m.positions.data(), {int64_t(m.positions.size())});
+        }
+        bySubject_[ref.subject].push_back(clips_.size());
+        clips_.push_back(std::move(clip));
+        progress.report(double(i + 1) / n, "loading clips");
+    }
+}
+
+const torch::Tensor& TrainingSet::templateOf(const std::string& subject) const {
+    auto it = templates_.find(subject);
+    if (it == templates_.end()) throw Error("no template for subject '" + subject + "'");
+    return it->second;
+}
+
+const std::vector<std::size_t>& TrainingSet::clipsOf(const std::string& subject) const {
+    static const std::vector<std::size_t> none;
+    auto it = bySubject_.find(subject);
+    return it == bySubject_.end() ? none : it->second;
+}
+
+}  // namespace parley::model

@@ -1,0 +1,275 @@
+#include "parley/synth/CorpusGenerator.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <condition_variable>
+#include <cstdio>
+#include <deque>
+#include <exception>
+#include <filesystem>
+#include <memory>
+#include <mutex>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "parley/base/AtomicFile.h"
+#include "parley/base/Audio.h"
+#include "parley/base/Error.h"
+#include "parley/base/MeshIO.h"
+#include "parley/base/Npy.h"
+#include "parley/base/RegionMask.h"
+#include "parley/synth/FaceAnimator.h"
+#include "parley/synth/FaceRig.h"
+#include "parley/synth/ProceduralHead.h"
+#include "parley/synth/Random.h"
+#include "parley/synth/SentenceBank.h"
+
+namespace parley::synth {
+
+namespace {
+
+namespace fs = std::filesystem;
+using Json = nlohmann::ordered_json;
+
+struct ClipJob {
+    std::size_t index = 0;  // position in the corpus order (speaker-major)
+    int speaker = 0, sentence = 0;
+    Utterance utterance;
+};
+
+struct ClipRecord {
+    std::string subject, sentence, text, language;
+    std::size_t frames = 0, samples = 0;
+    std::vector<PhonemeEvent> phonemes;
+    int sampleRate = 0;
+};
+
+std::string sentenceName(int i) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "sentence%02d", i + 1);
+    return buf;
+}
+
+void validate(const CorpusOptions& o) {
+    if (o.outDir.empty()) throw Error("synth: no output folder given");
+    if (o.speakers < 1 || o.speakers > 999) throw Error("synth: --speakers must be 1..999, got " + std::to_string(o.speakers));
+    if (o.sentences < 1) throw Error("synth: --sentences must be at least 1");
+    if (!(o.fps >= 1 && o.fps <= 240)) throw Error("synth: --fps must be in 1..240");
+    if (o.languages.empty()) throw Error("synth: no languages given");
+    for (const std::string& language : o.languages) {
+        const auto& list = sentencesFor(language);  // throws for unknown languages
+        if (int(list.size()) < o.sentences)
+            throw Error("synth: language '" + language + "' has " + std::to_string(list.size()) + " sentences, " +
+                        std::to_string(o.sentences) + " requested");
+        if (!EspeakEngine::instance().hasVoice(language))
+            throw Error("synth: espeak-ng has no voice for language '" + language + "'");
+    }
+}
+
+// Animates one clip and writes its audio and vertices.
+ClipRecord renderClip(const ClipJob& job, const SyntheticSpeaker& speaker, const FaceRig& rig,
+                      const CorpusOptions& o, const std::string& text) {
+    ClipRecord r;
+    r.subject = speaker.name;
+    r.sentence = sentenceName(job.sentence);
+    r.text = text;
+    r.language = speaker.voice.language;
+    r.sampleRate = job.utterance.sampleRate;
+    r.phonemes = job.utterance.phonemes;
+    const std::size_t frames = framesFor(job.utterance.samples.size(), job.utterance.sampleRate, o.fps);
+    // Pad the audio with silence to exactly the motion's duration.
+    std::vector<float> audio = job.utterance.samples;
+    audio.resize(std::size_t(std::llround(frames * double(job.utterance.sampleRate) / o.fps)), 0.0f);
+    r.frames = frames;
+    r.samples = audio.size();
+
+    Rng rng(mixSeed(o.seed, hashTag("clip"), std::uint64_t(job.speaker), std::uint64_t(job.sentence)));
+    const auto controls = animateUtterance(job.utterance, speaker.style, o.fps, frames, rng);
+    VertexSequence seq(frames, rig.head().rest.size(), o.fps);
+    for (std::size_t f = 0; f < frames; ++f) rig.evaluate(controls[f], seq.frame(f));
+
+    const std::string stem = r.subject + "_" + r.sentence;
+    writeWav((fs::path(o.outDir) / "wav" / (stem + ".wav")).string(), audio, job.utterance.sampleRate);
+    writeSequenceNpy((fs::path(o.outDir) / "vertices_npy" / (stem + ".npy")).string(), seq);
+    return r;
+}
+
+Json fieldsJson(const std::vector<std::pair<std::string, double>>& fields) {
+    Json j = Json::object();
+    for (const auto& [name, value] : fields) j[name] = value;
+    return j;
+}
+
+}  // namespace
+
+CorpusSummary generateCorpus(const CorpusOptions& o, const Progress& progress) {
+    validate(o);
+    const fs::path root(o.outDir);
+    std::error_code ec;
+    for (const char* sub : {"wav", "vertices_npy", "templates", "masks"}) {
+        fs::create_directories(root / sub, ec);
+        if (ec) throw Error((root / sub).string(), "cannot create folder (" + ec.message() + ")");
+    }
+
+    // Speakers, their heads and rigs.
+    std::vector<SyntheticSpeaker> speakers;
+    std::vector<std::unique_ptr<HeadModel>> heads;
+    std::vector<std::unique_ptr<FaceRig>> rigs;
+    for (int s = 0; s < o.speakers; ++s) {
+        progress.checkCancelled();
+        speakers.push_back(makeSpeaker(o.seed, s, o.languages[s % o.languages.size()]));
+        heads.push_back(std::make_unique<HeadModel>(buildHead(speakers.back().identity)));
+        rigs.push_back(std::make_unique<FaceRig>(*heads.back()));
+        writeMesh((root / "templates" / (speakers.back().name + ".obj")).string(), heads.back()->mesh);
+    }
+    progress.report(0.02, "built " + std::to_string(o.speakers) + " heads");
+
+    // Masks address vertices by index, the same for every speaker: made on the average head.
+    const HeadModel average = buildHead(HeadIdentity{});
+    const auto masks = headRegionMasks(average);
+    for (const auto& [name, indices] : masks) writeIndexList((root / "masks" / (name + ".txt")).string(), indices);
+
+    const std::size_t total = std::size_t(o.speakers) * o.sentences;
+    std::vector<ClipRecord> records(total);
+    std::atomic<std::size_t> done{0};
+    std::atomic<bool> failed{false};
+    std::exception_ptr failure;
+    std::mutex mutex;
+    std::condition_variable changed;
+    std::deque<ClipJob> queue;
+    bool finished = false;
+    const std::size_t maxQueued = 4;
+
+    auto process = [&](const ClipJob& job) {
+        const auto& text = sentencesFor(speakers[job.speaker].voice.language)[job.sentence];
+        records[job.index] = renderClip(job, speakers[job.speaker], *rigs[job.speaker], o, text);
+        ++done;
+    };
+    auto worker = [&] {
+        for (;;) {
+            ClipJob job;
+            {
+                std::unique_lock<std::mutex> lock(mutex);
+                changed.wait(lock, [&] { return !queue.empty() || finished; });
+                if (queue.empty()) return;
+                job = std::move(queue.front());
+                queue.pop_front();
+            }
+            changed.notify_all();
+            try {
+                if (!failed) process(job);
+            } catch (...) {
+                std::lock_guard<std::mutex> lock(mutex);
+                if (!failure) failure = std::current_exception();
+                failed = true;
+            }
+        }
+    };
+    const int threads = std::max(0, o.workers - 1);
+    std::vector<std::thread> pool;
+    for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
+    auto stopPool = [&] {
+        {
+            std::lock_guard<std::mutex> lock(mutex);
+            finished = true;
+        }
+        changed.notify_all();
+        for (auto& t : pool) t.join();
+        pool.clear();
+    };
+
+    try {
+        EspeakEngine& espeak = EspeakEngine::instance();
+        for (std::size_t i = 0; i < total && !failed; ++i) {
+            progress.checkCancelled();
+            ClipJob job;
+            job.index = i;
+            job.speaker = int(i / o.sentences);
+            job.sentence = int(i % o.sentences);
+            const SyntheticSpeaker& sp = speakers[job.speaker];
+            job.utterance = espeak.speak(sentencesFor(sp.voice.language)[job.sentence], sp.voice);
+            if (threads == 0) {
+                process(job);
+            } else {
+                std::unique_lock<std::mutex> lock(mutex);
+                changed.wait(lock, [&] { return queue.size() < maxQueued || failed; });
+                queue.push_back(std::move(job));
+                lock.unlock();
+                changed.notify_all();
+            }
+            progress.report(0.02 + 0.96 * double(done) / total,
+                            "clip " + std::to_string(done.load()) + " of " + std::to_string(total));
+        }
+    } catch (...) {
+        failed = true;
+        stopPool();
+        throw;
+    }
+    stopPool();
+    if (failure) std::rethrow_exception(failure);
+
+    // The description.
+    const int heldOut = o.sentences >= 5 ? std::max(1, o.sentences / 5) : 0;
+    const int trainSentences = o.sentences - heldOut;
+    int nVal = 0, nTest = 0;
+    if (o.speakers >= 3) nVal = nTest = std::max(1, int(std::lround(o.speakers / 6.0)));
+    else if (o.speakers == 2) nTest = 1;
+    Json trainSubjects = Json::array(), valSubjects = Json::array(), testSubjects = Json::array();
+    for (int s = 0; s < o.speakers; ++s) {
+        if (s < o.speakers - nVal - nTest) trainSubjects.push_back(speakers[s].name);
+        else if (s < o.speakers - nTest) valSubjects.push_back(speakers[s].name);
+        else testSubjects.push_back(speakers[s].name);
+    }
+    const Json trainRange = Json::array({1, trainSentences});
+    const Json heldRange = heldOut > 0 ? Json::array({trainSentences + 1, o.sentences}) : Json::array({1, o.sentences});
+
+    Json doc = Json::object();
+    doc["generator"] = kSynthGeneratorVersion;
+    doc["fps"] = o.fps;
+    doc["sampleRate"] = EspeakEngine::instance().sampleRate();
+    doc["seed"] = o.seed;
+    doc["vertexCount"] = average.rest.size();
+    doc["languages"] = o.languages;
+    doc["sentencesPerSpeaker"] = o.sentences;
+    doc["splits"] = {{"train", {{"subjects", trainSubjects}, {"sentences", trainRange}}},
+                     {"val", {{"subjects", valSubjects}, {"sentences", heldRange}}},
+                     {"test", {{"subjects", testSubjects}, {"sentences", heldRange}}}};
+    Json held = Json::array();
+    for (int i = trainSentences; i < o.sentences && heldOut > 0; ++i) held.push_back(sentenceName(i));
+    doc["heldOutSentences"] = held;
+    Json maskFiles = Json::object();
+    for (const auto& [name, indices] : masks) maskFiles[name] = "masks/" + name + ".txt";
+    doc["masks"] = maskFiles;
+    Json speakerList = Json::array();
+    for (const SyntheticSpeaker& s : speakers)
+        speakerList.push_back({{"name", s.name},
+                               {"language", s.voice.language},
+                               {"voice",
+                                {{"name", s.voice.espeakName()}, {"variant", s.voice.variant}, {"pitch", s.voice.pitch},
+                                 {"range", s.voice.range}, {"rate", s.voice.rate}}},
+                               {"identity", fieldsJson(s.identity.fields())},
+                               {"style", fieldsJson(s.style.fields())}});
+    doc["speakers"] = speakerList;
+    Json clips = Json::array();
+    CorpusSummary summary;
+    for (const ClipRecord& r : records) {
+        Json phonemes = Json::array();
+        for (const PhonemeEvent& e : r.phonemes)
+            phonemes.push_back({{"phoneme", e.phoneme}, {"startSample", e.start}, {"endSample", e.end},
+                                {"startTime", double(e.start) / r.sampleRate}});
+        clips.push_back({{"subject", r.subject}, {"sentence", r.sentence}, {"text", r.text}, {"language", r.language},
+                         {"frames", r.frames}, {"samples", r.samples}, {"phonemes", phonemes}});
+        summary.frames += r.frames;
+        summary.audioSeconds += double(r.samples) / r.sampleRate;
+    }
+    doc["clips"] = clips;
+    writeFileAtomically((root / "parley-corpus.json").string(), doc.dump(1) + "\n");
+    summary.clips = records.size();
+    summary.vertexCount = average.rest.size();
+    progress.report(1.0, "wrote " + std::to_string(summary.clips) + " clips");
+    return summary;
+}
+
+}  // namespace parley::synth

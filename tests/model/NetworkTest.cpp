@@ -1,0 +1,219 @@
+// The network's internals: the modulation math, the loss, shapes, the style guard, the mel
+// front end, windowing weights, the config, and exact resume.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <torch/torch.h>
+
+#include "TinyCorpus.h"
+#include "TrainedModel.h"
+#include "model/Checkpoint.h"
+#include "model/FaceModel.h"
+#include "model/Loss.h"
+#include "model/MelSpectrogram.h"
+#include "model/ModelConfig.h"
+#include "model/Modulation.h"
+#include "model/Windowing.h"
+#include "parley/base/Error.h"
+#include "parley/model/Trainer.h"
+
+using namespace parley;
+using namespace parley::model;
+
+TEST(Modulation, AdaINOnAHandMadeTensor) {
+    // One clip, two channels, four frames.
+    auto z = torch::tensor({1.f, 2.f, 3.f, 4.f, 10.f, 10.f, 10.f, 14.f}).view({1, 2, 4});
+    auto sigma = torch::tensor({2.f, 0.5f}).view({1, 2});
+    auto mu = torch::tensor({1.f, -1.f}).view({1, 2});
+    const double eps = 1e-5;
+    auto out = adaptiveInstanceNorm(z, sigma, mu, eps);
+    // Channel 0: mean 2.5, variance 1.25 (over time, biased).
+    for (int t = 0; t < 4; ++t)
+        EXPECT_NEAR(out[0][0][t].item<float>(), 2.0 * ((t + 1) - 2.5) / std::sqrt(1.25 + eps) + 1.0, 1e-5);
+    // Channel 1: mean 11, variance 3.
+    const float ch1[] = {10, 10, 10, 14};
+    for (int t = 0; t < 4; ++t)
+        EXPECT_NEAR(out[0][1][t].item<float>(), 0.5 * (ch1[t] - 11.0) / std::sqrt(3.0 + eps) - 1.0, 1e-5);
+    // The result's statistics over time are the style's.
+    EXPECT_NEAR(out[0][0].mean().item<float>(), 1.0, 1e-5);
+    EXPECT_NEAR(out[0][0].std(false).item<float>(), 2.0, 1e-4);
+    // The reference implementation's form: Z * sigma + mu, no per-clip normalisation.
+    auto ref = referenceModulation(z, sigma, mu);
+    EXPECT_FLOAT_EQ(ref[0][0][3].item<float>(), 4 * 2 + 1);
+    EXPECT_FLOAT_EQ(ref[0][1][0].item<float>(), 10 * 0.5f - 1);
+}
+
+namespace {
+ModelConfig tinyConfig() { return ModelConfig::fromPreset("tiny"); }
+}  // namespace
+
+TEST(Network, ShapesForAnyLengthAndStyleClipOfAnotherLength) {
+    torch::manual_seed(1);
+    FaceModel model(tinyConfig(), 30);
+    model->eval();
+    torch::NoGradGuard guard;
+    for (int64_t T : {1, 13, 50}) {
+        auto samples = torch::randn({int64_t(T / 30.0 * 16000) + 1}) * 0.1;
+        auto input = model->audioEncoder().prepare(samples).unsqueeze(0).repeat({2, 1, 1});
+        auto style = torch::randn({2, 37, 90});
+        auto templ = torch::randn({2, 90});
+        auto out = model->forward(input, T, style, templ);
+        EXPECT_EQ(out.sizes(), (std::vector<int64_t>{2, T, 90}));
+    }
+    auto [sigma, mu] = model->style(torch::randn({1, 8, 90}), torch::randn({1, 90}));
+    EXPECT_EQ(sigma.sizes(), (std::vector<int64_t>{1, 16}));
+    EXPECT_THROW(model->style(torch::randn({1, 7, 90}), torch::randn({1, 90})), Error);
+}
+
+TEST(Network, OutputIsTemplatePlusAlphaWTransposeZ) {
+    torch::manual_seed(2);
+    FaceModel model(tinyConfig(), 10);
+    torch::NoGradGuard guard;
+    auto z = torch::randn({1, 16, 5});
+    auto templ = torch::randn({1, 30});
+    auto v = model->toVertices(z, templ);
+    auto expected = templ.unsqueeze(1) + 0.1 * torch::matmul(z.transpose(1, 2), model->embedding());
+    EXPECT_TRUE(torch::allclose(v, expected));
+    EXPECT_EQ(model->embedding().sizes(), (std::vector<int64_t>{16, 30}));
+}
+
+TEST(Loss, L1GradientOnlyWhenBetaPositive) {
+    for (double beta : {0.0, 1e-2}) {
+        ModelConfig c = tinyConfig();
+        c.beta = beta;
+        torch::manual_seed(3);
+        FaceModel model(c, 10);
+        auto target = torch::randn({1, 4, 30});
+        auto pred = model->toVertices(torch::randn({1, 16, 4}), torch::zeros({1, 30}));
+        // Gradient of the whole loss minus that of the reconstruction alone = the L1 part.
+        auto loss = trainingLoss(*model, pred, target);
+        auto gTotal = torch::autograd::grad({loss.total}, {model->embedding()}, {}, true)[0];
+        auto gRec = torch::autograd::grad({loss.reconstruction}, {model->embedding()})[0];
+        auto l1Part = gTotal - gRec;
+        if (beta > 0) {
+            EXPECT_TRUE(torch::allclose(l1Part, beta * model->embedding().sign(), 1e-4, 1e-6));
+            EXPECT_GT(loss.l1.item<double>(), 0.0);
+        } else {
+            EXPECT_EQ(l1Part.abs().max().item<float>(), 0.f);
+            EXPECT_EQ(loss.l1.item<double>(), 0.0);
+        }
+    }
+}
+
+TEST(MelSpectrogram, FiftyHertzFramesAndAPeakAtTheTone) {
+    MelSpectrogram mel(40);
+    auto t = torch::arange(16000, torch::kFloat32) / 16000.0;
+    auto tone = torch::sin(2 * M_PI * 1000.0 * t);
+    auto m = mel(tone);
+    EXPECT_EQ(m.sizes(), (std::vector<int64_t>{1, 40, 51}));  // 1 + 16000 / 320
+    // The loudest band contains 1 kHz: its filter has its largest weight near FFT bin 25 (40 Hz bins).
+    const auto band = m[0].select(1, 25).argmax().item<int64_t>();
+    EXPECT_GT(mel.filterbank()[25][band].item<float>(), 0.3f);
+    EXPECT_THROW(ModelConfig::fromJson(nlohmann::json{{"encoder", "wav2vec"}}), Error);
+}
+
+TEST(Windowing, WeightsSumToOneEverywhere) {
+    WindowPlan plan(1000, 100, 10, 8);
+    ASSERT_GT(plan.windows().size(), 1u);
+    std::vector<double> sum(1000, 0.0);
+    for (std::size_t w = 0; w < plan.windows().size(); ++w)
+        for (int64_t i = plan.windows()[w].begin; i < plan.windows()[w].end; ++i)
+            sum[std::size_t(i)] += plan.weight(w, i - plan.windows()[w].begin);
+    for (double s : sum) ASSERT_NEAR(s, 1.0, 1e-6);
+    EXPECT_EQ(plan.windows().back().end, 1000);
+}
+
+TEST(Config, PresetsRoundTripThroughJson) {
+    for (const char* name : {"paper", "default", "tiny"}) {
+        const ModelConfig c = ModelConfig::fromPreset(name);
+        const ModelConfig back = ModelConfig::fromJson(c.toJson());
+        EXPECT_EQ(back.toJson(), c.toJson()) << name;
+    }
+    const ModelConfig paper = ModelConfig::fromPreset("paper");
+    EXPECT_EQ(paper.channels, 256);
+    EXPECT_EQ(paper.styleChannels, 512);
+    EXPECT_EQ(paper.decoderBlocks, 8);
+    EXPECT_DOUBLE_EQ(paper.lr, 1e-4);
+    EXPECT_DOUBLE_EQ(paper.beta, 1e-4);
+    EXPECT_EQ(paper.batch, 8);
+    EXPECT_THROW(ModelConfig::fromJson(nlohmann::json{{"chanels", 3}}), Error);
+    EXPECT_THROW(ModelConfig::fromPreset("huge"), Error);
+}
+
+TEST(Checkpoint, VertexCountAndFingerprint) {
+    const auto& m = test::trainedModel();
+    CheckpointMeta meta;
+    FaceModel model = loadModel(m.checkpoint, &meta);
+    EXPECT_EQ(meta.vertexCount, 64);
+    EXPECT_EQ(meta.topology, topologyFingerprint(test::gridMesh()));
+    EXPECT_NE(meta.topology, topologyFingerprint(test::gridMesh(9)));
+    EXPECT_EQ(meta.config.preset, "tiny");
+}
+
+TEST(Training, ResumeIsExact) {
+    // 2k steps straight vs k steps, stop, resume, k more: identical weights and buffers.
+    const std::string corpus = test::trainedModel().corpus;
+    auto run = [&](const std::string& dir, long steps, bool resume) {
+        TrainOptions o;
+        o.dataDir = corpus;
+        o.runDir = dir;
+        o.config = "tiny";
+        o.epochs = 100;
+        o.maxSteps = steps;
+        o.resume = resume;
+        o.threads = 1;
+        o.seed = 5;
+        o.styleReference = "same-speaker";  // exercises the RNG beyond the crops
+        return train(o, {}, {});
+    };
+    const std::string a = test::tempDir("resume-a"), b = test::tempDir("resume-b");
+    std::filesystem::remove_all(a);
+    std::filesystem::remove_all(b);
+    const auto straight = run(a, 14, false);  // crosses an epoch boundary (6 steps per epoch)
+    run(b, 7, false);
+    const auto resumed = run(b, 14, true);
+    CheckpointMeta ma, mb;
+    FaceModel x = loadModel(straight, &ma), y = loadModel(resumed, &mb);
+    EXPECT_EQ(ma.step, 14);
+    EXPECT_EQ(mb.step, 14);
+    EXPECT_EQ(ma.epoch, mb.epoch);
+    auto px = x->named_parameters(), py = y->named_parameters();
+    for (const auto& p : px) EXPECT_TRUE(torch::equal(p.value(), py[p.key()])) << p.key();
+    auto bx = x->named_buffers(), by = y->named_buffers();
+    for (const auto& p : bx) EXPECT_TRUE(torch::equal(p.value(), by[p.key()])) << p.key();
+}
+
+TEST(HubertEncoder, FrozenWarmUpThenFineTuned) {
+    // The small random-weight HuBERT fixture of the hubert area (Hugging Face layout).
+    ModelConfig c = tinyConfig();
+    c.encoder = "hubert";
+    torch::manual_seed(4);
+    FaceModel model(c, 10, std::string(PARLEY_TEST_DATA_DIR) + "/hubert/base_like");
+    auto& enc = model->audioEncoder();
+    EXPECT_DOUBLE_EQ(enc.inputRate(), 16000.0);
+    auto input = enc.prepare(torch::randn({16000}) * 0.1).unsqueeze(0);  // (1, 1, S)
+    auto templ = torch::zeros({1, 30});
+    auto style = torch::randn({1, 12, 30});
+    auto hubertGrads = [&](bool frozen) {
+        enc.setFrozen(frozen);
+        model->zero_grad();
+        auto out = model->forward(input, 30, style, templ);
+        EXPECT_EQ(out.sizes(), (std::vector<int64_t>{1, 30, 30}));
+        out.pow(2).sum().backward();
+        double sum = 0;
+        for (const auto& p : enc.named_parameters())
+            if (p.value().grad().defined()) sum += p.value().grad().abs().sum().item<double>();
+        // The projection after the encoder always learns.
+        EXPECT_TRUE(model->embedding().grad().defined());
+        return sum;
+    };
+    EXPECT_EQ(hubertGrads(true), 0.0);
+    EXPECT_GT(hubertGrads(false), 0.0);
+}
+
+TEST(HubertEncoder, MissingWeightsSayWhatToDownload) {
+    ModelConfig c = tinyConfig();
+    c.encoder = "hubert";
+    EXPECT_THROW(FaceModel(c, 10, "/nonexistent/hubert-weights"), Error);
+}

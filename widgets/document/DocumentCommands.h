@@ -1,0 +1,128 @@
+#pragma once
+// The undoable edits of a ProjectDocument. Each holds only the values it changes.
+#include <QUndoCommand>
+
+#include "document/ProjectDocument.h"
+
+namespace parley::widgets {
+
+enum class PathField { Checkpoint, Template, Audio };
+
+class SetPathCommand : public QUndoCommand {
+public:
+    SetPathCommand(ProjectDocument* doc, PathField field, QString path);
+    void undo() override { apply(before_); }
+    void redo() override { apply(after_); }
+
+private:
+    void apply(const QString& value);
+    ProjectDocument* doc_;
+    PathField field_;
+    QString before_, after_;
+};
+
+class AddStyleClipsCommand : public QUndoCommand {
+public:
+    AddStyleClipsCommand(ProjectDocument* doc, QVector<StyleEntry> clips, int row);
+    void undo() override;
+    void redo() override;
+
+private:
+    ProjectDocument* doc_;
+    QVector<StyleEntry> clips_;
+    int row_;
+};
+
+class RemoveStyleClipCommand : public QUndoCommand {
+public:
+    RemoveStyleClipCommand(ProjectDocument* doc, int row);
+    void undo() override;
+    void redo() override;
+
+private:
+    ProjectDocument* doc_;
+    int row_;
+    StyleEntry removed_;
+};
+
+class SetStyleWeightCommand : public QUndoCommand {
+public:
+    enum { Id = 0x5057 };
+    SetStyleWeightCommand(ProjectDocument* doc, int row, double weight);
+    void undo() override { apply(before_); }
+    void redo() override { apply(after_); }
+    int id() const override { return Id; }
+    bool mergeWith(const QUndoCommand* other) override;
+
+private:
+    void apply(double w);
+    ProjectDocument* doc_;
+    int row_;
+    double before_, after_;
+};
+
+// Solo and reset: all weights at once.
+class SetStyleWeightsCommand : public QUndoCommand {
+public:
+    SetStyleWeightsCommand(ProjectDocument* doc, QVector<double> weights, const QString& text);
+    void undo() override { apply(before_); }
+    void redo() override { apply(after_); }
+
+private:
+    void apply(const QVector<double>& w);
+    ProjectDocument* doc_;
+    QVector<double> before_, after_;
+};
+
+class AddRegionCommand : public QUndoCommand {
+public:
+    AddRegionCommand(ProjectDocument* doc, RegionAdjustment region);
+    void undo() override;
+    void redo() override;
+
+private:
+    ProjectDocument* doc_;
+    RegionAdjustment region_;
+};
+
+class RemoveRegionCommand : public QUndoCommand {
+public:
+    RemoveRegionCommand(ProjectDocument* doc, int row);
+    void undo() override;
+    void redo() override;
+
+private:
+    ProjectDocument* doc_;
+    int row_;
+    RegionAdjustment removed_;
+};
+
+class SetRegionGainCommand : public QUndoCommand {
+public:
+    enum { Id = 0x5047 };
+    SetRegionGainCommand(ProjectDocument* doc, int row, double gain);
+    void undo() override { apply(before_); }
+    void redo() override { apply(after_); }
+    int id() const override { return Id; }
+    bool mergeWith(const QUndoCommand* other) override;
+
+private:
+    void apply(double g);
+    ProjectDocument* doc_;
+    int row_;
+    double before_, after_;
+};
+
+class SetExportSettingsCommand : public QUndoCommand {
+public:
+    SetExportSettingsCommand(ProjectDocument* doc, ExportSettings settings);
+    void undo() override { apply(before_); }
+    void redo() override { apply(after_); }
+
+private:
+    void apply(const ExportSettings& s);
+    ProjectDocument* doc_;
+    ExportSettings before_, after_;
+};
+
+}  // namespace parley::widgets

@@ -1,0 +1,98 @@
+#pragma once
+// The Qt adapter around core inference. The GUI states what it wants (checkpoint, template,
+// audio, style mix, regional adjustments); one worker thread reconciles: it reloads only what
+// changed (model, template, audio features) and re-decodes from cached features, so a weight
+// slider costs a decode, not an audio encode. Requests made while it works coalesce; results
+// come back by queued calls and are published as immutable shared snapshots.
+#include <QElapsedTimer>
+#include <QMutex>
+#include <QObject>
+#include <QThreadPool>
+#include <atomic>
+#include <functional>
+#include <memory>
+
+#include "document/ProjectState.h"
+#include "parley/base/Audio.h"
+#include "parley/base/Mesh.h"
+#include "parley/base/VertexSequence.h"
+
+namespace parley::model {
+class Animator;
+}
+
+namespace parley::widgets {
+
+struct EngineInputs {
+    QString checkpoint, templ, audio;
+    QVector<StyleEntry> styleMix;
+    QVector<RegionAdjustment> regions;
+};
+
+class AnimationEngine : public QObject {
+    Q_OBJECT
+public:
+    using MeshProvider = std::function<parley::Mesh()>;
+
+    explicit AnimationEngine(QObject* parent = nullptr);
+    ~AnimationEngine() override;
+
+    // The template when there is neither a template file nor a model (the procedural head).
+    void setFallbackTemplate(MeshProvider provider) { fallback_ = std::move(provider); }
+
+    void setInputs(const EngineInputs& inputs);
+    void setCheckpoint(const QString& path);
+    void setTemplate(const QString& path);
+    void setAudio(const QString& path);
+    void setStyleMix(const QVector<StyleEntry>& mix);
+    void setRegions(const QVector<RegionAdjustment>& regions);
+
+    // Snapshots, GUI thread. Any may be null.
+    std::shared_ptr<const parley::model::Animator> animator() const { return animator_; }
+    std::shared_ptr<const parley::Mesh> templateMesh() const { return template_; }
+    std::shared_ptr<const parley::AudioClip> audio() const { return audio_; }
+    std::shared_ptr<const parley::VertexSequence> animation() const { return animation_; }
+    std::shared_ptr<const std::vector<float>> elementMagnitudes() const { return magnitudes_; }
+    bool isBusy() const { return busy_; }
+    double lastLatencyMs() const { return lastLatencyMs_; }
+
+    void cancel();                       // stops a running audio encode
+    bool waitForIdle(int timeoutMs = -1); // for tests and --screenshot
+
+signals:
+    void modelChanged();
+    void templateChanged();
+    void audioChanged();
+    void animationChanged(double latencyMs);   // request -> new animation, milliseconds
+    void busyChanged(bool busy);
+    void progressChanged(double fraction, const QString& message);
+    void failed(const QString& message);
+    void idle();
+
+private:
+    struct Worker;
+    void schedule();
+    void run();   // worker thread
+    void post(std::function<void()> fn);
+
+    MeshProvider fallback_;
+    QThreadPool pool_;
+    mutable QMutex mutex_;
+    EngineInputs wanted_;      // guarded by mutex_
+    qint64 requestedAtNs_ = -1; // guarded: the oldest unserved request
+    bool scheduled_ = false;    // guarded
+    QElapsedTimer clock_;
+    std::atomic<bool> cancel_{false};
+    std::atomic<bool> stopping_{false};
+    std::unique_ptr<Worker> worker_;   // touched only by the worker thread
+
+    std::shared_ptr<const parley::model::Animator> animator_;
+    std::shared_ptr<const parley::Mesh> template_;
+    std::shared_ptr<const parley::AudioClip> audio_;
+    std::shared_ptr<const parley::VertexSequence> animation_;
+    std::shared_ptr<const std::vector<float>> magnitudes_;
+    bool busy_ = false;
+    double lastLatencyMs_ = 0;
+};
+
+}  // namespace parley::widgets

@@ -1,0 +1,212 @@
+#include "export/ExportDialog.h"
+
+#include <QComboBox>
+#include <QDir>
+#include <QDialogButtonBox>
+#include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPointer>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QThreadPool>
+#include <QVBoxLayout>
+
+#include "parley/base/Error.h"
+#include "parley/base/SequenceIO.h"
+
+namespace parley::widgets {
+namespace {
+struct FormatInfo {
+    const char* key;
+    const char* label;
+    const char* suffix;
+};
+constexpr FormatInfo kFormats[] = {{"obj", "OBJ sequence (folder of name_0001.obj …)", ""},
+                                   {"pc2", "PC2 point cache (Blender Mesh Cache, 3ds Max, Houdini)", ".pc2"},
+                                   {"mdd", "MDD point cache (LightWave, Blender)", ".mdd"},
+                                   {"npy", "NumPy .npy (T, 3N) float32", ".npy"}};
+}  // namespace
+
+ExportDialog::ExportDialog(ProjectDocument* document, std::shared_ptr<const parley::VertexSequence> animation,
+                           std::shared_ptr<const parley::Mesh> topology, QWidget* parent)
+    : QDialog(parent), doc_(document), animation_(std::move(animation)), topology_(std::move(topology)) {
+    setWindowTitle(tr("Export Animation"));
+    setMinimumWidth(560);
+    auto* layout = new QVBoxLayout(this);
+    auto* form = new QFormLayout;
+    format_ = new QComboBox;
+    for (const FormatInfo& f : kFormats) format_->addItem(tr(f.label), QString::fromLatin1(f.key));
+    auto* pathRow = new QHBoxLayout;
+    path_ = new QLineEdit;
+    auto* browse = new QPushButton(tr("Browse…"));
+    pathRow->addWidget(path_, 1);
+    pathRow->addWidget(browse);
+    const int frames = animation_ ? int(animation_->frames) : 0;
+    first_ = new QSpinBox;
+    first_->setRange(1, std::max(1, frames));
+    last_ = new QSpinBox;
+    last_->setRange(1, std::max(1, frames));
+    last_->setValue(std::max(1, frames));
+    auto* range = new QHBoxLayout;
+    range->addWidget(first_);
+    range->addWidget(new QLabel(tr("to")));
+    range->addWidget(last_);
+    range->addWidget(new QLabel(tr("of %1").arg(frames)));
+    range->addStretch(1);
+    fps_ = new QDoubleSpinBox;
+    fps_->setRange(0, 240);
+    fps_->setDecimals(3);
+    fps_->setSpecialValueText(tr("as animated (%1)").arg(animation_ ? animation_->fps : 30.0));
+    form->addRow(tr("Format"), format_);
+    form->addRow(tr("File"), pathRow);
+    form->addRow(tr("Frames"), range);
+    form->addRow(tr("Frame rate"), fps_);
+    layout->addLayout(form);
+    progress_ = new QProgressBar;
+    progress_->setRange(0, 1000);
+    progress_->setValue(0);
+    status_ = new QLabel;
+    status_->setWordWrap(true);
+    layout->addWidget(progress_);
+    layout->addWidget(status_);
+    auto* buttons = new QDialogButtonBox;
+    export_ = buttons->addButton(tr("Export"), QDialogButtonBox::AcceptRole);
+    cancel_ = buttons->addButton(QDialogButtonBox::Close);
+    layout->addWidget(buttons);
+
+    connect(browse, &QPushButton::clicked, this, &ExportDialog::browse);
+    connect(export_, &QPushButton::clicked, this, &ExportDialog::startExport);
+    connect(cancel_, &QPushButton::clicked, this, &ExportDialog::reject);
+    connect(format_, &QComboBox::currentIndexChanged, this, [this] {
+        // Keep the file name, swap the extension to the format's.
+        const QString suffix = QString::fromLatin1(kFormats[format_->currentIndex()].suffix);
+        QFileInfo fi(path_->text());
+        if (!path_->text().isEmpty()) path_->setText(fi.dir().filePath(fi.completeBaseName() + suffix));
+        updateUi();
+    });
+    connect(path_, &QLineEdit::textChanged, this, &ExportDialog::updateUi);
+    setSettings(doc_->state().exportSettings);
+    if (path_->text().isEmpty()) {
+        const QString base = doc_->filePath().isEmpty() ? QDir::homePath() + QStringLiteral("/parley_animation")
+                                                        : QFileInfo(doc_->filePath()).absolutePath() + QLatin1Char('/') +
+                                                              QFileInfo(doc_->filePath()).completeBaseName();
+        path_->setText(base + QString::fromLatin1(kFormats[format_->currentIndex()].suffix));
+    }
+    updateUi();
+}
+
+ExportDialog::~ExportDialog() {
+    if (cancelFlag_) *cancelFlag_ = true;
+}
+
+ExportSettings ExportDialog::settings() const {
+    ExportSettings s;
+    s.format = format_->currentData().toString();
+    s.path = path_->text();
+    s.firstFrame = first_->value() - 1;
+    s.lastFrame = last_->value() == last_->maximum() ? 0 : last_->value();
+    s.fps = fps_->value();
+    return s;
+}
+
+void ExportDialog::setSettings(const ExportSettings& s) {
+    const int i = format_->findData(s.format);
+    if (i >= 0) format_->setCurrentIndex(i);
+    path_->setText(s.path);
+    first_->setValue(s.firstFrame + 1);
+    last_->setValue(s.lastFrame > 0 ? s.lastFrame : last_->maximum());
+    fps_->setValue(s.fps);
+}
+
+void ExportDialog::browse() {
+    QString p;
+    if (format_->currentData().toString() == QLatin1String("obj"))
+        p = QFileDialog::getExistingDirectory(this, tr("Export OBJ Sequence Into"), QFileInfo(path_->text()).absolutePath());
+    else
+        p = QFileDialog::getSaveFileName(this, tr("Export Animation"), path_->text(), format_->currentText());
+    if (!p.isEmpty()) path_->setText(p);
+}
+
+void ExportDialog::updateUi() {
+    const bool can = !running_ && animation_ && animation_->frames > 0 && !path_->text().isEmpty() &&
+                     (format_->currentData().toString() != QLatin1String("obj") || topology_);
+    export_->setEnabled(can);
+    cancel_->setText(running_ ? tr("Cancel") : tr("Close"));
+    for (QWidget* w : std::initializer_list<QWidget*>{format_, path_, first_, last_, fps_}) w->setEnabled(!running_);
+    if (!animation_) status_->setText(tr("There is no animation to export yet."));
+}
+
+void ExportDialog::startExport() {
+    if (running_ || !animation_) return;
+    const ExportSettings s = settings();
+    if (s.firstFrame >= (s.lastFrame > 0 ? s.lastFrame : int(animation_->frames))) {
+        status_->setText(tr("The first frame must come before the last."));
+        return;
+    }
+    doc_->setExportSettings(s);
+    running_ = true;
+    progress_->setValue(0);
+    status_->setText(tr("Exporting…"));
+    updateUi();
+    auto flag = std::make_shared<std::atomic<bool>>(false);
+    cancelFlag_ = flag;
+    QPointer<ExportDialog> self(this);
+    auto animation = animation_;
+    auto topology = topology_;
+    QThreadPool::globalInstance()->start([self, flag, s, animation, topology] {
+        QString error;
+        bool cancelled = false;
+        try {
+            parley::SequenceWriteOptions o;
+            o.firstFrame = std::size_t(s.firstFrame);
+            o.lastFrame = std::size_t(s.lastFrame);
+            o.fps = s.fps;
+            const parley::Progress progress(
+                [self](double f, const std::string&) {
+                    QMetaObject::invokeMethod(self, [self, f] { if (self) self->progress_->setValue(int(f * 1000)); }, Qt::QueuedConnection);
+                },
+                flag.get());
+            std::string path = s.path.toStdString();
+            // An OBJ sequence goes into a folder; a bare name without '#' or '%' is that folder.
+            parley::writeSequence(path, *animation, topology.get(), o, progress);
+        } catch (const parley::Cancelled&) {
+            cancelled = true;
+        } catch (const std::exception& e) {
+            error = QString::fromUtf8(e.what());
+        }
+        QMetaObject::invokeMethod(self, [self, error, cancelled, s] {
+            if (!self) return;
+            self->running_ = false;
+            self->cancelFlag_.reset();
+            if (cancelled) {
+                self->status_->setText(tr("Export cancelled; nothing was written."));
+                self->progress_->setValue(0);
+            } else if (!error.isEmpty()) {
+                self->status_->setText(tr("Export failed: %1").arg(error));
+                emit self->failed(error);
+            } else {
+                self->progress_->setValue(1000);
+                self->status_->setText(tr("Exported to %1").arg(s.path));
+                emit self->exported(s.path);
+            }
+            self->updateUi();
+        }, Qt::QueuedConnection);
+    });
+}
+
+void ExportDialog::reject() {
+    if (running_) {
+        if (cancelFlag_) *cancelFlag_ = true;
+        status_->setText(tr("Cancelling…"));
+        return;
+    }
+    QDialog::reject();
+}
+
+}  // namespace parley::widgets

@@ -1,0 +1,61 @@
+#pragma once
+// Export the current animation as an OBJ sequence, PC2, MDD or NPY with a frame range and fps,
+// through core's writers on a worker thread, with progress and cancel. The settings used are
+// stored in the document (one undoable edit) so a project re-exports the same way.
+#include <QDialog>
+#include <atomic>
+#include <memory>
+
+#include "document/ProjectDocument.h"
+#include "parley/base/Mesh.h"
+#include "parley/base/VertexSequence.h"
+
+class QComboBox;
+class QDialogButtonBox;
+class QDoubleSpinBox;
+class QLabel;
+class QLineEdit;
+class QProgressBar;
+class QPushButton;
+class QSpinBox;
+
+namespace parley::widgets {
+
+class ExportDialog : public QDialog {
+    Q_OBJECT
+public:
+    ExportDialog(ProjectDocument* document, std::shared_ptr<const parley::VertexSequence> animation,
+                 std::shared_ptr<const parley::Mesh> topology, QWidget* parent = nullptr);
+    ~ExportDialog() override;
+    ExportSettings settings() const;
+    void setSettings(const ExportSettings& s);
+    bool isExporting() const { return running_; }
+
+public slots:
+    void startExport();
+
+signals:
+    void exported(const QString& path);
+    void failed(const QString& message);
+
+protected:
+    void reject() override;
+
+private:
+    void updateUi();
+    void browse();
+    ProjectDocument* doc_;
+    std::shared_ptr<const parley::VertexSequence> animation_;
+    std::shared_ptr<const parley::Mesh> topology_;
+    QComboBox* format_;
+    QLineEdit* path_;
+    QSpinBox *first_, *last_;
+    QDoubleSpinBox* fps_;
+    QProgressBar* progress_;
+    QLabel* status_;
+    QPushButton *export_, *cancel_;
+    std::shared_ptr<std::atomic<bool>> cancelFlag_;
+    bool running_ = false;
+};
+
+}  // namespace parley::widgets

@@ -1,0 +1,194 @@
+#include "library/LibraryPanel.h"
+
+#include <QFileDialog>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QListView>
+#include <QPainter>
+#include <QPointer>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSortFilterProxyModel>
+#include <QStyledItemDelegate>
+#include <QThreadPool>
+#include <QToolButton>
+#include <QVBoxLayout>
+
+#include "parley/base/Error.h"
+
+namespace parley::widgets {
+namespace {
+
+// Name and subject on two lines, the duration right-aligned, the sparkline as the thumbnail.
+class ClipDelegate : public QStyledItemDelegate {
+public:
+    using QStyledItemDelegate::QStyledItemDelegate;
+    QSize sizeHint(const QStyleOptionViewItem&, const QModelIndex&) const override { return {220, 44}; }
+    void paint(QPainter* p, const QStyleOptionViewItem& option, const QModelIndex& index) const override {
+        p->save();
+        const QRect r = option.rect.adjusted(2, 2, -2, -2);
+        const bool selected = option.state & QStyle::State_Selected;
+        p->setRenderHint(QPainter::Antialiasing);
+        p->setPen(Qt::NoPen);
+        p->setBrush(selected ? QColor(52, 84, 130) : (option.state & QStyle::State_MouseOver) ? QColor(44, 46, 52) : QColor(36, 38, 43));
+        p->drawRoundedRect(r, 4, 4);
+        const QPixmap thumb = index.data(Qt::DecorationRole).value<QPixmap>();
+        const QRect thumbRect(r.left() + 4, r.top() + 2, 72, r.height() - 4);
+        if (!thumb.isNull()) p->drawPixmap(thumbRect, thumb);
+        const QRect text = r.adjusted(84, 3, -6, -3);
+        p->setPen(QColor(225, 228, 235));
+        const QString duration = QStringLiteral("%1 s").arg(index.data(StyleLibraryModel::DurationRole).toDouble(), 0, 'f', 1);
+        p->drawText(text, Qt::AlignTop | Qt::AlignRight, duration);
+        const int dw = option.fontMetrics.horizontalAdvance(duration) + 8;
+        p->drawText(text.adjusted(0, 0, -dw, 0), Qt::AlignTop | Qt::AlignLeft,
+                    option.fontMetrics.elidedText(index.data(Qt::DisplayRole).toString(), Qt::ElideMiddle, text.width() - dw));
+        p->setPen(QColor(140, 145, 155));
+        p->drawText(text, Qt::AlignBottom | Qt::AlignLeft,
+                    tr("%1 · %2 frames").arg(index.data(StyleLibraryModel::GroupRole).toString()).arg(index.data(StyleLibraryModel::FramesRole).toInt()));
+        p->restore();
+    }
+};
+
+}  // namespace
+
+LibraryPanel::LibraryPanel(QWidget* parent)
+    : QWidget(parent), model_(new StyleLibraryModel(this)), proxy_(new QSortFilterProxyModel(this)) {
+    proxy_->setSourceModel(model_);
+    proxy_->setFilterCaseSensitivity(Qt::CaseInsensitive);
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(6, 6, 6, 6);
+    auto* buttons = new QHBoxLayout;
+    auto* openData = new QPushButton(tr("Dataset…"));
+    openData->setToolTip(tr("List the clips of a dataset folder (FaceFormer layout, VOCASET, BIWI or synthetic)"));
+    auto* import = new QPushButton(tr("Import…"));
+    import->setToolTip(tr("Import mesh sequences (NPY, PC2, MDD, OBJ folder) of the model's topology"));
+    buttons->addWidget(openData);
+    buttons->addWidget(import);
+    buttons->addStretch(1);
+    filter_ = new QLineEdit;
+    filter_->setPlaceholderText(tr("Filter clips"));
+    filter_->setClearButtonEnabled(true);
+    view_ = new QListView;
+    view_->setModel(proxy_);
+    view_->setItemDelegate(new ClipDelegate(view_));
+    view_->setSelectionMode(QAbstractItemView::ExtendedSelection);
+    view_->setDragEnabled(true);
+    view_->setDragDropMode(QAbstractItemView::DragOnly);
+    view_->setMouseTracking(true);
+    view_->setUniformItemSizes(true);
+    auto* progressRow = new QHBoxLayout;
+    progress_ = new QProgressBar;
+    progress_->setRange(0, 1000);
+    progress_->setTextVisible(false);
+    progress_->setMaximumHeight(8);
+    cancel_ = new QToolButton;
+    cancel_->setText(QStringLiteral("✕"));
+    cancel_->setToolTip(tr("Stop loading"));
+    progressRow->addWidget(progress_, 1);
+    progressRow->addWidget(cancel_);
+    status_ = new QLabel(tr("No clips yet. Open a dataset folder or import sequences."));
+    status_->setWordWrap(true);
+    status_->setStyleSheet(QStringLiteral("color: #8a8f99;"));
+    auto* add = new QPushButton(tr("Add to Mix"));
+    add->setToolTip(tr("Add the selected clips to the style mixer (or drag them there)"));
+    layout->addLayout(buttons);
+    layout->addWidget(filter_);
+    layout->addWidget(view_, 1);
+    layout->addLayout(progressRow);
+    layout->addWidget(status_);
+    layout->addWidget(add);
+    setBusy(false);
+
+    connect(openData, &QPushButton::clicked, this, &LibraryPanel::chooseDataset);
+    connect(import, &QPushButton::clicked, this, &LibraryPanel::chooseSequences);
+    connect(filter_, &QLineEdit::textChanged, proxy_, &QSortFilterProxyModel::setFilterFixedString);
+    connect(cancel_, &QToolButton::clicked, this, [this] {
+        if (cancelFlag_) *cancelFlag_ = true;
+    });
+    connect(view_, &QListView::doubleClicked, this, [this](const QModelIndex& i) {
+        emit previewRequested(model_->clip(proxy_->mapToSource(i).row()));
+    });
+    connect(add, &QPushButton::clicked, this, [this] {
+        QVector<StyleEntry> entries;
+        for (const QModelIndex& i : view_->selectionModel()->selectedIndexes())
+            entries.append(model_->clip(proxy_->mapToSource(i).row()).toStyleEntry());
+        if (!entries.isEmpty()) emit addToMixRequested(entries);
+    });
+}
+
+LibraryPanel::~LibraryPanel() {
+    if (cancelFlag_) *cancelFlag_ = true;
+}
+
+void LibraryPanel::setBusy(bool busy, const QString& message) {
+    progress_->setVisible(busy);
+    cancel_->setVisible(busy);
+    progress_->setValue(0);
+    if (!message.isEmpty()) status_->setText(message);
+}
+
+void LibraryPanel::chooseDataset() {
+    const QString dir = QFileDialog::getExistingDirectory(this, tr("Open Dataset Folder"));
+    if (!dir.isEmpty()) openDataset(dir);
+}
+
+void LibraryPanel::chooseSequences() {
+    const QStringList files = QFileDialog::getOpenFileNames(this, tr("Import Mesh Sequences"), {},
+                                                            tr("Mesh sequences (*.npy *.pc2 *.mdd);;All files (*)"));
+    if (!files.isEmpty()) importSequences(files);
+}
+
+void LibraryPanel::openDataset(const QString& folder) {
+    if (cancelFlag_) *cancelFlag_ = true;
+    auto flag = std::make_shared<std::atomic<bool>>(false);
+    cancelFlag_ = flag;
+    setBusy(true, tr("Reading %1…").arg(folder));
+    QPointer<LibraryPanel> self(this);
+    QThreadPool::globalInstance()->start([self, flag, folder] {
+        QVector<LibraryClip> clips;
+        QString error;
+        try {
+            const parley::Progress progress(
+                [self, flag](double f, const std::string&) {
+                    QMetaObject::invokeMethod(self, [self, f] { if (self) self->progress_->setValue(int(f * 1000)); }, Qt::QueuedConnection);
+                },
+                flag.get());
+            clips = scanDataset(folder, progress);
+        } catch (const parley::Cancelled&) {
+            error = tr("Loading cancelled.");
+        } catch (const std::exception& e) {
+            error = QString::fromUtf8(e.what());
+        }
+        QMetaObject::invokeMethod(self, [self, clips, error, folder, flag] {
+            if (!self || self->cancelFlag_ != flag) return;
+            self->cancelFlag_.reset();
+            self->setBusy(false);
+            if (!error.isEmpty()) {
+                self->status_->setText(error);
+                if (!*flag) emit self->failed(error);
+                return;
+            }
+            self->model_->setClips(clips);
+            self->status_->setText(tr("%1 clips from %2").arg(clips.size()).arg(folder));
+            emit self->datasetOpened(folder);
+        }, Qt::QueuedConnection);
+    });
+}
+
+void LibraryPanel::importSequences(const QStringList& files, double fps) {
+    QVector<LibraryClip> clips;
+    QStringList errors;
+    for (const QString& f : files) {
+        try {
+            clips.append(importSequence(f, fps));
+        } catch (const std::exception& e) {
+            errors << QString::fromUtf8(e.what());
+        }
+    }
+    model_->addClips(clips);
+    status_->setText(tr("Imported %1 sequence(s). %2").arg(clips.size()).arg(errors.join(QLatin1Char(' '))));
+    if (!errors.isEmpty()) emit failed(errors.join(QLatin1Char('\n')));
+}
+
+}  // namespace parley::widgets

@@ -1,0 +1,300 @@
+#include "training/TrainingMonitor.h"
+
+#include <QChart>
+#include <QChartView>
+#include <QCheckBox>
+#include <QCloseEvent>
+#include <QComboBox>
+#include <QDir>
+#include <QFileDialog>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QLineSeries>
+#include <QLogValueAxis>
+#include <QMessageBox>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QStandardPaths>
+#include <QValueAxis>
+#include <QVBoxLayout>
+#include <cmath>
+
+namespace parley::widgets {
+namespace {
+
+QLineSeries* series(QChart* chart, const QString& name, const QColor& color) {
+    auto* s = new QLineSeries;
+    s->setName(name);
+    QPen pen(color);
+    pen.setWidthF(1.6);
+    s->setPen(pen);
+    chart->addSeries(s);
+    return s;
+}
+
+QChart* darkChart(const QString& title) {
+    auto* c = new QChart;
+    c->setTheme(QChart::ChartThemeDark);
+    c->setBackgroundBrush(QColor(30, 31, 35));
+    c->setPlotAreaBackgroundBrush(QColor(24, 25, 29));
+    c->setPlotAreaBackgroundVisible(true);
+    c->setTitle(title);
+    c->legend()->setAlignment(Qt::AlignBottom);
+    c->setMargins(QMargins(4, 4, 4, 4));
+    return c;
+}
+
+QString formatEta(double s) {
+    if (s < 0 || !std::isfinite(s)) return QObject::tr("ETA —");
+    const int t = int(std::lround(s));
+    if (t >= 3600) return QObject::tr("ETA %1 h %2 min").arg(t / 3600).arg((t % 3600) / 60);
+    if (t >= 60) return QObject::tr("ETA %1 min %2 s").arg(t / 60).arg(t % 60);
+    return QObject::tr("ETA %1 s").arg(t);
+}
+
+}  // namespace
+
+TrainingMonitor::TrainingMonitor(QWidget* parent) : QWidget(parent, Qt::Window), session_(new TrainingSession(this)) {
+    setWindowTitle(tr("Parley — Training Monitor"));
+    resize(1100, 720);
+    auto* layout = new QVBoxLayout(this);
+
+    auto* form = new QFormLayout;
+    auto folderRow = [this](QLineEdit*& edit, const QString& placeholder) {
+        auto* row = new QHBoxLayout;
+        edit = new QLineEdit;
+        edit->setPlaceholderText(placeholder);
+        auto* browse = new QPushButton(tr("Browse…"));
+        QLineEdit* target = edit;
+        connect(browse, &QPushButton::clicked, this, [this, target] {
+            const QString d = QFileDialog::getExistingDirectory(this, tr("Choose Folder"), target->text());
+            if (!d.isEmpty()) target->setText(d);
+        });
+        row->addWidget(edit, 1);
+        row->addWidget(browse);
+        return row;
+    };
+    form->addRow(tr("Dataset folder"), folderRow(dataDir_, tr("FaceFormer layout, VOCASET, BIWI or a synthetic corpus")));
+    form->addRow(tr("Run folder"), folderRow(runDir_, tr("where checkpoints and logs go")));
+    runDir_->setText(QStandardPaths::writableLocation(QStandardPaths::AppLocalDataLocation) + QStringLiteral("/runs/run1"));
+    auto* opts = new QHBoxLayout;
+    preset_ = new QComboBox;
+    preset_->addItem(tr("tiny — minutes on a laptop"), QStringLiteral("tiny"));
+    preset_->addItem(tr("default"), QStringLiteral("default"));
+    preset_->addItem(tr("paper — 120 epochs, HuBERT"), QStringLiteral("paper"));
+    epochs_ = new QSpinBox;
+    epochs_->setRange(-1, 10000);
+    epochs_->setValue(-1);
+    epochs_->setSpecialValueText(tr("preset's"));
+    noComposite_ = new QCheckBox(tr("w/o Composite"));
+    noComposite_->setToolTip(tr("Ablation: no style modulation"));
+    noRegional_ = new QCheckBox(tr("w/o Regional"));
+    noRegional_->setToolTip(tr("Ablation: no L1 sparsity on W (beta = 0)"));
+    opts->addWidget(preset_);
+    opts->addWidget(new QLabel(tr("Epochs")));
+    opts->addWidget(epochs_);
+    opts->addWidget(noComposite_);
+    opts->addWidget(noRegional_);
+    opts->addStretch(1);
+    form->addRow(tr("Preset"), opts);
+    layout->addLayout(form);
+
+    auto* buttons = new QHBoxLayout;
+    start_ = new QPushButton(tr("Start"));
+    pause_ = new QPushButton(tr("Pause"));
+    cancel_ = new QPushButton(tr("Cancel"));
+    load_ = new QPushButton(tr("Load Latest Checkpoint"));
+    load_->setToolTip(tr("Show the newest checkpoint in the main window; training goes on"));
+    progress_ = new QProgressBar;
+    progress_->setRange(0, 1000);
+    eta_ = new QLabel(formatEta(-1));
+    buttons->addWidget(start_);
+    buttons->addWidget(pause_);
+    buttons->addWidget(cancel_);
+    buttons->addWidget(progress_, 1);
+    buttons->addWidget(eta_);
+    buttons->addWidget(load_);
+    layout->addLayout(buttons);
+    status_ = new QLabel(tr("Idle."));
+    status_->setStyleSheet(QStringLiteral("color: #9aa0aa;"));
+    layout->addWidget(status_);
+
+    QChart* lossChart = darkChart(tr("Training loss"));
+    rec_ = series(lossChart, tr("reconstruction"), QColor(100, 170, 240));
+    l1_ = series(lossChart, tr("L1 (β·|W|)"), QColor(120, 210, 140));
+    total_ = series(lossChart, tr("total"), QColor(240, 160, 70));   // last: drawn on top of the nearly equal reconstruction
+    {
+        QPen pen = total_->pen();
+        pen.setStyle(Qt::DashLine);
+        pen.setWidthF(2.0);
+        total_->setPen(pen);
+    }
+    lossX_ = new QValueAxis;
+    lossX_->setTitleText(tr("step"));
+    lossX_->setLabelFormat(QStringLiteral("%d"));
+    lossY_ = new QLogValueAxis;
+    lossY_->setBase(10);
+    lossY_->setLabelFormat(QStringLiteral("%.2g"));
+    lossChart->addAxis(lossX_, Qt::AlignBottom);
+    lossChart->addAxis(lossY_, Qt::AlignLeft);
+    for (QLineSeries* s : {total_, rec_, l1_}) {
+        s->attachAxis(lossX_);
+        s->attachAxis(lossY_);
+    }
+    QChart* valChart = darkChart(tr("Validation (data units)"));
+    lipMax_ = series(valChart, tr("lip max"), QColor(240, 110, 110));
+    lipMean_ = series(valChart, tr("lip mean"), QColor(240, 190, 90));
+    upper_ = series(valChart, tr("upper face mean"), QColor(150, 130, 240));
+    face_ = series(valChart, tr("face mean"), QColor(90, 200, 210));
+    valX_ = new QValueAxis;
+    valX_->setTitleText(tr("epoch"));
+    valY_ = new QValueAxis;
+    valY_->setLabelFormat(QStringLiteral("%.2g"));
+    valChart->addAxis(valX_, Qt::AlignBottom);
+    valChart->addAxis(valY_, Qt::AlignLeft);
+    for (QLineSeries* s : {lipMax_, lipMean_, upper_, face_}) {
+        s->attachAxis(valX_);
+        s->attachAxis(valY_);
+    }
+    auto* charts = new QHBoxLayout;
+    for (QChart* c : {lossChart, valChart}) {
+        auto* v = new QChartView(c);
+        v->setRenderHint(QPainter::Antialiasing);
+        charts->addWidget(v);
+    }
+    layout->addLayout(charts, 1);
+    resetCharts();
+
+    connect(start_, &QPushButton::clicked, this, &TrainingMonitor::startTraining);
+    connect(pause_, &QPushButton::clicked, this, [this] {
+        if (session_->state() == TrainingSession::State::Paused) session_->resume();
+        else session_->pause();
+    });
+    connect(cancel_, &QPushButton::clicked, session_, &TrainingSession::cancel);
+    connect(load_, &QPushButton::clicked, this, [this] {
+        if (!session_->latestCheckpoint().isEmpty()) emit loadCheckpointRequested(session_->latestCheckpoint());
+    });
+    connect(session_, &TrainingSession::stateChanged, this, &TrainingMonitor::onState);
+    connect(session_, &TrainingSession::lossPoints, this, &TrainingMonitor::addLoss);
+    connect(session_, &TrainingSession::validationPoint, this, &TrainingMonitor::addValidation);
+    connect(session_, &TrainingSession::checkpointWritten, this, [this](const QString& p) {
+        load_->setEnabled(true);
+        status_->setText(tr("Checkpoint written: %1").arg(p));
+    });
+    connect(session_, &TrainingSession::progressChanged, this, [this](double f, const QString& m, double eta) {
+        progress_->setValue(int(f * 1000));
+        eta_->setText(formatEta(eta));
+        if (!m.isEmpty()) status_->setText(m);
+    });
+    connect(session_, &TrainingSession::failed, this, [this](const QString& m) { status_->setText(tr("Failed: %1").arg(m)); });
+    onState(TrainingSession::State::Idle);
+}
+
+void TrainingMonitor::setDatasetFolder(const QString& folder) { dataDir_->setText(folder); }
+
+void TrainingMonitor::setPreset(const QString& preset) {
+    const int i = preset_->findData(preset);
+    if (i >= 0) preset_->setCurrentIndex(i);
+}
+
+void TrainingMonitor::startTraining() {
+    if (session_->isActive()) return;
+    if (dataDir_->text().isEmpty()) {
+        status_->setText(tr("Choose a dataset folder first."));
+        return;
+    }
+    QDir().mkpath(runDir_->text());
+    resetCharts();
+    session_->start(options());
+}
+
+parley::model::TrainOptions TrainingMonitor::options() const {
+    parley::model::TrainOptions o;
+    o.dataDir = dataDir_->text().toStdString();
+    o.runDir = runDir_->text().toStdString();
+    o.config = preset_->currentData().toString().toStdString();
+    o.epochs = epochs_->value();
+    o.noComposite = noComposite_->isChecked();
+    o.noRegional = noRegional_->isChecked();
+    return o;
+}
+
+void TrainingMonitor::resetCharts() {
+    for (QLineSeries* s : {total_, rec_, l1_, lipMax_, lipMean_, upper_, face_}) s->clear();
+    lossMin_ = 1e30;
+    lossMax_ = 0;
+    valMax_ = 0;
+    lossX_->setRange(0, 10);
+    lossY_->setRange(1e-3, 1);
+    valX_->setRange(0, 1);
+    valY_->setRange(0, 1);
+}
+
+void TrainingMonitor::addLoss(const QVector<parley::model::LossPoint>& points) {
+    for (const auto& p : points) {
+        const double x = double(p.step);
+        const std::pair<QLineSeries*, double> values[] = {{total_, p.total}, {rec_, p.reconstruction}, {l1_, p.l1}};
+        for (const auto& [s, v] : values) {
+            if (!(v > 0) || !std::isfinite(v)) continue;   // a log axis shows positive values only
+            s->append(x, v);
+            lossMin_ = std::min(lossMin_, v);
+            lossMax_ = std::max(lossMax_, v);
+        }
+    }
+    if (!points.isEmpty()) {
+        lossX_->setRange(0, std::max(10.0, double(points.back().step) * 1.05));
+        if (lossMax_ > 0) lossY_->setRange(std::pow(10.0, std::floor(std::log10(lossMin_))), std::pow(10.0, std::ceil(std::log10(lossMax_))));
+    }
+}
+
+void TrainingMonitor::addValidation(const parley::model::ValidationPoint& p) {
+    lipMax_->append(p.epoch, p.lipMax);
+    lipMean_->append(p.epoch, p.lipMean);
+    upper_->append(p.epoch, p.upperMean);
+    face_->append(p.epoch, p.faceMean);
+    valMax_ = std::max({valMax_, p.lipMax, p.lipMean, p.upperMean, p.faceMean});
+    valX_->setRange(0, std::max(1.0, p.epoch * 1.05));
+    valY_->setRange(0, valMax_ * 1.1);
+}
+
+void TrainingMonitor::onState(TrainingSession::State s) {
+    using S = TrainingSession::State;
+    const bool active = s == S::Running || s == S::Pausing || s == S::Cancelling;
+    start_->setEnabled(!active && s != S::Paused);
+    pause_->setEnabled(s == S::Running || s == S::Paused);
+    pause_->setText(s == S::Paused ? tr("Resume") : tr("Pause"));
+    cancel_->setEnabled(s == S::Running || s == S::Paused);
+    load_->setEnabled(!session_->latestCheckpoint().isEmpty());
+    for (QWidget* w : std::initializer_list<QWidget*>{dataDir_, runDir_, preset_, epochs_, noComposite_, noRegional_})
+        w->setEnabled(!active && s != S::Paused);
+    switch (s) {
+    case S::Idle: status_->setText(tr("Idle.")); break;
+    case S::Running: status_->setText(tr("Training…")); break;
+    case S::Pausing: status_->setText(tr("Pausing: finishing the batch and saving a checkpoint…")); break;
+    case S::Paused: status_->setText(tr("Paused. Resume continues from the last checkpoint.")); break;
+    case S::Cancelling: status_->setText(tr("Stopping: finishing the batch and saving a checkpoint…")); break;
+    case S::Finished: status_->setText(tr("Finished. Last checkpoint: %1").arg(session_->latestCheckpoint())); break;
+    case S::Failed: break;
+    }
+}
+
+void TrainingMonitor::closeEvent(QCloseEvent* e) {
+    if (session_->isActive()) {
+        const auto answer = QMessageBox::question(this, tr("Stop Training?"),
+                                                  tr("Training is running. Stop it? A checkpoint of the progress so far is saved."),
+                                                  QMessageBox::Yes | QMessageBox::No, QMessageBox::No);
+        if (answer != QMessageBox::Yes) {
+            e->ignore();
+            return;
+        }
+        session_->cancel();
+        status_->setText(tr("Stopping…"));
+        session_->wait();
+    }
+    e->accept();
+}
+
+}  // namespace parley::widgets

@@ -1,0 +1,62 @@
+#pragma once
+// The training monitor window: choose a dataset folder and preset, start, pause, resume or
+// cancel; live charts of the total, reconstruction and L1 losses and of the validation metrics;
+// progress with ETA; load the latest checkpoint into the viewport while training goes on.
+// Closing while training asks, then stops cleanly (core saves a checkpoint on cancel).
+#include <QWidget>
+
+#include "training/TrainingSession.h"
+
+class QChart;
+class QChartView;
+class QCheckBox;
+class QComboBox;
+class QLabel;
+class QLineEdit;
+class QLineSeries;
+class QProgressBar;
+class QPushButton;
+class QSpinBox;
+class QValueAxis;
+class QLogValueAxis;
+
+namespace parley::widgets {
+
+class TrainingMonitor : public QWidget {
+    Q_OBJECT
+public:
+    explicit TrainingMonitor(QWidget* parent = nullptr);
+    TrainingSession* session() const { return session_; }
+    void setDatasetFolder(const QString& folder);
+    void setPreset(const QString& preset);
+    void startTraining();
+    parley::model::TrainOptions options() const;
+
+signals:
+    void loadCheckpointRequested(const QString& path);
+
+protected:
+    void closeEvent(QCloseEvent* e) override;
+
+private:
+    void onState(TrainingSession::State s);
+    void addLoss(const QVector<parley::model::LossPoint>& points);
+    void addValidation(const parley::model::ValidationPoint& p);
+    void resetCharts();
+
+    TrainingSession* session_;
+    QLineEdit *dataDir_, *runDir_;
+    QComboBox* preset_;
+    QSpinBox* epochs_;
+    QCheckBox *noComposite_, *noRegional_;
+    QPushButton *start_, *pause_, *cancel_, *load_;
+    QProgressBar* progress_;
+    QLabel *eta_, *status_;
+    QLineSeries *total_, *rec_, *l1_;
+    QLineSeries *lipMax_, *lipMean_, *upper_, *face_;
+    QValueAxis *lossX_, *valX_, *valY_;
+    QLogValueAxis* lossY_;
+    double lossMin_ = 1e30, lossMax_ = 0, valMax_ = 0;
+};
+
+}  // namespace parley::widgets

@@ -1,0 +1,39 @@
+#pragma once
+// CPU-side geometry for drawing: polygons triangulated (fans), the unique polygon edges for the
+// wireframe (quads stay quads), area-weighted vertex normals recomputed per frame, bounds, and
+// the per-vertex motion magnitude of a sequence (std of position over time, paper Fig. 4).
+#include <cstdint>
+#include <glm/glm.hpp>
+#include <vector>
+
+#include "parley/base/Mesh.h"
+#include "parley/base/VertexSequence.h"
+
+namespace parley::widgets {
+
+struct RenderTopology {
+    std::size_t vertices = 0;
+    std::vector<std::uint32_t> triangles;  // 3 per triangle
+    std::vector<std::uint32_t> edges;      // 2 per unique polygon edge
+};
+
+RenderTopology buildRenderTopology(const parley::Mesh& mesh);
+
+// normals (3N) = normalised sum of the incident triangles' area-weighted normals.
+void computeVertexNormals(const float* positions, std::size_t vertexCount, const std::vector<std::uint32_t>& triangles,
+                          std::vector<float>& normals);
+
+struct Bounds {
+    glm::vec3 center{0.f};
+    float radius = 0.f;
+};
+Bounds boundsOf(const float* positions, std::size_t vertexCount);
+
+// sqrt(mean_t |x_t - mean(x)|^2) per vertex; empty for fewer than 2 frames.
+std::vector<float> motionMagnitude(const parley::VertexSequence& sequence);
+
+// Splits every polygon edge at its midpoint (each triangle into 4) — used to make dense test and
+// benchmark meshes of realistic structure from a real template.
+parley::Mesh subdivideMidpoint(const parley::Mesh& mesh);
+
+}  // namespace parley::widgets

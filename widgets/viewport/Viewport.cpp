@@ -1,0 +1,389 @@
+#include "viewport/Viewport.h"
+
+#include <QKeyEvent>
+#include <QMouseEvent>
+#include <QOpenGLFunctions_3_3_Core>
+#include <QOpenGLVersionFunctionsFactory>
+#include <QPainter>
+#include <QWheelEvent>
+#include <algorithm>
+#include <cmath>
+
+#include "viewport/Colormap.h"
+
+namespace parley::widgets {
+namespace {
+const QColor kBackgroundTop(58, 62, 70);
+const QColor kBackgroundBottom(24, 25, 29);
+constexpr float kBrushPixels = 18.f;
+}  // namespace
+
+Viewport::Viewport(QWidget* parent) : QOpenGLWidget(parent) {
+    setFocusPolicy(Qt::StrongFocus);
+    setMinimumSize(320, 240);
+    fpsClock_.start();
+    connect(this, &QOpenGLWidget::frameSwapped, this, [this] {
+        ++fpsFrames_;
+        const qint64 ms = fpsClock_.elapsed();
+        if (ms >= 1000) {
+            displayFps_ = fpsFrames_ * 1000.0 / double(ms);
+            fpsFrames_ = 0;
+            fpsClock_.restart();
+            emit displayFpsChanged(displayFps_);
+        }
+    });
+}
+
+Viewport::~Viewport() {
+    makeCurrent();
+    releaseGL();
+    doneCurrent();
+}
+
+void Viewport::releaseGL() {
+    primary_.reset();
+    secondary_.reset();
+}
+
+void Viewport::initializeGL() {
+    gl_ = QOpenGLVersionFunctionsFactory::get<QOpenGLFunctions_3_3_Core>(context());
+    if (!gl_) {
+        qWarning("Parley viewport: OpenGL 3.3 core profile is not available");
+        return;
+    }
+    primary_ = std::make_unique<MeshRenderer>(gl_);
+    secondary_ = std::make_unique<MeshRenderer>(gl_);
+    topologyDirty_ = positionsDirty_ = scalarsDirty_ = true;
+    connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, [this] {
+        makeCurrent();
+        releaseGL();
+        doneCurrent();
+    });
+}
+
+void Viewport::setMesh(std::shared_ptr<const parley::Mesh> mesh) {
+    mesh_ = std::move(mesh);
+    topologyDirty_ = positionsDirty_ = scalarsDirty_ = true;
+    painted_.assign(mesh_ ? mesh_->vertexCount() : 0, 0);
+    if (!framed_) frameAll();
+    update();
+}
+
+void Viewport::setAnimation(std::shared_ptr<const parley::VertexSequence> animation) {
+    animation_ = std::move(animation);
+    motion_.clear();
+    if (animation_ && mesh_ && animation_->vertices == mesh_->vertexCount()) motion_ = motionMagnitude(*animation_);
+    positionsDirty_ = scalarsDirty_ = true;
+    update();
+}
+
+void Viewport::setReference(std::shared_ptr<const parley::VertexSequence> reference, const QString& label) {
+    reference_ = std::move(reference);
+    referenceLabel_ = label;
+    positionsDirty_ = true;
+    update();
+}
+
+void Viewport::setVertexColors(std::vector<float> colors) {
+    colors_ = std::move(colors);
+    colorsDirty_ = true;
+    update();
+}
+
+void Viewport::setFrame(int frame) {
+    frame = std::max(0, frame);
+    if (frame == frame_) return;
+    frame_ = frame;
+    positionsDirty_ = true;
+    update();
+}
+
+void Viewport::setTime(double seconds) {
+    const double fps = animation_ ? animation_->fps : 30.0;
+    setFrame(int(std::floor(seconds * fps + 1e-6)));
+}
+
+void Viewport::setDisplayMode(DisplayMode mode) {
+    mode_ = mode;
+    scalarsDirty_ = true;
+    update();
+}
+
+void Viewport::setScalars(std::vector<float> scalars, const QString& label) {
+    scalars_ = std::move(scalars);
+    scalarLabel_ = label;
+    scalarsDirty_ = true;
+    update();
+}
+
+void Viewport::setWireframe(bool on) {
+    wireframe_ = on;
+    update();
+}
+
+void Viewport::setSideBySide(bool on) {
+    sideBySide_ = on;
+    update();
+}
+
+void Viewport::setPaintMode(bool on) {
+    paintMode_ = on;
+    scalarsDirty_ = true;
+    setCursor(on ? Qt::CrossCursor : Qt::ArrowCursor);
+    update();
+}
+
+QVector<int> Viewport::paintedVertices() const {
+    QVector<int> out;
+    for (std::size_t v = 0; v < painted_.size(); ++v)
+        if (painted_[v]) out.append(int(v));
+    return out;
+}
+
+void Viewport::setPaintedVertices(const QVector<int>& vertices) {
+    std::fill(painted_.begin(), painted_.end(), 0);
+    for (int v : vertices)
+        if (v >= 0 && std::size_t(v) < painted_.size()) painted_[v] = 1;
+    scalarsDirty_ = true;
+    emit paintedChanged(vertices.size());
+    update();
+}
+
+void Viewport::clearPaint() { setPaintedVertices({}); }
+
+void Viewport::frameAll() {
+    if (!mesh_ || mesh_->vertexCount() == 0) return;
+    const Bounds b = boundsOf(mesh_->positions.data(), mesh_->vertexCount());
+    camera_.frame(b.center, b.radius);
+    framed_ = true;
+    update();
+}
+
+void Viewport::setView(Camera::View view) {
+    camera_.setView(view);
+    update();
+}
+
+const float* Viewport::positionsFor(const parley::VertexSequence* seq, int frame) const {
+    if (seq && mesh_ && seq->vertices == mesh_->vertexCount() && seq->frames > 0)
+        return seq->frame(std::min<std::size_t>(std::size_t(frame), seq->frames - 1));
+    return mesh_ ? mesh_->positions.data() : nullptr;
+}
+
+float Viewport::scalarMax() const {
+    const std::vector<float>& s = mode_ == DisplayMode::MotionHeat ? motion_ : scalars_;
+    if (s.empty()) return 1.f;
+    // The 99th percentile, so a few outliers do not wash out the map.
+    std::vector<float> sorted(s);
+    const std::size_t k = std::min(sorted.size() - 1, std::size_t(sorted.size() * 0.99));
+    std::nth_element(sorted.begin(), sorted.begin() + long(k), sorted.end());
+    return std::max(sorted[k], 1e-12f);
+}
+
+void Viewport::paintGL() {
+    if (!gl_ || !primary_) return;
+    const qreal dpr = devicePixelRatioF();
+    const int w = int(width() * dpr), h = int(height() * dpr);
+    gl_->glViewport(0, 0, w, h);
+    gl_->glClearColor(0.1f, 0.1f, 0.12f, 1.f);
+    gl_->glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    primary_->drawBackground(kBackgroundTop, kBackgroundBottom);
+    if (!mesh_ || mesh_->vertexCount() == 0) {
+        drawOverlay(width(), false);
+        return;
+    }
+    if (topologyDirty_) {
+        const RenderTopology topo = buildRenderTopology(*mesh_);
+        primary_->setTopology(topo);
+        secondary_->setTopology(topo);
+        topologyDirty_ = false;
+        uploadedFrame_ = -1;
+        colorsDirty_ = true;
+    }
+    if (colorsDirty_) {
+        const bool fits = colors_.size() == mesh_->vertexCount() * 3;
+        primary_->setColors(fits ? colors_ : std::vector<float>{});
+        secondary_->setColors(fits ? colors_ : std::vector<float>{});
+        colorsDirty_ = false;
+    }
+    const bool split = sideBySide_ && reference_ && reference_->vertices == mesh_->vertexCount();
+    if (positionsDirty_ || uploadedFrame_ != frame_) {
+        primary_->setPositions(positionsFor(animation_.get(), frame_));
+        if (split) {
+            // The reference is shown at the same time, not the same frame index: rates may differ.
+            const double t = animation_ ? frame_ / animation_->fps : frame_ / 30.0;
+            secondary_->setPositions(positionsFor(reference_.get(), int(std::floor(t * reference_->fps))));
+        }
+        uploadedFrame_ = frame_;
+        positionsDirty_ = false;
+    }
+    RenderStyle style;
+    style.wireframe = wireframe_;
+    if (scalarsDirty_) {
+        if (paintMode_) {
+            std::vector<float> mask(painted_.begin(), painted_.end());
+            primary_->setScalars(mask);
+        } else if (mode_ == DisplayMode::MotionHeat) {
+            primary_->setScalars(motion_);
+            secondary_->setScalars(reference_ ? motionMagnitude(*reference_) : std::vector<float>{});
+        } else if (mode_ == DisplayMode::Scalars) {
+            primary_->setScalars(scalars_);
+        }
+        scalarsDirty_ = false;
+    }
+    if (paintMode_) {
+        style.shading = RenderStyle::Shading::Highlight;
+    } else if (mode_ != DisplayMode::Shaded) {
+        style.shading = RenderStyle::Shading::Heat;
+        style.scalarMax = scalarMax();
+    }
+
+    const int halfW = split ? w / 2 : w;
+    const glm::mat4 view = camera_.view();
+    const glm::mat4 proj = camera_.projection(float(halfW) / float(std::max(1, h)));
+    gl_->glViewport(0, 0, halfW, h);
+    primary_->draw(view, proj, style);
+    if (split) {
+        gl_->glViewport(halfW, 0, w - halfW, h);
+        RenderStyle refStyle = style;
+        if (refStyle.shading == RenderStyle::Shading::Highlight) refStyle.shading = RenderStyle::Shading::Lit;
+        secondary_->draw(view, proj, refStyle);
+    }
+    gl_->glViewport(0, 0, w, h);
+    drawOverlay(split ? width() / 2 : width(), split);
+    if (!drawnMesh_) drawnMesh_ = true;
+    emit frameDrawn();
+}
+
+void Viewport::drawOverlay(int halfWidth, bool split) {
+    if (!overlay_) return;
+    // Hand QPainter a neutral GL state: our depth test would hide its quads.
+    gl_->glDisable(GL_DEPTH_TEST);
+    gl_->glBindVertexArray(0);
+    gl_->glUseProgram(0);
+    QPainter p(this);
+    p.setRenderHint(QPainter::Antialiasing);
+    QFont f = font();
+    f.setPointSizeF(f.pointSizeF() * 0.95);
+    p.setFont(f);
+    auto label = [&](const QPoint& at, const QString& text) {
+        const QRect r = p.fontMetrics().boundingRect(text).adjusted(-7, -3, 7, 3);
+        QRect box(at, r.size());
+        p.setPen(Qt::NoPen);
+        p.setBrush(QColor(0, 0, 0, 110));
+        p.drawRoundedRect(box, 4, 4);
+        p.setPen(QColor(225, 228, 235));
+        p.drawText(box, Qt::AlignCenter, text);
+    };
+    if (!mesh_) {
+        p.setPen(QColor(160, 165, 175));
+        p.drawText(rect(), Qt::AlignCenter, tr("No mesh — open a project, a template mesh or a model"));
+        return;
+    }
+    QString mode = primaryLabel_.isEmpty() ? tr("Prediction") : primaryLabel_;
+    if (paintMode_) mode += tr(" · painting region (%1 vertices)").arg(std::count(painted_.begin(), painted_.end(), 1));
+    else if (mode_ == DisplayMode::MotionHeat) mode += tr(" · motion magnitude");
+    else if (mode_ == DisplayMode::Scalars && !scalarLabel_.isEmpty()) mode += QStringLiteral(" · ") + scalarLabel_;
+    label({10, 10}, mode);
+    if (split) {
+        label({halfWidth + 10, 10}, referenceLabel_.isEmpty() ? tr("Reference") : referenceLabel_);
+        p.setPen(QPen(QColor(0, 0, 0, 160), 2));
+        p.drawLine(halfWidth, 0, halfWidth, height());
+    }
+    const int frames = animation_ ? int(animation_->frames) : 1;
+    const QString info = tr("%1 vertices · frame %2 / %3").arg(mesh_->vertexCount()).arg(std::min(frame_ + 1, frames)).arg(frames);
+    label({10, height() - 32}, info);
+
+    if (mode_ != DisplayMode::Shaded && !paintMode_) {   // a legend for the heat map
+        const QRect bar(width() - 36, 44, 14, std::min(220, height() - 100));
+        QLinearGradient g(bar.bottomLeft(), bar.topLeft());
+        for (int i = 0; i <= 10; ++i) g.setColorAt(i / 10.0, heatColor(i / 10.f));
+        p.setPen(QColor(0, 0, 0, 160));
+        p.setBrush(g);
+        p.drawRect(bar);
+        p.setPen(QColor(210, 212, 220));
+        const float top = scalarMax();
+        const QString topText = mode_ == DisplayMode::MotionHeat ? QString::number(top * 1000.0, 'g', 3) + tr(" mm")
+                                                                 : QString::number(top, 'g', 3);
+        p.drawText(QRect(width() - 140, bar.top() - 22, 122, 18), Qt::AlignRight | Qt::AlignVCenter, topText);
+        p.drawText(QRect(width() - 140, bar.bottom() + 4, 122, 18), Qt::AlignRight | Qt::AlignVCenter, QStringLiteral("0"));
+    }
+}
+
+void Viewport::paintAt(const QPointF& pos, bool erase) {
+    if (!mesh_ || !primary_ || primary_->positions().empty()) return;
+    const bool split = sideBySide_ && reference_;
+    const float w = float(split ? width() / 2 : width()), h = float(height());
+    if (pos.x() > w) return;
+    const glm::mat4 mvp = camera_.projection(w / std::max(1.f, h)) * camera_.view();
+    const glm::vec3 eye = camera_.eye();
+    const std::vector<float>& p = primary_->positions();
+    const std::vector<float>& n = primary_->normals();
+    bool changed = false;
+    for (std::size_t v = 0; v < painted_.size() && v * 3 + 2 < p.size(); ++v) {
+        const glm::vec3 x(p[v * 3], p[v * 3 + 1], p[v * 3 + 2]);
+        const glm::vec3 normal(n[v * 3], n[v * 3 + 1], n[v * 3 + 2]);
+        if (glm::dot(normal, eye - x) <= 0.f) continue;   // back-facing: hidden from the brush
+        const glm::vec4 c = mvp * glm::vec4(x, 1.f);
+        if (c.w <= 0.f) continue;
+        const float sx = (c.x / c.w * 0.5f + 0.5f) * w, sy = (0.5f - c.y / c.w * 0.5f) * h;
+        const float dx = sx - float(pos.x()), dy = sy - float(pos.y());
+        if (dx * dx + dy * dy <= kBrushPixels * kBrushPixels && painted_[v] != char(!erase)) {
+            painted_[v] = char(!erase);
+            changed = true;
+        }
+    }
+    if (changed) {
+        scalarsDirty_ = true;
+        update();
+    }
+}
+
+void Viewport::mousePressEvent(QMouseEvent* e) {
+    lastMouse_ = e->pos();
+    dragButtons_ = e->buttons();
+    if (paintMode_ && e->button() == Qt::LeftButton) paintAt(e->position(), e->modifiers() & Qt::ControlModifier);
+}
+
+void Viewport::mouseMoveEvent(QMouseEvent* e) {
+    const QPoint d = e->pos() - lastMouse_;
+    lastMouse_ = e->pos();
+    const Qt::MouseButtons b = e->buttons();
+    if (paintMode_ && (b & Qt::LeftButton)) {
+        paintAt(e->position(), e->modifiers() & Qt::ControlModifier);
+        return;
+    }
+    if ((b & Qt::MiddleButton) || ((b & Qt::LeftButton) && (e->modifiers() & Qt::ShiftModifier)))
+        camera_.pan(float(d.x()), float(d.y()), float(height()));
+    else if ((b & Qt::LeftButton) || (paintMode_ && (b & Qt::RightButton)))
+        camera_.orbit(float(d.x()), float(d.y()));
+    else if (b & Qt::RightButton)
+        camera_.zoom(-float(d.y()) / 40.f);
+    else
+        return;
+    update();
+}
+
+void Viewport::mouseReleaseEvent(QMouseEvent* e) {
+    if (paintMode_ && e->button() == Qt::LeftButton)
+        emit paintedChanged(int(std::count(painted_.begin(), painted_.end(), 1)));
+}
+
+void Viewport::mouseDoubleClickEvent(QMouseEvent*) { frameAll(); }
+
+void Viewport::wheelEvent(QWheelEvent* e) {
+    camera_.zoom(float(e->angleDelta().y()) / 120.f);
+    update();
+}
+
+void Viewport::keyPressEvent(QKeyEvent* e) {
+    switch (e->key()) {
+    case Qt::Key_F: frameAll(); break;
+    case Qt::Key_1: setView(Camera::View::Front); break;
+    case Qt::Key_3: setView(Camera::View::Right); break;
+    case Qt::Key_7: setView(Camera::View::Top); break;
+    default: QOpenGLWidget::keyPressEvent(e); return;
+    }
+}
+
+}  // namespace parley::widgets
