@@ -7,6 +7,7 @@ cd "$(dirname "$0")/.."
 
 packaging/install-deps.sh
 export CCACHE_DIR="${CCACHE_DIR:-$HOME/.cache/ccache}"
+export CCACHE_SLOPPINESS="${CCACHE_SLOPPINESS:-pch_defines,time_macros,include_file_mtime,include_file_ctime}"
 cmake --preset release >/dev/null
 cmake --build --preset release -j "$(nproc)"
 

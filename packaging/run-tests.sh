@@ -8,6 +8,7 @@ cd "$(dirname "$0")/.."
 packaging/install-deps.sh
 export CCACHE_DIR="${CCACHE_DIR:-$HOME/.cache/ccache}"
 export CCACHE_MAXSIZE="${CCACHE_MAXSIZE:-5G}"
+export CCACHE_SLOPPINESS="${CCACHE_SLOPPINESS:-pch_defines,time_macros,include_file_mtime,include_file_ctime}"
 jobs=$(nproc)
 
 echo "== build: release (core, CLI, GUI, tests)"

@@ -44,10 +44,12 @@ CommandLine parseCommandLine(const QStringList& arguments) {
                                    QCoreApplication::translate("main", "Open the training monitor and start training on FOLDER."), QStringLiteral("FOLDER"));
     const QCommandLineOption preset(QStringLiteral("preset"), QCoreApplication::translate("main", "Training preset for --train (tiny, default, paper)."),
                                     QStringLiteral("NAME"), QStringLiteral("tiny"));
+    const QCommandLineOption epochs(QStringLiteral("epochs"), QCoreApplication::translate("main", "Epochs for --train (default: the preset's)."),
+                                    QStringLiteral("N"), QStringLiteral("-1"));
     const QCommandLineOption delay(QStringLiteral("screenshot-delay"),
                                    QCoreApplication::translate("main", "Wait this many more seconds before the screenshot."), QStringLiteral("SECONDS"),
                                    QStringLiteral("0"));
-    p.addOptions({screenshot, panel, time, dataset, mix, reference, view, noRecovery, timeout, benchMixer, train, preset, delay});
+    p.addOptions({screenshot, panel, time, dataset, mix, reference, view, noRecovery, timeout, benchMixer, train, preset, epochs, delay});
     p.process(arguments);
 
     CommandLine c;
@@ -66,6 +68,7 @@ CommandLine parseCommandLine(const QStringList& arguments) {
     c.benchMixer = p.value(benchMixer).toInt();
     c.train = p.value(train);
     c.trainPreset = p.value(preset);
+    c.trainEpochs = p.value(epochs).toInt();
     c.screenshotDelay = p.value(delay).toInt();
     if (c.benchMixer > 0) c.noRecovery = true;
     return c;

@@ -19,6 +19,7 @@ struct CommandLine {
     int benchMixer = 0;       // weight changes to time, then exit
     QString train;            // start a training run on this dataset folder in the monitor
     QString trainPreset = QStringLiteral("tiny");
+    int trainEpochs = -1;     // -1: the preset's
     int screenshotDelay = 0;  // extra seconds before capturing (e.g. to let training plot)
 };
 

@@ -120,11 +120,14 @@ MainWindow::MainWindow()
     });
     connect(engine_, &AnimationEngine::busyChanged, this, [this](bool b) {
         busy_->setVisible(b);
-        if (!b) busy_->setValue(0);
+        if (!b) {
+            busy_->setValue(0);
+            if (statusBar()->currentMessage() == lastProgress_) statusBar()->clearMessage();   // progress is done; errors stay
+        }
     });
     connect(engine_, &AnimationEngine::progressChanged, this, [this](double f, const QString& m) {
         busy_->setValue(int(f * 1000));
-        if (!m.isEmpty()) statusBar()->showMessage(m, 3000);
+        if (!m.isEmpty()) statusBar()->showMessage(lastProgress_ = m, 3000);
     });
     connect(engine_, &AnimationEngine::failed, this, &MainWindow::showError);
 

@@ -89,6 +89,7 @@ private:
     QAction *shadedAction_, *motionAction_;
     QLabel *fpsLabel_, *latencyLabel_, *frameLabel_;
     QProgressBar* busy_;
+    QString lastProgress_;
 };
 
 }  // namespace parley::gui

@@ -1,6 +1,9 @@
 // parley: the desktop application.
 #include <QApplication>
 #include <QFileInfo>
+#include <QOffscreenSurface>
+#include <QOpenGLContext>
+#include <QOpenGLFunctions>
 #include <QSurfaceFormat>
 #include <QTimer>
 
@@ -14,6 +17,29 @@
 #include "library/StyleLibraryModel.h"
 #include "timeline/AudioPlayer.h"
 #include "training/TrainingMonitor.h"
+#include "viewport/Viewport.h"
+
+namespace {
+// Multisampling quadruples the fragment work; on a software rasteriser (Mesa llvmpipe) that costs
+// the frame rate (measured: 5k vertices 69 fps without, 22 fps with 4x MSAA), so it is dropped
+// there. PARLEY_MSAA=N overrides.
+void chooseMultisampling() {
+    if (qEnvironmentVariableIsSet("PARLEY_MSAA")) {
+        parley::widgets::Viewport::setPreferredSamples(qEnvironmentVariableIntValue("PARLEY_MSAA"));
+    } else {
+        QOpenGLContext probe;
+        QOffscreenSurface surface;
+        surface.create();
+        if (probe.create() && probe.makeCurrent(&surface)) {
+            const QString renderer = QString::fromLatin1(reinterpret_cast<const char*>(probe.functions()->glGetString(GL_RENDERER)));
+            if (renderer.contains(QLatin1String("llvmpipe")) || renderer.contains(QLatin1String("softpipe")) ||
+                renderer.contains(QLatin1String("swrast")))
+                parley::widgets::Viewport::setPreferredSamples(0);
+            probe.doneCurrent();
+        }
+    }
+}
+}  // namespace
 
 int main(int argc, char** argv) {
     // Core profile 3.3 for every GL context, set before the application creates any.
@@ -30,6 +56,7 @@ int main(int argc, char** argv) {
     QApplication::setOrganizationName(QStringLiteral("Parley"));
     QApplication::setApplicationVersion(QStringLiteral(PARLEY_VERSION));
     parley::widgets::applyDarkTheme(app);
+    chooseMultisampling();
     QApplication::setWindowIcon(parley::widgets::appIcon());
 
     const parley::gui::CommandLine cmd = parley::gui::parseCommandLine(app.arguments());
@@ -69,6 +96,7 @@ int main(int argc, char** argv) {
         parley::widgets::TrainingMonitor* monitor = window.trainingMonitor();
         monitor->setDatasetFolder(QFileInfo(cmd.train).absoluteFilePath());
         monitor->setPreset(cmd.trainPreset);
+        monitor->setEpochs(cmd.trainEpochs);
         monitor->show();
         monitor->startTraining();
     }

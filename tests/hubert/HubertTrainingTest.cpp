@@ -41,6 +41,10 @@ TEST(HubertTraining, Float32GradientsMatchAFloat64Run) {
         for (const auto& item : p32) {
             if (item.key().find("k_proj.bias") != std::string::npos) continue;  // its gradient is exactly 0
             const auto reference = p64[item.key()].grad();
+            if (!item.value().grad().defined()) {  // e.g. a pre-norm model's unused final layer norm
+                EXPECT_FALSE(reference.defined()) << item.key();
+                continue;
+            }
             const double scale = reference.abs().max().item<double>();
             const double err = (item.value().grad().to(torch::kFloat64) - reference).abs().max().item<double>();
             EXPECT_LT(err, 1e-3 * scale + 1e-9) << name << " " << item.key();

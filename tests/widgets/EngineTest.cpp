@@ -58,7 +58,10 @@ TEST(AnimationEngine, WithoutModelShowsTemplateAndLoadsAudio) {
 }
 
 TEST(AnimationEngine, ReDecodesWhenGainsChange) {
-    const QString checkpoint = QStringLiteral(PARLEY_RESOURCE_DIR) + QStringLiteral("/models/default.parleymodel");
+    // The bundled model, or any checkpoint named by PARLEY_TEST_CHECKPOINT.
+    const QString checkpoint = qEnvironmentVariableIsEmpty("PARLEY_TEST_CHECKPOINT")
+                                   ? QStringLiteral(PARLEY_RESOURCE_DIR) + QStringLiteral("/models/default.parleymodel")
+                                   : qEnvironmentVariable("PARLEY_TEST_CHECKPOINT");
     if (!QFileInfo::exists(checkpoint)) GTEST_SKIP() << "no bundled model at " << checkpoint.toStdString();
     QTemporaryDir dir;
     AnimationEngine engine;

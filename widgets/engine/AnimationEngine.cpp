@@ -3,6 +3,8 @@
 #include <QCoreApplication>
 #include <QFileInfo>
 #include <QMetaObject>
+#include <algorithm>
+#include <cmath>
 #include <map>
 
 #include "engine/RegionalGains.h"
@@ -165,6 +167,19 @@ void AnimationEngine::run() {
                     w.templ = std::make_shared<parley::Mesh>(fallback_());
                 // A checkpoint may carry the template's positions only; borrow the faces of the
                 // fallback (procedural) head when it has the same vertex count, else draw nothing.
+                // Faces that cannot be drawn (offsets not increasing, every index 0) count as none.
+                if (w.templ && w.templ->faceCount() > 0) {
+                    const auto& fs = w.templ->faceStart;
+                    bool valid = fs.front() == 0 && fs.back() == w.templ->faceVertices.size();
+                    for (std::size_t f = 1; valid && f < fs.size(); ++f) valid = fs[f] >= fs[f - 1] + 3;
+                    valid = valid && std::any_of(w.templ->faceVertices.begin(), w.templ->faceVertices.end(), [](std::uint32_t v) { return v != 0; });
+                    if (!valid) {
+                        post([this, path = in.checkpoint] { emit failed(tr("%1: the template's faces are unusable; drawing the procedural head's faces").arg(path)); });
+                        w.templ->faceStart.clear();
+                        w.templ->faceVertices.clear();
+                        w.templ->faceUvs.clear();
+                    }
+                }
                 if (w.templ && w.templ->faceCount() == 0 && fallback_) {
                     const parley::Mesh faces = fallback_();
                     if (faces.vertexCount() == w.templ->vertexCount()) {
@@ -248,7 +263,13 @@ void AnimationEngine::run() {
                 std::vector<float> gains;
                 if (!in.regions.isEmpty() && w.magnitudes)
                     gains = elementGainsFor(in.regions, *w.magnitudes, w.animator->info().channels, n);
-                result = std::make_shared<parley::VertexSequence>(w.animator->decode(*w.features, style, *w.templ, gains));
+                auto decoded = std::make_shared<parley::VertexSequence>(w.animator->decode(*w.features, style, *w.templ, gains));
+                // A broken checkpoint shows as non-finite vertices: say so rather than draw nothing.
+                const auto bad = std::count_if(decoded->data.begin(), decoded->data.end(), [](float v) { return !std::isfinite(v); });
+                if (bad > 0)
+                    throw parley::Error(in.checkpoint.toStdString(), "the model produced " + std::to_string(bad) +
+                                                                        " non-finite vertex coordinates");
+                result = decoded;
             } catch (const std::exception& e) {
                 const QString msg = QString::fromUtf8(e.what());
                 post([this, msg] { emit failed(msg); });

@@ -34,7 +34,7 @@ QListView* makeGrid(ElementGridModel* model) {
     v->setModel(model);
     v->setViewMode(QListView::IconMode);
     v->setIconSize({kThumb, kThumb});
-    v->setGridSize({kThumb + 14, kThumb + 22});
+    v->setGridSize({kThumb + 26, kThumb + 22});
     v->setResizeMode(QListView::Adjust);
     v->setMovement(QListView::Static);
     v->setUniformItemSizes(true);

@@ -17,6 +17,7 @@ class QLabel;
 class QLineEdit;
 class QListView;
 class QPushButton;
+class QSplitter;
 class QTableWidget;
 class QTimer;
 
@@ -71,7 +72,7 @@ private:
     QComboBox* presets_;
     QMap<QString, QVector<int>> presetRegions_;
     QTimer* baker_;
-    class QSplitter* split_;
+    QSplitter* split_;
     std::unique_ptr<OffscreenRenderer> offscreen_;
     bool offscreenTried_ = false;
     int bakeCursorA_ = 0, bakeCursorB_ = 0;

@@ -200,6 +200,8 @@ void TrainingMonitor::setPreset(const QString& preset) {
     if (i >= 0) preset_->setCurrentIndex(i);
 }
 
+void TrainingMonitor::setEpochs(int epochs) { epochs_->setValue(epochs); }
+
 void TrainingMonitor::startTraining() {
     if (session_->isActive()) return;
     if (dataDir_->text().isEmpty()) {

@@ -29,6 +29,7 @@ public:
     TrainingSession* session() const { return session_; }
     void setDatasetFolder(const QString& folder);
     void setPreset(const QString& preset);
+    void setEpochs(int epochs);   // -1: the preset's
     void startTraining();
     parley::model::TrainOptions options() const;
 

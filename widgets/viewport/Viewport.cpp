@@ -16,9 +16,17 @@ namespace {
 const QColor kBackgroundTop(58, 62, 70);
 const QColor kBackgroundBottom(24, 25, 29);
 constexpr float kBrushPixels = 18.f;
+int gPreferredSamples = -1;
 }  // namespace
 
+void Viewport::setPreferredSamples(int samples) { gPreferredSamples = samples; }
+
 Viewport::Viewport(QWidget* parent) : QOpenGLWidget(parent) {
+    if (gPreferredSamples >= 0) {
+        QSurfaceFormat f = format();
+        f.setSamples(gPreferredSamples);
+        setFormat(f);
+    }
     setFocusPolicy(Qt::StrongFocus);
     setMinimumSize(320, 240);
     fpsClock_.start();
@@ -233,7 +241,7 @@ void Viewport::paintGL() {
     }
     if (paintMode_) {
         style.shading = RenderStyle::Shading::Highlight;
-    } else if (mode_ != DisplayMode::Shaded) {
+    } else if ((mode_ == DisplayMode::MotionHeat && !motion_.empty()) || (mode_ == DisplayMode::Scalars && !scalars_.empty())) {
         style.shading = RenderStyle::Shading::Heat;
         style.scalarMax = scalarMax();
     }
@@ -294,7 +302,8 @@ void Viewport::drawOverlay(int halfWidth, bool split) {
     const QString info = tr("%1 vertices · frame %2 / %3").arg(mesh_->vertexCount()).arg(std::min(frame_ + 1, frames)).arg(frames);
     label({10, height() - 32}, info);
 
-    if (mode_ != DisplayMode::Shaded && !paintMode_) {   // a legend for the heat map
+    const bool heat = (mode_ == DisplayMode::MotionHeat && !motion_.empty()) || (mode_ == DisplayMode::Scalars && !scalars_.empty());
+    if (heat && !paintMode_) {   // a legend for the heat map
         const QRect bar(width() - 36, 44, 14, std::min(220, height() - 100));
         QLinearGradient g(bar.bottomLeft(), bar.topLeft());
         for (int i = 0; i <= 10; ++i) g.setColorAt(i / 10.0, heatColor(i / 10.f));

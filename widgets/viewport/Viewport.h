@@ -25,6 +25,8 @@ public:
 
     explicit Viewport(QWidget* parent = nullptr);
     ~Viewport() override;
+    // Multisampling for viewports created from now on (-1: the default surface format's).
+    static void setPreferredSamples(int samples);
 
     void setMesh(std::shared_ptr<const parley::Mesh> mesh);              // topology + rest pose
     void setAnimation(std::shared_ptr<const parley::VertexSequence> animation);

@@ -8,6 +8,7 @@
 
 
 #include "CommandRegistry.h"
+#include "ResourcePaths.h"
 #include "parley/base/Audio.h"
 #include "parley/base/Error.h"
 #include "parley/base/MeshIO.h"
@@ -18,26 +19,6 @@
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string executableDir() {
-    std::error_code ec;
-    auto p = fs::read_symlink("/proc/self/exe", ec);
-    return ec ? std::string() : p.parent_path().string();
-}
-
-std::string defaultModel() {
-    std::vector<std::string> dirs;
-    if (const char* env = std::getenv("PARLEY_RESOURCE_DIR")) dirs.push_back(env);
-    dirs.push_back(PARLEY_RESOURCE_DIR);
-    dirs.push_back(PARLEY_INSTALLED_RESOURCE_DIR);
-    const std::string exe = executableDir();
-    if (!exe.empty()) {
-        dirs.push_back((fs::path(exe) / "resources").string());
-        dirs.push_back((fs::path(exe) / ".." / "share" / "parley").string());
-        dirs.push_back((fs::path(exe) / ".." / "resources").string());
-    }
-    return parley::model::findDefaultModel(dirs);
-}
 
 // CLIP or CLIP:WEIGHT (the weight is the part after the last ':' if it is a number).
 std::pair<std::string, float> parseStyle(const std::string& spec) {
@@ -89,7 +70,7 @@ int runAnimate(parley::cli::Arguments& args) {
     args.finish();
 
     parley::model::setComputeThreads(threads);
-    const std::string checkpoint = modelPath.empty() ? defaultModel() : modelPath;
+    const std::string checkpoint = modelPath.empty() ? parley::cli::defaultModelPath() : modelPath;
     parley::model::Animator animator(checkpoint);
     const parley::Mesh templ = templatePath.empty() ? animator.defaultTemplate() : parley::readMesh(templatePath);
     animator.checkTopology(templ);

@@ -47,7 +47,7 @@ const parley::cli::RegisterCommand reg{{
     "usage: parley-cli bench [--preset default|paper ...] [--seconds S] [options]\n"
     "\n"
     "Times a randomly initialised network of each preset (default: both default and paper) on a\n"
-    "synthetic clip of S seconds (default 10): compute seconds per second of 30 fps animation for the\n"
+    "synthetic clip of S seconds (default 10), best of repeated runs after a warm-up: compute seconds per second of 30 fps animation for the\n"
     "decoder alone (modulation, residual decoder and the W^T output layer, from audio features) and end\n"
     "to end (16 kHz audio to vertices with the mel encoder), and training steps per second at the\n"
     "preset's batch size. Ratios are against the paper's 0.007 s per second on an RTX 3090\n"

@@ -15,6 +15,15 @@ std::atomic<bool> g_cancel{false};
 extern "C" void onInterrupt(int) { g_cancel.store(true); }
 
 int runTrain(parley::cli::Arguments& args) {
+    // Shipping an existing checkpoint (e.g. the snapshot with the best validation) needs no data.
+    if (const auto from = args.option("from")) {
+        const std::string to = args.required("ship");
+        const std::string templ = args.option("template", "");
+        args.finish();
+        parley::model::exportCheckpoint(*from, to, true, templ);
+        std::cout << "shipped (fp16, inference only): " << to << "\n";
+        return 0;
+    }
     parley::model::TrainOptions o;
     o.dataDir = args.required("data");
     o.runDir = args.required("out");
@@ -64,6 +73,8 @@ const parley::cli::RegisterCommand reg{{
     "train",
     "train the face-animation network on a dataset",
     "usage: parley-cli train --data DIR --out RUN [options]\n"
+    "       parley-cli train --from CKPT --ship FILE [--template MESH]\n"
+    "                 (only write CKPT's fp16 shipping copy; --template replaces its default face)\n"
     "\n"
     "Trains the network of Wu et al. (2023) on a dataset folder in the FaceFormer layout (VOCASET,\n"
     "BIWI, Parley's synthetic corpus) or Parley's own layout. RUN receives checkpoint.parleymodel\n"

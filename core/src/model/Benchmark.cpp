@@ -14,19 +14,22 @@ namespace parley::model {
 
 namespace {
 
-// Mean wall time of fn over enough repetitions to fill ~1 s (at least 3), after one warm-up.
+// Best wall time of fn over repetitions filling ~1 s (at least 5), after ~0.5 s of warm-up
+// (oneDNN kernel selection and the allocator's first large blocks would otherwise count).
 template <typename Fn>
 double timeIt(Fn&& fn) {
-    fn();
-    int reps = 0;
-    const auto t0 = std::chrono::steady_clock::now();
-    double elapsed = 0;
-    while (reps < 3 || elapsed < 1.0) {
+    using clock = std::chrono::steady_clock;
+    auto seconds = [](clock::time_point a, clock::time_point b) { return std::chrono::duration<double>(b - a).count(); };
+    const auto w0 = clock::now();
+    for (int i = 0; i < 3 || seconds(w0, clock::now()) < 0.5; ++i) fn();
+    double best = 1e30;
+    const auto t0 = clock::now();
+    for (int reps = 0; reps < 5 || seconds(t0, clock::now()) < 1.0; ++reps) {
+        const auto a = clock::now();
         fn();
-        ++reps;
-        elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        best = std::min(best, seconds(a, clock::now()));
     }
-    return elapsed / reps;
+    return best;
 }
 
 }  // namespace

@@ -119,8 +119,15 @@ CheckpointReader::CheckpointReader(const std::string& path) : path_(path) {
         meta_.epoch = v.toInt();
         archive_.read("step", v);
         meta_.step = v.toInt();
-        torch::Tensor t;
-        archive_.read("norm_mean", t);
+        // Each tensor is read into a fresh handle: InputArchive::read into a defined tensor
+        // calls set_(), which keeps the old dtype and reinterprets the bytes (int64 faces
+        // read after float positions came back as zeros).
+        auto readTensor = [this](const char* key) {
+            torch::Tensor fresh;
+            archive_.read(key, fresh);
+            return fresh;
+        };
+        torch::Tensor t = readTensor("norm_mean");
         auto mean = toFloats(t);
         if (mean.size() != 3) throw Error(path, "bad normalisation statistics");
         for (int a = 0; a < 3; ++a) meta_.normalisation.mean[a] = mean[a];
@@ -136,15 +143,15 @@ CheckpointReader::CheckpointReader(const std::string& path) : path_(path) {
         meta_.dataset = v.toStringRef();
         archive_.read("fp16", v);
         meta_.fp16 = v.toBool();
-        archive_.read("template_positions", t);
+        t = readTensor("template_positions");
         meta_.templ.positions = toFloats(t);
-        archive_.read("template_face_start", t);
+        t = readTensor("template_face_start");
         meta_.templ.faceStart = toUints(t);
-        archive_.read("template_faces", t);
+        t = readTensor("template_faces");
         meta_.templ.faceVertices = toUints(t);
-        archive_.read("neutral_sigma", t);
+        t = readTensor("neutral_sigma");
         meta_.neutralSigma = toFloats(t);
-        archive_.read("neutral_mu", t);
+        t = readTensor("neutral_mu");
         meta_.neutralMu = toFloats(t);
     } catch (const Error&) {
         throw;

@@ -87,12 +87,17 @@ EvalReport evaluate(const EvalOptions& o, const Progress& progress) {
         }
         progress.report(double(i + 1) / clips.size(), "evaluating " + clip.subject + " " + clip.sentence);
     }
-    for (std::size_t m = 0; m < animators.size(); ++m)
-        report.rows.push_back({std::filesystem::path(o.models[m]).filename().string(), acc[m].result()});
+    // Rows are named by file name, or by the path as given when two file names coincide.
+    std::vector<std::string> names;
+    for (const auto& m : o.models) names.push_back(std::filesystem::path(m).filename().string());
+    for (std::size_t a = 0; a < names.size(); ++a)
+        for (std::size_t b = 0; b < names.size(); ++b)
+            if (a != b && std::filesystem::path(o.models[a]).filename() == std::filesystem::path(o.models[b]).filename())
+                names[a] = o.models[a];
+    for (std::size_t m = 0; m < animators.size(); ++m) report.rows.push_back({names[m], acc[m].result()});
     if (o.baselines) {
         report.rows.push_back({"static template", acc[animators.size()].result()});
-        report.rows.push_back({"no audio (" + std::filesystem::path(o.models[0]).filename().string() + ")",
-                               acc[animators.size() + 1].result()});
+        report.rows.push_back({"no audio (" + names[0] + ")", acc[animators.size() + 1].result()});
     }
     if (fallbacks > 0)
         report.notes += (report.notes.empty() ? "" : "; ") + std::to_string(fallbacks) +

@@ -3,6 +3,9 @@
 #include "parley/model/Trainer.h"
 
 #include <chrono>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -21,6 +24,7 @@
 #include "parley/base/AtomicFile.h"
 #include "parley/base/Dataset.h"
 #include "parley/base/Error.h"
+#include "parley/base/MeshIO.h"
 #include "parley/base/Metrics.h"
 
 namespace parley::model {
@@ -28,6 +32,13 @@ namespace parley::model {
 namespace fs = std::filesystem;
 
 int setComputeThreads(int threads) {
+#ifdef __GLIBC__
+    // Activations of tens of MB are allocated and freed every pass; glibc would serve each from a
+    // fresh mmap (page faults on every touch) until its adaptive threshold catches up, which made
+    // the first seconds of any run several times slower. Keep such blocks on the heap.
+    mallopt(M_MMAP_THRESHOLD, 512 << 20);
+    mallopt(M_TRIM_THRESHOLD, 1024 << 20);
+#endif
     int n = threads > 0 ? threads : int(std::thread::hardware_concurrency());
     if (n <= 0) n = 1;
     torch::set_num_threads(n);
@@ -36,9 +47,17 @@ int setComputeThreads(int threads) {
 
 std::string runCheckpointPath(const std::string& runDir) { return (fs::path(runDir) / "checkpoint.parleymodel").string(); }
 
-void exportCheckpoint(const std::string& from, const std::string& to, bool fp16) {
+void exportCheckpoint(const std::string& from, const std::string& to, bool fp16, const std::string& templatePath) {
     CheckpointMeta meta;
     FaceModel model = loadModel(from, &meta);
+    if (!templatePath.empty()) {
+        Mesh templ = readMesh(templatePath);
+        if (int64_t(templ.vertexCount()) != meta.vertexCount)
+            throw Error(templatePath, "has " + std::to_string(templ.vertexCount()) + " vertices, the checkpoint " +
+                                          std::to_string(meta.vertexCount));
+        meta.topology = topologyFingerprint(templ);
+        meta.templ = std::move(templ);
+    }
     saveCheckpoint(to, {&meta, model.get(), nullptr, nullptr, fp16});
 }
 

@@ -54,8 +54,9 @@ std::string train(const TrainOptions& options, const TrainEvents& events, const 
 std::string runCheckpointPath(const std::string& runDir);
 
 // Writes an inference-only copy of a checkpoint (no optimizer/RNG state), fp16 if asked: the
-// form Parley ships its default model in. Atomic.
-void exportCheckpoint(const std::string& from, const std::string& to, bool fp16);
+// form Parley ships its default model in. Atomic. A non-empty `templatePath` replaces the stored
+// default template (same vertex count required) and its topology fingerprint.
+void exportCheckpoint(const std::string& from, const std::string& to, bool fp16, const std::string& templatePath = {});
 
 // Sets libtorch's intra-op thread count (0 = std::thread::hardware_concurrency()); returns it.
 int setComputeThreads(int threads);
