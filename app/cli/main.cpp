@@ -1,5 +1,6 @@
 // parley-cli: the command-line face of Parley's core. Every verb prints its own --help;
 // errors go to stderr naming the file and the problem, with exit status 1 (2 for usage errors).
+#include <algorithm>
 #include <iostream>
 
 #include "CommandRegistry.h"
@@ -10,9 +11,11 @@ namespace {
 void printOverview() {
     std::cout << "parley-cli - speech-driven 3D face animation (Parley " PARLEY_VERSION ")\n\n"
                  "usage: parley-cli VERB [OPTIONS]\n\nverbs:\n";
-    for (const auto* c : parley::cli::CommandRegistry::instance().sorted())
-        std::cout << "  " << c->name << std::string(c->name.size() < 10 ? 10 - c->name.size() : 1, ' ') << c->summary
-                  << "\n";
+    const auto commands = parley::cli::CommandRegistry::instance().sorted();
+    std::size_t width = 0;
+    for (const auto* c : commands) width = std::max(width, c->name.size());
+    for (const auto* c : commands)
+        std::cout << "  " << c->name << std::string(width + 2 - c->name.size(), ' ') << c->summary << "\n";
     std::cout << "\nRun 'parley-cli VERB --help' for the options of one verb.\n";
 }
 

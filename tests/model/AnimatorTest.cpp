@@ -98,6 +98,37 @@ TEST(Animator, ExportRoundTripGivesIdenticalOutputs) {
     EXPECT_LT(std::filesystem::file_size(half), std::filesystem::file_size(m.checkpoint));
 }
 
+TEST(Animator, CheckpointsKeepTheTemplateFacesThroughExport) {
+    // Integer tensors (faces) are read after float ones (positions); a checkpoint reader that
+    // reused one tensor handle read them back as zeros.
+    const auto& m = trainedModel();
+    const Mesh grid = test::gridMesh();
+    const std::string copy = test::tempDir("faces") + "/copy.parleymodel";
+    model::exportCheckpoint(m.checkpoint, copy, true);
+    model::Animator a(m.checkpoint), b(copy);
+    for (const model::Animator* x : {&a, &b}) {
+        EXPECT_EQ(x->defaultTemplate().faceStart, grid.faceStart);
+        EXPECT_EQ(x->defaultTemplate().faceVertices, grid.faceVertices);
+    }
+    // --template replaces the stored face; another vertex count is refused, naming the file.
+    Mesh shifted = test::gridMesh(8, 0.05f);
+    const std::string meshPath = test::tempDir("faces") + "/shifted.obj";
+    writeMesh(meshPath, shifted);
+    const std::string replaced = test::tempDir("faces") + "/replaced.parleymodel";
+    model::exportCheckpoint(m.checkpoint, replaced, false, meshPath);
+    model::Animator c(replaced);
+    ASSERT_EQ(c.defaultTemplate().positions.size(), shifted.positions.size());
+    EXPECT_NEAR(c.defaultTemplate().positions[2], shifted.positions[2], 1e-6);
+    const std::string small = test::tempDir("faces") + "/small.obj";
+    writeMesh(small, test::gridMesh(4));
+    try {
+        model::exportCheckpoint(m.checkpoint, test::tempDir("faces") + "/bad.parleymodel", false, small);
+        FAIL() << "a template with another vertex count was accepted";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("small.obj"), std::string::npos) << e.what();
+    }
+}
+
 TEST(Animator, MixingWithWeightsOneZeroEqualsTheFirstStyle) {
     const auto& m = trainedModel();
     model::Animator a(m.checkpoint);
