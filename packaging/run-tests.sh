@@ -21,12 +21,14 @@ echo "== build: core (no Qt)"
 cmake --preset core >/dev/null
 cmake --build --preset core -j "$jobs"
 
-echo "== tests: core build (no Qt), CLI suite"
-ctest --preset core -L 'base|cli'
+# Every test runs once: the core suites in the build without Qt (which proves they need none),
+# the widget and GL suites in the full build.
+echo "== tests: core build (no Qt): base, render/synth, model, hubert, cli"
+ctest --preset core
 
-echo "== tests: release build, all suites"
+echo "== tests: release build: widgets, GL"
 if command -v xvfb-run >/dev/null; then
-  xvfb-run -a -s "-screen 0 1280x1024x24" ctest --preset release
+  xvfb-run -a -s "-screen 0 1280x1024x24" ctest --preset release -L 'widgets|gl'
 else
-  ctest --preset release -LE gl
+  ctest --preset release -L widgets
 fi

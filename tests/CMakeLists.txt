@@ -39,7 +39,7 @@ parley_test_suite(parley_tests_cli cli cli parley_base)
 if(TARGET parley_tests_cli)
   add_dependencies(parley_tests_cli parley-cli)
 endif()
-# GUI suites: widget tests run offscreen (label unit); GL tests need a display with OpenGL 3.3
+# GUI suites: widget tests run offscreen (label widgets); GL tests need a display with OpenGL 3.3
 # core — run them under `xvfb-run -a ctest -L gl`; without one they skip and say so.
 if(PARLEY_WITH_GUI AND TARGET parley_widgets)
   find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets Test)
@@ -59,6 +59,6 @@ if(PARLEY_WITH_GUI AND TARGET parley_widgets)
     parley_warnings(${name})
     gtest_discover_tests(${name} PROPERTIES LABELS ${label} ENVIRONMENT "${environment}" DISCOVERY_TIMEOUT 60)
   endfunction()
-  parley_gui_test_suite(parley_tests_widgets widgets unit "QT_QPA_PLATFORM=offscreen")
+  parley_gui_test_suite(parley_tests_widgets widgets widgets "QT_QPA_PLATFORM=offscreen")
   parley_gui_test_suite(parley_tests_gl gl gl "QT_QPA_PLATFORM=xcb" parley_synth)
 endif()

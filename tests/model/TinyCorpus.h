@@ -4,6 +4,7 @@
 // speaker-specific rhythm (a style that the audio cannot explain).
 #include <cmath>
 #include <filesystem>
+#include <unistd.h>
 #include <random>
 #include <string>
 
@@ -110,7 +111,8 @@ inline std::string writeTinyCorpus(const std::string& root, int speakers = 3, in
 }
 
 inline std::string tempDir(const std::string& name) {
-    auto p = std::filesystem::path(PARLEY_BINARY_DIR) / "test-tmp" / "model" / name;
+    // Per process: ctest runs each test as its own process, two at a time.
+    auto p = std::filesystem::path(PARLEY_BINARY_DIR) / "test-tmp" / ("model-" + std::to_string(::getpid())) / name;
     std::filesystem::create_directories(p);
     return p.string();
 }

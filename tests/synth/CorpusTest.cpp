@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <unistd.h>
 #include <fstream>
 #include <iterator>
 #include <sstream>
@@ -24,7 +25,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path tempRoot() { return fs::path(PARLEY_BINARY_DIR) / "test-tmp" / "synth-corpus"; }
+// Per process: ctest runs each test as its own process, two at a time.
+fs::path tempRoot() { return fs::path(PARLEY_BINARY_DIR) / "test-tmp" / ("synth-corpus-" + std::to_string(::getpid())); }
 
 CorpusOptions smallCorpus(const fs::path& dir, std::uint64_t seed) {
     CorpusOptions o;
