@@ -2,6 +2,7 @@
 // Runs the real parley-cli binary with arguments and captures its exit status and output.
 #include <sys/wait.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <string>
 #include <vector>
@@ -35,6 +36,26 @@ inline CliResult runCli(const ScratchDir& scratch, const std::vector<std::string
     std::filesystem::remove(out);
     std::filesystem::remove(err);
     return r;
+}
+
+struct CliOutput {
+    int status = -1;
+    std::string output;  // stdout and stderr together, in the order written
+};
+
+// Runs `[environment] parley-cli arguments` through the shell; `arguments` is shell text (quote
+// paths with shellQuote).
+inline CliOutput runCliCombined(const std::string& arguments, const std::string& environment = {}) {
+    const std::string command = environment + " " + shellQuote(PARLEY_CLI_PATH) + " " + arguments + " 2>&1";
+    CliOutput run;
+    FILE* pipe = popen(command.c_str(), "r");
+    if (!pipe) return run;
+    char buffer[4096];
+    std::size_t n;
+    while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) run.output.append(buffer, n);
+    const int raw = pclose(pipe);
+    run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    return run;
 }
 
 }  // namespace parley::test

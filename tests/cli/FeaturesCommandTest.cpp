@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "CliRunner.h"
 #include "ScratchDir.h"
 #include "parley/base/Audio.h"
 #include "parley/base/Npy.h"
@@ -17,22 +18,10 @@ using ::testing::HasSubstr;
 
 namespace {
 
-struct Run {
-    int status = -1;
-    std::string output;
-};
+using Run = parley::test::CliOutput;
 
 Run features(const std::string& arguments, const std::string& environment = {}) {
-    const std::string command = environment + " '" + std::string(PARLEY_CLI_PATH) + "' features " + arguments + " 2>&1";
-    Run run;
-    FILE* pipe = popen(command.c_str(), "r");
-    if (!pipe) return run;
-    char buffer[4096];
-    std::size_t n;
-    while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) run.output.append(buffer, n);
-    const int raw = pclose(pipe);
-    run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    return run;
+    return parley::test::runCliCombined("features " + arguments, environment);
 }
 
 std::string data(const std::string& name) { return std::string(PARLEY_TEST_DATA_DIR) + "/hubert/" + name; }

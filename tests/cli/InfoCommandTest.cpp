@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "CliRunner.h"
 #include "ScratchDir.h"
 #include "parley/base/Audio.h"
 #include "parley/base/MeshIO.h"
@@ -21,23 +22,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct CliResult {
-    int status = -1;
-    std::string output;  // stdout and stderr together
-};
+using CliResult = parley::test::CliOutput;
 
-CliResult info(const std::string& arguments) {
-    const std::string command = std::string("'") + PARLEY_CLI_PATH + "' info " + arguments + " 2>&1";
-    CliResult run;
-    FILE* pipe = popen(command.c_str(), "r");
-    if (!pipe) return run;
-    char buffer[4096];
-    std::size_t n;
-    while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) run.output.append(buffer, n);
-    const int raw = pclose(pipe);
-    run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    return run;
-}
+CliResult info(const std::string& arguments) { return parley::test::runCliCombined("info " + arguments); }
 
 std::string quoted(const std::string& path) { return "'" + path + "'"; }
 
