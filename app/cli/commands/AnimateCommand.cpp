@@ -1,11 +1,9 @@
 // parley-cli animate: speech in, vertex animation out, with the bundled default model unless
 // --model names another checkpoint.
 #include <cstdlib>
-#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
-
 
 #include "CommandRegistry.h"
 #include "ResourcePaths.h"
@@ -17,8 +15,6 @@
 #include "parley/model/Trainer.h"
 
 namespace {
-
-namespace fs = std::filesystem;
 
 // CLIP or CLIP:WEIGHT (the weight is the part after the last ':' if it is a number).
 std::pair<std::string, float> parseStyle(const std::string& spec) {
