@@ -24,4 +24,5 @@ target_compile_definitions(parley_widgets_objects PRIVATE
 parley_warnings(parley_widgets_objects)
 
 add_library(parley_widgets STATIC $<TARGET_OBJECTS:parley_widgets_objects>)
-target_link_libraries(parley_widgets PUBLIC parley_widgets_objects parley_base parley_model)
+# synth: the training monitor generates corpora; hubert: Preferences checks the HuBERT weights.
+target_link_libraries(parley_widgets PUBLIC parley_widgets_objects parley_base parley_model parley_synth parley_hubert)

@@ -19,7 +19,7 @@ CommandLine parseCommandLine(const QStringList& arguments) {
                                         QCoreApplication::translate("main", "Wait until the animation is computed and drawn, save the window as PNG, exit."),
                                         QStringLiteral("PNG"));
     const QCommandLineOption panel(QStringLiteral("panel"),
-                                   QCoreApplication::translate("main", "With --screenshot: save only this panel (library, mixer, inspector, timeline, viewport, training, export)."),
+                                   QCoreApplication::translate("main", "With --screenshot: save only this panel (library, mixer, inspector, timeline, viewport, training, export, preferences, corpus-generator)."),
                                    QStringLiteral("NAME"));
     const QCommandLineOption time(QStringLiteral("time"), QCoreApplication::translate("main", "Put the playhead here (seconds)."),
                                   QStringLiteral("SECONDS"));
@@ -40,6 +40,9 @@ CommandLine parseCommandLine(const QStringList& arguments) {
     const QCommandLineOption benchMixer(QStringLiteral("bench-mixer"),
                                         QCoreApplication::translate("main", "Time N style-weight changes (request to new animation), print the figures, exit."),
                                         QStringLiteral("N"));
+    const QCommandLineOption benchViewport(QStringLiteral("bench-viewport"),
+                                           QCoreApplication::translate("main", "Time N frames of playback rendering (5k and 21k vertices, with and without MSAA), print fps, exit."),
+                                           QStringLiteral("N"));
     const QCommandLineOption train(QStringLiteral("train"),
                                    QCoreApplication::translate("main", "Open the training monitor and start training on FOLDER."), QStringLiteral("FOLDER"));
     const QCommandLineOption preset(QStringLiteral("preset"), QCoreApplication::translate("main", "Training preset for --train (tiny, default, paper)."),
@@ -49,7 +52,7 @@ CommandLine parseCommandLine(const QStringList& arguments) {
     const QCommandLineOption delay(QStringLiteral("screenshot-delay"),
                                    QCoreApplication::translate("main", "Wait this many more seconds before the screenshot."), QStringLiteral("SECONDS"),
                                    QStringLiteral("0"));
-    p.addOptions({screenshot, panel, time, dataset, mix, reference, view, noRecovery, timeout, benchMixer, train, preset, epochs, delay});
+    p.addOptions({screenshot, panel, time, dataset, mix, reference, view, noRecovery, timeout, benchMixer, benchViewport, train, preset, epochs, delay});
     p.process(arguments);
 
     CommandLine c;
@@ -66,6 +69,7 @@ CommandLine parseCommandLine(const QStringList& arguments) {
     c.noRecovery = p.isSet(noRecovery) || !c.screenshot.isEmpty();
     c.screenshotTimeout = p.value(timeout).toInt();
     c.benchMixer = p.value(benchMixer).toInt();
+    c.benchViewport = p.value(benchViewport).toInt();
     c.train = p.value(train);
     c.trainPreset = p.value(preset);
     c.trainEpochs = p.value(epochs).toInt();

@@ -8,7 +8,8 @@ namespace parley::gui {
 struct CommandLine {
     QString input;            // a .parley project, or an audio file to drive the default project
     QString screenshot;       // save the window (or --panel) here once the first frame is drawn, then exit
-    QString panel;            // library | mixer | inspector | timeline | training | export | viewport
+    QString panel;            // library | mixer | inspector | timeline | training | export | viewport |
+                              // preferences | corpus-generator (the monitor with its Generate dialog)
     double time = -1;         // playhead position for the screenshot, seconds
     QString dataset;          // a dataset folder to list in the style library
     QStringList mix;          // library clip names to put in the mix (with --dataset)
@@ -17,6 +18,7 @@ struct CommandLine {
     bool noRecovery = false;  // do not offer autosave recovery
     int screenshotTimeout = 300;
     int benchMixer = 0;       // weight changes to time, then exit
+    int benchViewport = 0;    // frames per case to render offscreen and time, then exit
     QString train;            // start a training run on this dataset folder in the monitor
     QString trainPreset = QStringLiteral("tiny");
     int trainEpochs = -1;     // -1: the preset's

@@ -14,6 +14,7 @@
 #include <QMessageBox>
 #include <QMimeData>
 #include <QProgressBar>
+#include <QPushButton>
 #include <QStatusBar>
 #include <QStyle>
 #include <QToolBar>
@@ -30,6 +31,8 @@
 #include "inspector/InspectorPanel.h"
 #include "library/LibraryPanel.h"
 #include "mixer/MixerPanel.h"
+#include "settings/HubertWeightsSetting.h"
+#include "settings/PreferencesDialog.h"
 #include "parley/model/Animator.h"
 #include "parley/synth/HeadAppearance.h"
 #include "parley/synth/ProceduralHead.h"
@@ -59,6 +62,7 @@ MainWindow::MainWindow()
     setAcceptDrops(true);
     resize(1600, 1000);
     engine_->setFallbackTemplate([] { return proceduralHead().mesh; });
+    engine_->setHubertWeights(HubertWeightsSetting::path());
 
     viewport_ = new Viewport;
     setCentralWidget(viewport_);
@@ -101,7 +105,11 @@ MainWindow::MainWindow()
         auto a = engine_->animator();
         inspector_->setModel(engine_->elementMagnitudes(), a ? a->info().channels : 0, engine_->templateMesh());
         if (!a) statusBar()->showMessage(tr("No model loaded: showing the template; audio plays without animation."), 8000);
+        if (a) library_->showTrainingSet(QFileInfo(QString::fromStdString(a->info().path)).completeBaseName(),
+                                         QString::fromStdString(a->info().datasetDir));
+        else library_->showTrainingSet({}, {});
     });
+    connect(engine_, &AnimationEngine::hubertWeightsMissing, this, &MainWindow::showHubertInstructions);
     connect(engine_, &AnimationEngine::audioChanged, this, [this] {
         player_->setAudio(engine_->audio());
         timeline_->setAudio(engine_->audio());
@@ -216,6 +224,10 @@ void MainWindow::buildActions() {
     redo->setIcon(s->standardIcon(QStyle::SP_ArrowForward));
     edit->addAction(undo);
     edit->addAction(redo);
+    edit->addSeparator();
+    QAction* prefs = edit->addAction(tr("&Preferences…"), this, [this] { showPreferences(); });
+    prefs->setShortcuts(QKeySequence::Preferences);
+    prefs->setMenuRole(QAction::PreferencesRole);
     edit->addSeparator();
     edit->addAction(tr("Undo &History"), this, [this] {
         auto* v = new QUndoView(doc_.undoStack());
@@ -348,6 +360,7 @@ TrainingMonitor* MainWindow::trainingMonitor() {
             statusBar()->showMessage(tr("Loaded checkpoint %1").arg(p), 5000);
         });
         connect(library_, &LibraryPanel::datasetOpened, training_, &TrainingMonitor::setDatasetFolder);
+        connect(training_, &TrainingMonitor::preferencesRequested, this, [this] { showPreferences(); });
     }
     return training_;
 }
@@ -501,6 +514,35 @@ void MainWindow::showExportDialog() {
     dialog->setAttribute(Qt::WA_DeleteOnClose);
     connect(dialog, &ExportDialog::exported, this, [this](const QString& p) { statusBar()->showMessage(tr("Exported %1").arg(p), 6000); });
     dialog->open();
+}
+
+PreferencesDialog* MainWindow::showPreferences() {
+    auto* dialog = findChild<PreferencesDialog*>(QString(), Qt::FindDirectChildrenOnly);
+    if (!dialog) {
+        dialog = new PreferencesDialog(this);
+        dialog->setAttribute(Qt::WA_DeleteOnClose);
+        connect(dialog, &PreferencesDialog::hubertWeightsChanged, this, [this](const QString& path) {
+            engine_->setHubertWeights(path);
+            statusBar()->showMessage(path.isEmpty() ? tr("HuBERT weights: the default place") : tr("HuBERT weights: %1").arg(path), 5000);
+        });
+    }
+    dialog->show();
+    dialog->raise();
+    dialog->activateWindow();
+    return dialog;
+}
+
+void MainWindow::showHubertInstructions(const QString& checkpoint, const QString& instructions) {
+    auto* box = new QMessageBox(QMessageBox::Information, tr("HuBERT Weights Needed"),
+                                tr("%1 uses the HuBERT audio encoder, and no usable HuBERT weights were found.")
+                                    .arg(QFileInfo(checkpoint).fileName()),
+                                QMessageBox::Close, this);
+    box->setInformativeText(instructions);
+    box->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    QPushButton* open = box->addButton(tr("Preferences…"), QMessageBox::ActionRole);
+    connect(open, &QPushButton::clicked, this, [this] { showPreferences(); });
+    box->setAttribute(Qt::WA_DeleteOnClose);
+    box->open();
 }
 
 void MainWindow::previewClip(const QString& path, const QString& name, double fps, int stride) {

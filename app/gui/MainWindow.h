@@ -21,6 +21,7 @@ class Autosave;
 class InspectorPanel;
 class LibraryPanel;
 class MixerPanel;
+class PreferencesDialog;
 class RecentFiles;
 class TimelineWidget;
 class TrainingMonitor;
@@ -49,6 +50,7 @@ public:
     void offerRecovery();
     void setViewMode(const QString& mode);
     void showExportDialog();
+    widgets::PreferencesDialog* showPreferences();   // non-modal; applies the settings on OK
     void previewClip(const QString& path, const QString& name, double fps, int stride);
 
 protected:
@@ -70,6 +72,7 @@ private:
     void setTemplateDialog();
     void setModelDialog();
     void showError(const QString& message);
+    void showHubertInstructions(const QString& checkpoint, const QString& instructions);
 
     widgets::ProjectDocument doc_;
     widgets::AnimationEngine* engine_;

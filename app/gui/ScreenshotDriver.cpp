@@ -14,7 +14,10 @@
 
 #include "MainWindow.h"
 #include "engine/AnimationEngine.h"
+#include "settings/PreferencesDialog.h"
 #include "timeline/AudioPlayer.h"
+#include "training/CorpusGeneratorDialog.h"
+#include "training/TrainingMonitor.h"
 #include "viewport/Viewport.h"
 
 namespace parley::gui {
@@ -51,10 +54,18 @@ void ScreenshotDriver::capture() {
     capturing_ = true;
     timer_.stop();
     QWidget* target = window_;
+    QWidget* overlay = nullptr;   // a dialog drawn over the target, as a window manager would show it
     if (options_.panel == QLatin1String("export")) {
         window_->showExportDialog();
         for (QWidget* w : QApplication::topLevelWidgets())
             if (qobject_cast<QDialog*>(w) && w->isVisible()) target = w;
+    } else if (options_.panel == QLatin1String("preferences")) {
+        target = window_->showPreferences();
+    } else if (options_.panel == QLatin1String("corpus-generator")) {
+        widgets::TrainingMonitor* monitor = window_->trainingMonitor();
+        monitor->show();
+        target = monitor;
+        overlay = monitor->openCorpusGenerator();
     } else if (!options_.panel.isEmpty()) {
         if (QWidget* p = window_->panel(options_.panel)) {
             target = p;
@@ -75,9 +86,23 @@ void ScreenshotDriver::capture() {
         }
     }
     // Let layouts settle and the viewport draw once more before grabbing.
-    QTimer::singleShot(600 + options_.screenshotDelay * 1000, this, [this, target] {
+    QTimer::singleShot(600 + options_.screenshotDelay * 1000, this, [this, target, overlay] {
         QApplication::processEvents();
         QPixmap shot = target->grab();
+        if (overlay) {
+            QPainter p(&shot);
+            const QPixmap top = overlay->grab();
+            const int bar = 26;   // a title bar, as a window manager would draw it
+            const QPoint at((shot.width() - top.width()) / 2, (shot.height() - top.height() - bar) / 3 + bar);
+            const QRect frame(at - QPoint(1, bar), top.size() + QSize(2, bar + 1));
+            p.fillRect(frame.translated(6, 6), QColor(0, 0, 0, 110));   // a hint of a shadow
+            p.fillRect(frame, QColor(52, 55, 62));
+            p.setPen(QColor(225, 228, 235));
+            p.drawText(QRect(frame.left(), frame.top(), frame.width(), bar), Qt::AlignCenter, overlay->windowTitle());
+            p.drawPixmap(at, top);
+            p.setPen(QColor(80, 84, 94));
+            p.drawRect(frame.adjusted(0, 0, -1, -1));
+        }
         // QWidget::grab redirects painting, which swallows what a QOpenGLWidget paints with
         // QPainter over its GL content (the viewport's labels); grabFramebuffer renders both.
         QPainter painter(&shot);

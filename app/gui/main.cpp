@@ -11,6 +11,7 @@
 #include "MainWindow.h"
 #include "MixerBenchmark.h"
 #include "ScreenshotDriver.h"
+#include "ViewportBenchmark.h"
 #include "common/AppIcon.h"
 #include "common/DarkTheme.h"
 #include "library/LibraryPanel.h"
@@ -60,6 +61,7 @@ int main(int argc, char** argv) {
     QApplication::setWindowIcon(parley::widgets::appIcon());
 
     const parley::gui::CommandLine cmd = parley::gui::parseCommandLine(app.arguments());
+    if (cmd.benchViewport > 0) return parley::gui::runViewportBenchmark(cmd.benchViewport);
     parley::gui::MainWindow window;
 
     if (!cmd.input.isEmpty() && QFileInfo(cmd.input).suffix().toLower() == QLatin1String("parley")) {

@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 
+#include <nlohmann/json.hpp>
 #include <torch/torch.h>
 
 #include "TinyCorpus.h"
@@ -182,6 +184,40 @@ TEST(Training, ResumeIsExact) {
     for (const auto& p : px) EXPECT_TRUE(torch::equal(p.value(), py[p.key()])) << p.key();
     auto bx = x->named_buffers(), by = y->named_buffers();
     for (const auto& p : bx) EXPECT_TRUE(torch::equal(p.value(), by[p.key()])) << p.key();
+}
+
+TEST(Training, CosineScheduleAndRecalibratedBatchNorm) {
+    const std::string dir = test::tempDir("cosine");
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    const std::string config = dir + "/cosine.json";
+    std::ofstream(config) << R"({"preset": "tiny", "lr_schedule": "cosine", "lr_final": 0.1, "epochs": 3})";
+    TrainOptions o;
+    o.dataDir = test::trainedModel().corpus;
+    o.runDir = dir + "/run";
+    o.config = config;
+    o.threads = 1;
+    const auto checkpoint = train(o, {}, {});
+    std::vector<double> lrs;
+    std::ifstream log(o.runDir + "/log.jsonl");
+    for (std::string line; std::getline(log, line);) {
+        const auto j = nlohmann::json::parse(line);
+        if (j["type"] == "loss") lrs.push_back(j["lr"].get<double>());
+    }
+    ASSERT_EQ(lrs.size(), 18u);  // 6 steps per epoch
+    EXPECT_DOUBLE_EQ(lrs.front(), 3e-3);
+    for (std::size_t i = 1; i < lrs.size(); ++i) EXPECT_LT(lrs[i], lrs[i - 1]);
+    EXPECT_NEAR(lrs.back(), 3e-3 * (0.1 + 0.9 * 0.5 * (1 + std::cos(M_PI * 17 / 18))), 1e-9);
+    // BatchNorm statistics were re-estimated over the 6 fixed calibration batches, not left
+    // as the running average of the 18 training steps.
+    FaceModel model = loadModel(checkpoint);
+    int norms = 0;
+    for (const auto& b : model->named_buffers())
+        if (b.key().find("num_batches_tracked") != std::string::npos) {
+            EXPECT_EQ(b.value().item<int64_t>(), 6) << b.key();
+            ++norms;
+        }
+    EXPECT_GT(norms, 0);
 }
 
 TEST(HubertEncoder, FrozenWarmUpThenFineTuned) {

@@ -7,6 +7,7 @@
 #include <unistd.h>
 #include <fstream>
 #include <iterator>
+#include <set>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -17,6 +18,7 @@
 #include "parley/base/Npy.h"
 #include "parley/synth/CorpusGenerator.h"
 #include "parley/synth/ProceduralHead.h"
+#include "parley/synth/SentenceComposer.h"
 #include "parley/synth/Visemes.h"
 
 using namespace parley;
@@ -159,6 +161,38 @@ TEST(CorpusOptionsCheck, RejectsBadOptions) {
     o.sentences = 2;
     o.speakers = 0;
     EXPECT_THROW(generateCorpus(o), Error);
+    o.speakers = 2;
+    o.text = CorpusOptions::Text::Composed;
+    o.languages = {"en", "de"};  // the grammar is English
+    EXPECT_THROW(generateCorpus(o), Error);
+}
+
+TEST(CorpusText, ComposedGivesEveryClipItsOwnSentence) {
+    CorpusOptions o = smallCorpus(tempRoot() / "composed", 3);
+    o.languages = {"en"};
+    o.sentences = 60;  // more than the sentence bank holds
+    o.speakers = 1;
+    o.text = CorpusOptions::Text::Composed;
+    generateCorpus(o);
+    std::ifstream in(tempRoot() / "composed" / "parley-corpus.json");
+    const auto j = nlohmann::json::parse(in);
+    EXPECT_EQ(j["text"], "composed");
+    std::set<std::string> texts;
+    for (const auto& clip : j["clips"]) texts.insert(clip["text"].get<std::string>());
+    EXPECT_EQ(texts.size(), 60u);
+}
+
+TEST(CorpusText, ComposerIsDeterministicAndVaried) {
+    std::set<std::string> seen;
+    for (std::uint64_t seed = 0; seed < 300; ++seed) {
+        const std::string s = composeSentence(seed);
+        EXPECT_EQ(s, composeSentence(seed));
+        ASSERT_FALSE(s.empty());
+        EXPECT_TRUE(s.back() == '.' || s.back() == '?') << s;
+        EXPECT_TRUE(s[0] >= 'A' && s[0] <= 'Z') << s;
+        seen.insert(s);
+    }
+    EXPECT_GT(seen.size(), 295u);
 }
 
 TEST(CorpusCancel, StopsWhenCancelled) {

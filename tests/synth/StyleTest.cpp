@@ -8,6 +8,7 @@
 #include "parley/synth/Espeak.h"
 #include "parley/synth/FaceAnimator.h"
 #include "parley/synth/FaceRig.h"
+#include "parley/synth/Prosody.h"
 #include "parley/synth/Random.h"
 
 using namespace parley::synth;
@@ -108,7 +109,7 @@ TEST(TalkingStyle, BrowMotionIsIndependentOfTheJaw) {
     TalkingStyle lively;
     lively.browPitchGain = 0.5;
     lively.browEnergyGain = 0.2;
-    lively.browEventRate = 0.3;
+    lively.browAccent = 0.6;
     std::vector<double> brow, gap;
     std::uint64_t seed = 100;
     for (const char* text : {"Please pass me the blue bowl of soup.", "Five brave women found the hidden valley.",
@@ -123,18 +124,61 @@ TEST(TalkingStyle, BrowMotionIsIndependentOfTheJaw) {
 }
 
 TEST(TalkingStyle, BlinkRateFollowsTheStyle) {
-    const Utterance u = speak("The moon was bright above the quiet farm, and the boat moved slowly past the pier.");
+    const Utterance u = speak("The moon was bright above the quiet farm, and the boat moved slowly past the pier, "
+                              "while the old fisherman sang softly to the gulls.");
     const std::size_t frames = framesFor(u.samples.size(), u.sampleRate, 30.0);
     auto countBlinks = [&](double rate) {
+        TalkingStyle s;
+        s.blinkRate = rate;
+        Rng rng(7);
+        const auto c = animateUtterance(u, s, 30.0, frames, rng);
         int blinks = 0;
-        for (std::uint64_t seed = 0; seed < 20; ++seed) {
-            TalkingStyle s;
-            s.blinkRate = rate;
-            Rng rng(seed);
-            const auto c = animateUtterance(u, s, 30.0, frames, rng);
-            for (std::size_t f = 1; f < c.size(); ++f) blinks += c[f].blinkLeft > 0.8 && c[f - 1].blinkLeft <= 0.8;
-        }
+        for (std::size_t f = 1; f < c.size(); ++f) blinks += c[f].blinkLeft > 0.8 && c[f - 1].blinkLeft <= 0.8;
         return blinks;
     };
-    EXPECT_GT(countBlinks(30.0), countBlinks(6.0) * 2);
+    const int rare = countBlinks(4.0), frequent = countBlinks(40.0);
+    EXPECT_GE(rare, 1);  // at least at the end of the utterance
+    EXPECT_GE(frequent, rare + 2);
+}
+
+TEST(TalkingStyle, BlinksFallInThePausesOfTheAudio) {
+    // A speaker who rarely blinks in running speech: every blink belongs to a pause, so it starts
+    // while the audio is silent.
+    const Utterance u = speak("The moon was bright above the quiet farm, and the boat moved slowly past the pier.");
+    const std::size_t frames = framesFor(u.samples.size(), u.sampleRate, 30.0);
+    TalkingStyle s;
+    s.blinkRate = 1.0;
+    Rng rng(3);
+    const auto c = animateUtterance(u, s, 30.0, frames, rng);
+    const Prosody prosody = analyseProsody(u.samples, u.sampleRate, 30.0, frames);
+    int blinks = 0;
+    for (std::size_t f = 1; f < c.size(); ++f) {
+        if (!(c[f].blinkLeft > 0.5 && c[f - 1].blinkLeft <= 0.5)) continue;
+        ++blinks;
+        bool silentBefore = false;  // the pause began at most 0.25 s before the lids half close
+        for (std::size_t g = f >= 8 ? f - 8 : 0; g <= f; ++g) silentBefore |= prosody.energyDb[g] < -40.0;
+        EXPECT_TRUE(silentBefore) << "blink at frame " << f;
+    }
+    EXPECT_GE(blinks, 1);
+}
+
+TEST(TalkingStyle, EmphasisRaisesOrFrownsTheBrowsByTheStyle) {
+    const Utterance u = speak("I said the BLUE one, not the red one, and I meant it!");
+    const std::size_t frames = framesFor(u.samples.size(), u.sampleRate, 30.0);
+    auto peak = [&](double accent, double share, double RigControls::*control) {
+        TalkingStyle s;
+        s.browPitchGain = s.browEnergyGain = 0;
+        s.restingBrow = 0;
+        s.browAccent = accent;
+        s.frownShare = share;
+        Rng rng(1);
+        double best = 0;
+        for (const RigControls& c : animateUtterance(u, s, 30.0, frames, rng)) best = std::max(best, c.*control);
+        return best;
+    };
+    EXPECT_NEAR(peak(0.0, 0.0, &RigControls::browRaise), 0.0, 1e-12);
+    EXPECT_GT(peak(0.6, 0.0, &RigControls::browRaise), 0.45);  // an accent was found and raised the brows
+    EXPECT_NEAR(peak(0.6, 0.0, &RigControls::browRaise) / peak(0.3, 0.0, &RigControls::browRaise), 2.0, 0.2);
+    EXPECT_NEAR(peak(0.6, 0.0, &RigControls::browFrown), 0.0, 1e-12);
+    EXPECT_GT(peak(0.6, 0.5, &RigControls::browFrown), 0.2);  // a frowner shows the same emphasis as a frown
 }

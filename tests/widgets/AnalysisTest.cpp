@@ -130,3 +130,34 @@ TEST(MeshGeometry, TopologyNormalsAndMotion) {
     ASSERT_EQ(spark.size(), 4);
     EXPECT_FLOAT_EQ(spark[0], 1.f);
 }
+
+TEST(MeshGeometry, CullsOnlyClosedConsistentlyWoundMeshes) {
+    // A unit cube, quads wound counter-clockwise seen from outside.
+    parley::Mesh cube;
+    cube.positions = {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, 0, 0, 1, 1, 0, 1, 1, 1, 1, 0, 1, 1};
+    const std::vector<std::vector<std::uint32_t>> faces = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4},
+                                                           {2, 3, 7, 6}, {1, 2, 6, 5}, {0, 4, 7, 3}};
+    auto add = [](parley::Mesh& m, const std::vector<std::uint32_t>& face) {
+        if (m.faceStart.empty()) m.faceStart.push_back(0);
+        m.faceVertices.insert(m.faceVertices.end(), face.begin(), face.end());
+        m.faceStart.push_back(std::uint32_t(m.faceVertices.size()));
+    };
+    for (const auto& f : faces) add(cube, f);
+    EXPECT_EQ(buildRenderTopology(cube).cull, RenderTopology::Cull::Back);
+
+    parley::Mesh inverted;  // the same cube wound the other way: its front faces point inwards
+    inverted.positions = cube.positions;
+    for (const auto& f : faces) add(inverted, {f.rbegin(), f.rend()});
+    EXPECT_EQ(buildRenderTopology(inverted).cull, RenderTopology::Cull::Front);
+
+    parley::Mesh open;  // one side missing: the inside can be seen
+    open.positions = cube.positions;
+    for (std::size_t i = 1; i < faces.size(); ++i) add(open, faces[i]);
+    EXPECT_EQ(buildRenderTopology(open).cull, RenderTopology::Cull::None);
+
+    parley::Mesh mixed;  // closed, but one face wound against the others
+    mixed.positions = cube.positions;
+    for (std::size_t i = 0; i < faces.size(); ++i)
+        add(mixed, i == 2 ? std::vector<std::uint32_t>(faces[i].rbegin(), faces[i].rend()) : faces[i]);
+    EXPECT_EQ(buildRenderTopology(mixed).cull, RenderTopology::Cull::None);
+}

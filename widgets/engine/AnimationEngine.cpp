@@ -11,6 +11,7 @@
 #include "engine/StyleMixing.h"
 #include "parley/base/Error.h"
 #include "parley/base/MeshIO.h"
+#include "parley/hubert/WeightsLocation.h"
 #include "parley/model/Animator.h"
 
 namespace parley::widgets {
@@ -22,6 +23,7 @@ using parley::model::StyleStats;
 // What the worker currently has, so it redoes only what changed.
 struct AnimationEngine::Worker {
     EngineInputs have;
+    int hubertGeneration = 0;
     bool first = true;
     std::shared_ptr<Animator> animator;
     std::shared_ptr<parley::Mesh> templ;
@@ -73,6 +75,18 @@ PARLEY_ENGINE_SETTER(setStyleMix, styleMix, QVector<StyleEntry>)
 PARLEY_ENGINE_SETTER(setRegions, regions, QVector<RegionAdjustment>)
 #undef PARLEY_ENGINE_SETTER
 
+void AnimationEngine::setHubertWeights(const QString& path) {
+    {
+        QMutexLocker lock(&mutex_);
+        if (path == hubertWeights_) return;
+        hubertWeights_ = path;
+        ++hubertGeneration_;
+        cancel_ = true;
+        if (requestedAtNs_ < 0) requestedAtNs_ = clock_.nsecsElapsed();
+    }
+    schedule();
+}
+
 void AnimationEngine::cancel() { cancel_ = true; }
 
 void AnimationEngine::schedule() {
@@ -105,9 +119,11 @@ void AnimationEngine::run() {
     for (;;) {
         EngineInputs in;
         qint64 requestedAt;
+        QString hubertWeights;
+        int hubertGeneration;
         {
             QMutexLocker lock(&mutex_);
-            if (!w.first && wanted_.checkpoint == w.have.checkpoint && wanted_.templ == w.have.templ &&
+            if (!w.first && hubertGeneration_ == w.hubertGeneration && wanted_.checkpoint == w.have.checkpoint && wanted_.templ == w.have.templ &&
                 wanted_.audio == w.have.audio && wanted_.styleMix == w.have.styleMix && wanted_.regions == w.have.regions) {
                 scheduled_ = false;
                 requestedAtNs_ = -1;
@@ -118,11 +134,14 @@ void AnimationEngine::run() {
                 break;
             }
             in = wanted_;
+            hubertWeights = hubertWeights_;
+            hubertGeneration = hubertGeneration_;
             requestedAt = requestedAtNs_;
             requestedAtNs_ = -1;   // requests from now on are timed from their own moment
             cancel_ = false;
         }
-        const bool needModel = w.first || in.checkpoint != w.have.checkpoint;
+        const bool needModel = w.first || in.checkpoint != w.have.checkpoint || hubertGeneration != w.hubertGeneration;
+        w.hubertGeneration = hubertGeneration;
         const bool needTemplate = needModel || in.templ != w.have.templ;
         const bool needAudio = needModel || in.audio != w.have.audio;
         w.first = false;
@@ -141,11 +160,16 @@ void AnimationEngine::run() {
             if (!in.checkpoint.isEmpty()) {
                 try {
                     progress.report(0.0, "Loading model " + QFileInfo(in.checkpoint).fileName().toStdString());
-                    w.animator = std::make_shared<Animator>(in.checkpoint.toStdString());
+                    w.animator = std::make_shared<Animator>(in.checkpoint.toStdString(), hubertWeights.toStdString());
                     w.magnitudes = std::make_shared<std::vector<float>>(w.animator->elementMagnitudes());
                 } catch (const std::exception& e) {
                     const QString msg = QString::fromUtf8(e.what());
-                    post([this, msg] { emit failed(msg); });
+                    // resolveWeights' own text: the checkpoint wants HuBERT and none was found.
+                    const bool noWeights = msg.contains(QString::fromStdString(parley::hubert::downloadInstructions()));
+                    post([this, msg, noWeights, checkpoint = in.checkpoint] {
+                        emit failed(msg);
+                        if (noWeights) emit hubertWeightsMissing(checkpoint, msg);
+                    });
                 }
             }
             std::shared_ptr<const Animator> a = w.animator;

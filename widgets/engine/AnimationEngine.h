@@ -46,6 +46,9 @@ public:
     void setAudio(const QString& path);
     void setStyleMix(const QVector<StyleEntry>& mix);
     void setRegions(const QVector<RegionAdjustment>& regions);
+    // The HuBERT weights a hubert-encoder checkpoint builds its encoder from (Preferences);
+    // empty = the default place. Changing them reloads the model.
+    void setHubertWeights(const QString& path);
 
     // Snapshots, GUI thread. Any may be null.
     std::shared_ptr<const parley::model::Animator> animator() const { return animator_; }
@@ -67,6 +70,9 @@ signals:
     void busyChanged(bool busy);
     void progressChanged(double fraction, const QString& message);
     void failed(const QString& message);
+    // A hubert-encoder checkpoint found no HuBERT weights; `instructions` says which files to
+    // download and where (also reported through failed()).
+    void hubertWeightsMissing(const QString& checkpoint, const QString& instructions);
     void idle();
 
 private:
@@ -79,6 +85,8 @@ private:
     QThreadPool pool_;
     mutable QMutex mutex_;
     EngineInputs wanted_;      // guarded by mutex_
+    QString hubertWeights_;    // guarded
+    int hubertGeneration_ = 0; // guarded: bumped by setHubertWeights
     qint64 requestedAtNs_ = -1; // guarded: the oldest unserved request
     bool scheduled_ = false;    // guarded
     QElapsedTimer clock_;

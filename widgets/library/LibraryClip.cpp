@@ -46,10 +46,10 @@ QVector<float> motionSparkline(const parley::VertexSequence& s, int points) {
     return out;
 }
 
-QVector<LibraryClip> scanDataset(const QString& root, const parley::Progress& progress) {
-    const parley::Dataset dataset = parley::Dataset::open(root.toStdString());
+namespace {
+QVector<LibraryClip> readClips(const parley::Dataset& dataset, const std::vector<parley::ClipRef>& clips,
+                               const parley::Progress& progress) {
     QVector<LibraryClip> out;
-    const auto& clips = dataset.clips();
     for (std::size_t i = 0; i < clips.size(); ++i) {
         progress.checkCancelled();
         const parley::ClipRef& ref = clips[i];
@@ -71,6 +71,22 @@ QVector<LibraryClip> scanDataset(const QString& root, const parley::Progress& pr
         progress.report(double(i + 1) / double(clips.size()), ref.subject + "/" + ref.sentence);
     }
     return out;
+}
+}  // namespace
+
+QVector<LibraryClip> scanDataset(const QString& root, const parley::Progress& progress) {
+    const parley::Dataset dataset = parley::Dataset::open(root.toStdString());
+    return readClips(dataset, dataset.clips(), progress);
+}
+
+QVector<LibraryClip> scanTrainingSplit(const QString& root, const QString& group, const parley::Progress& progress) {
+    const parley::Dataset dataset = parley::Dataset::open(root.toStdString());
+    QVector<LibraryClip> clips = readClips(dataset, dataset.splits().train, progress);
+    for (LibraryClip& c : clips) {
+        c.id = QStringLiteral("training:") + c.id;
+        c.group = group;
+    }
+    return clips;
 }
 
 LibraryClip importSequence(const QString& path, double fps) {

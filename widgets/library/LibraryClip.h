@@ -32,6 +32,9 @@ QVector<float> motionSparkline(const parley::VertexSequence& sequence, int point
 // Every clip of a dataset folder (any layout parley::Dataset reads), in its split order.
 // Throws parley::Error naming the folder; honours cancel between clips.
 QVector<LibraryClip> scanDataset(const QString& root, const parley::Progress& progress = {});
+// The training split of a dataset folder (the clips a model saw), grouped under `group`. Ids
+// are prefixed "training:" so they stay apart from the same clips opened as a dataset.
+QVector<LibraryClip> scanTrainingSplit(const QString& root, const QString& group, const parley::Progress& progress = {});
 // One mesh sequence file (npy, pc2, mdd, OBJ folder).
 LibraryClip importSequence(const QString& path, double fps = 30.0);
 

@@ -1,6 +1,7 @@
 #include "library/LibraryPanel.h"
 
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
@@ -105,6 +106,7 @@ LibraryPanel::LibraryPanel(QWidget* parent)
     connect(filter_, &QLineEdit::textChanged, proxy_, &QSortFilterProxyModel::setFilterFixedString);
     connect(cancel_, &QToolButton::clicked, this, [this] {
         if (cancelFlag_) *cancelFlag_ = true;
+        if (trainingFlag_) *trainingFlag_ = true;
     });
     connect(view_, &QListView::doubleClicked, this, [this](const QModelIndex& i) {
         emit previewRequested(model_->clip(proxy_->mapToSource(i).row()));
@@ -119,7 +121,10 @@ LibraryPanel::LibraryPanel(QWidget* parent)
 
 LibraryPanel::~LibraryPanel() {
     if (cancelFlag_) *cancelFlag_ = true;
+    if (trainingFlag_) *trainingFlag_ = true;
 }
+
+QString LibraryPanel::statusText() const { return status_->text(); }
 
 void LibraryPanel::setBusy(bool busy, const QString& message) {
     progress_->setVisible(busy);
@@ -163,15 +168,74 @@ void LibraryPanel::openDataset(const QString& folder) {
         QMetaObject::invokeMethod(self, [self, clips, error, folder, flag] {
             if (!self || self->cancelFlag_ != flag) return;
             self->cancelFlag_.reset();
-            self->setBusy(false);
+            if (!self->trainingFlag_) self->setBusy(false);
             if (!error.isEmpty()) {
                 self->status_->setText(error);
                 if (!*flag) emit self->failed(error);
                 return;
             }
             self->model_->setClips(clips);
+            self->model_->addClips(self->trainingClips_);
             self->status_->setText(tr("%1 clips from %2").arg(clips.size()).arg(folder));
             emit self->datasetOpened(folder);
+        }, Qt::QueuedConnection);
+    });
+}
+
+void LibraryPanel::showTrainingSet(const QString& modelName, const QString& datasetDir) {
+    const QString source = modelName + QLatin1Char('\n') + datasetDir;
+    if (source == trainingSource_ && (trainingFlag_ || !trainingGroup_.isEmpty())) return;   // listed or being read
+    trainingSource_ = source;
+    if (trainingFlag_) *trainingFlag_ = true;
+    trainingFlag_.reset();
+    if (!trainingGroup_.isEmpty()) model_->removeGroup(trainingGroup_);
+    trainingGroup_.clear();
+    trainingClips_.clear();
+    status_->setToolTip({});
+    if (!cancelFlag_) setBusy(false);
+    if (modelName.isEmpty() || datasetDir.isEmpty()) return;
+    if (!QFileInfo(datasetDir).isDir()) {
+        // Usual for a model trained elsewhere (the bundled one): say so quietly, list nothing.
+        const QString note = tr("The training data of %1 was not found at %2.").arg(modelName, datasetDir);
+        status_->setText(note);
+        status_->setToolTip(note);
+        emit trainingSetMissing(datasetDir);
+        return;
+    }
+    const QString group = tr("Training set of %1").arg(modelName);
+    auto flag = std::make_shared<std::atomic<bool>>(false);
+    trainingFlag_ = flag;
+    setBusy(true, tr("Reading the training set of %1 from %2…").arg(modelName, datasetDir));
+    QPointer<LibraryPanel> self(this);
+    QThreadPool::globalInstance()->start([self, flag, group, modelName, datasetDir] {
+        QVector<LibraryClip> clips;
+        QString error;
+        try {
+            const parley::Progress progress(
+                [self](double f, const std::string&) {
+                    QMetaObject::invokeMethod(self, [self, f] { if (self) self->progress_->setValue(int(f * 1000)); }, Qt::QueuedConnection);
+                },
+                flag.get());
+            clips = scanTrainingSplit(datasetDir, group, progress);
+        } catch (const parley::Cancelled&) {
+            error = tr("Stopped reading the training set of %1.").arg(modelName);
+        } catch (const std::exception& e) {
+            error = tr("Could not read the training set of %1: %2").arg(modelName, QString::fromUtf8(e.what()));
+        }
+        QMetaObject::invokeMethod(self, [self, clips, error, group, modelName, datasetDir, flag] {
+            if (!self || self->trainingFlag_ != flag) return;
+            self->trainingFlag_.reset();
+            if (!self->cancelFlag_) self->setBusy(false);
+            if (!error.isEmpty()) {
+                self->status_->setText(error);
+                self->status_->setToolTip(error);
+                return;
+            }
+            self->trainingGroup_ = group;
+            self->trainingClips_ = clips;
+            self->model_->addClips(clips);
+            self->status_->setText(tr("%1 training clips of %2 from %3").arg(clips.size()).arg(modelName, datasetDir));
+            emit self->trainingSetShown(group, clips.size());
         }, Qt::QueuedConnection);
     });
 }

@@ -2,6 +2,8 @@
 // The style library panel: clips of a dataset folder or imported mesh sequences, each with its
 // name, subject, duration and motion sparkline. Loading runs off the GUI thread with progress
 // and cancel. Drag clips onto the mixer; double-click previews one beside the prediction.
+// The loaded model's training set (the train split of the dataset its checkpoint names) is
+// listed as its own group, "Training set of <model>", when that folder still exists.
 #include <QWidget>
 #include <atomic>
 #include <memory>
@@ -24,18 +26,25 @@ public:
     ~LibraryPanel() override;
     StyleLibraryModel* model() const { return model_; }
     QListView* view() const { return view_; }
+    QString statusText() const;
+    QString trainingSetGroup() const { return trainingGroup_; }   // empty: none listed
 
 public slots:
     void openDataset(const QString& folder);
     void importSequences(const QStringList& files, double fps = 30.0);
     void chooseDataset();
     void chooseSequences();
+    // Replaces the listed training set with that of `modelName`, trained on `datasetDir`.
+    // Empty arguments (no model, or a checkpoint that names no dataset) just remove it.
+    void showTrainingSet(const QString& modelName, const QString& datasetDir);
 
 signals:
     void previewRequested(const parley::widgets::LibraryClip& clip);
     void addToMixRequested(const QVector<parley::widgets::StyleEntry>& entries);
     void datasetOpened(const QString& folder);
     void failed(const QString& message);
+    void trainingSetShown(const QString& group, int clips);
+    void trainingSetMissing(const QString& datasetDir);
 
 private:
     void setBusy(bool busy, const QString& message = {});
@@ -47,6 +56,10 @@ private:
     QProgressBar* progress_;
     QToolButton* cancel_;
     std::shared_ptr<std::atomic<bool>> cancelFlag_;
+    std::shared_ptr<std::atomic<bool>> trainingFlag_;   // the training-set scan's
+    QString trainingGroup_;
+    QString trainingSource_;   // model name and folder last asked for
+    QVector<LibraryClip> trainingClips_;   // kept across openDataset(), which replaces the rest
 };
 
 }  // namespace parley::widgets

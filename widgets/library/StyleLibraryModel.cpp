@@ -108,6 +108,16 @@ void StyleLibraryModel::addClips(const QVector<LibraryClip>& clips) {
 
 void StyleLibraryModel::clear() { setClips({}); }
 
+void StyleLibraryModel::removeGroup(const QString& group) {
+    for (int row = clips_.size() - 1; row >= 0; --row) {
+        if (clips_[row].group != group) continue;
+        beginRemoveRows({}, row, row);
+        thumbnails_.remove(clips_[row].id);
+        clips_.removeAt(row);
+        endRemoveRows();
+    }
+}
+
 int StyleLibraryModel::rowOf(const QString& id) const {
     for (int i = 0; i < clips_.size(); ++i)
         if (clips_[i].id == id) return i;

@@ -23,6 +23,7 @@ public:
     void setClips(const QVector<LibraryClip>& clips);
     void addClips(const QVector<LibraryClip>& clips);   // replaces clips with the same id
     void clear();
+    void removeGroup(const QString& group);
     const LibraryClip& clip(int row) const { return clips_.at(row); }
     int rowOf(const QString& id) const;
 

@@ -6,9 +6,13 @@
 #include <QCloseEvent>
 #include <QComboBox>
 #include <QDir>
+#include <QFile>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QFormLayout>
 #include <QHBoxLayout>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QLabel>
 #include <QLineEdit>
 #include <QLineSeries>
@@ -21,6 +25,10 @@
 #include <QValueAxis>
 #include <QVBoxLayout>
 #include <cmath>
+
+#include "settings/HubertWeightsSetting.h"
+#include "training/CorpusGeneratorDialog.h"
+#include "training/CorpusJob.h"
 
 namespace parley::widgets {
 namespace {
@@ -77,14 +85,21 @@ TrainingMonitor::TrainingMonitor(QWidget* parent) : QWidget(parent, Qt::Window),
         row->addWidget(browse);
         return row;
     };
-    form->addRow(tr("Dataset folder"), folderRow(dataDir_, tr("FaceFormer layout, VOCASET, BIWI or a synthetic corpus")));
+    QHBoxLayout* dataRow = folderRow(dataDir_, tr("FaceFormer layout, VOCASET, BIWI or a synthetic corpus"));
+    generate_ = new QPushButton(tr("Generate…"));
+    generate_->setToolTip(tr("Make a synthetic corpus (procedural heads, espeak-ng voices) to train on"));
+    dataRow->addWidget(generate_);
+    form->addRow(tr("Dataset folder"), dataRow);
     form->addRow(tr("Run folder"), folderRow(runDir_, tr("where checkpoints and logs go")));
     runDir_->setText(QStandardPaths::writableLocation(QStandardPaths::AppLocalDataLocation) + QStringLiteral("/runs/run1"));
     auto* opts = new QHBoxLayout;
     preset_ = new QComboBox;
     preset_->addItem(tr("tiny — minutes on a laptop"), QStringLiteral("tiny"));
     preset_->addItem(tr("default"), QStringLiteral("default"));
-    preset_->addItem(tr("paper — 120 epochs, HuBERT"), QStringLiteral("paper"));
+    // Every built-in preset uses the mel encoder (core ModelConfig); a JSON config may choose HuBERT.
+    preset_->addItem(tr("paper — the paper's sizes, 120 epochs"), QStringLiteral("paper"));
+    preset_->addItem(tr("config file…"), QString());
+    preset_->setToolTip(tr("A JSON config (see docs) may set \"encoder\": \"hubert\"; its weights are set in Preferences"));
     epochs_ = new QSpinBox;
     epochs_->setRange(-1, 10000);
     epochs_->setValue(-1);
@@ -168,6 +183,18 @@ TrainingMonitor::TrainingMonitor(QWidget* parent) : QWidget(parent, Qt::Window),
     layout->addLayout(charts, 1);
     resetCharts();
 
+    connect(generate_, &QPushButton::clicked, this, &TrainingMonitor::openCorpusGenerator);
+    connect(preset_, &QComboBox::activated, this, [this](int index) {
+        if (!preset_->itemData(index).toString().isEmpty()) return;
+        const QString f = QFileDialog::getOpenFileName(this, tr("Model Config"), {}, tr("Model configs (*.json);;All files (*)"));
+        if (f.isEmpty()) preset_->setCurrentIndex(0);
+        else setPreset(f);
+    });
+    connect(preset_, &QComboBox::currentIndexChanged, this, [this] {
+        if (!presetNeedsHubert() || session_->isActive()) return;
+        const HubertWeightsCheck c = HubertWeightsSetting::check();
+        status_->setText(c.found ? c.message : tr("This config uses the HuBERT encoder and needs its weights: %1").arg(c.message));
+    });
     connect(start_, &QPushButton::clicked, this, &TrainingMonitor::startTraining);
     connect(pause_, &QPushButton::clicked, this, [this] {
         if (session_->state() == TrainingSession::State::Paused) session_->resume();
@@ -189,14 +216,66 @@ TrainingMonitor::TrainingMonitor(QWidget* parent) : QWidget(parent, Qt::Window),
         eta_->setText(formatEta(eta));
         if (!m.isEmpty()) status_->setText(m);
     });
-    connect(session_, &TrainingSession::failed, this, [this](const QString& m) { status_->setText(tr("Failed: %1").arg(m)); });
+    connect(session_, &TrainingSession::failed, this, [this](const QString& m) {
+        status_->setText(tr("Failed: %1").arg(m));
+        if (m.contains(HubertWeightsSetting::downloadInstructions())) showHubertInstructions(m);
+    });
     onState(TrainingSession::State::Idle);
 }
 
 void TrainingMonitor::setDatasetFolder(const QString& folder) { dataDir_->setText(folder); }
 
+QString TrainingMonitor::datasetFolder() const { return dataDir_->text(); }
+
+QString TrainingMonitor::statusText() const { return status_->text(); }
+
+CorpusGeneratorDialog* TrainingMonitor::openCorpusGenerator() {
+    if (!generator_) {
+        generator_ = new CorpusGeneratorDialog(this);
+        connect(generator_, &CorpusGeneratorDialog::corpusGenerated, this, [this](const QString& folder) {
+            setDatasetFolder(folder);
+            status_->setText(tr("Generated a synthetic corpus in %1; press Start to train on it.").arg(folder));
+        });
+        // No training while the corpus is written, and no new corpus while training reads one.
+        connect(generator_->job(), &CorpusJob::runningChanged, this, [this](bool running) {
+            start_->setEnabled(!running && !session_->isActive() && session_->state() != TrainingSession::State::Paused);
+        });
+    }
+    generator_->show();
+    generator_->raise();
+    generator_->activateWindow();
+    return generator_;
+}
+
+bool TrainingMonitor::presetNeedsHubert() const {
+    const QString config = preset_->currentData().toString();
+    if (!config.endsWith(QLatin1String(".json"), Qt::CaseInsensitive)) return false;   // built-in presets: mel
+    QFile f(config);
+    if (!f.open(QIODevice::ReadOnly)) return false;   // core names the unreadable file when training starts
+    return QJsonDocument::fromJson(f.readAll()).object().value(QStringLiteral("encoder")).toString() == QLatin1String("hubert");
+}
+
+void TrainingMonitor::showHubertInstructions(const QString& problem) {
+    status_->setText(tr("HuBERT weights needed: %1").arg(problem));
+    auto* box = new QMessageBox(QMessageBox::Information, tr("HuBERT Weights Needed"),
+                                tr("This model config trains with the HuBERT audio encoder, and no usable weights were found."),
+                                QMessageBox::Close, this);
+    box->setInformativeText(problem);
+    box->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    QPushButton* prefs = box->addButton(tr("Preferences…"), QMessageBox::ActionRole);
+    connect(prefs, &QPushButton::clicked, this, &TrainingMonitor::preferencesRequested);
+    box->setAttribute(Qt::WA_DeleteOnClose);
+    box->setObjectName(QStringLiteral("hubertInstructions"));
+    box->open();
+}
+
 void TrainingMonitor::setPreset(const QString& preset) {
-    const int i = preset_->findData(preset);
+    int i = preset_->findData(preset);
+    if (i < 0 && preset.endsWith(QLatin1String(".json"), Qt::CaseInsensitive)) {
+        i = preset_->count() - 1;   // before "config file…"
+        preset_->insertItem(i, QFileInfo(preset).fileName(), QFileInfo(preset).absoluteFilePath());
+        preset_->setItemData(i, QFileInfo(preset).absoluteFilePath(), Qt::ToolTipRole);
+    }
     if (i >= 0) preset_->setCurrentIndex(i);
 }
 
@@ -207,6 +286,17 @@ void TrainingMonitor::startTraining() {
     if (dataDir_->text().isEmpty()) {
         status_->setText(tr("Choose a dataset folder first."));
         return;
+    }
+    if (generator_ && generator_->job()->isRunning()) {
+        status_->setText(tr("Wait for the corpus generation to finish first."));
+        return;
+    }
+    if (presetNeedsHubert()) {
+        const HubertWeightsCheck c = HubertWeightsSetting::check();
+        if (!c.found) {
+            showHubertInstructions(c.message);
+            return;
+        }
     }
     QDir().mkpath(runDir_->text());
     resetCharts();
@@ -221,6 +311,7 @@ parley::model::TrainOptions TrainingMonitor::options() const {
     o.epochs = epochs_->value();
     o.noComposite = noComposite_->isChecked();
     o.noRegional = noRegional_->isChecked();
+    o.hubertWeights = HubertWeightsSetting::path().toStdString();   // empty: the default place
     return o;
 }
 
@@ -270,7 +361,7 @@ void TrainingMonitor::onState(TrainingSession::State s) {
     pause_->setText(s == S::Paused ? tr("Resume") : tr("Pause"));
     cancel_->setEnabled(s == S::Running || s == S::Paused);
     load_->setEnabled(!session_->latestCheckpoint().isEmpty());
-    for (QWidget* w : std::initializer_list<QWidget*>{dataDir_, runDir_, preset_, epochs_, noComposite_, noRegional_})
+    for (QWidget* w : std::initializer_list<QWidget*>{dataDir_, runDir_, preset_, epochs_, noComposite_, noRegional_, generate_})
         w->setEnabled(!active && s != S::Paused);
     switch (s) {
     case S::Idle: status_->setText(tr("Idle.")); break;

@@ -3,6 +3,9 @@
 // cancel; live charts of the total, reconstruction and L1 losses and of the validation metrics;
 // progress with ETA; load the latest checkpoint into the viewport while training goes on.
 // Closing while training asks, then stops cleanly (core saves a checkpoint on cancel).
+// "Generate…" beside the dataset folder makes a synthetic corpus (CorpusGeneratorDialog) and
+// fills the folder in. HuBERT weights come from Preferences (HubertWeightsSetting); the paper
+// preset without them shows the download instructions instead of failing minutes later.
 #include <QWidget>
 
 #include "training/TrainingSession.h"
@@ -22,12 +25,17 @@ class QLogValueAxis;
 
 namespace parley::widgets {
 
+class CorpusGeneratorDialog;
+
 class TrainingMonitor : public QWidget {
     Q_OBJECT
 public:
     explicit TrainingMonitor(QWidget* parent = nullptr);
     TrainingSession* session() const { return session_; }
     void setDatasetFolder(const QString& folder);
+    QString datasetFolder() const;
+    CorpusGeneratorDialog* openCorpusGenerator();   // shows the dialog (non-modal) and returns it
+    QString statusText() const;
     void setPreset(const QString& preset);
     void setEpochs(int epochs);   // -1: the preset's
     void startTraining();
@@ -35,6 +43,7 @@ public:
 
 signals:
     void loadCheckpointRequested(const QString& path);
+    void preferencesRequested();   // the instructions box's "Preferences…" button
 
 protected:
     void closeEvent(QCloseEvent* e) override;
@@ -44,13 +53,16 @@ private:
     void addLoss(const QVector<parley::model::LossPoint>& points);
     void addValidation(const parley::model::ValidationPoint& p);
     void resetCharts();
+    bool presetNeedsHubert() const;
+    void showHubertInstructions(const QString& problem);
 
     TrainingSession* session_;
     QLineEdit *dataDir_, *runDir_;
     QComboBox* preset_;
     QSpinBox* epochs_;
     QCheckBox *noComposite_, *noRegional_;
-    QPushButton *start_, *pause_, *cancel_, *load_;
+    QPushButton *start_, *pause_, *cancel_, *load_, *generate_;
+    CorpusGeneratorDialog* generator_ = nullptr;
     QProgressBar* progress_;
     QLabel *eta_, *status_;
     QLineSeries *total_, *rec_, *l1_;

@@ -6,6 +6,37 @@
 
 namespace parley::widgets {
 
+namespace {
+
+// Back or Front when the triangles close up consistently (each directed edge once, its
+// opposite once) around a non-zero volume: its sign says whether they wind counter-clockwise
+// seen from outside. None for open or inconsistently wound meshes (FLAME's open neck and eyes).
+RenderTopology::Cull facingSide(const std::vector<float>& positions, const std::vector<std::uint32_t>& triangles) {
+    std::vector<std::uint64_t> directed;
+    directed.reserve(triangles.size());
+    for (std::size_t i = 0; i < triangles.size(); i += 3)
+        for (int k = 0; k < 3; ++k)
+            directed.push_back((std::uint64_t(triangles[i + k]) << 32) | triangles[i + (k + 1) % 3]);
+    std::sort(directed.begin(), directed.end());
+    if (directed.empty() || std::adjacent_find(directed.begin(), directed.end()) != directed.end())
+        return RenderTopology::Cull::None;
+    for (std::uint64_t e : directed)
+        if (!std::binary_search(directed.begin(), directed.end(), (e << 32) | (e >> 32))) return RenderTopology::Cull::None;
+    double volume = 0;
+    for (std::size_t i = 0; i < triangles.size(); i += 3) {
+        const float* a = &positions[3 * triangles[i]];
+        const float* b = &positions[3 * triangles[i + 1]];
+        const float* c = &positions[3 * triangles[i + 2]];
+        volume += double(a[0]) * (double(b[1]) * c[2] - double(b[2]) * c[1]) +
+                  double(a[1]) * (double(b[2]) * c[0] - double(b[0]) * c[2]) +
+                  double(a[2]) * (double(b[0]) * c[1] - double(b[1]) * c[0]);
+    }
+    if (std::abs(volume) < 1e-12) return RenderTopology::Cull::None;
+    return volume > 0 ? RenderTopology::Cull::Back : RenderTopology::Cull::Front;
+}
+
+}  // namespace
+
 RenderTopology buildRenderTopology(const parley::Mesh& mesh) {
     RenderTopology t;
     t.vertices = mesh.vertexCount();
@@ -31,6 +62,7 @@ RenderTopology buildRenderTopology(const parley::Mesh& mesh) {
         t.edges.push_back(std::uint32_t(k >> 32));
         t.edges.push_back(std::uint32_t(k & 0xffffffffu));
     }
+    t.cull = facingSide(mesh.positions, t.triangles);
     return t;
 }
 

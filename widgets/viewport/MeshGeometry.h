@@ -15,6 +15,10 @@ struct RenderTopology {
     std::size_t vertices = 0;
     std::vector<std::uint32_t> triangles;  // 3 per triangle
     std::vector<std::uint32_t> edges;      // 2 per unique polygon edge
+    // Which side faces out, when that is certain: the mesh is closed and consistently wound
+    // (every directed edge has exactly one opposite), so the back faces can never be seen and
+    // the renderer may cull them — half the triangles, which matters on a software renderer.
+    enum class Cull { None, Back, Front } cull = Cull::None;
 };
 
 RenderTopology buildRenderTopology(const parley::Mesh& mesh);

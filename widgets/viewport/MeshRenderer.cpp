@@ -146,6 +146,7 @@ MeshRenderer::~MeshRenderer() {
 
 void MeshRenderer::setTopology(const RenderTopology& t) {
     vertexCount_ = t.vertices;
+    cull_ = t.cull;
     triangles_ = t.triangles;
     triangleIndexCount_ = t.triangles.size();
     edgeIndexCount_ = t.edges.size();
@@ -228,8 +229,13 @@ void MeshRenderer::draw(const glm::mat4& view, const glm::mat4& projection, cons
         gl_->glEnable(GL_POLYGON_OFFSET_FILL);
         gl_->glPolygonOffset(1.f, 1.f);
     }
+    if (cull_ != RenderTopology::Cull::None && style.cullHidden) {
+        gl_->glEnable(GL_CULL_FACE);
+        gl_->glCullFace(cull_ == RenderTopology::Cull::Back ? GL_BACK : GL_FRONT);
+    }
     gl_->glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, triangleEbo_);
     gl_->glDrawElements(GL_TRIANGLES, GLsizei(triangleIndexCount_), GL_UNSIGNED_INT, nullptr);
+    gl_->glDisable(GL_CULL_FACE);
     if (style.wireframe) {
         gl_->glDisable(GL_POLYGON_OFFSET_FILL);
         const glm::vec3 wire = style.shading == RenderStyle::Shading::Heat ? glm::vec3(0.05f, 0.05f, 0.07f)

@@ -23,6 +23,7 @@ struct RenderStyle {
     QColor base{206, 176, 160};
     QColor highlight{90, 170, 255};
     bool vertexColors = true;  // use per-vertex colours when the mesh has them (lit shading)
+    bool cullHidden = true;    // skip back faces where the topology proves them hidden (RenderTopology::cull)
 };
 
 class MeshRenderer {
@@ -51,6 +52,7 @@ private:
     unsigned vao_ = 0, emptyVao_ = 0, positionVbo_ = 0, normalVbo_ = 0, scalarVbo_ = 0, triangleEbo_ = 0, edgeEbo_ = 0;
     unsigned rampTexture_ = 0, colorVbo_ = 0;
     bool hasColors_ = false;
+    RenderTopology::Cull cull_ = RenderTopology::Cull::None;
     std::size_t vertexCount_ = 0, triangleIndexCount_ = 0, edgeIndexCount_ = 0;
     std::vector<std::uint32_t> triangles_;
     std::vector<float> positions_, normals_;

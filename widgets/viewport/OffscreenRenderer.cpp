@@ -81,6 +81,11 @@ void OffscreenRenderer::draw(const float* positions, const std::vector<float>& s
     fbo_->release();
 }
 
+QString OffscreenRenderer::rendererName() {
+    if (!gl_ || !makeCurrent()) return {};
+    return QString::fromLatin1(reinterpret_cast<const char*>(gl_->glGetString(GL_RENDERER)));
+}
+
 void OffscreenRenderer::finish() {
     if (gl_ && makeCurrent()) gl_->glFinish();
 }

@@ -23,6 +23,7 @@ public:
     ~OffscreenRenderer();
     bool isValid() const { return renderer_ != nullptr; }
     QString error() const { return error_; }
+    QString rendererName();   // GL_RENDERER, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"
 
     void setMesh(const parley::Mesh& mesh);
     // One frame. `positions` null = the mesh's rest pose; scalars only used by heat shading.

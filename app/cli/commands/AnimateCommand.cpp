@@ -62,12 +62,13 @@ int runAnimate(parley::cli::Arguments& args) {
     const std::string templatePath = args.option("template", "");
     const auto styles = args.repeated("style");
     const std::string gainsPath = args.option("gains", "");
+    const std::string hubert = args.option("hubert", "");
     const int threads = int(args.integer("threads", 0));
     args.finish();
 
     parley::model::setComputeThreads(threads);
     const std::string checkpoint = modelPath.empty() ? parley::cli::defaultModelPath() : modelPath;
-    parley::model::Animator animator(checkpoint);
+    parley::model::Animator animator(checkpoint, hubert);
     const parley::Mesh templ = templatePath.empty() ? animator.defaultTemplate() : parley::readMesh(templatePath);
     animator.checkTopology(templ);
 
@@ -112,6 +113,7 @@ const parley::cli::RegisterCommand reg{{
     "                        repeatable: styles mix by weight W (default 1). Without one: the\n"
     "                        checkpoint's neutral style (the mean over its training set)\n"
     "  --gains FILE          one gain per motion element (C numbers; JSON array or plain list)\n"
+    "  --hubert DIR|FILE     HuBERT weights, for checkpoints with the hubert audio encoder\n"
     "  --threads N           compute threads (default: all cores)\n",
     runAnimate}};
 

@@ -18,21 +18,23 @@ namespace {
 
 constexpr const char* kPython = "/usr/bin/python3";
 
-// Same shape, random weights, same clip length and thread count as ours; whole clip at once
-// (torchaudio has no windowing). Prints one "seconds_per_second=X" line.
+// Same shape, random weights, same clip length, thread count and repeats as ours; whole clip at
+// once (torchaudio has no windowing). Prints one "seconds_per_second=X" line.
 constexpr const char* kTorchaudioScript = R"PY(
 import sys, time
 import torch, torchaudio
-seconds, threads, large = float(sys.argv[1]), int(sys.argv[2]), sys.argv[3] == "large"
+seconds, threads, large, repeats = float(sys.argv[1]), int(sys.argv[2]), sys.argv[3] == "large", int(sys.argv[4])
 torch.set_num_threads(threads)
 torch.manual_seed(0)
 model = (torchaudio.models.hubert_large() if large else torchaudio.models.hubert_base()).eval()
 wave = torch.randn(1, int(seconds * 16000)) * 0.1
 with torch.inference_mode():
     model.extract_features(wave[:, :16000])
-    start = time.perf_counter()
-    model.extract_features(wave)
-    elapsed = time.perf_counter() - start
+    elapsed = float("inf")
+    for _ in range(max(1, repeats)):  # fastest of the repeats, as for Parley's figure
+        start = time.perf_counter()
+        model.extract_features(wave)
+        elapsed = min(elapsed, time.perf_counter() - start)
 print("torch=%s torchaudio=%s threads=%d" % (torch.__version__, torchaudio.__version__, torch.get_num_threads()))
 print("seconds_per_second=%.6f" % (elapsed / seconds))
 )PY";
@@ -43,7 +45,7 @@ struct PythonRun {
     std::string output;
 };
 
-PythonRun runTorchaudio(double seconds, int threads, bool large) {
+PythonRun runTorchaudio(double seconds, int threads, bool large, int repeats) {
     PythonRun run;
     if (!std::filesystem::exists(kPython)) {
         run.output = std::string(kPython) + " not found";
@@ -53,7 +55,7 @@ PythonRun runTorchaudio(double seconds, int threads, bool large) {
     const auto script = std::filesystem::temp_directory_path() / ("parley-bench-hubert-" + std::to_string(rd()) + ".py");
     std::ofstream(script) << kTorchaudioScript;
     const std::string command = std::string(kPython) + " '" + script.string() + "' " + std::to_string(seconds) + " " +
-                                std::to_string(threads) + (large ? " large" : " base") + " 2>&1";
+                                std::to_string(threads) + (large ? " large " : " base ") + std::to_string(repeats) + " 2>&1";
     if (FILE* pipe = popen(command.c_str(), "r")) {
         char buffer[4096];
         std::size_t n;
@@ -106,7 +108,7 @@ int runBenchHubert(Arguments& args) {
     }
     if (skipTorchaudio) return 0;
     std::cout << "running torchaudio fp32 (" << kPython << ") on the same shape...\n" << std::flush;
-    const auto ta = runTorchaudio(o.seconds, r.threads, shape == "large");
+    const auto ta = runTorchaudio(o.seconds, r.threads, shape == "large", o.repeats);
     if (!ta.ran) {
         std::cout << "torchaudio: not measured (" << kPython << " with torch and torchaudio is needed): "
                   << ta.output.substr(0, 400) << "\n";

@@ -16,6 +16,7 @@ int runEval(parley::cli::Arguments& args) {
     o.styleReference = args.option("style-ref", "other");
     o.baselines = !args.flag("no-baselines");
     o.threads = int(args.integer("threads", 0));
+    o.hubertWeights = args.option("hubert", "");
     const bool markdown = args.flag("markdown");
     for (const auto& p : args.positionals()) o.models.push_back(p);  // after every option is taken
     args.finish();
@@ -59,7 +60,8 @@ const parley::cli::RegisterCommand reg{{
     "                       paper's protocol for unseen audio) | target: the evaluated clip itself\n"
     "  --no-baselines       only the models\n"
     "  --markdown           print the table as Markdown\n"
-    "  --threads N          compute threads (default: all cores)\n",
+    "  --threads N          compute threads (default: all cores)\n"
+    "  --hubert DIR|FILE    HuBERT weights, for checkpoints with the hubert audio encoder\n",
     runEval}};
 
 }  // namespace

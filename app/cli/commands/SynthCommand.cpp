@@ -15,7 +15,8 @@ namespace {
 using namespace parley;
 
 const char* kUsage = R"(usage: parley-cli synth --out DIR [--speakers K] [--sentences M] [--seed S]
-                        [--languages en,de,...] [--fps 30] [--jobs N] [--quiet]
+                        [--languages en,de,...] [--text bank|composed] [--fps 30] [--jobs N]
+                        [--quiet]
 
 Generates Parley's synthetic 4D speech corpus: K speakers with their own procedural head
 (identity), talking style (mouth amplitude, asymmetry, articulation, brow activity, blink
@@ -25,10 +26,15 @@ the jaw. The same options always give byte-identical files.
 
   --out DIR           output folder (created); existing files of the same names are replaced
   --speakers K        number of speakers (default 12)
-  --sentences M       sentences per speaker (default 40; at most the language's list)
+  --sentences M       sentences per speaker (default 40; with --text bank at most the
+                      language's list)
   --seed S            random seed (default 1)
   --languages LIST    comma-separated espeak-ng languages; speakers take them in turn
                       (default en; available: %LANGS%)
+  --text SOURCE       bank: all speakers say the same sentence list (default);
+                      composed: every clip its own sentence from an English grammar, so
+                      held-out sentences are new (English only; what the default model
+                      trains on)
   --fps F             motion frame rate (default 30)
   --jobs N            threads (default: all cores); espeak-ng speaks on one, the others
                       animate and write clips
@@ -67,6 +73,9 @@ int run(cli::Arguments& args) {
     if (seed < 0) throw Error("option --seed must not be negative");
     o.seed = std::uint64_t(seed);
     o.languages = splitList(args.option("languages", "en"));
+    const std::string text = args.option("text", "bank");
+    if (text != "bank" && text != "composed") throw Error("option --text must be 'bank' or 'composed', got '" + text + "'");
+    o.text = text == "composed" ? synth::CorpusOptions::Text::Composed : synth::CorpusOptions::Text::Bank;
     o.fps = args.number("fps", 30.0);
     const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
     o.workers = int(args.integer("jobs", long(cores)));

@@ -40,10 +40,33 @@ ConvLayerImpl::ConvLayerImpl(int inChannels, int outChannels, int kernel, int st
 }
 
 torch::Tensor ConvLayerImpl::forward(const torch::Tensor& input) {
-    auto x = conv->forward(input);
-    if (norm_ == Norm::Group) x = groupNorm->forward(toFloat32(x));
-    else if (norm_ == Norm::Layer) x = layerNorm->forward(toFloat32(x).transpose(1, 2)).transpose(1, 2);
-    return activation_(x);
+    TORCH_CHECK(input.dim() == 3, "conv layer expects [batch, time, channels], got ", input.sizes());
+    const auto& weight = conv->weight;  // [C_out, C_in, K]
+    const int64_t kernel = weight.size(2), stride = (*conv->options.stride())[0], length = input.size(1);
+    const int64_t frames = (length - kernel) / stride + 1;
+    TORCH_CHECK(frames > 0, "input of ", length, " steps is shorter than the conv kernel (", kernel, ")");
+    const auto taps = weight.permute({2, 1, 0}).contiguous();  // [K, C_in, C_out]
+    auto x = input.contiguous();
+    std::vector<torch::Tensor> outputs;
+    for (int64_t b = 0; b < x.size(0); ++b) {
+        // Output frame t reads input rows t*stride + k; for fixed k those rows form a strided
+        // matrix BLAS takes as it is.
+        auto rows = [&](int64_t k) { return x[b].narrow(0, k, (frames - 1) * stride + 1).slice(0, 0, c10::nullopt, stride); };
+        auto y = conv->bias.defined() ? torch::addmm(conv->bias, rows(0), taps[0]) : torch::mm(rows(0), taps[0]);
+        for (int64_t k = 1; k < kernel; ++k) y = torch::addmm(y, rows(k), taps[k]);
+        outputs.push_back(y);
+    }
+    auto y = torch::stack(outputs);  // [B, T', C_out]
+    if (norm_ == Norm::Group) {
+        // One group per channel: each channel normalised over time (GroupNorm(C, C) on [B, C, T]).
+        y = toFloat32(y);
+        auto var = y.var(1, /*unbiased=*/false, /*keepdim=*/true);
+        auto mean = y.mean(1, true);
+        y = (y - mean) * torch::rsqrt(var + groupNorm->options.eps()) * groupNorm->weight + groupNorm->bias;
+    } else if (norm_ == Norm::Layer) {
+        y = layerNorm->forward(toFloat32(y));
+    }
+    return activation_(y);
 }
 
 ConvFeatureExtractorImpl::ConvFeatureExtractorImpl(const HubertConfig& config) {
@@ -61,9 +84,9 @@ ConvFeatureExtractorImpl::ConvFeatureExtractorImpl(const HubertConfig& config) {
 
 torch::Tensor ConvFeatureExtractorImpl::forward(const torch::Tensor& wave) {
     TORCH_CHECK(wave.dim() == 2, "HuBERT expects a [batch, samples] waveform, got ", wave.sizes());
-    auto x = wave.unsqueeze(1);
+    auto x = wave.unsqueeze(2);
     for (const auto& layer : *convLayers) x = layer->as<ConvLayer>()->forward(x);
-    return x.transpose(1, 2);
+    return x;
 }
 
 FeatureProjectionImpl::FeatureProjectionImpl(const HubertConfig& config) {

@@ -40,9 +40,9 @@ torch::Tensor vectorTensor(const std::vector<float>& v) {
 
 }  // namespace
 
-Animator::Animator(const std::string& checkpointPath) : impl_(std::make_unique<Impl>()) {
+Animator::Animator(const std::string& checkpointPath, const std::string& hubertWeights) : impl_(std::make_unique<Impl>()) {
     impl_->path = checkpointPath;
-    impl_->model = loadModel(checkpointPath, &impl_->meta);
+    impl_->model = loadModel(checkpointPath, &impl_->meta, hubertWeights);
     const auto& m = impl_->meta;
     auto& i = impl_->info;
     i.path = checkpointPath;
@@ -56,6 +56,7 @@ Animator::Animator(const std::string& checkpointPath) : impl_(std::make_unique<I
     i.beta = m.config.beta;
     i.epochs = long(m.epoch);
     i.steps = long(m.step);
+    i.datasetDir = m.dataset;
 }
 
 Animator::~Animator() = default;

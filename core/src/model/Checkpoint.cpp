@@ -205,9 +205,9 @@ void CheckpointReader::loadTraining(torch::optim::Optimizer& optimizer, Training
     state.position = v.toInt();
 }
 
-FaceModel loadModel(const std::string& path, CheckpointMeta* metaOut) {
+FaceModel loadModel(const std::string& path, CheckpointMeta* metaOut, const std::string& hubertWeights) {
     CheckpointReader reader(path);
-    FaceModel model(reader.meta().config, reader.meta().vertexCount);
+    FaceModel model(reader.meta().config, reader.meta().vertexCount, hubertWeights);
     reader.loadModel(*model);
     model->eval();
     if (metaOut) *metaOut = reader.meta();

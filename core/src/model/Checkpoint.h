@@ -62,7 +62,8 @@ private:
     CheckpointMeta meta_;
 };
 
-// Builds the model for a checkpoint and loads its weights (eval mode).
-FaceModel loadModel(const std::string& path, CheckpointMeta* meta = nullptr);
+// Builds the model for a checkpoint and loads its weights (eval mode). `hubertWeights`: where a
+// hubert-encoder checkpoint finds the encoder's architecture (empty: the default place).
+FaceModel loadModel(const std::string& path, CheckpointMeta* meta = nullptr, const std::string& hubertWeights = {});
 
 }  // namespace parley::model

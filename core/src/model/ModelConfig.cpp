@@ -19,11 +19,13 @@ ModelConfig ModelConfig::fromPreset(const std::string& name) {
         c.melBlocks = 3;
         c.epochs = 50;
         c.lr = 1e-3;
+        c.lrSchedule = "cosine";
         c.validationInterval = 250;
         c.maxCropFrames = 60;
         c.lrNote = "lr 1e-3 instead of the paper's 1e-4: a small corpus and a 20-minute CPU budget "
                    "(about 2k steps) need the larger step; Adam stays stable at this size. Crops capped "
-                   "at 60 frames (2 s) to bound the cost of a step.";
+                   "at 60 frames (2 s) to bound the cost of a step. Cosine decay to 5% so the last "
+                   "epochs settle instead of hopping between minima at the large step.";
         return c;
     }
     if (name == "tiny") {
@@ -86,6 +88,8 @@ nlohmann::json ModelConfig::toJson() const {
             {"hubert_weighted_sum", hubertWeightedSum},
             {"hubert_freeze_epochs", hubertFreezeEpochs},
             {"lr", lr},
+            {"lr_schedule", lrSchedule},
+            {"lr_final", lrFinal},
             {"batch", batch},
             {"epochs", epochs},
             {"validation_interval", validationInterval},
@@ -103,7 +107,7 @@ ModelConfig ModelConfig::fromJson(const nlohmann::json& j) {
     static const char* known[] = {"preset", "channels", "style_channels", "style_blocks", "style_diff_std",
                                   "decoder_blocks", "alpha", "beta", "composite", "modulation", "style_mean",
                                   "adain_eps", "encoder", "mel_bins", "mel_channels", "mel_blocks",
-                                  "hubert_layer", "hubert_weighted_sum", "hubert_freeze_epochs", "lr", "batch",
+                                  "hubert_layer", "hubert_weighted_sum", "hubert_freeze_epochs", "lr", "lr_schedule", "lr_final", "batch",
                                   "epochs", "validation_interval", "max_crop_frames", "lr_note"};
     for (auto it = j.begin(); it != j.end(); ++it) {
         bool ok = false;
@@ -142,6 +146,8 @@ ModelConfig ModelConfig::fromJson(const nlohmann::json& j) {
         get("hubert_weighted_sum", c.hubertWeightedSum);
         get("hubert_freeze_epochs", c.hubertFreezeEpochs);
         get("lr", c.lr);
+        get("lr_schedule", c.lrSchedule);
+        get("lr_final", c.lrFinal);
         get("batch", c.batch);
         get("epochs", c.epochs);
         get("validation_interval", c.validationInterval);
@@ -164,6 +170,8 @@ void ModelConfig::validate() const {
     need(beta >= 0, "beta must be >= 0");
     need(encoder == "mel" || encoder == "hubert", "encoder must be 'mel' or 'hubert'");
     need(lr > 0 && batch >= 1 && epochs >= 0 && validationInterval >= 1, "training settings out of range");
+    need(lrSchedule == "constant" || lrSchedule == "cosine", "lr_schedule must be 'constant' or 'cosine'");
+    need(lrFinal > 0 && lrFinal <= 1, "lr_final must be in (0, 1]");
     need(adainEps > 0, "adain_eps must be positive");
 }
 

@@ -34,6 +34,8 @@ struct ModelConfig {
     int hubertFreezeEpochs = 10;
     // Training.
     double lr = 1e-4;
+    std::string lrSchedule = "constant";  // or "cosine": decays to lr * lrFinal over all epochs
+    double lrFinal = 0.05;
     int batch = 8;
     int epochs = 120;
     int validationInterval = 200;  // steps

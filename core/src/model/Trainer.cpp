@@ -6,9 +6,11 @@
 #ifdef __GLIBC__
 #include <malloc.h>
 #endif
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <numeric>
 #include <random>
 #include <sstream>
 #include <thread>
@@ -143,6 +145,17 @@ private:
         long t = stepsPerEpoch() * config_.epochs;
         return opt_.maxSteps >= 0 ? std::min(t, opt_.maxSteps) : t;
     }
+    // The schedule is a function of the step over the whole preset (not of --steps), so a run cut
+    // short follows the same curve as the full one and a resumed run continues it exactly.
+    void setLearningRate() {
+        double lr = config_.lr;
+        if (config_.lrSchedule == "cosine") {
+            const double progress = std::min(1.0, double(step_) / std::max(1L, stepsPerEpoch() * config_.epochs));
+            lr *= config_.lrFinal + (1 - config_.lrFinal) * 0.5 * (1 + std::cos(M_PI * progress));
+        }
+        for (auto& group : optimizer_->param_groups()) static_cast<torch::optim::AdamOptions&>(group.options()).lr(lr);
+        last_.lr = lr;
+    }
     bool finished() const { return epoch_ >= config_.epochs || (opt_.maxSteps >= 0 && step_ >= opt_.maxSteps); }
 
     std::string loop(const std::string& ckpt) {
@@ -188,12 +201,14 @@ private:
         return ckpt;
     }
 
-    void trainStep() {
+    struct Batch {
+        torch::Tensor input, target, style, templ;
+        int64_t length = 0;
+    };
+
+    // Every sample is cropped to the shortest clip of the batch (random start from `rng`).
+    Batch makeBatch(const std::vector<std::size_t>& batch, std::mt19937_64& rng) {
         const auto& clips = train_->clips();
-        std::vector<std::size_t> batch;
-        while (int(batch.size()) < config_.batch && position_ < int64_t(permutation_.size()))
-            batch.push_back(std::size_t(permutation_[std::size_t(position_++)]));
-        // Every sample is cropped to the shortest clip of the batch (random start).
         int64_t length = clips[batch[0]].frames;
         for (auto i : batch) length = std::min(length, clips[i].frames);
         if (config_.maxCropFrames > 0) length = std::min<int64_t>(length, config_.maxCropFrames);
@@ -204,7 +219,7 @@ private:
                 std::vector<std::size_t> others;
                 for (auto j : same)
                     if (j != s) others.push_back(j);
-                if (!others.empty()) s = others[std::uniform_int_distribution<std::size_t>(0, others.size() - 1)(rng_)];
+                if (!others.empty()) s = others[std::uniform_int_distribution<std::size_t>(0, others.size() - 1)(rng)];
             }
         }
         int64_t styleLength = length;
@@ -214,7 +229,7 @@ private:
         std::vector<torch::Tensor> inputs, targets, styles, templates;
         for (std::size_t b = 0; b < batch.size(); ++b) {
             const auto& c = clips[batch[b]];
-            const int64_t start = std::uniform_int_distribution<int64_t>(0, c.frames - length)(rng_);
+            const int64_t start = std::uniform_int_distribution<int64_t>(0, c.frames - length)(rng);
             targets.push_back(c.vertices.narrow(0, start, length));
             inputs.push_back(cropInput(model_->audioEncoder(), c.input, start / fps, length / fps));
             templates.push_back(train_->templateOf(c.ref.subject));
@@ -222,15 +237,58 @@ private:
                 styles.push_back(targets.back());
             } else {
                 const auto& sc = clips[styleClips[b]];
-                const int64_t s0 = std::uniform_int_distribution<int64_t>(0, sc.frames - styleLength)(rng_);
+                const int64_t s0 = std::uniform_int_distribution<int64_t>(0, sc.frames - styleLength)(rng);
                 styles.push_back(sc.vertices.narrow(0, s0, styleLength));
             }
         }
         // With target-clip styles of equal length the stacks line up; other clips were cropped to styleLength.
         for (auto& s : styles) s = s.narrow(0, 0, std::min<int64_t>(s.size(0), styleLength));
-        auto input = torch::stack(inputs), target = torch::stack(targets), style = torch::stack(styles),
-             templ = torch::stack(templates);
+        return {torch::stack(inputs), torch::stack(targets), torch::stack(styles), torch::stack(templates), length};
+    }
 
+    // BatchNorm's running statistics, left as they are, follow the last ten or so batches of 8
+    // (momentum 0.1), so validation and every checkpoint would jump with whichever crops came
+    // last. Before the model is used for evaluation they are re-estimated as a plain average
+    // over a fixed set of training batches (no gradients, an own RNG: training is unchanged and
+    // a resumed run stays exact).
+    void recalibrateBatchNorm() {
+        if (calibratedAt_ == step_) return;
+        calibratedAt_ = step_;
+        std::vector<torch::nn::BatchNorm1dImpl*> norms;
+        for (const auto& m : model_->modules(false))
+            if (auto* bn = dynamic_cast<torch::nn::BatchNorm1dImpl*>(m.get())) norms.push_back(bn);
+        if (norms.empty() || train_->clips().empty()) return;
+        std::mt19937_64 rng(0x5eed);
+        std::vector<std::size_t> order(train_->clips().size());
+        std::iota(order.begin(), order.end(), 0);
+        std::shuffle(order.begin(), order.end(), rng);
+        const std::size_t batches = std::min<std::size_t>(32, (order.size() + config_.batch - 1) / config_.batch);
+        std::vector<c10::optional<double>> momenta;
+        for (auto* bn : norms) {
+            momenta.push_back(bn->options.momentum());
+            bn->options.momentum(c10::nullopt);  // cumulative average
+            bn->reset_running_stats();
+        }
+        torch::NoGradGuard guard;
+        for (std::size_t b = 0; b < batches; ++b) {
+            std::vector<std::size_t> batch;
+            for (std::size_t i = b * config_.batch; i < std::min(order.size(), (b + 1) * config_.batch); ++i)
+                batch.push_back(order[i]);
+            const Batch x = makeBatch(batch, rng);
+            model_->forward(x.input, x.length, x.style, x.templ);
+        }
+        for (std::size_t i = 0; i < norms.size(); ++i) norms[i]->options.momentum(momenta[i]);
+    }
+
+    void trainStep() {
+        std::vector<std::size_t> indices;
+        while (int(indices.size()) < config_.batch && position_ < int64_t(permutation_.size()))
+            indices.push_back(std::size_t(permutation_[std::size_t(position_++)]));
+        const Batch batch = makeBatch(indices, rng_);
+        const int64_t length = batch.length;
+        const auto &input = batch.input, &target = batch.target, &style = batch.style, &templ = batch.templ;
+
+        setLearningRate();
         optimizer_->zero_grad();
         auto pred = model_->forward(input, length, style, templ);
         const Loss loss = trainingLoss(*model_, pred, target);
@@ -245,11 +303,12 @@ private:
         last_.total = loss.total.item<double>();
         if (events_.onLoss) events_.onLoss(last_);
         appendLog({{"type", "loss"}, {"step", step_}, {"epoch", last_.epoch}, {"total", last_.total},
-                   {"rec", last_.reconstruction}, {"l1", last_.l1}});
+                   {"rec", last_.reconstruction}, {"l1", last_.l1}, {"lr", last_.lr}});
     }
 
     void validate() {
         if (val_->clips().empty()) return;
+        recalibrateBatchNorm();
         torch::NoGradGuard guard;
         model_->eval();
         MetricAccumulator metrics(regions_);
@@ -285,6 +344,7 @@ private:
     }
 
     void save(const std::string& path) {
+        recalibrateBatchNorm();
         CheckpointMeta meta;
         meta.config = config_;
         meta.epoch = epoch_;
@@ -335,7 +395,7 @@ private:
     std::mt19937_64 rng_;
     std::vector<int64_t> permutation_;
     int64_t position_ = 0;
-    long epoch_ = 0, step_ = 0;
+    long epoch_ = 0, step_ = 0, calibratedAt_ = -1;
     int threads_ = 1;
     LossPoint last_;
     std::ofstream log_;

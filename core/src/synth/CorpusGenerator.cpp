@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <memory>
 #include <mutex>
+#include <set>
 #include <thread>
 
 #include <nlohmann/json.hpp>
@@ -25,6 +26,7 @@
 #include "parley/synth/ProceduralHead.h"
 #include "parley/synth/Random.h"
 #include "parley/synth/SentenceBank.h"
+#include "parley/synth/SentenceComposer.h"
 
 namespace parley::synth {
 
@@ -60,12 +62,47 @@ void validate(const CorpusOptions& o) {
     if (o.languages.empty()) throw Error("synth: no languages given");
     for (const std::string& language : o.languages) {
         const auto& list = sentencesFor(language);  // throws for unknown languages
-        if (int(list.size()) < o.sentences)
+        if (o.text == CorpusOptions::Text::Composed && language != "en")
+            throw Error("synth: composed sentences are English only (got language '" + language + "')");
+        if (o.text == CorpusOptions::Text::Bank && int(list.size()) < o.sentences)
             throw Error("synth: language '" + language + "' has " + std::to_string(list.size()) + " sentences, " +
                         std::to_string(o.sentences) + " requested");
         if (!EspeakEngine::instance().hasVoice(language))
             throw Error("synth: espeak-ng has no voice for language '" + language + "'");
     }
+}
+
+// The speaker's template: the face at rest with the expression it keeps while talking (resting
+// smile, brow height), as a scanned neutral face would show it. Motion relative to it is then
+// speech and talking-style dynamics, which a style reference clip (with its own mean removed,
+// the paper's Eq. 1) can convey; a constant offset from a neutral face it could not.
+Mesh restFace(const HeadModel& head, const FaceRig& rig, const TalkingStyle& style) {
+    RigControls rest;
+    rest.smile = style.restingSmile;
+    rest.browRaise = style.restingBrow;
+    rest.mouthAsymmetry = style.asymmetry;
+    Mesh mesh = head.mesh;
+    mesh.positions = rig.evaluate(rest);
+    return mesh;
+}
+
+// The sentence of every clip, in clip order (speaker-major).
+std::vector<std::string> clipTexts(const CorpusOptions& o, const std::vector<SyntheticSpeaker>& speakers) {
+    std::vector<std::string> texts;
+    std::set<std::string> used;
+    for (int s = 0; s < o.speakers; ++s)
+        for (int i = 0; i < o.sentences; ++i) {
+            if (o.text == CorpusOptions::Text::Bank) {
+                texts.push_back(sentencesFor(speakers[s].voice.language)[i]);
+                continue;
+            }
+            std::string text;
+            for (std::uint64_t attempt = 0; text.empty() || used.count(text); ++attempt)
+                text = composeSentence(mixSeed(o.seed, hashTag("text"), std::uint64_t(s) * 1000 + i, attempt));
+            used.insert(text);
+            texts.push_back(text);
+        }
+    return texts;
 }
 
 // Animates one clip and writes its audio and vertices.
@@ -122,7 +159,8 @@ CorpusSummary generateCorpus(const CorpusOptions& o, const Progress& progress) {
         speakers.push_back(makeSpeaker(o.seed, s, o.languages[s % o.languages.size()]));
         heads.push_back(std::make_unique<HeadModel>(buildHead(speakers.back().identity)));
         rigs.push_back(std::make_unique<FaceRig>(*heads.back()));
-        writeMesh((root / "templates" / (speakers.back().name + ".obj")).string(), heads.back()->mesh);
+        writeMesh((root / "templates" / (speakers.back().name + ".obj")).string(),
+                  restFace(*heads.back(), *rigs.back(), speakers.back().style));
     }
     progress.report(0.02, "built " + std::to_string(o.speakers) + " heads");
 
@@ -142,9 +180,9 @@ CorpusSummary generateCorpus(const CorpusOptions& o, const Progress& progress) {
     bool finished = false;
     const std::size_t maxQueued = 4;
 
+    const auto texts = clipTexts(o, speakers);
     auto process = [&](const ClipJob& job) {
-        const auto& text = sentencesFor(speakers[job.speaker].voice.language)[job.sentence];
-        records[job.index] = renderClip(job, speakers[job.speaker], *rigs[job.speaker], o, text);
+        records[job.index] = renderClip(job, speakers[job.speaker], *rigs[job.speaker], o, texts[job.index]);
         ++done;
     };
     auto worker = [&] {
@@ -189,7 +227,7 @@ CorpusSummary generateCorpus(const CorpusOptions& o, const Progress& progress) {
             job.speaker = int(i / o.sentences);
             job.sentence = int(i % o.sentences);
             const SyntheticSpeaker& sp = speakers[job.speaker];
-            job.utterance = espeak.speak(sentencesFor(sp.voice.language)[job.sentence], sp.voice);
+            job.utterance = espeak.speak(texts[i], sp.voice);
             if (threads == 0) {
                 process(job);
             } else {
@@ -233,6 +271,7 @@ CorpusSummary generateCorpus(const CorpusOptions& o, const Progress& progress) {
     doc["vertexCount"] = average.rest.size();
     doc["languages"] = o.languages;
     doc["sentencesPerSpeaker"] = o.sentences;
+    doc["text"] = o.text == CorpusOptions::Text::Composed ? "composed" : "bank";
     doc["splits"] = {{"train", {{"subjects", trainSubjects}, {"sentences", trainRange}}},
                      {"val", {{"subjects", valSubjects}, {"sentences", heldRange}}},
                      {"test", {{"subjects", testSubjects}, {"sentences", heldRange}}}};

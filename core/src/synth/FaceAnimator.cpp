@@ -6,6 +6,7 @@
 #include "parley/synth/Coarticulation.h"
 #include "parley/synth/Prosody.h"
 #include "parley/synth/Random.h"
+#include "UpperFaceEvents.h"
 
 namespace parley::synth {
 
@@ -62,23 +63,19 @@ std::vector<RigControls> animateUtterance(const Utterance& u, const TalkingStyle
     const Prosody prosody = analyseProsody(u.samples, u.sampleRate, fps, frames);
     const auto pitch = standardise(smoothSeries(pitchContour(prosody.f0), 0.25 * fps));
     const auto loudness = standardise(smoothSeries(prosody.energyDb, 0.5 * fps));
-    const double duration = frames / fps;
 
-    // Spontaneous brow events and blinks: Poisson processes over the clip.
+    // Upper-face events, timed by the audio (see UpperFaceEvents.h); the rng only varies each
+    // event's size a little, as no two blinks or raises are quite alike.
     struct Event {
         double start, attack, hold, release, amount;
-        bool frown;
     };
-    std::vector<Event> browEvents, blinks;
-    for (double t = style.browEventRate > 0 ? rng.exponential(style.browEventRate) - 0.5 : duration; t < duration;
-         t += rng.exponential(style.browEventRate)) {
-        const bool frown = rng.uniform() < 0.3;
-        browEvents.push_back({t, rng.uniform(0.12, 0.25), rng.uniform(0.15, 0.6), rng.uniform(0.25, 0.45),
-                              frown ? rng.uniform(0.3, 0.6) : rng.uniform(0.3, 0.7), frown});
-    }
-    const double blinkRate = style.blinkRate / 60.0;
-    for (double t = blinkRate > 0 ? rng.exponential(blinkRate) - 0.3 : duration; t < duration; t += 0.35 + rng.exponential(blinkRate))
-        blinks.push_back({t, rng.uniform(0.06, 0.09), rng.uniform(0.02, 0.06), rng.uniform(0.12, 0.2), rng.uniform(0.9, 1.0), false});
+    std::vector<Event> accents, blinks;
+    const auto accentPitch = standardise(smoothSeries(pitchContour(prosody.f0), 0.08 * fps));
+    for (int peak : findPitchAccents(accentPitch, prosody, fps))
+        accents.push_back({peak / fps - 0.15, 0.15, 0.2, 0.35, style.browAccent * rng.uniform(0.9, 1.1)});
+    const double interval = style.blinkRate > 0 ? 60.0 / style.blinkRate : 1e9;
+    for (double t : findBlinkOnsets(prosody, findPauses(prosody, fps), fps, interval, 0.08))
+        blinks.push_back({t, 0.07, 0.04, 0.16, rng.uniform(0.92, 1.0)});
     const double blinkSkew = rng.uniform(-0.05, 0.05);
 
     const double amp = style.mouthAmplitude;
@@ -97,9 +94,10 @@ std::vector<RigControls> animateUtterance(const Utterance& u, const TalkingStyle
         c.smile = style.restingSmile;
         double brow = style.restingBrow + 0.35 * style.browPitchGain * pitch[f] + 0.35 * style.browEnergyGain * loudness[f];
         double frown = 0;
-        for (const Event& e : browEvents) {
+        for (const Event& e : accents) {
             const double b = e.amount * bump(t, e.start, e.attack, e.hold, e.release);
-            (e.frown ? frown : brow) += b;
+            brow += (1 - style.frownShare) * b;
+            frown += style.frownShare * b;
         }
         c.browRaise = std::clamp(brow, -0.6, 1.2);
         c.browFrown = std::min(1.0, frown);

@@ -11,7 +11,8 @@ TalkingStyle TalkingStyle::random(Rng& rng) {
     s.sharpness = rng.uniform(0.75, 1.35);
     s.browPitchGain = rng.uniform(0.05, 0.5);
     s.browEnergyGain = rng.uniform(0.0, 0.2);
-    s.browEventRate = rng.uniform(0.08, 0.45);
+    s.browAccent = rng.uniform(0.1, 0.7);
+    s.frownShare = rng.uniform(0.0, 0.6);
     s.blinkRate = rng.uniform(8.0, 26.0);
     s.restingSmile = rng.uniform(-0.25, 0.35);
     s.restingBrow = rng.uniform(-0.15, 0.2);
@@ -20,8 +21,8 @@ TalkingStyle TalkingStyle::random(Rng& rng) {
 
 std::vector<std::pair<std::string, double>> TalkingStyle::fields() const {
     return {{"mouthAmplitude", mouthAmplitude}, {"asymmetry", asymmetry},       {"sharpness", sharpness},
-            {"browPitchGain", browPitchGain},   {"browEnergyGain", browEnergyGain}, {"browEventRate", browEventRate},
-            {"blinkRate", blinkRate},           {"restingSmile", restingSmile},   {"restingBrow", restingBrow}};
+            {"browPitchGain", browPitchGain},   {"browEnergyGain", browEnergyGain}, {"browAccent", browAccent},
+            {"frownShare", frownShare},         {"blinkRate", blinkRate},           {"restingSmile", restingSmile},   {"restingBrow", restingBrow}};
 }
 
 }  // namespace parley::synth

@@ -53,12 +53,15 @@ struct CheckpointInfo {
     bool composite = true;         // false for the "w/o Composite" ablation
     double beta = 1e-4;            // L1 weight; 0 for "w/o Regional"
     long epochs = 0, steps = 0;
+    std::string datasetDir;        // absolute path of the dataset it was trained on; may no longer exist
 };
 
 class Animator {
 public:
-    // Loads a checkpoint; throws parley::Error naming the file on any problem.
-    explicit Animator(const std::string& checkpointPath);
+    // Loads a checkpoint; throws parley::Error naming the file on any problem. `hubertWeights`:
+    // the HuBERT folder or file a hubert-encoder checkpoint builds its encoder from (empty: the
+    // default place, see parley/hubert/WeightsLocation.h); mel checkpoints ignore it.
+    explicit Animator(const std::string& checkpointPath, const std::string& hubertWeights = {});
     ~Animator();
     Animator(const Animator&) = delete;
     Animator& operator=(const Animator&) = delete;

@@ -20,6 +20,7 @@ struct EvalOptions {
     std::string styleReference = "other";
     bool baselines = true;
     int threads = 0;
+    std::string hubertWeights;  // for hubert-encoder checkpoints (empty: the default place)
 };
 
 struct EvalRow {

@@ -41,6 +41,10 @@ struct CorpusOptions {
     int sentences = 40;
     std::uint64_t seed = 1;
     std::vector<std::string> languages{"en"};  // speakers take them in turn
+    // Bank: every speaker says the same sentence list (like VOCASET). Composed (English only):
+    // every clip gets its own sentence from SentenceComposer, so held-out sentences are new
+    // and a model cannot learn the sentences by heart.
+    enum class Text { Bank, Composed } text = Text::Bank;
     double fps = 30.0;
     // Threads that animate and write clips while espeak-ng (a global, single-threaded library)
     // speaks the next ones on the calling thread. 1 = everything on the calling thread.
@@ -57,6 +61,6 @@ struct CorpusSummary {
 // Throws parley::Error for bad options (naming them) and parley::Cancelled when cancelled.
 CorpusSummary generateCorpus(const CorpusOptions& options, const Progress& progress = {});
 
-inline constexpr const char* kSynthGeneratorVersion = "parley-synth 1";
+inline constexpr const char* kSynthGeneratorVersion = "parley-synth 2";
 
 }  // namespace parley::synth

@@ -1,8 +1,8 @@
 #pragma once
 // Turns an utterance into rig controls per frame: the mouth from the coarticulated phoneme
-// visemes (scaled and skewed by the speaker's style), the upper face from prosody and random
-// events, independent of the jaw: brows follow smoothed pitch and loudness plus spontaneous
-// raises and frowns; blinks come from a Poisson process.
+// visemes (scaled and skewed by the speaker's style), the upper face from prosody, independent
+// of the jaw: brows follow smoothed pitch and loudness and rise (or frown) on pitch accents;
+// blinks fall at phrase pauses and, in long runs of speech, at the speaker's blink interval.
 #include <vector>
 
 #include "parley/synth/Espeak.h"

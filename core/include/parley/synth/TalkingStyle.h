@@ -16,8 +16,9 @@ struct TalkingStyle {
     double sharpness = 1.0;        // articulation: > 1 crisper targets, less coarticulation
     double browPitchGain = 0.3;    // brow raise per standard deviation of (smoothed) pitch
     double browEnergyGain = 0.1;   // brow raise per standard deviation of (slow) loudness
-    double browEventRate = 0.25;   // spontaneous brow raises / frowns per second
-    double blinkRate = 15.0;       // blinks per minute (Poisson)
+    double browAccent = 0.35;      // brow motion on each pitch accent (emphasis)
+    double frownShare = 0.2;       // share of that emphasis shown as a frown instead of a raise
+    double blinkRate = 15.0;       // blinks per minute in running speech (besides those at pauses)
     double restingSmile = 0.0;     // resting expression: > 0 smile, < 0 corners down
     double restingBrow = 0.0;      // resting brow height (raise > 0)
 
