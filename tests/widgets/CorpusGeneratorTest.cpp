@@ -30,8 +30,8 @@ TEST(CorpusGenerator, StartsWithTheDocumentedDefaults) {
     TrainingMonitor monitor;
     CorpusGeneratorDialog* dialog = monitor.openCorpusGenerator();
     const CorpusOptions o = dialog->options();
-    EXPECT_EQ(o.speakers, 18);
-    EXPECT_EQ(o.sentences, 40);
+    EXPECT_EQ(o.speakers, 36);
+    EXPECT_EQ(o.sentences, 20);
     EXPECT_EQ(o.seed, 1u);
     EXPECT_EQ(o.text, CorpusOptions::Text::Composed);
     EXPECT_EQ(o.languages, std::vector<std::string>{"en"});

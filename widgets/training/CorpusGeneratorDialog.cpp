@@ -116,8 +116,8 @@ CorpusGeneratorDialog::CorpusGeneratorDialog(QWidget* parent) : QDialog(parent),
     layout->addWidget(buttons);
 
     CorpusOptions defaults;
-    defaults.speakers = 18;
-    defaults.sentences = 40;
+    defaults.speakers = 36;
+    defaults.sentences = 20;
     defaults.seed = 1;
     defaults.text = CorpusOptions::Text::Composed;
     defaults.outDir = defaultOutputFolder().toStdString();

@@ -11,21 +11,23 @@ ModelConfig ModelConfig::fromPreset(const std::string& name) {
     c.preset = name;
     if (name == "paper") return c;  // the defaults above are the paper's / reference impl.'s sizes
     if (name == "default") {
-        // Sized to train on the synthetic corpus on 2 CPU cores in about 20 minutes.
+        // Sized to train on the synthetic corpus (36 speakers x 20 composed sentences) on 2 CPU
+        // cores in about 20 minutes.
         c.channels = 64;
         c.styleChannels = 64;
         c.decoderBlocks = 4;
         c.melChannels = 96;
         c.melBlocks = 3;
-        c.epochs = 50;
+        c.epochs = 100;
         c.lr = 1e-3;
         c.lrSchedule = "cosine";
         c.validationInterval = 250;
         c.maxCropFrames = 60;
         c.lrNote = "lr 1e-3 instead of the paper's 1e-4: a small corpus and a 20-minute CPU budget "
-                   "(about 2k steps) need the larger step; Adam stays stable at this size. Crops capped "
+                   "(about 5k steps) need the larger step; Adam stays stable at this size. Crops capped "
                    "at 60 frames (2 s) to bound the cost of a step. Cosine decay to 5% so the last "
-                   "epochs settle instead of hopping between minima at the large step.";
+                   "epochs settle instead of hopping between minima at the large step. 100 epochs: "
+                   "the small upper-face motion is only learned after about 2k steps (docs/model-evaluation.md).";
         return c;
     }
     if (name == "tiny") {
