@@ -16,6 +16,7 @@
 #include "common/DarkTheme.h"
 #include "library/LibraryPanel.h"
 #include "library/StyleLibraryModel.h"
+#include "parley/model/Trainer.h"
 #include "timeline/AudioPlayer.h"
 #include "training/TrainingMonitor.h"
 #include "viewport/Viewport.h"
@@ -58,6 +59,9 @@ int main(int argc, char** argv) {
     QApplication::setApplicationVersion(QStringLiteral(PARLEY_VERSION));
     parley::widgets::applyDarkTheme(app);
     chooseMultisampling();
+    // libtorch starts with one thread here; animate and re-decode on every core (and keep its big
+    // activation blocks on the heap). Training sets its own count from its options.
+    parley::model::setComputeThreads(0);
     QApplication::setWindowIcon(parley::widgets::appIcon());
 
     const parley::gui::CommandLine cmd = parley::gui::parseCommandLine(app.arguments());

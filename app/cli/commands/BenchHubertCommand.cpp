@@ -45,7 +45,11 @@ struct PythonRun {
     std::string output;
 };
 
-PythonRun runTorchaudio(double seconds, int threads, bool large, int repeats) {
+// glibc's settings that Parley makes in-process (parley/base/HeapTuning.h), as environment
+// variables, for a like-for-like second torchaudio run.
+constexpr const char* kHeapTuningEnv = "MALLOC_MMAP_THRESHOLD_=536870912 MALLOC_TRIM_THRESHOLD_=1073741824 ";
+
+PythonRun runTorchaudio(double seconds, int threads, bool large, int repeats, bool heapTuned) {
     PythonRun run;
     if (!std::filesystem::exists(kPython)) {
         run.output = std::string(kPython) + " not found";
@@ -54,7 +58,7 @@ PythonRun runTorchaudio(double seconds, int threads, bool large, int repeats) {
     std::random_device rd;
     const auto script = std::filesystem::temp_directory_path() / ("parley-bench-hubert-" + std::to_string(rd()) + ".py");
     std::ofstream(script) << kTorchaudioScript;
-    const std::string command = std::string(kPython) + " '" + script.string() + "' " + std::to_string(seconds) + " " +
+    const std::string command = std::string(heapTuned ? kHeapTuningEnv : "") + kPython + " '" + script.string() + "' " + std::to_string(seconds) + " " +
                                 std::to_string(threads) + (large ? " large " : " base ") + std::to_string(repeats) + " 2>&1";
     if (FILE* pipe = popen(command.c_str(), "r")) {
         char buffer[4096];
@@ -108,21 +112,28 @@ int runBenchHubert(Arguments& args) {
     }
     if (skipTorchaudio) return 0;
     std::cout << "running torchaudio fp32 (" << kPython << ") on the same shape...\n" << std::flush;
-    const auto ta = runTorchaudio(o.seconds, r.threads, shape == "large", o.repeats);
+    const auto ta = runTorchaudio(o.seconds, r.threads, shape == "large", o.repeats, false);
     if (!ta.ran) {
         std::cout << "torchaudio: not measured (" << kPython << " with torch and torchaudio is needed): "
                   << ta.output.substr(0, 400) << "\n";
         return 0;
     }
-    std::snprintf(buf, sizeof buf,
-                  "torchaudio fp32: %.3f s per second of audio\n"
-                  "speed-up vs torchaudio: fp32 %.2fx%s\n",
-                  ta.perSecond, ta.perSecond / r.fp32PerSecond, "");
+    const auto tuned = runTorchaudio(o.seconds, r.threads, shape == "large", o.repeats, true);
+    std::snprintf(buf, sizeof buf, "torchaudio fp32: %.3f s per second of audio (default allocator)\n", ta.perSecond);
     std::cout << buf;
-    if (o.bf16) {
-        std::snprintf(buf, sizeof buf, "speed-up vs torchaudio: bf16 %.2fx\n", ta.perSecond / r.bf16PerSecond);
+    if (tuned.ran) {
+        std::snprintf(buf, sizeof buf, "torchaudio fp32: %.3f s per second of audio (with Parley's allocator settings)\n",
+                      tuned.perSecond);
         std::cout << buf;
     }
+    auto ratios = [&](const char* label, double reference) {
+        std::snprintf(buf, sizeof buf, "speed-up vs torchaudio (%s): fp32 %.2fx", label, reference / r.fp32PerSecond);
+        std::cout << buf;
+        if (o.bf16) std::snprintf(buf, sizeof buf, ", bf16 %.2fx", reference / r.bf16PerSecond), std::cout << buf;
+        std::cout << "\n";
+    };
+    ratios("default allocator", ta.perSecond);
+    if (tuned.ran) ratios("same allocator settings", tuned.perSecond);
     return 0;
 }
 
@@ -136,7 +147,9 @@ const RegisterCommand reg{{
     "out, and prints compute seconds per second of audio for fp32 and bf16, bf16's error against\n"
     "fp32 (max and mean absolute difference of the last layer, and the max per layer), then the same\n"
     "timing for torchaudio's fp32 model of the same shape, run by /usr/bin/python3 in this run with\n"
-    "the same thread count. Without python3/torchaudio it says so and prints only Parley's numbers.\n"
+    "the same thread count: once as it comes, once with the glibc allocator settings Parley makes\n"
+    "(parley/base/HeapTuning.h). Without python3/torchaudio it says so and prints only Parley's\n"
+    "numbers.\n"
     "Threads come from the hardware (PARLEY_THREADS overrides).\n"
     "\n"
     "options:\n"

@@ -45,15 +45,28 @@ torch::Tensor ConvLayerImpl::forward(const torch::Tensor& input) {
     const int64_t kernel = weight.size(2), stride = (*conv->options.stride())[0], length = input.size(1);
     const int64_t frames = (length - kernel) / stride + 1;
     TORCH_CHECK(frames > 0, "input of ", length, " steps is shorter than the conv kernel (", kernel, ")");
+    const int64_t inChannels = weight.size(1), outChannels = weight.size(0);
     const auto taps = weight.permute({2, 1, 0}).contiguous();  // [K, C_in, C_out]
     auto x = input.contiguous();
+    // Few input values per frame (the first layer reads K raw samples): one GEMM on the unfolded
+    // input. Otherwise one GEMM per tap, which never materialises a K-times larger input.
+    const bool unfold = kernel * inChannels <= outChannels;
     std::vector<torch::Tensor> outputs;
     for (int64_t b = 0; b < x.size(0); ++b) {
-        // Output frame t reads input rows t*stride + k; for fixed k those rows form a strided
-        // matrix BLAS takes as it is.
-        auto rows = [&](int64_t k) { return x[b].narrow(0, k, (frames - 1) * stride + 1).slice(0, 0, c10::nullopt, stride); };
-        auto y = conv->bias.defined() ? torch::addmm(conv->bias, rows(0), taps[0]) : torch::mm(rows(0), taps[0]);
-        for (int64_t k = 1; k < kernel; ++k) y = torch::addmm(y, rows(k), taps[k]);
+        torch::Tensor y;
+        if (unfold) {
+            // Frame t's window is the contiguous run of K*C_in values from t*stride*C_in.
+            auto windows = x[b].reshape({-1}).as_strided({frames, kernel * inChannels}, {stride * inChannels, 1})
+                               .contiguous();  // BLAS cannot take overlapping rows; this copy is small
+            const auto w = taps.view({kernel * inChannels, outChannels});
+            y = conv->bias.defined() ? torch::addmm(conv->bias, windows, w) : torch::mm(windows, w);
+        } else {
+            // Output frame t reads input rows t*stride + k; for fixed k those rows form a strided
+            // matrix BLAS takes as it is.
+            auto rows = [&](int64_t k) { return x[b].narrow(0, k, (frames - 1) * stride + 1).slice(0, 0, c10::nullopt, stride); };
+            y = conv->bias.defined() ? torch::addmm(conv->bias, rows(0), taps[0]) : torch::mm(rows(0), taps[0]);
+            for (int64_t k = 1; k < kernel; ++k) y = torch::addmm(y, rows(k), taps[k]);
+        }
         outputs.push_back(y);
     }
     auto y = torch::stack(outputs);  // [B, T', C_out]

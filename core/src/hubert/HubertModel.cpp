@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "parley/base/Error.h"
+#include "parley/base/HeapTuning.h"
 
 namespace parley::hubert {
 
@@ -62,6 +63,7 @@ int resolveLayer(int layer, int numLayers) {
 void configureTorchThreads() {
     static std::once_flag once;
     std::call_once(once, [] {
+        keepTensorBlocksOnHeap();
         int threads = int(std::thread::hardware_concurrency());
         if (const char* env = std::getenv("PARLEY_THREADS")) threads = std::max(1, std::atoi(env));
         if (threads > 0) torch::set_num_threads(threads);

@@ -4,7 +4,6 @@
 
 #include <chrono>
 #ifdef __GLIBC__
-#include <malloc.h>
 #endif
 #include <algorithm>
 #include <cmath>
@@ -26,6 +25,7 @@
 #include "parley/base/AtomicFile.h"
 #include "parley/base/Dataset.h"
 #include "parley/base/Error.h"
+#include "parley/base/HeapTuning.h"
 #include "parley/base/MeshIO.h"
 #include "parley/base/Metrics.h"
 
@@ -34,13 +34,7 @@ namespace parley::model {
 namespace fs = std::filesystem;
 
 int setComputeThreads(int threads) {
-#ifdef __GLIBC__
-    // Activations of tens of MB are allocated and freed every pass; glibc would serve each from a
-    // fresh mmap (page faults on every touch) until its adaptive threshold catches up, which made
-    // the first seconds of any run several times slower. Keep such blocks on the heap.
-    mallopt(M_MMAP_THRESHOLD, 512 << 20);
-    mallopt(M_TRIM_THRESHOLD, 1024 << 20);
-#endif
+    keepTensorBlocksOnHeap();
     int n = threads > 0 ? threads : int(std::thread::hardware_concurrency());
     if (n <= 0) n = 1;
     torch::set_num_threads(n);
