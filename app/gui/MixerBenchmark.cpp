@@ -25,6 +25,8 @@ void MixerBenchmark::start() {
     connect(poll, &QTimer::timeout, this, [this, poll] {
         if (window_->engine()->isBusy() || !window_->engine()->animation()) return;
         if (window_->document()->state().styleMix.isEmpty()) {
+            // --dataset/--mix fill the mix once the library has scanned the folder: give it 30 s.
+            if (++idlePolls_ < 150) return;
             std::fprintf(stderr, "parley: --bench-mixer needs clips in the mix (use --dataset and --mix)\n");
             QApplication::exit(2);
             return;

@@ -21,6 +21,7 @@ private:
     int steps_;
     int done_ = -1;
     bool waiting_ = false;
+    int idlePolls_ = 0;  // polls with the engine idle and the mix still empty
     std::vector<double> latencies_;
 };
 
