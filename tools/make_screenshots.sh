@@ -21,4 +21,4 @@ shoot main-side-by-side --dataset "$corpus" --reference Speaker25_sentence17 --v
 for panel in library mixer inspector timeline export preferences corpus-generator; do
     shoot "$panel" "${mix[@]}" --panel "$panel"
 done
-shoot training --train "$corpus" --preset tiny --epochs 2 --panel training --screenshot-delay 20
+shoot training --train "$corpus" --preset tiny --epochs 3 --panel training --screenshot-delay 75  # past clip loading

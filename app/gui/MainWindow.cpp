@@ -432,7 +432,8 @@ void MainWindow::setViewMode(const QString& mode) {
 }
 
 void MainWindow::updateTitle() {
-    setWindowTitle(tr("%1%2 — Parley").arg(doc_.displayName(), doc_.isModified() ? QStringLiteral(" •") : QString()));
+    // Qt shows "[*]" as "*" while the window is modified (and tells the platform).
+    setWindowTitle(tr("%1[*] — Parley").arg(doc_.displayName()));
     setWindowModified(doc_.isModified());
 }
 

@@ -175,7 +175,8 @@ private:
             const double rate = (step_ - startStep) / std::max(elapsed, 1e-9);
             std::ostringstream msg;
             msg.precision(4);
-            msg << "epoch " << epoch_ << "/" << config_.epochs << " step " << step_ << "/" << totalSteps() << " loss "
+            // The epoch in progress, 1-based (epoch_ counts the completed ones).
+            msg << "epoch " << std::min<long>(epoch_ + 1, config_.epochs) << "/" << config_.epochs << " step " << step_ << "/" << totalSteps() << " loss "
                 << last_.total << " (rec " << last_.reconstruction << ", l1 " << last_.l1 << ") " << rate
                 << " steps/s ETA " << formatDuration((totalSteps() - step_) / std::max(rate, 1e-9));
             progress_.report(0.1 + 0.9 * double(step_) / std::max(1L, totalSteps()), msg.str());
