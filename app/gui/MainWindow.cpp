@@ -159,6 +159,7 @@ MainWindow::MainWindow()
     connect(library_, &LibraryPanel::previewRequested, this,
             [this](const LibraryClip& c) { previewClip(c.path, c.name, c.fps, c.stride); });
     connect(library_, &LibraryPanel::failed, this, &MainWindow::showError);
+    connect(library_, &LibraryPanel::generateCorpusRequested, this, [this] { trainingMonitor()->openCorpusGenerator(); });
     connect(inspector_, &InspectorPanel::failed, this, &MainWindow::showError);
     connect(recent_, &RecentFiles::changed, this, &MainWindow::updateRecentMenu);
     updateRecentMenu();
@@ -295,6 +296,7 @@ void MainWindow::buildActions() {
         trainingMonitor()->raise();
     });
     tools->addAction(tr("Open &Dataset in Library…"), library_, &LibraryPanel::chooseDataset);
+    tools->addAction(tr("&Generate Synthetic Corpus…"), this, [this] { trainingMonitor()->openCorpusGenerator(); });
     tools->addAction(tr("&Compare Checkpoint in Inspector…"), this, [this] {
         const QString f = QFileDialog::getOpenFileName(this, tr("Compare with Checkpoint"), {}, tr("Parley models (*.parleymodel);;All files (*)"));
         if (!f.isEmpty()) {
@@ -360,6 +362,8 @@ TrainingMonitor* MainWindow::trainingMonitor() {
             statusBar()->showMessage(tr("Loaded checkpoint %1").arg(p), 5000);
         });
         connect(library_, &LibraryPanel::datasetOpened, training_, &TrainingMonitor::setDatasetFolder);
+        // A generated corpus is listed at once, so its clips can be mixed without another step.
+        connect(training_, &TrainingMonitor::corpusGenerated, library_, &LibraryPanel::openDataset);
         connect(training_, &TrainingMonitor::preferencesRequested, this, [this] { showPreferences(); });
     }
     return training_;

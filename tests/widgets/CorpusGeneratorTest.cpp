@@ -55,6 +55,7 @@ TEST(CorpusGenerator, GeneratesATinyCorpusAndFillsTheDatasetField) {
     o.sentences = 2;
     dialog->setOptions(o);
     QSignalSpy generated(dialog, &CorpusGeneratorDialog::corpusGenerated);
+    QSignalSpy announced(&monitor, &TrainingMonitor::corpusGenerated);   // the main window lists it in the library
     QSignalSpy progress(dialog->job(), &CorpusJob::progressChanged);
     dialog->startGeneration();
     EXPECT_TRUE(dialog->job()->isRunning());
@@ -65,6 +66,8 @@ TEST(CorpusGenerator, GeneratesATinyCorpusAndFillsTheDatasetField) {
     EXPECT_TRUE(QFileInfo::exists(folder + QStringLiteral("/parley-corpus.json")));
     EXPECT_TRUE(QFileInfo::exists(folder + QStringLiteral("/wav/Speaker01_sentence02.wav")));
     EXPECT_EQ(monitor.datasetFolder(), folder);
+    ASSERT_EQ(announced.count(), 1);
+    EXPECT_EQ(announced.at(0).at(0).toString(), folder);
     EXPECT_TRUE(monitor.statusText().contains(folder));
     EXPECT_GE(progress.count(), 1);
     EXPECT_FALSE(dialog->isVisible());   // done: it closes

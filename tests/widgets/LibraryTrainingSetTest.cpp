@@ -3,6 +3,7 @@
 // folder is gone it lists nothing and says where it looked.
 #include <QFileInfo>
 #include <QPixmap>
+#include <QPushButton>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <gtest/gtest.h>
@@ -75,6 +76,15 @@ TEST(LibraryTrainingSet, MissingFolderListsNothingAndSaysWhere) {
     EXPECT_TRUE(panel.trainingSetGroup().isEmpty());
     EXPECT_TRUE(panel.statusText().contains(gone)) << panel.statusText().toStdString();
     EXPECT_TRUE(panel.statusText().contains(QStringLiteral("not found")));
+    // ... and points at the way to get a corpus: the Generate… button, which asks the window for it.
+    EXPECT_TRUE(panel.statusText().contains(QStringLiteral("Generate…"))) << panel.statusText().toStdString();
+    QSignalSpy generate(&panel, &LibraryPanel::generateCorpusRequested);
+    QPushButton* button = nullptr;
+    for (auto* b : panel.findChildren<QPushButton*>())
+        if (b->text() == QStringLiteral("Generate…")) button = b;
+    ASSERT_NE(button, nullptr);
+    button->click();
+    EXPECT_EQ(generate.count(), 1);
 }
 
 TEST(LibraryTrainingSet, CheckpointNamesTheDatasetItWasTrainedOn) {

@@ -64,8 +64,11 @@ LibraryPanel::LibraryPanel(QWidget* parent)
     openData->setToolTip(tr("List the clips of a dataset folder (FaceFormer layout, VOCASET, BIWI or synthetic)"));
     auto* import = new QPushButton(tr("Import…"));
     import->setToolTip(tr("Import mesh sequences (NPY, PC2, MDD, OBJ folder) of the model's topology"));
+    auto* generate = new QPushButton(tr("Generate…"));
+    generate->setToolTip(tr("Generate a synthetic speech-and-motion corpus (espeak-ng) and list its clips"));
     buttons->addWidget(openData);
     buttons->addWidget(import);
+    buttons->addWidget(generate);
     buttons->addStretch(1);
     filter_ = new QLineEdit;
     filter_->setPlaceholderText(tr("Filter clips"));
@@ -103,6 +106,7 @@ LibraryPanel::LibraryPanel(QWidget* parent)
 
     connect(openData, &QPushButton::clicked, this, &LibraryPanel::chooseDataset);
     connect(import, &QPushButton::clicked, this, &LibraryPanel::chooseSequences);
+    connect(generate, &QPushButton::clicked, this, &LibraryPanel::generateCorpusRequested);
     connect(filter_, &QLineEdit::textChanged, proxy_, &QSortFilterProxyModel::setFilterFixedString);
     connect(cancel_, &QToolButton::clicked, this, [this] {
         if (cancelFlag_) *cancelFlag_ = true;
@@ -196,7 +200,8 @@ void LibraryPanel::showTrainingSet(const QString& modelName, const QString& data
     if (modelName.isEmpty() || datasetDir.isEmpty()) return;
     if (!QFileInfo(datasetDir).isDir()) {
         // Usual for a model trained elsewhere (the bundled one): say so quietly, list nothing.
-        const QString note = tr("The training data of %1 was not found at %2.").arg(modelName, datasetDir);
+        const QString note = tr("The training data of %1 was not found at %2. Generate… makes a synthetic corpus "
+                                "(the bundled model's, with the dialog's defaults).").arg(modelName, datasetDir);
         status_->setText(note);
         status_->setToolTip(note);
         emit trainingSetMissing(datasetDir);

@@ -45,6 +45,7 @@ signals:
     void failed(const QString& message);
     void trainingSetShown(const QString& group, int clips);
     void trainingSetMissing(const QString& datasetDir);
+    void generateCorpusRequested();   // the Generate… button; the window owns the generator
 
 private:
     void setBusy(bool busy, const QString& message = {});

@@ -235,6 +235,7 @@ CorpusGeneratorDialog* TrainingMonitor::openCorpusGenerator() {
         connect(generator_, &CorpusGeneratorDialog::corpusGenerated, this, [this](const QString& folder) {
             setDatasetFolder(folder);
             status_->setText(tr("Generated a synthetic corpus in %1; press Start to train on it.").arg(folder));
+            emit corpusGenerated(folder);
         });
         // No training while the corpus is written, and no new corpus while training reads one.
         connect(generator_->job(), &CorpusJob::runningChanged, this, [this](bool running) {

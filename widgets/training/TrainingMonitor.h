@@ -44,6 +44,7 @@ public:
 signals:
     void loadCheckpointRequested(const QString& path);
     void preferencesRequested();   // the instructions box's "Preferences…" button
+    void corpusGenerated(const QString& folder);   // its corpus generator finished a corpus
 
 protected:
     void closeEvent(QCloseEvent* e) override;
