@@ -24,6 +24,17 @@ QMessageBox* visibleMessageBox() {
         if (auto* box = qobject_cast<QMessageBox*>(w); box && box->isVisible()) return box;
     return nullptr;
 }
+
+// Opens the monitor's generator set to write `speakers` x 2 sentences into DIR/corpus.
+CorpusGeneratorDialog* smallCorpusDialog(TrainingMonitor& monitor, const QTemporaryDir& dir, int speakers) {
+    CorpusGeneratorDialog* dialog = monitor.openCorpusGenerator();
+    CorpusOptions o = dialog->options();
+    o.outDir = dir.filePath(QStringLiteral("corpus")).toStdString();
+    o.speakers = speakers;
+    o.sentences = 2;
+    dialog->setOptions(o);
+    return dialog;
+}
 }  // namespace
 
 TEST(CorpusGenerator, StartsWithTheDocumentedDefaults) {
@@ -48,12 +59,8 @@ TEST(CorpusGenerator, StartsWithTheDocumentedDefaults) {
 TEST(CorpusGenerator, GeneratesATinyCorpusAndFillsTheDatasetField) {
     QTemporaryDir dir;
     TrainingMonitor monitor;
-    CorpusGeneratorDialog* dialog = monitor.openCorpusGenerator();
-    CorpusOptions o = dialog->options();
-    o.outDir = dir.filePath(QStringLiteral("corpus")).toStdString();
-    o.speakers = 1;
-    o.sentences = 2;
-    dialog->setOptions(o);
+    CorpusGeneratorDialog* dialog = smallCorpusDialog(monitor, dir, 1);
+    const CorpusOptions o = dialog->options();
     QSignalSpy generated(dialog, &CorpusGeneratorDialog::corpusGenerated);
     QSignalSpy announced(&monitor, &TrainingMonitor::corpusGenerated);   // the main window lists it in the library
     QSignalSpy progress(dialog->job(), &CorpusJob::progressChanged);
@@ -78,12 +85,7 @@ TEST(CorpusGenerator, CancelStopsWithoutFillingTheField) {
     QTemporaryDir dir;
     TrainingMonitor monitor;
     monitor.setDatasetFolder(QStringLiteral("/data/before"));
-    CorpusGeneratorDialog* dialog = monitor.openCorpusGenerator();
-    CorpusOptions o = dialog->options();
-    o.outDir = dir.filePath(QStringLiteral("corpus")).toStdString();
-    o.speakers = 2;
-    o.sentences = 2;
-    dialog->setOptions(o);
+    CorpusGeneratorDialog* dialog = smallCorpusDialog(monitor, dir, 2);
     QSignalSpy generated(dialog, &CorpusGeneratorDialog::corpusGenerated);
     QSignalSpy cancelled(dialog->job(), &CorpusJob::cancelled);
     dialog->startGeneration();
