@@ -45,7 +45,7 @@ CommandLine parseCommandLine(const QStringList& arguments) {
                                            QStringLiteral("N"));
     const QCommandLineOption train(QStringLiteral("train"),
                                    QCoreApplication::translate("main", "Open the training monitor and start training on FOLDER."), QStringLiteral("FOLDER"));
-    const QCommandLineOption preset(QStringLiteral("preset"), QCoreApplication::translate("main", "Training preset for --train (tiny, default, paper)."),
+    const QCommandLineOption preset(QStringLiteral("preset"), QCoreApplication::translate("main", "Training preset for --train (tiny, default, paper, paper-hubert)."),
                                     QStringLiteral("NAME"), QStringLiteral("tiny"));
     const QCommandLineOption epochs(QStringLiteral("epochs"), QCoreApplication::translate("main", "Epochs for --train (default: the preset's)."),
                                     QStringLiteral("N"), QStringLiteral("-1"));

@@ -127,7 +127,7 @@ TEST(Windowing, WeightsSumToOneEverywhere) {
 }
 
 TEST(Config, PresetsRoundTripThroughJson) {
-    for (const char* name : {"paper", "default", "tiny"}) {
+    for (const char* name : {"paper", "paper-hubert", "default", "tiny"}) {
         const ModelConfig c = ModelConfig::fromPreset(name);
         const ModelConfig back = ModelConfig::fromJson(c.toJson());
         EXPECT_EQ(back.toJson(), c.toJson()) << name;
@@ -139,6 +139,15 @@ TEST(Config, PresetsRoundTripThroughJson) {
     EXPECT_DOUBLE_EQ(paper.lr, 1e-4);
     EXPECT_DOUBLE_EQ(paper.beta, 1e-4);
     EXPECT_EQ(paper.batch, 8);
+    EXPECT_EQ(paper.encoder, "mel");   // runs without downloaded weights
+    // paper-hubert: the same sizes and schedule with the paper's audio encoder.
+    const ModelConfig full = ModelConfig::fromPreset("paper-hubert");
+    EXPECT_EQ(full.encoder, "hubert");
+    EXPECT_EQ(full.preset, "paper-hubert");
+    EXPECT_EQ(full.channels, paper.channels);
+    EXPECT_EQ(full.epochs, paper.epochs);
+    EXPECT_EQ(ModelConfig::resolve("paper-hubert").encoder, "hubert");
+    EXPECT_EQ(ModelConfig::fromJson(nlohmann::json{{"preset", "paper-hubert"}, {"epochs", 3}}).encoder, "hubert");
     EXPECT_THROW(ModelConfig::fromJson(nlohmann::json{{"chanels", 3}}), Error);
     EXPECT_THROW(ModelConfig::fromPreset("huge"), Error);
 }
@@ -252,4 +261,21 @@ TEST(HubertEncoder, MissingWeightsSayWhatToDownload) {
     ModelConfig c = tinyConfig();
     c.encoder = "hubert";
     EXPECT_THROW(FaceModel(c, 10, "/nonexistent/hubert-weights"), Error);
+}
+
+TEST(HubertEncoder, PaperHubertTrainingFailsBeforeReadingDataWithoutWeights) {
+    const std::string dir = test::tempDir("paper-hubert");
+    TrainOptions o;
+    o.dataDir = dir + "/no-such-dataset";   // never opened: the weights are checked first
+    o.runDir = dir + "/run";
+    o.config = "paper-hubert";
+    o.hubertWeights = dir + "/no-such-weights";
+    try {
+        train(o, {}, {});
+        FAIL() << "training started without HuBERT weights";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("no-such-weights"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("hubert-large-ll60k"), std::string::npos) << e.what();
+    }
+    EXPECT_FALSE(std::filesystem::exists(o.runDir));
 }

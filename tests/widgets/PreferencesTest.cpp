@@ -134,3 +134,17 @@ TEST_F(Preferences, HubertConfigWithoutWeightsShowsInstructionsInsteadOfTraining
     EXPECT_EQ(prefs.count(), 1);
     EXPECT_TRUE(monitor.statusText().contains(QStringLiteral("HuBERT")));
 }
+
+TEST_F(Preferences, PaperHubertPresetAlsoAsksForWeights) {
+    QTemporaryDir dir;
+    TrainingMonitor monitor;
+    monitor.setDatasetFolder(dir.path());
+    monitor.setPreset(QStringLiteral("paper-hubert"));
+    EXPECT_EQ(monitor.options().config, "paper-hubert");
+    monitor.startTraining();
+    EXPECT_EQ(monitor.session()->state(), TrainingSession::State::Idle);
+    bool shown = false;
+    for (QWidget* w : QApplication::topLevelWidgets())
+        shown = shown || (w->objectName() == QLatin1String("hubertInstructions") && w->isVisible());
+    EXPECT_TRUE(shown);
+}

@@ -96,8 +96,9 @@ TrainingMonitor::TrainingMonitor(QWidget* parent) : QWidget(parent, Qt::Window),
     preset_ = new QComboBox;
     preset_->addItem(tr("tiny — minutes on a laptop"), QStringLiteral("tiny"));
     preset_->addItem(tr("default"), QStringLiteral("default"));
-    // Every built-in preset uses the mel encoder (core ModelConfig); a JSON config may choose HuBERT.
-    preset_->addItem(tr("paper — the paper's sizes, 120 epochs"), QStringLiteral("paper"));
+    // Built-in presets use the mel encoder except paper-hubert; a JSON config may choose either.
+    preset_->addItem(tr("paper — the paper's sizes, mel encoder, 120 epochs"), QStringLiteral("paper"));
+    preset_->addItem(tr("paper + HuBERT — the paper's method (needs HuBERT weights)"), QStringLiteral("paper-hubert"));
     preset_->addItem(tr("config file…"), QString());
     preset_->setToolTip(tr("A JSON config (see docs) may set \"encoder\": \"hubert\"; its weights are set in Preferences"));
     epochs_ = new QSpinBox;
@@ -250,7 +251,8 @@ CorpusGeneratorDialog* TrainingMonitor::openCorpusGenerator() {
 
 bool TrainingMonitor::presetNeedsHubert() const {
     const QString config = preset_->currentData().toString();
-    if (!config.endsWith(QLatin1String(".json"), Qt::CaseInsensitive)) return false;   // built-in presets: mel
+    if (config == QLatin1String("paper-hubert")) return true;
+    if (!config.endsWith(QLatin1String(".json"), Qt::CaseInsensitive)) return false;   // other presets: mel
     QFile f(config);
     if (!f.open(QIODevice::ReadOnly)) return false;   // core names the unreadable file when training starts
     return QJsonDocument::fromJson(f.readAll()).object().value(QStringLiteral("encoder")).toString() == QLatin1String("hubert");

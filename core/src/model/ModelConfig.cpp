@@ -6,10 +6,20 @@
 
 namespace parley::model {
 
+bool ModelConfig::isPresetName(const std::string& name) {
+    return name == "paper" || name == "paper-hubert" || name == "default" || name == "tiny";
+}
+
 ModelConfig ModelConfig::fromPreset(const std::string& name) {
     ModelConfig c;
     c.preset = name;
     if (name == "paper") return c;  // the defaults above are the paper's / reference impl.'s sizes
+    if (name == "paper-hubert") {
+        // The paper's whole method: its sizes with the pretrained HuBERT (last layer, frozen for
+        // the first epochs). Needs weights the user downloads; `paper` runs without them.
+        c.encoder = "hubert";
+        return c;
+    }
     if (name == "default") {
         // Sized to train on the synthetic corpus (36 speakers x 20 composed sentences) on 2 CPU
         // cores in about 20 minutes.
@@ -46,11 +56,11 @@ ModelConfig ModelConfig::fromPreset(const std::string& name) {
         c.lrNote = "tests: a large lr so a few dozen steps show the loss falling";
         return c;
     }
-    throw Error("unknown model preset '" + name + "' (expected paper, default, tiny or a .json file)");
+    throw Error("unknown model preset '" + name + "' (expected paper, paper-hubert, default, tiny or a .json file)");
 }
 
 ModelConfig ModelConfig::resolve(const std::string& nameOrFile) {
-    if (nameOrFile == "paper" || nameOrFile == "default" || nameOrFile == "tiny") return fromPreset(nameOrFile);
+    if (isPresetName(nameOrFile)) return fromPreset(nameOrFile);
     std::ifstream in(nameOrFile);
     if (!in) throw Error(nameOrFile, "cannot open model config (not a preset name either)");
     nlohmann::json j;
@@ -102,8 +112,7 @@ nlohmann::json ModelConfig::toJson() const {
 ModelConfig ModelConfig::fromJson(const nlohmann::json& j) {
     if (!j.is_object()) throw Error("model config must be a JSON object");
     // A file may start from a preset and override some keys.
-    ModelConfig c = j.contains("preset") && j["preset"].is_string() &&
-                            (j["preset"] == "paper" || j["preset"] == "default" || j["preset"] == "tiny")
+    ModelConfig c = j.contains("preset") && j["preset"].is_string() && isPresetName(j["preset"].get<std::string>())
                         ? fromPreset(j["preset"].get<std::string>())
                         : ModelConfig{};
     static const char* known[] = {"preset", "channels", "style_channels", "style_blocks", "style_diff_std",

@@ -43,6 +43,7 @@ struct ModelConfig {
     std::string lrNote;            // why a preset deviates from the paper's lr
 
     static ModelConfig fromPreset(const std::string& name);  // throws for unknown names
+    static bool isPresetName(const std::string& name);       // paper, paper-hubert, default, tiny
     // A preset name or a JSON file (which may name a "preset" to start from).
     static ModelConfig resolve(const std::string& nameOrFile);
     nlohmann::json toJson() const;

@@ -28,6 +28,7 @@
 #include "parley/base/HeapTuning.h"
 #include "parley/base/MeshIO.h"
 #include "parley/base/Metrics.h"
+#include "parley/hubert/WeightsLocation.h"
 
 namespace parley::model {
 
@@ -74,7 +75,6 @@ public:
 
     std::string run() {
         threads_ = setComputeThreads(opt_.threads);
-        fs::create_directories(opt_.runDir);
         const std::string ckpt = runCheckpointPath(opt_.runDir);
         std::unique_ptr<CheckpointReader> reader;
         if (opt_.resume && fs::exists(ckpt)) reader = std::make_unique<CheckpointReader>(ckpt);
@@ -86,6 +86,11 @@ public:
             if (opt_.noRegional) config_.beta = 0.0;
         }
         if (opt_.epochs >= 0) config_.epochs = int(opt_.epochs);
+        // Missing HuBERT weights fail here, with the download instructions, before any data is read
+        // or a run folder is made.
+        if (config_.encoder == "hubert")
+            hubert::resolveWeights(opt_.hubertWeights.empty() ? std::nullopt : std::optional(opt_.hubertWeights));
+        fs::create_directories(opt_.runDir);
 
         data_ = std::make_unique<Dataset>(Dataset::open(opt_.dataDir));
         torch::manual_seed(opt_.seed);
