@@ -40,36 +40,27 @@ ConvLayerImpl::ConvLayerImpl(int inChannels, int outChannels, int kernel, int st
 }
 
 torch::Tensor ConvLayerImpl::forward(const torch::Tensor& input) {
-    TORCH_CHECK(input.dim() == 3, "conv layer expects [batch, time, channels], got ", input.sizes());
+    TORCH_CHECK(input.dim() == 3, "conv layer expects [batch, channels, time], got ", input.sizes());
     const auto& weight = conv->weight;  // [C_out, C_in, K]
-    const int64_t kernel = weight.size(2), stride = (*conv->options.stride())[0], length = input.size(1);
-    const int64_t frames = (length - kernel) / stride + 1;
-    TORCH_CHECK(frames > 0, "input of ", length, " steps is shorter than the conv kernel (", kernel, ")");
-    const int64_t inChannels = weight.size(1), outChannels = weight.size(0);
-    const auto taps = weight.permute({2, 1, 0}).contiguous();  // [K, C_in, C_out]
+    const int64_t kernel = weight.size(2), stride = (*conv->options.stride())[0], length = input.size(2);
+    TORCH_CHECK(length >= kernel, "input of ", length, " steps is shorter than the conv kernel (", kernel, ")");
+    if (weight.size(1) != 1) {
+        auto y = conv->forward(input);
+        if (norm_ == Norm::Group) y = groupNorm->forward(toFloat32(y));
+        else if (norm_ == Norm::Layer) y = layerNorm->forward(toFloat32(y).transpose(1, 2)).transpose(1, 2);
+        return activation_(y);
+    }
+    // One input channel: frame t's window is the K contiguous samples from t*stride.
+    const int64_t frames = (length - kernel) / stride + 1, outChannels = weight.size(0);
+    const auto taps = weight.view({outChannels, kernel}).t();  // [K, C_out]
     auto x = input.contiguous();
-    // Few input values per frame (the first layer reads K raw samples): one GEMM on the unfolded
-    // input. Otherwise one GEMM per tap, which never materialises a K-times larger input.
-    const bool unfold = kernel * inChannels <= outChannels;
     std::vector<torch::Tensor> outputs;
     for (int64_t b = 0; b < x.size(0); ++b) {
-        torch::Tensor y;
-        if (unfold) {
-            // Frame t's window is the contiguous run of K*C_in values from t*stride*C_in.
-            auto windows = x[b].reshape({-1}).as_strided({frames, kernel * inChannels}, {stride * inChannels, 1})
-                               .contiguous();  // BLAS cannot take overlapping rows; this copy is small
-            const auto w = taps.view({kernel * inChannels, outChannels});
-            y = conv->bias.defined() ? torch::addmm(conv->bias, windows, w) : torch::mm(windows, w);
-        } else {
-            // Output frame t reads input rows t*stride + k; for fixed k those rows form a strided
-            // matrix BLAS takes as it is.
-            auto rows = [&](int64_t k) { return x[b].narrow(0, k, (frames - 1) * stride + 1).slice(0, 0, c10::nullopt, stride); };
-            y = conv->bias.defined() ? torch::addmm(conv->bias, rows(0), taps[0]) : torch::mm(rows(0), taps[0]);
-            for (int64_t k = 1; k < kernel; ++k) y = torch::addmm(y, rows(k), taps[k]);
-        }
-        outputs.push_back(y);
+        // BLAS cannot take overlapping rows: this small copy is the whole im2col.
+        auto windows = x[b][0].as_strided({frames, kernel}, {stride, 1}).contiguous();
+        outputs.push_back(conv->bias.defined() ? torch::addmm(conv->bias, windows, taps) : torch::mm(windows, taps));
     }
-    auto y = torch::stack(outputs);  // [B, T', C_out]
+    auto y = torch::stack(outputs);  // [B, T', C_out], time-major
     if (norm_ == Norm::Group) {
         // One group per channel: each channel normalised over time (GroupNorm(C, C) on [B, C, T]).
         y = toFloat32(y);
@@ -79,7 +70,7 @@ torch::Tensor ConvLayerImpl::forward(const torch::Tensor& input) {
     } else if (norm_ == Norm::Layer) {
         y = layerNorm->forward(toFloat32(y));
     }
-    return activation_(y);
+    return activation_(y).transpose(1, 2);
 }
 
 ConvFeatureExtractorImpl::ConvFeatureExtractorImpl(const HubertConfig& config) {
@@ -97,9 +88,9 @@ ConvFeatureExtractorImpl::ConvFeatureExtractorImpl(const HubertConfig& config) {
 
 torch::Tensor ConvFeatureExtractorImpl::forward(const torch::Tensor& wave) {
     TORCH_CHECK(wave.dim() == 2, "HuBERT expects a [batch, samples] waveform, got ", wave.sizes());
-    auto x = wave.unsqueeze(2);
+    auto x = wave.unsqueeze(1);
     for (const auto& layer : *convLayers) x = layer->as<ConvLayer>()->forward(x);
-    return x;
+    return x.transpose(1, 2).contiguous();  // [B, T, C] for the projection
 }
 
 FeatureProjectionImpl::FeatureProjectionImpl(const HubertConfig& config) {

@@ -30,10 +30,10 @@ torch::Tensor exactGelu(const torch::Tensor& x);
 // "gelu", "gelu_new"/"gelu_pytorch_tanh" (tanh form), "relu", "silu"/"swish"; throws otherwise.
 Activation activationByName(const std::string& name);
 
-// One conv of the feature extractor: conv1d, optional norm, activation, computed time-major:
-// [B, S, C_in] -> [B, S', C]. Each kernel tap is one GEMM over a strided view of the input (no
-// im2col copy, no transposes between layers), several times faster on a CPU than conv1d for
-// these wide, short kernels; the weights keep conv1d's layout and names.
+// One conv of the feature extractor: conv1d, optional norm, activation, channel-major like
+// torch: [B, C_in, S] -> [B, C, S']. The first layer (one input channel, K raw samples per
+// frame) is one GEMM on the unfolded samples instead, returned as a channel-major view of a
+// time-major result; torch's conv1d is slow for that shape, and fast for the 512-channel rest.
 class ConvLayerImpl : public torch::nn::Module {
 public:
     enum class Norm { None, Group, Layer };
