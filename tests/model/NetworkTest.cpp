@@ -148,6 +148,12 @@ TEST(Config, PresetsRoundTripThroughJson) {
     EXPECT_EQ(full.epochs, paper.epochs);
     EXPECT_EQ(ModelConfig::resolve("paper-hubert").encoder, "hubert");
     EXPECT_EQ(ModelConfig::fromJson(nlohmann::json{{"preset", "paper-hubert"}, {"epochs", 3}}).encoder, "hubert");
+    EXPECT_TRUE(configUsesHubert("paper-hubert"));
+    EXPECT_FALSE(configUsesHubert("paper"));
+    const std::string file = test::tempDir("uses-hubert") + "/c.json";
+    std::ofstream(file) << R"({"preset": "paper-hubert", "epochs": 3})";   // encoder from the preset
+    EXPECT_TRUE(configUsesHubert(file));
+    EXPECT_THROW(configUsesHubert(file + ".missing"), Error);
     EXPECT_THROW(ModelConfig::fromJson(nlohmann::json{{"chanels", 3}}), Error);
     EXPECT_THROW(ModelConfig::fromPreset("huge"), Error);
 }

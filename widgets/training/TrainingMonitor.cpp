@@ -6,13 +6,10 @@
 #include <QCloseEvent>
 #include <QComboBox>
 #include <QDir>
-#include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFormLayout>
 #include <QHBoxLayout>
-#include <QJsonDocument>
-#include <QJsonObject>
 #include <QLabel>
 #include <QLineEdit>
 #include <QLineSeries>
@@ -26,6 +23,7 @@
 #include <QVBoxLayout>
 #include <cmath>
 
+#include "parley/base/Error.h"
 #include "settings/HubertWeightsSetting.h"
 #include "training/CorpusGeneratorDialog.h"
 #include "training/CorpusJob.h"
@@ -250,12 +248,11 @@ CorpusGeneratorDialog* TrainingMonitor::openCorpusGenerator() {
 }
 
 bool TrainingMonitor::presetNeedsHubert() const {
-    const QString config = preset_->currentData().toString();
-    if (config == QLatin1String("paper-hubert")) return true;
-    if (!config.endsWith(QLatin1String(".json"), Qt::CaseInsensitive)) return false;   // other presets: mel
-    QFile f(config);
-    if (!f.open(QIODevice::ReadOnly)) return false;   // core names the unreadable file when training starts
-    return QJsonDocument::fromJson(f.readAll()).object().value(QStringLiteral("encoder")).toString() == QLatin1String("hubert");
+    try {
+        return parley::model::configUsesHubert(preset_->currentData().toString().toStdString());
+    } catch (const parley::Error&) {
+        return false;   // training names the unreadable or invalid file when it starts
+    }
 }
 
 void TrainingMonitor::showHubertInstructions(const QString& problem) {

@@ -3,8 +3,6 @@
 #include "parley/model/Trainer.h"
 
 #include <chrono>
-#ifdef __GLIBC__
-#endif
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -33,6 +31,8 @@
 namespace parley::model {
 
 namespace fs = std::filesystem;
+
+bool configUsesHubert(const std::string& nameOrFile) { return ModelConfig::resolve(nameOrFile).encoder == "hubert"; }
 
 int setComputeThreads(int threads) {
     keepTensorBlocksOnHeap();
@@ -87,9 +87,11 @@ public:
         }
         if (opt_.epochs >= 0) config_.epochs = int(opt_.epochs);
         // Missing HuBERT weights fail here, with the download instructions, before any data is read
-        // or a run folder is made.
-        if (config_.encoder == "hubert")
-            hubert::resolveWeights(opt_.hubertWeights.empty() ? std::nullopt : std::optional(opt_.hubertWeights));
+        // or a run folder is made; the model is then built from the folder found.
+        const std::string hubertWeights =
+            config_.encoder == "hubert"
+                ? hubert::resolveWeights(opt_.hubertWeights.empty() ? std::nullopt : std::optional(opt_.hubertWeights))
+                : opt_.hubertWeights;
         fs::create_directories(opt_.runDir);
 
         data_ = std::make_unique<Dataset>(Dataset::open(opt_.dataDir));
@@ -101,7 +103,7 @@ public:
             throw Error(opt_.dataDir, "the dataset has " + std::to_string(data_->vertexCount()) +
                                           " vertices but the checkpoint to resume has " +
                                           std::to_string(reader->meta().vertexCount));
-        model_ = FaceModel(config_, int64_t(data_->vertexCount()), opt_.hubertWeights);
+        model_ = FaceModel(config_, int64_t(data_->vertexCount()), hubertWeights);
         optimizer_ = std::make_unique<torch::optim::Adam>(
             model_->parameters(), torch::optim::AdamOptions(config_.lr).weight_decay(0.0));
 

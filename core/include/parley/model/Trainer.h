@@ -59,6 +59,10 @@ std::string runCheckpointPath(const std::string& runDir);
 // default template (same vertex count required) and its topology fingerprint.
 void exportCheckpoint(const std::string& from, const std::string& to, bool fp16, const std::string& templatePath = {});
 
+// Whether a preset name or config file (with the preset it starts from) trains with the HuBERT
+// encoder. Throws parley::Error naming a file that cannot be read or parsed.
+bool configUsesHubert(const std::string& nameOrFile);
+
 // Sets libtorch's intra-op thread count (0 = std::thread::hardware_concurrency()); returns it.
 int setComputeThreads(int threads);
 
