@@ -134,6 +134,9 @@ TrainingMonitor::TrainingMonitor(QWidget* parent) : QWidget(parent, Qt::Window),
     layout->addLayout(buttons);
     status_ = new QLabel(tr("Idle."));
     status_->setStyleSheet(QStringLiteral("color: #9aa0aa;"));
+    // Messages can be long (HuBERT download instructions, paths): wrap them rather than widen the window.
+    status_->setWordWrap(true);
+    status_->setTextInteractionFlags(Qt::TextSelectableByMouse);
     layout->addWidget(status_);
 
     QChart* lossChart = darkChart(tr("Training loss"));
