@@ -91,6 +91,13 @@ std::vector<std::string> Arguments::positionals() {
     return out;
 }
 
+std::string Arguments::subcommand() {
+    ensureUsed();
+    if (args_.empty() || used_[0] || (args_[0].size() > 1 && args_[0][0] == '-')) return {};
+    used_[0] = true;
+    return args_[0];
+}
+
 void Arguments::finish() {
     ensureUsed();
     for (std::size_t i = 0; i < args_.size(); ++i)

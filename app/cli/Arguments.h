@@ -20,6 +20,9 @@ public:
     long integer(const std::string& name, long fallback);
     std::vector<std::string> repeated(const std::string& name);           // --name A --name B
     std::vector<std::string> positionals();                                // after options are taken
+    // The first argument when it is a word (not an option): a verb's sub-verb, e.g. "fit" in
+    // `parley-cli character fit ...`; empty when there is none.
+    std::string subcommand();
     // Call after taking everything: throws parley::Error naming any argument nobody asked for.
     void finish();
     bool helpRequested() const;

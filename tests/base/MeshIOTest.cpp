@@ -73,6 +73,68 @@ TEST(MeshIO, ObjKeepsOrderPolygonsUnreferencedVerticesAndCornerUvs) {
     EXPECT_EQ(again.faceUvs, m.faceUvs);
 }
 
+TEST(MeshIO, ObjGroupsMaterialsAndLibraryRoundTrip) {
+    ScratchDir dir("mesh");
+    const std::string path = dir.file("character.obj");
+    // Blender-style: objects named by `o`, one with a `g` of its own; materials switch inside one
+    // group and carry on across a group change, as OBJ's state rules say.
+    writeBytes(path,
+               "mtllib character.mtl\n"
+               "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nv 2 2 2\nv 3 2 2\nv 2 3 2\n"
+               "o Head\nusemtl skin\nf 1 2 3\nusemtl lips\nf 2 4 3\n"
+               "o Eyes\ng Eye_L\nf 5 6 7\n"
+               "o Teeth_lower\nusemtl enamel\nf 5 7 6\n");
+    const Mesh m = readMesh(path);
+    EXPECT_EQ(m.materialLibrary, "character.mtl");
+    ASSERT_TRUE(m.hasGroups());
+    EXPECT_THAT(m.groupNames, ElementsAre("Head", "Eye_L", "Teeth_lower"));
+    EXPECT_THAT(m.faceGroup, ElementsAre(0, 0, 1, 2));
+    ASSERT_TRUE(m.hasMaterials());
+    EXPECT_THAT(m.materialNames, ElementsAre("skin", "lips", "enamel"));
+    EXPECT_THAT(m.faceMaterial, ElementsAre(0, 1, 1, 2));
+
+    writeMesh(dir.file("copy.obj"), m);
+    const std::string text = parley::test::readBytes(dir.file("copy.obj"));
+    // Each statement only where the value changes.
+    EXPECT_THAT(text, HasSubstr("mtllib character.mtl\n"));
+    EXPECT_THAT(text, HasSubstr("g Head\nusemtl skin\nf 1 2 3\nusemtl lips\nf 2 4 3\ng Eye_L\nf 5 6 7\n"
+                                "g Teeth_lower\nusemtl enamel\nf 5 7 6\n"));
+    const Mesh back = readMesh(dir.file("copy.obj"));
+    expectSameGeometry(back, m);
+    EXPECT_EQ(back.groupNames, m.groupNames);
+    EXPECT_EQ(back.faceGroup, m.faceGroup);
+    EXPECT_EQ(back.materialNames, m.materialNames);
+    EXPECT_EQ(back.faceMaterial, m.faceMaterial);
+    EXPECT_EQ(back.materialLibrary, m.materialLibrary);
+
+    // Faces before any name get OBJ's "default" group; a file without names has none at all.
+    writeBytes(dir.file("partly.obj"), "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\ng mouth\nf 1 3 2\n");
+    const Mesh partly = readMesh(dir.file("partly.obj"));
+    EXPECT_THAT(partly.groupNames, ElementsAre("mouth", "default"));
+    EXPECT_THAT(partly.faceGroup, ElementsAre(1, 0));
+    EXPECT_FALSE(partly.hasMaterials());
+    writeMesh(dir.file("plain.obj"), scrambledMesh());
+    EXPECT_FALSE(readMesh(dir.file("plain.obj")).hasGroups());
+    EXPECT_EQ(parley::test::readBytes(dir.file("plain.obj")).find("\ng "), std::string::npos);
+}
+
+TEST(MeshIO, GroupAndMaterialIndicesMustBeInRange) {
+    ScratchDir dir("mesh");
+    Mesh m = scrambledMesh();
+    m.groupNames = {"a"};
+    m.faceGroup = {0, 0, 1};
+    EXPECT_THAT([&] { writeMesh(dir.file("g.obj"), m); },
+                ::testing::ThrowsMessage<Error>(HasSubstr("face 2 refers to group 1 but the mesh has 1")));
+    m.faceGroup = {0, 0};
+    EXPECT_THAT([&] { writeMesh(dir.file("g.obj"), m); },
+                ::testing::ThrowsMessage<Error>(HasSubstr("group indices do not match the faces (2 for 3 faces)")));
+    m.faceGroup.clear();
+    m.faceMaterial = {0, 0, 0};
+    EXPECT_THAT([&] { writeMesh(dir.file("m.obj"), m); },
+                ::testing::ThrowsMessage<Error>(HasSubstr("face 0 refers to material 0 but the mesh has 0")));
+    EXPECT_TRUE(dir.names().empty());
+}
+
 TEST(MeshIO, ObjWithoutUvsOnEveryCornerDropsThem) {
     ScratchDir dir("mesh");
     const std::string path = dir.file("half.obj");
@@ -146,7 +208,7 @@ TEST(MeshIO, BrokenFilesAreRejectedNamingTheFile) {
     writeMesh(dir.file("whole.ply"), scrambledMesh());
     const std::string whole = parley::test::readBytes(dir.file("whole.ply"));
     writeBytes(dir.file("cut.ply"), whole.substr(0, whole.size() - 30));
-    EXPECT_THAT(errorOf(dir.file("cut.ply")), HasSubstr("cut.ply: not a readable ply mesh"));
+    EXPECT_THAT(errorOf(dir.file("cut.ply")), HasSubstr("cut.ply: corrupt or truncated ply mesh"));
     // Binary STL and ASCII OFF cut short: OpenMesh stops quietly, the declared counts give it away.
     Mesh tri = scrambledMesh();
     writeMesh(dir.file("whole.stl"), tri);

@@ -11,6 +11,7 @@
 
 #include "ScratchDir.h"
 #include "parley/base/Error.h"
+#include "parley/base/MeshIO.h"
 #include "parley/base/Npy.h"
 
 namespace fs = std::filesystem;
@@ -180,6 +181,31 @@ TEST(SequenceIO, ObjFramesCarryTheTemplatesFacesAndUvs) {
     const std::string text = readBytes(dir.path() / "plain" / "p_0001.obj");
     EXPECT_NE(text.find("\nf 1 2 3 4\nf 1 3 2\n"), std::string::npos) << text;
     EXPECT_EQ(text.find("vt"), std::string::npos);
+}
+
+TEST(SequenceIO, ObjFramesCarryTheTemplatesGroupsAndMaterials) {
+    ScratchDir dir("seqio");
+    Mesh m = quadAndTriangle();
+    m.groupNames = {"Head", "Eye_L"};
+    m.faceGroup = {0, 1};
+    m.materialNames = {"skin"};
+    m.faceMaterial = {0, 0};
+    m.materialLibrary = "character.mtl";
+    writeObjSequence(dir.file("out"), "face", sample(1, 4), m);
+    const std::string text = readBytes(dir.path() / "out" / "face_0001.obj");
+    EXPECT_EQ(text.rfind("# Parley vertex sequence frame\nmtllib character.mtl\nv ", 0), 0u) << text;
+    EXPECT_NE(text.find("vt 0 1\ng Head\nusemtl skin\nf 1/1 2/2 3/3 4/4\ng Eye_L\nf 1/1 3/3 2/2\n"), std::string::npos)
+        << text;
+    const Mesh back = readMesh((dir.path() / "out" / "face_0001.obj").string());
+    EXPECT_EQ(back.groupNames, m.groupNames);
+    EXPECT_EQ(back.faceGroup, m.faceGroup);
+    EXPECT_EQ(back.materialNames, m.materialNames);
+    EXPECT_EQ(back.materialLibrary, m.materialLibrary);
+
+    // A template whose group list does not match its faces is refused, not written half-right.
+    m.faceGroup = {0};
+    expectError([&] { writeObjSequence(dir.file("bad"), "face", sample(1, 4), m); }, dir.file("bad"),
+                "group indices do not match the faces");
 }
 
 TEST(SequenceIO, ObjSequenceRoundTripsFloatsExactly) {

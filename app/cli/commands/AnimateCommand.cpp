@@ -2,6 +2,7 @@
 // --model names another checkpoint.
 #include <cstdlib>
 #include <fstream>
+#include <optional>
 #include <iostream>
 #include <sstream>
 
@@ -11,6 +12,7 @@
 #include "parley/base/Error.h"
 #include "parley/base/MeshIO.h"
 #include "parley/base/SequenceIO.h"
+#include "parley/character/CharacterFile.h"
 #include "parley/model/Animator.h"
 #include "parley/model/Trainer.h"
 
@@ -60,16 +62,31 @@ int runAnimate(parley::cli::Arguments& args) {
     const std::string outPath = args.required("out");
     const std::string modelPath = args.option("model", "");
     const std::string templatePath = args.option("template", "");
+    const std::string characterPath = args.option("character", "");
     const auto styles = args.repeated("style");
     const std::string gainsPath = args.option("gains", "");
     const std::string hubert = args.option("hubert", "");
     const int threads = int(args.integer("threads", 0));
     args.finish();
+    if (!templatePath.empty() && !characterPath.empty())
+        throw parley::Error("give --template or --character, not both (a character carries the template it was fitted to)");
 
     parley::model::setComputeThreads(threads);
     const std::string checkpoint = modelPath.empty() ? parley::cli::defaultModelPath() : modelPath;
     parley::model::Animator animator(checkpoint, hubert);
-    const parley::Mesh templ = templatePath.empty() ? animator.defaultTemplate() : parley::readMesh(templatePath);
+    std::optional<parley::character::CharacterBinding> character;
+    parley::Mesh templ = templatePath.empty() ? animator.defaultTemplate() : parley::readMesh(templatePath);
+    if (!characterPath.empty()) {
+        character = parley::character::readCharacter(characterPath);
+        if (!character->modelFingerprint.empty() && character->modelFingerprint != animator.info().topologyFingerprint)
+            throw parley::Error(characterPath, "was fitted to another model's topology than " + checkpoint + "'s");
+        if (character->sourceVertexCount() != animator.info().vertexCount)
+            throw parley::Error(characterPath, "was fitted to a template of " + std::to_string(character->sourceVertexCount()) +
+                                                   " vertices; " + checkpoint + " has " +
+                                                   std::to_string(animator.info().vertexCount));
+        // The model animates the template the character was fitted to; the binding carries it over.
+        templ.positions = character->sourceRest;
+    }
     animator.checkTopology(templ);
 
     parley::model::StyleStats style = animator.neutralStyle();
@@ -85,8 +102,9 @@ int runAnimate(parley::cli::Arguments& args) {
     const auto gains = gainsPath.empty() ? parley::model::ElementGains{} : readGains(gainsPath, animator.info().channels);
 
     const parley::AudioClip audio = parley::loadAudio(audioPath);
-    const auto sequence = animator.animate(audio, style, templ, gains);
-    parley::writeSequence(outPath, sequence, &templ);
+    auto sequence = animator.animate(audio, style, templ, gains);
+    if (character) sequence = character->transfer(sequence);
+    parley::writeSequence(outPath, sequence, character ? &character->target : &templ);
     std::cout << "wrote " << outPath << ": " << sequence.frames << " frames at " << sequence.fps << " fps, "
               << sequence.vertices << " vertices (model " << checkpoint << ")\n";
     return 0;
@@ -109,6 +127,8 @@ const parley::cli::RegisterCommand reg{{
     "                        and beside the executable)\n"
     "  --template MESH       the face to animate (default: the checkpoint's template); same vertex\n"
     "                        count and order as the training data\n"
+    "  --character CHAR      a .parleychar binding (parley-cli character fit): writes the animation in\n"
+    "                        the character's own topology, OBJ frames with its UVs, groups and materials\n"
     "  --style CLIP[:W]      a reference clip (.npy/.pc2/.mdd/OBJ sequence) whose talking style to use,\n"
     "                        repeatable: styles mix by weight W (default 1). Without one: the\n"
     "                        checkpoint's neutral style (the mean over its training set)\n"

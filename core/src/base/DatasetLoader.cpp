@@ -137,7 +137,7 @@ void DatasetLoader::loadFaceFormerTemplates() {
     throw Error(root_.string(), "FaceFormer layout without templates: expected templates.pkl or templates/<subject>.ply|.obj");
 }
 
-// templates.pkl holds positions only. The faces (and UVs) come from a mesh of the same topology
+// templates.pkl holds positions only. The faces (and UVs, groups, materials) come from a mesh of the same topology
 // beside it, as FaceFormer's FLAME_sample.ply or BIWI.ply, so templates can be exported.
 void DatasetLoader::adoptTopology() {
     if (data_.templates_.empty()) return;
@@ -160,6 +160,11 @@ void DatasetLoader::adoptTopology() {
             mesh.faceVertices = topology.faceVertices;
             mesh.uvs = topology.uvs;
             mesh.faceUvs = topology.faceUvs;
+            mesh.groupNames = topology.groupNames;
+            mesh.faceGroup = topology.faceGroup;
+            mesh.materialNames = topology.materialNames;
+            mesh.faceMaterial = topology.faceMaterial;
+            mesh.materialLibrary = topology.materialLibrary;
         }
         data_.templateSource_ += " (faces from " + relative(p) + ")";
         return;

@@ -17,7 +17,25 @@ std::string lowerExtension(const std::string& path) {
     return ext;
 }
 
-const char* kSupported = "use .obj, .ply, .off or .stl";
+const char* kReadable = "use .obj, .ply, .off, .stl, .fbx, .gltf, .glb, .dae or .3ds";
+const char* kWritable = "use .obj, .ply, .off or .stl";
+
+bool isSceneFormat(const std::string& ext) {
+    return ext == ".fbx" || ext == ".gltf" || ext == ".glb" || ext == ".dae" || ext == ".3ds";
+}
+
+// Groups and materials are all-or-nothing: one index per face into the names, or none at all.
+void checkFaceNames(const std::string& path, std::size_t faces, const std::vector<std::uint32_t>& perFace,
+                    const std::vector<std::string>& names, const char* what) {
+    if (perFace.empty()) return;
+    if (perFace.size() != faces)
+        throw Error(path, std::string(what) + " indices do not match the faces (" + std::to_string(perFace.size()) +
+                              " for " + std::to_string(faces) + " faces)");
+    for (std::size_t f = 0; f < faces; ++f)
+        if (perFace[f] >= names.size())
+            throw Error(path, "face " + std::to_string(f) + " refers to " + what + " " + std::to_string(perFace[f]) +
+                                  " but the mesh has " + std::to_string(names.size()));
+}
 
 }  // namespace
 
@@ -46,6 +64,8 @@ void validateMesh(const std::string& path, const Mesh& mesh) {
                 throw Error(path, "a face refers to texture coordinate " + std::to_string(uv) + " but the mesh has " +
                                       std::to_string(uvCount));
     }
+    checkFaceNames(path, mesh.faceCount(), mesh.faceGroup, mesh.groupNames, "group");
+    checkFaceNames(path, mesh.faceCount(), mesh.faceMaterial, mesh.materialNames, "material");
 }
 
 }  // namespace meshio
@@ -60,8 +80,10 @@ Mesh readMesh(const std::string& path) {
         mesh = meshio::readObj(path);
     else if (ext == ".ply" || ext == ".off" || ext == ".stl")
         mesh = meshio::readWithOpenMesh(path);
+    else if (isSceneFormat(ext))
+        mesh = meshio::readWithAssimp(path);
     else
-        throw Error(path, "unsupported mesh format '" + ext + "' (" + kSupported + ")");
+        throw Error(path, "unsupported mesh format '" + ext + "' (" + kReadable + ")");
     if (mesh.vertexCount() == 0) throw Error(path, "mesh has no vertices");
     meshio::validateMesh(path, mesh);
     return mesh;
@@ -80,7 +102,7 @@ void writeMesh(const std::string& path, const Mesh& mesh) {
     else if (ext == ".stl")
         bytes = meshio::encodeStl(mesh);
     else
-        throw Error(path, "cannot write mesh format '" + ext + "' (" + kSupported + ")");
+        throw Error(path, "cannot write mesh format '" + ext + "' (" + kWritable + ")");
     writeFileAtomically(path, bytes);
 }
 

@@ -1,9 +1,13 @@
 // Native OBJ: OpenMesh's OBJ reader builds halfedge topology, which drops non-manifold faces and
 // can reorder texture coordinates; reading the text directly keeps every vertex (referenced or
-// not) in file order, polygons as written, and one UV per face corner.
+// not) in file order, polygons as written, and one UV per face corner. Groups (`g`, else `o`),
+// materials (`usemtl`) and the material library are kept too, so a character exported from
+// another tool comes back out of Parley's OBJ exports with its parts and materials.
 #include <charconv>
 #include <cstring>
 #include <fstream>
+#include <map>
+#include <optional>
 #include <sstream>
 
 #include "base/MeshFormats.h"
@@ -23,6 +27,13 @@ public:
         while (p_ < end_ && *p_ != ' ' && *p_ != '\t') ++p_;
         out = std::string_view(start, static_cast<std::size_t>(p_ - start));
         return true;
+    }
+    // The rest of the line without surrounding blanks: names may contain spaces.
+    std::string rest() {
+        while (p_ < end_ && (*p_ == ' ' || *p_ == '\t')) ++p_;
+        const char* e = end_;
+        while (e > p_ && (e[-1] == ' ' || e[-1] == '\t')) --e;
+        return std::string(p_, e);
     }
 
 private:
@@ -66,12 +77,51 @@ void appendFloat(std::string& out, float v) {
     out.append(buf, ptr);
 }
 
+// Per-face names (groups or materials) as an index list plus a table of distinct names. Faces
+// that precede every name statement get OBJ's own "default", but only if some face has a name:
+// a file without any keeps the lists empty.
+class FaceNames {
+public:
+    void setCurrent(std::string name) { current_ = std::move(name); }
+    void clearCurrent() { current_.reset(); }
+    const std::optional<std::string>& current() const { return current_; }
+    void addFace(const std::optional<std::string>& name) {
+        if (!name) {
+            faces_.push_back(kUnnamed);
+            return;
+        }
+        auto [it, inserted] = index_.emplace(*name, std::uint32_t(names_.size()));
+        if (inserted) names_.push_back(*name);
+        faces_.push_back(it->second);
+    }
+    void moveInto(std::vector<std::string>& names, std::vector<std::uint32_t>& faces) {
+        if (names_.empty()) return;
+        for (std::uint32_t& f : faces_)
+            if (f == kUnnamed) {
+                const auto [it, inserted] = index_.emplace("default", std::uint32_t(names_.size()));
+                if (inserted) names_.push_back("default");
+                f = it->second;
+            }
+        names = std::move(names_);
+        faces = std::move(faces_);
+    }
+
+private:
+    static constexpr std::uint32_t kUnnamed = 0xffffffffu;
+    std::optional<std::string> current_;
+    std::map<std::string, std::uint32_t> index_;
+    std::vector<std::string> names_;
+    std::vector<std::uint32_t> faces_;
+};
+
 }  // namespace
 
 Mesh readObj(const std::string& path) {
     const std::string text = readAll(path);
     if (std::memchr(text.data(), '\0', text.size())) throw Error(path, "not a text OBJ file (contains binary data)");
     Mesh mesh;
+    FaceNames groups, materials;
+    std::optional<std::string> object;
     bool everyCornerHasUv = true;
     std::vector<std::uint32_t> corners, cornerUvs;
     std::size_t lineNumber = 0;
@@ -129,9 +179,30 @@ Mesh readObj(const std::string& path) {
                 mesh.faceUvs.insert(mesh.faceUvs.end(), cornerUvs.begin(), cornerUvs.end());
             else
                 everyCornerHasUv = false;
+            // A face's group is its `g`, or the object it belongs to when no `g` names it.
+            groups.addFace(groups.current() ? groups.current() : object);
+            materials.addFace(materials.current());
+        } else if (keyword == "g") {
+            std::string name = line.rest();
+            groups.setCurrent(name.empty() ? "default" : std::move(name));
+        } else if (keyword == "o") {
+            std::string name = line.rest();
+            object = name.empty() ? std::nullopt : std::optional<std::string>(std::move(name));
+            groups.clearCurrent();  // a new object starts outside the previous object's groups
+        } else if (keyword == "usemtl") {
+            std::string name = line.rest();
+            if (name.empty())
+                materials.clearCurrent();
+            else
+                materials.setCurrent(std::move(name));
+        } else if (keyword == "mtllib") {
+            const std::string files = line.rest();
+            if (!files.empty()) mesh.materialLibrary += (mesh.materialLibrary.empty() ? "" : " ") + files;
         }
-        // Other statements (vn, o, g, s, usemtl, mtllib, l, p, ...) do not affect a template.
+        // Other statements (vn, s, l, p, ...) do not affect a template.
     }
+    groups.moveInto(mesh.groupNames, mesh.faceGroup);
+    materials.moveInto(mesh.materialNames, mesh.faceMaterial);
     // UVs are kept only when every corner has one: a half-textured mesh cannot be exported faithfully.
     if (!everyCornerHasUv || mesh.faceUvs.empty()) {
         mesh.faceUvs.clear();
@@ -144,6 +215,7 @@ std::string encodeObj(const Mesh& mesh) {
     std::string out;
     out.reserve(mesh.positions.size() * 12 + mesh.faceVertices.size() * 12 + 64);
     out += "# written by Parley\n";
+    appendObjMaterialLibrary(out, mesh);
     for (std::size_t i = 0; i < mesh.vertexCount(); ++i) {
         out += "v";
         for (int c = 0; c < 3; ++c) {
@@ -152,7 +224,21 @@ std::string encodeObj(const Mesh& mesh) {
         }
         out += '\n';
     }
+    appendObjTopology(out, mesh);
+    return out;
+}
+
+void appendObjMaterialLibrary(std::string& out, const Mesh& mesh) {
+    if (mesh.materialLibrary.empty()) return;
+    out += "mtllib ";
+    out += mesh.materialLibrary;
+    out += '\n';
+}
+
+void appendObjTopology(std::string& out, const Mesh& mesh) {
     const bool uvs = mesh.hasUvs();
+    const bool groups = mesh.hasGroups();
+    const bool materials = mesh.hasMaterials();
     if (uvs)
         for (std::size_t i = 0; i + 1 < mesh.uvs.size(); i += 2) {
             out += "vt ";
@@ -161,19 +247,29 @@ std::string encodeObj(const Mesh& mesh) {
             appendFloat(out, mesh.uvs[i + 1]);
             out += '\n';
         }
+    // `g` and `usemtl` are states that hold until changed, so each is written where it changes.
+    std::uint32_t group = 0xffffffffu, material = 0xffffffffu;
+    char buf[16];
     for (std::size_t f = 0; f < mesh.faceCount(); ++f) {
+        if (groups && mesh.faceGroup[f] != group) {
+            group = mesh.faceGroup[f];
+            out += "g " + mesh.groupNames[group] + '\n';
+        }
+        if (materials && mesh.faceMaterial[f] != material) {
+            material = mesh.faceMaterial[f];
+            out += "usemtl " + mesh.materialNames[material] + '\n';
+        }
         out += 'f';
         for (std::uint32_t i = mesh.faceStart[f]; i < mesh.faceStart[f + 1]; ++i) {
             out += ' ';
-            out += std::to_string(mesh.faceVertices[i] + 1);
+            out.append(buf, std::to_chars(buf, buf + sizeof buf, std::uint64_t(mesh.faceVertices[i]) + 1).ptr);
             if (uvs) {
                 out += '/';
-                out += std::to_string(mesh.faceUvs[i] + 1);
+                out.append(buf, std::to_chars(buf, buf + sizeof buf, std::uint64_t(mesh.faceUvs[i]) + 1).ptr);
             }
         }
         out += '\n';
     }
-    return out;
 }
 
 }  // namespace parley::meshio

@@ -1,5 +1,6 @@
-// OBJ sequences: one Wavefront OBJ per frame with the template's faces and UVs, numbered so that
-// Blender's and Houdini's sequence importers pick them up (name_0001.obj, name_0002.obj, ...).
+// OBJ sequences: one Wavefront OBJ per frame with the template's faces, UVs, groups and materials,
+// numbered so that Blender's and Houdini's sequence importers pick them up (name_0001.obj,
+// name_0002.obj, ...).
 // Written as text directly: the faces block is formatted once and reused for every frame, and
 // positions use the shortest decimal that reads back to the same float (std::to_chars).
 #include <fcntl.h>
@@ -13,6 +14,7 @@
 #include <set>
 
 #include "FrameSpan.h"
+#include "base/MeshFormats.h"
 #include "parley/base/Error.h"
 #include "parley/base/SequenceIO.h"
 
@@ -27,48 +29,25 @@ void appendFloat(std::string& out, float v) {
     out.append(buf, r.ptr);
 }
 
-void appendIndex(std::string& out, std::uint32_t zeroBased) {
-    char buf[16];
-    const auto r = std::to_chars(buf, buf + sizeof buf, std::uint64_t(zeroBased) + 1);  // OBJ is 1-based
-    out.append(buf, r.ptr);
-}
+// "mtllib" (as the header) and the "vt", "g", "usemtl" and "f" lines, shared by every frame, so a
+// character keeps its UVs, parts and materials in every exported frame.
+struct ObjTopology {
+    std::string header, body;
+};
 
-// "vt" lines and "f" lines, shared by every frame.
-std::string topologyText(const Mesh& m, const std::string& where) {
-    const std::size_t n = m.vertexCount();
-    const bool uv = m.hasUvs();
-    std::string out;
-    if (uv) {
-        for (std::size_t i = 0; i + 1 < m.uvs.size(); i += 2) {
-            out += "vt ";
-            appendFloat(out, m.uvs[i]);
-            out += ' ';
-            appendFloat(out, m.uvs[i + 1]);
-            out += '\n';
-        }
-    }
-    for (std::size_t f = 0; f < m.faceCount(); ++f) {
-        out += 'f';
-        for (std::uint32_t c = m.faceStart[f]; c < m.faceStart[f + 1]; ++c) {
-            if (m.faceVertices[c] >= n) throw Error(where, "template face refers to vertex " + std::to_string(m.faceVertices[c]) +
-                                                                 " of " + std::to_string(n));
-            out += ' ';
-            appendIndex(out, m.faceVertices[c]);
-            if (uv) {
-                if (m.faceUvs[c] >= m.uvs.size() / 2) throw Error(where, "template face refers to a missing UV");
-                out += '/';
-                appendIndex(out, m.faceUvs[c]);
-            }
-        }
-        out += '\n';
-    }
+ObjTopology topologyText(const Mesh& m, const std::string& where) {
+    meshio::validateMesh(where, m);
+    ObjTopology out;
+    meshio::appendObjMaterialLibrary(out.header, m);
+    meshio::appendObjTopology(out.body, m);
     return out;
 }
 
-std::string frameText(const float* p, std::size_t vertices, const std::string& topology) {
+std::string frameText(const float* p, std::size_t vertices, const ObjTopology& topology) {
     std::string out;
-    out.reserve(vertices * 36 + topology.size() + 32);
+    out.reserve(vertices * 36 + topology.header.size() + topology.body.size() + 32);
     out += "# Parley vertex sequence frame\n";
+    out += topology.header;
     for (std::size_t i = 0; i < vertices; ++i) {
         out += "v ";
         appendFloat(out, p[3 * i]);
@@ -78,7 +57,7 @@ std::string frameText(const float* p, std::size_t vertices, const std::string& t
         appendFloat(out, p[3 * i + 2]);
         out += '\n';
     }
-    out += topology;
+    out += topology.body;
     return out;
 }
 
@@ -132,7 +111,7 @@ void writeObjSpan(const FramePattern& pattern, const FrameSpan& span, const Mesh
     if (firstNumber < 0) throw Error(where, "frame numbers must not be negative");
     const long lastNumber = firstNumber + long(span.frames) - 1;
     const int width = std::max(pattern.width, digitsOf(std::max(lastNumber, 0L)));
-    const std::string faces = topologyText(topology, where);
+    const ObjTopology faces = topologyText(topology, where);
 
     std::error_code ec;
     const bool folderExisted = fs::exists(folder, ec);

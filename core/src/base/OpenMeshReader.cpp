@@ -1,7 +1,8 @@
 // PLY, OFF and STL parsed by OpenMesh's readers into a recording importer: every vertex and face
 // is stored exactly as the reader delivers it (file order), with no halfedge topology built, so
 // nothing is dropped, merged or duplicated beyond what the format itself implies (STL's vertex
-// merging, done by OpenMesh in first-seen order).
+// merging, done by OpenMesh in first-seen order). The file's structure is checked first, since
+// OpenMesh's readers trust the counts they find.
 #include <OpenMesh/Core/IO/IOManager.hh>
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <OpenMesh/Core/IO/importer/BaseImporter.hh>
@@ -9,10 +10,8 @@
 
 #include <algorithm>
 #include <cctype>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <optional>
 #include <sstream>
 
 #include "base/MeshFormats.h"
@@ -114,61 +113,22 @@ public:
     }
 };
 
-// The element counts a PLY header or an ASCII OFF header declares; for binary STL, the triangle
-// count the file size implies must match the header's (a mismatch is a truncated file).
-std::optional<std::pair<std::size_t, std::size_t>> declaredCounts(const std::string& path, const std::string& format) {
+std::string readAll(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
-    if (format == "ply") {
-        std::size_t vertices = 0, faces = 0;
-        std::string line;
-        while (std::getline(in, line)) {
-            std::istringstream words(line);
-            std::string keyword, element;
-            std::size_t count = 0;
-            words >> keyword;
-            if (keyword == "end_header") return std::pair{vertices, faces};
-            if (keyword == "element" && words >> element >> count) {
-                if (element == "vertex") vertices = count;
-                if (element == "face") faces = count;
-            }
-        }
-        return std::nullopt;
-    }
-    if (format == "off") {
-        std::string token;
-        in >> token;
-        if (token.find("OFF") == std::string::npos || token.find('4') != std::string::npos ||
-            token.find('n') != std::string::npos)
-            return std::nullopt;  // only plain [ST][C][N]OFF; not nOFF / 4OFF
-        // Skip comment lines between the keyword and the counts.
-        std::string next;
-        while (in >> next && next[0] == '#') std::getline(in, token);
-        if (next == "BINARY") return std::nullopt;
-        std::size_t vertices = 0, faces = 0;
-        try {
-            vertices = std::stoul(next);
-        } catch (const std::exception&) {
-            return std::nullopt;
-        }
-        if (!(in >> faces)) return std::nullopt;
-        return std::pair{vertices, faces};
-    }
-    return std::nullopt;
+    if (!in) throw Error(path, "cannot open for reading");
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
 }
 
-void checkBinaryStlSize(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    char header[84];
-    if (!in.read(header, 84)) return;
-    if (std::string(header, 5) == "solid") return;  // ASCII (or a binary file with an unlucky title)
-    std::uint32_t triangles = 0;
-    std::memcpy(&triangles, header + 80, 4);
-    std::error_code ec;
-    const auto size = std::filesystem::file_size(path, ec);
-    const std::uint64_t expected = 84 + std::uint64_t(triangles) * 50;
-    if (!ec && size < expected)
-        throw Error(path, "truncated binary STL (header declares " + std::to_string(triangles) + " triangles, " +
-                              std::to_string(expected) + " bytes; the file has " + std::to_string(size) + ")");
+// The structure checks (PlyStructureCheck, OffStructureCheck, StlStructureCheck) walk the bytes
+// before OpenMesh may allocate by the file's counts.
+DeclaredCounts checkStructure(const std::string& path, const std::string& format) {
+    const std::string bytes = readAll(path);
+    if (format == "ply") return checkPlyStructure(path, bytes);
+    if (format == "off") return checkOffStructure(path, bytes);
+    checkStlStructure(path, bytes);
+    return {};
 }
 
 }  // namespace
@@ -176,7 +136,7 @@ void checkBinaryStlSize(const std::string& path) {
 Mesh readWithOpenMesh(const std::string& path) {
     std::string format = std::filesystem::path(path).extension().string().substr(1);
     std::transform(format.begin(), format.end(), format.begin(), [](unsigned char c) { return std::tolower(c); });
-    if (format == "stl") checkBinaryStlSize(path);
+    const DeclaredCounts declared = checkStructure(path, format);
     RecordingImporter importer;
     IO::Options options;
     options += IO::Options::VertexTexCoord;
@@ -191,13 +151,12 @@ Mesh readWithOpenMesh(const std::string& path) {
     if (importer.mesh.vertexCount() == 0)
         throw Error(path, "not a readable " + format + " mesh (no vertices: empty, corrupt or truncated)");
     // OpenMesh's readers stop quietly at a short file; the header's own counts reveal it.
-    if (const auto declared = declaredCounts(path, format)) {
-        if (declared->first != importer.mesh.vertexCount() || declared->second != importer.mesh.faceCount())
-            throw Error(path, "corrupt or truncated " + format + " mesh (header declares " +
-                                  std::to_string(declared->first) + " vertices and " + std::to_string(declared->second) +
-                                  " faces, the file holds " + std::to_string(importer.mesh.vertexCount()) + " and " +
-                                  std::to_string(importer.mesh.faceCount()) + ")");
-    }
+    if (declared.known &&
+        (declared.vertices != importer.mesh.vertexCount() || declared.faces != importer.mesh.faceCount()))
+        throw Error(path, "corrupt or truncated " + format + " mesh (header declares " + std::to_string(declared.vertices) +
+                              " vertices and " + std::to_string(declared.faces) + " faces, the file holds " +
+                              std::to_string(importer.mesh.vertexCount()) + " and " +
+                              std::to_string(importer.mesh.faceCount()) + ")");
     if (importer.unsupportedFace) throw Error(path, "mesh has faces OpenMesh could not index");
     Mesh mesh = std::move(importer.mesh);
     // Per-vertex texture coordinates (PLY s/t or u/v) become per-corner ones, as OBJ export needs.

@@ -15,10 +15,18 @@ struct Mesh {
     // Optional texture coordinates: uvs holds 2 floats per UV, faceUvs parallels faceVertices.
     std::vector<float> uvs;
     std::vector<std::uint32_t> faceUvs;
+    // Optional structure of a user's character, kept so its exports keep it: face groups (OBJ
+    // `g`/`o`, an imported scene's node names) and materials (`usemtl`). faceGroup/faceMaterial are
+    // empty or hold one index per face into groupNames/materialNames.
+    std::vector<std::string> groupNames, materialNames;
+    std::vector<std::uint32_t> faceGroup, faceMaterial;
+    std::string materialLibrary;  // OBJ `mtllib`
 
     std::size_t vertexCount() const { return positions.size() / 3; }
     std::size_t faceCount() const { return faceStart.empty() ? 0 : faceStart.size() - 1; }
     bool hasUvs() const { return !faceUvs.empty() && faceUvs.size() == faceVertices.size(); }
+    bool hasGroups() const { return !faceGroup.empty() && faceGroup.size() == faceCount(); }
+    bool hasMaterials() const { return !faceMaterial.empty() && faceMaterial.size() == faceCount(); }
 
     void addFace(std::initializer_list<std::uint32_t> vertices) {
         if (faceStart.empty()) faceStart.push_back(0);
