@@ -7,6 +7,9 @@ pkg_check_modules(SAMPLERATE REQUIRED IMPORTED_TARGET samplerate)
 pkg_check_modules(ESPEAKNG REQUIRED IMPORTED_TARGET espeak-ng)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenMesh REQUIRED)
+# assimp imports FBX/glTF/Collada characters. Through pkg-config (just -lassimp): Debian 12's
+# CMake package (assimp-5.2) also puts draco, minizip and a static librt on every link line.
+pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET assimp)
 find_package(nlohmann_json 3 REQUIRED)
 
 # parley_area(NAME DIR): a static library of every .cpp under src/DIR.
@@ -23,7 +26,7 @@ parley_area(parley_base base)
 target_link_libraries(parley_base
   PUBLIC Eigen3::Eigen
   PRIVATE PkgConfig::SNDFILE PkgConfig::SAMPLERATE nlohmann_json::nlohmann_json)
-target_link_libraries(parley_base PRIVATE OpenMeshCore)
+target_link_libraries(parley_base PRIVATE OpenMeshCore PkgConfig::ASSIMP)
 get_target_property(_om_inc OpenMeshCore INTERFACE_INCLUDE_DIRECTORIES)
 if(_om_inc)
   target_include_directories(parley_base SYSTEM PRIVATE ${_om_inc})
@@ -51,6 +54,34 @@ parley_area(parley_model model)
 target_link_libraries(parley_model PUBLIC parley_base PRIVATE parley_hubert parley::torch nlohmann_json::nlohmann_json)
 target_precompile_headers(parley_model PRIVATE <torch/torch.h>)
 
+# Characters: fitting the model's template to a user's own head mesh and retargeting onto it.
+parley_area(parley_character character)
+target_link_libraries(parley_character PUBLIC parley_base PRIVATE parley_synth parley_render ZLIB::ZLIB
+                      nlohmann_json::nlohmann_json OpenMeshCore OpenMeshTools)
+if(_om_inc)
+  target_include_directories(parley_character SYSTEM PRIVATE ${_om_inc})
+endif()
+target_compile_definitions(parley_character PRIVATE _USE_MATH_DEFINES)
+
+# Speech analysis: phone timings by PocketSphinx (forced alignment, phone decoding) and lip
+# metrics of an animation against them. PocketSphinx stays PRIVATE: no public header includes it.
+pkg_check_modules(POCKETSPHINX REQUIRED pocketsphinx)
+pkg_get_variable(POCKETSPHINX_MODELDIR pocketsphinx modeldir)
+parley_area(parley_speech speech)
+# Its pkg-config file lists include folders Debian does not have (/usr/include/sphinxbase); keep
+# the ones that exist, as system headers so their warnings are not ours.
+set(_ps_inc "")
+foreach(_dir IN LISTS POCKETSPHINX_INCLUDE_DIRS)
+  if(EXISTS "${_dir}")
+    list(APPEND _ps_inc "${_dir}")
+  endif()
+endforeach()
+target_include_directories(parley_speech SYSTEM PRIVATE ${_ps_inc})
+target_link_libraries(parley_speech PUBLIC parley_base
+  PRIVATE parley_synth ${POCKETSPHINX_LINK_LIBRARIES} nlohmann_json::nlohmann_json)
+target_compile_definitions(parley_speech PRIVATE PARLEY_POCKETSPHINX_MODELDIR="${POCKETSPHINX_MODELDIR}")
+
 add_library(parley_core INTERFACE)
-target_link_libraries(parley_core INTERFACE parley_base parley_render parley_synth parley_hubert parley_model)
+target_link_libraries(parley_core INTERFACE parley_base parley_render parley_synth parley_hubert parley_model
+                      parley_character parley_speech)
 add_library(parley::core ALIAS parley_core)

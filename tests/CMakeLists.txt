@@ -1,6 +1,6 @@
 # One GoogleTest executable per area (tests/<area>/*.cpp). Fixtures are made inside the tests;
 # data paths come from CMake (PARLEY_TEST_DATA_DIR, PARLEY_RESOURCE_DIR), never from the cwd.
-# Each suite is labelled with its area (base, synth, model, hubert, cli, widgets); GL tests are
+# Each suite is labelled with its area (base, synth, model, hubert, speech, cli, widgets); GL tests are
 # labelled gl and need a display (run under xvfb-run).
 find_package(GTest REQUIRED)
 find_package(nlohmann_json 3 QUIET)  # imported targets are directory-scoped: core's find is not visible here
@@ -35,6 +35,13 @@ if(TARGET parley_tests_model)
   target_link_libraries(parley_tests_model PRIVATE nlohmann_json::nlohmann_json)
 endif()
 parley_test_suite(parley_tests_hubert hubert hubert parley_hubert parley::torch)
+parley_test_suite(parley_tests_character character character parley_character parley_synth parley_render)
+if(TARGET parley_tests_character)
+  # Character tests snap landmarks with the BVH from core/src/character.
+  target_include_directories(parley_tests_character PRIVATE ${CMAKE_SOURCE_DIR}/core/src)
+  target_compile_definitions(parley_tests_character PRIVATE _USE_MATH_DEFINES)
+endif()
+parley_test_suite(parley_tests_speech speech speech parley_speech parley_synth)
 parley_test_suite(parley_tests_cli cli cli parley_base)
 if(TARGET parley_tests_cli)
   add_dependencies(parley_tests_cli parley-cli)
