@@ -2,6 +2,7 @@
 # training monitor, export). It links core but never sees torch: core's public headers are pimpl.
 find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets OpenGL OpenGLWidgets Multimedia Charts Concurrent)
 find_package(glm CONFIG QUIET)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)   # core's character headers (Similarity) use Eigen types
 
 file(GLOB_RECURSE widget_sources CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*/*.h)
@@ -13,7 +14,7 @@ add_library(parley_widgets_objects OBJECT ${widget_sources})
 set_target_properties(parley_widgets_objects PROPERTIES AUTOMOC ON)
 target_include_directories(parley_widgets_objects PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/core/include)
 target_link_libraries(parley_widgets_objects PUBLIC
-  Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets Qt6::Multimedia Qt6::Charts Qt6::Concurrent)
+  Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets Qt6::Multimedia Qt6::Charts Qt6::Concurrent Eigen3::Eigen)
 if(TARGET glm::glm)
   target_link_libraries(parley_widgets_objects PUBLIC glm::glm)
 endif()
@@ -24,5 +25,6 @@ target_compile_definitions(parley_widgets_objects PRIVATE
 parley_warnings(parley_widgets_objects)
 
 add_library(parley_widgets STATIC $<TARGET_OBJECTS:parley_widgets_objects>)
-# synth: the training monitor generates corpora; hubert: Preferences checks the HuBERT weights.
-target_link_libraries(parley_widgets PUBLIC parley_widgets_objects parley_base parley_model parley_synth parley_hubert)
+# synth: the training monitor generates corpora; hubert: Preferences checks the HuBERT weights;
+# character: the Character panel fits and binds a user's head mesh.
+target_link_libraries(parley_widgets PUBLIC parley_widgets_objects parley_base parley_model parley_synth parley_hubert parley_character)

@@ -19,7 +19,7 @@ CommandLine parseCommandLine(const QStringList& arguments) {
                                         QCoreApplication::translate("main", "Wait until the animation is computed and drawn, save the window as PNG, exit."),
                                         QStringLiteral("PNG"));
     const QCommandLineOption panel(QStringLiteral("panel"),
-                                   QCoreApplication::translate("main", "With --screenshot: save only this panel (library, mixer, inspector, timeline, viewport, training, export, preferences, corpus-generator)."),
+                                   QCoreApplication::translate("main", "With --screenshot: save only this panel (library, mixer, inspector, character, timeline, viewport, training, export, preferences, corpus-generator)."),
                                    QStringLiteral("NAME"));
     const QCommandLineOption time(QStringLiteral("time"), QCoreApplication::translate("main", "Put the playhead here (seconds)."),
                                   QStringLiteral("SECONDS"));

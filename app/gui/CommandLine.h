@@ -8,7 +8,7 @@ namespace parley::gui {
 struct CommandLine {
     QString input;            // a .parley project, or an audio file to drive the default project
     QString screenshot;       // save the window (or --panel) here once the first frame is drawn, then exit
-    QString panel;            // library | mixer | inspector | timeline | training | export | viewport |
+    QString panel;            // library | mixer | inspector | character | timeline | training | export | viewport |
                               // preferences | corpus-generator (the monitor with its Generate dialog)
     double time = -1;         // playhead position for the screenshot, seconds
     QString dataset;          // a dataset folder to list in the style library

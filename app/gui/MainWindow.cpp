@@ -22,6 +22,9 @@
 #include <QUndoView>
 #include <QVBoxLayout>
 
+#include "character/CharacterFrameMapper.h"
+#include "character/CharacterOrientation.h"
+#include "character/CharacterPanel.h"
 #include "common/Resources.h"
 #include "document/Autosave.h"
 #include "document/RecentFiles.h"
@@ -89,10 +92,9 @@ MainWindow::MainWindow()
 
     connect(engine_, &AnimationEngine::templateChanged, this, [this] {
         auto t = engine_->templateMesh();
-        viewport_->setMesh(t);
+        character_->setTemplate(t);
+        showTemplateOrCharacter();
         const auto& head = proceduralHead();
-        viewport_->setVertexColors(t && t->vertexCount() == head.mesh.vertexCount() ? parley::synth::headColors(head)
-                                                                                     : std::vector<float>{});
         auto a = engine_->animator();
         inspector_->setModel(engine_->elementMagnitudes(), a ? a->info().channels : 0, t);
         QMap<QString, QVector<int>> presets;
@@ -161,6 +163,8 @@ MainWindow::MainWindow()
     connect(library_, &LibraryPanel::failed, this, &MainWindow::showError);
     connect(library_, &LibraryPanel::generateCorpusRequested, this, [this] { trainingMonitor()->openCorpusGenerator(); });
     connect(inspector_, &InspectorPanel::failed, this, &MainWindow::showError);
+    connect(character_, &CharacterPanel::failed, this, &MainWindow::showError);   // it shows its own dialog too
+    connect(character_, &CharacterPanel::activeBindingChanged, this, &MainWindow::showTemplateOrCharacter);
     connect(recent_, &RecentFiles::changed, this, &MainWindow::updateRecentMenu);
     updateRecentMenu();
     updateTitle();
@@ -180,12 +184,15 @@ void MainWindow::buildDocks() {
     library_ = new LibraryPanel;
     mixer_ = new MixerPanel(&doc_);
     inspector_ = new InspectorPanel(&doc_);
+    character_ = new CharacterPanel(&doc_);
     timeline_ = new TimelineWidget;
     libraryDock_ = dock(tr("Style Library"), QStringLiteral("library"), library_, Qt::LeftDockWidgetArea);
     mixerDock_ = dock(tr("Style Mixer"), QStringLiteral("mixer"), mixer_, Qt::RightDockWidgetArea);
     inspectorDock_ = dock(tr("W Inspector"), QStringLiteral("inspector"), inspector_, Qt::RightDockWidgetArea);
+    characterDock_ = dock(tr("Character"), QStringLiteral("character"), character_, Qt::RightDockWidgetArea);
     timelineDock_ = dock(tr("Timeline"), QStringLiteral("timeline"), timeline_, Qt::BottomDockWidgetArea);
     tabifyDockWidget(mixerDock_, inspectorDock_);
+    tabifyDockWidget(inspectorDock_, characterDock_);
     mixerDock_->raise();
     setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
     resizeDocks({libraryDock_, mixerDock_}, {300, 480}, Qt::Horizontal);
@@ -209,6 +216,13 @@ void MainWindow::buildActions() {
     file->addAction(tr("Set &Template Mesh…"), this, &MainWindow::setTemplateDialog);
     file->addAction(tr("Set &Model…"), this, &MainWindow::setModelDialog);
     file->addAction(tr("Use Default &Model"), this, [this] { doc_.setCheckpointPath(defaultCheckpointPath()); });
+    file->addAction(tr("Load &Character…"), this, [this] {
+        characterDock_->show();
+        characterDock_->raise();
+        const QString f = QFileDialog::getOpenFileName(this, tr("Load Character Mesh"), {},
+                                                       tr("Meshes (*.obj *.ply *.off *.stl *.fbx *.gltf *.glb *.dae);;All files (*)"));
+        if (!f.isEmpty()) character_->loadCharacterMesh(f);
+    });
     file->addSeparator();
     QAction* exportAct = file->addAction(s->standardIcon(QStyle::SP_ArrowRight), tr("&Export Animation…"), QKeySequence(tr("Ctrl+E")), this,
                                          &MainWindow::showExportDialog);
@@ -267,7 +281,7 @@ void MainWindow::buildActions() {
     view->addAction(tr("F&ront View"), QKeySequence(tr("1")), this, [this] { viewport_->setView(Camera::View::Front); });
     view->addAction(tr("Si&de View"), QKeySequence(tr("3")), this, [this] { viewport_->setView(Camera::View::Right); });
     view->addSeparator();
-    for (QDockWidget* d : {libraryDock_, mixerDock_, inspectorDock_, timelineDock_}) view->addAction(d->toggleViewAction());
+    for (QDockWidget* d : {libraryDock_, mixerDock_, inspectorDock_, characterDock_, timelineDock_}) view->addAction(d->toggleViewAction());
 
     QMenu* play = menuBar()->addMenu(tr("&Playback"));
     playAction_ = play->addAction(s->standardIcon(QStyle::SP_MediaPlay), tr("&Play / Pause"));
@@ -348,6 +362,10 @@ QWidget* MainWindow::panel(const QString& name) {
         inspectorDock_->raise();
         return inspectorDock_;
     }
+    if (name == QLatin1String("character")) {
+        characterDock_->raise();
+        return characterDock_;
+    }
     if (name == QLatin1String("timeline")) return timelineDock_;
     if (name == QLatin1String("viewport")) return viewport_;
     if (name == QLatin1String("training")) return trainingMonitor();
@@ -379,7 +397,9 @@ void MainWindow::onDocumentChanged(const DocumentChange& c) {
     case DocumentChange::StyleWeight: engine_->setStyleMix(s.styleMix); break;
     case DocumentChange::Regions:
     case DocumentChange::RegionGain: engine_->setRegions(s.regions); break;
-    case DocumentChange::ExportSettings: break;
+    case DocumentChange::ExportSettings:
+    case DocumentChange::Character:            // the character panel follows the document itself
+    case DocumentChange::CharacterLandmarks: break;
     case DocumentChange::Everything:
         engine_->setInputs({s.checkpointPath, s.templatePath, s.audioPath, s.styleMix, s.regions});
         break;
@@ -469,6 +489,7 @@ bool MainWindow::maybeSave() {
 bool MainWindow::save() {
     if (doc_.filePath().isEmpty()) return saveAs();
     try {
+        character_->saveBindingWithProject(doc_.filePath());   // a fit not yet in a file goes beside the project
         doc_.save(doc_.filePath());
         recent_->add(doc_.filePath());
         statusBar()->showMessage(tr("Saved %1").arg(doc_.filePath()), 4000);
@@ -484,6 +505,7 @@ bool MainWindow::saveAs() {
     if (path.isEmpty()) return false;
     if (QFileInfo(path).suffix().isEmpty()) path += QStringLiteral(".parley");
     try {
+        character_->saveBindingWithProject(path);
         doc_.save(path);
         recent_->add(path);
         return true;
@@ -505,7 +527,7 @@ void MainWindow::importAudioDialog() {
 }
 
 void MainWindow::setTemplateDialog() {
-    const QString f = QFileDialog::getOpenFileName(this, tr("Template Mesh"), {}, tr("Meshes (*.obj *.ply *.off *.stl);;All files (*)"));
+    const QString f = QFileDialog::getOpenFileName(this, tr("Template Mesh"), {}, tr("Meshes (*.obj *.ply *.off *.stl *.fbx *.gltf *.glb *.dae);;All files (*)"));
     if (!f.isEmpty()) doc_.setTemplatePath(f);
 }
 
@@ -516,6 +538,7 @@ void MainWindow::setModelDialog() {
 
 void MainWindow::showExportDialog() {
     auto* dialog = new ExportDialog(&doc_, engine_->animation(), engine_->templateMesh(), this);
+    if (showingCharacter_) dialog->setCharacter(character_->activeBinding());
     dialog->setAttribute(Qt::WA_DeleteOnClose);
     connect(dialog, &ExportDialog::exported, this, [this](const QString& p) { statusBar()->showMessage(tr("Exported %1").arg(p), 6000); });
     dialog->open();
@@ -562,6 +585,37 @@ void MainWindow::previewClip(const QString& path, const QString& name, double fp
     } catch (const std::exception& ex) {
         showError(QString::fromUtf8(ex.what()));
     }
+}
+
+void MainWindow::showTemplateOrCharacter() {
+    const auto templ = engine_->templateMesh();
+    auto binding = character_->activeBinding();
+    if (binding && templ && binding->sourceVertexCount() != templ->vertexCount()) {
+        showError(tr("The character was bound to a template of %1 vertices; the model's has %2. Fit it again for this model.")
+                      .arg(binding->sourceVertexCount())
+                      .arg(templ->vertexCount()));
+        binding.reset();
+    }
+    // The mapper first: setMesh then finds the animation in a topology it can show. A character
+    // in any orientation is shown upright and facing the camera, as the template is.
+    viewport_->setFrameMapper(frameMapperFor(binding));
+    viewport_->setModelRotation(binding ? uprightRotation(binding->sourceToTarget) : glm::mat3(1.f));
+    if (binding) {
+        viewport_->setMesh(std::shared_ptr<const parley::Mesh>(binding, &binding->target));
+        viewport_->setVertexColors({});
+        viewport_->setPrimaryLabel(tr("Character"));
+    } else {
+        viewport_->setMesh(templ);
+        const auto& head = proceduralHead();
+        viewport_->setVertexColors(templ && templ->vertexCount() == head.mesh.vertexCount() ? parley::synth::headColors(head)
+                                                                                           : std::vector<float>{});
+        viewport_->setPrimaryLabel({});
+    }
+    if (showingCharacter_ != bool(binding)) {   // another object, maybe in other units
+        viewport_->setView(Camera::View::Front);
+        viewport_->frameAll();
+    }
+    showingCharacter_ = bool(binding);
 }
 
 void MainWindow::showError(const QString& message) {

@@ -18,6 +18,7 @@ namespace parley::widgets {
 class AnimationEngine;
 class AudioPlayer;
 class Autosave;
+class CharacterPanel;
 class InspectorPanel;
 class LibraryPanel;
 class MixerPanel;
@@ -42,6 +43,7 @@ public:
     widgets::AudioPlayer* player() const { return player_; }
     widgets::LibraryPanel* library() const { return library_; }
     widgets::InspectorPanel* inspector() const { return inspector_; }
+    widgets::CharacterPanel* character() const { return character_; }
     widgets::TrainingMonitor* trainingMonitor();
     QWidget* panel(const QString& name);
 
@@ -73,6 +75,9 @@ private:
     void setModelDialog();
     void showError(const QString& message);
     void showHubertInstructions(const QString& checkpoint, const QString& instructions);
+    // The viewport shows the model's template, or the character in use (its own topology, the
+    // engine's frames carried onto it).
+    void showTemplateOrCharacter();
 
     widgets::ProjectDocument doc_;
     widgets::AnimationEngine* engine_;
@@ -82,10 +87,12 @@ private:
     widgets::LibraryPanel* library_;
     widgets::MixerPanel* mixer_;
     widgets::InspectorPanel* inspector_;
+    widgets::CharacterPanel* character_;
     widgets::TrainingMonitor* training_ = nullptr;
     widgets::RecentFiles* recent_;
     widgets::Autosave* autosave_;
-    QDockWidget *libraryDock_, *mixerDock_, *inspectorDock_, *timelineDock_;
+    QDockWidget *libraryDock_, *mixerDock_, *inspectorDock_, *characterDock_, *timelineDock_;
+    bool showingCharacter_ = false;
     QMenu* recentMenu_;
     QAction *playAction_, *loopAction_, *wireAction_, *sideAction_;
     QActionGroup* modeGroup_;

@@ -73,6 +73,7 @@ void ScreenshotDriver::capture() {
             // A docked panel is shot floating at a size that shows it fully.
             if (auto* dock = qobject_cast<QDockWidget*>(p)) {
                 const QMap<QString, QSize> sizes = {{QStringLiteral("inspector"), {1280, 780}},
+                                                    {QStringLiteral("character"), {1400, 860}},
                                                     {QStringLiteral("library"), {380, 720}},
                                                     {QStringLiteral("mixer"), {440, 560}},
                                                     {QStringLiteral("timeline"), {1400, 210}}};

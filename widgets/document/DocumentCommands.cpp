@@ -160,4 +160,25 @@ void SetExportSettingsCommand::apply(const ExportSettings& s) {
     doc_->notify({DocumentChange::ExportSettings, -1});
 }
 
+SetCharacterCommand::SetCharacterCommand(ProjectDocument* doc, CharacterState character, const QString& text)
+    : doc_(doc), before_(doc->state().character), after_(std::move(character)) {
+    setText(text);
+}
+
+void SetCharacterCommand::apply(const CharacterState& c) {
+    doc_->mutableState().character = c;
+    doc_->notify({DocumentChange::Character, -1});
+}
+
+SetCharacterLandmarksCommand::SetCharacterLandmarksCommand(ProjectDocument* doc, QVector<CharacterLandmark> landmarks,
+                                                           const QString& text)
+    : doc_(doc), before_(doc->state().character.landmarks), after_(std::move(landmarks)) {
+    setText(text);
+}
+
+void SetCharacterLandmarksCommand::apply(const QVector<CharacterLandmark>& l) {
+    doc_->mutableState().character.landmarks = l;
+    doc_->notify({DocumentChange::CharacterLandmarks, -1});
+}
+
 }  // namespace parley::widgets

@@ -125,4 +125,31 @@ private:
     ExportSettings before_, after_;
 };
 
+// Load a character mesh or binding, use it or not: the whole character state at once.
+class SetCharacterCommand : public QUndoCommand {
+public:
+    SetCharacterCommand(ProjectDocument* doc, CharacterState character, const QString& text);
+    void undo() override { apply(before_); }
+    void redo() override { apply(after_); }
+
+private:
+    void apply(const CharacterState& c);
+    ProjectDocument* doc_;
+    CharacterState before_, after_;
+};
+
+// Place, move, clear or guess landmarks: the list is small (the catalogue has ~20), so each step
+// holds the list before and after, and a guess of many landmarks is one step.
+class SetCharacterLandmarksCommand : public QUndoCommand {
+public:
+    SetCharacterLandmarksCommand(ProjectDocument* doc, QVector<CharacterLandmark> landmarks, const QString& text);
+    void undo() override { apply(before_); }
+    void redo() override { apply(after_); }
+
+private:
+    void apply(const QVector<CharacterLandmark>& l);
+    ProjectDocument* doc_;
+    QVector<CharacterLandmark> before_, after_;
+};
+
 }  // namespace parley::widgets

@@ -81,6 +81,14 @@ void ProjectDocument::setExportSettings(const ExportSettings& settings) {
     if (!(settings == state_.exportSettings)) undo_.push(new SetExportSettingsCommand(this, settings));
 }
 
+void ProjectDocument::setCharacter(const CharacterState& character, const QString& text) {
+    if (!(character == state_.character)) undo_.push(new SetCharacterCommand(this, character, text));
+}
+
+void ProjectDocument::setCharacterLandmarks(const QVector<CharacterLandmark>& landmarks, const QString& text) {
+    if (landmarks != state_.character.landmarks) undo_.push(new SetCharacterLandmarksCommand(this, landmarks, text));
+}
+
 void ProjectDocument::reset(const ProjectState& state, const QString& filePath) {
     state_ = state;
     undo_.clear();

@@ -10,7 +10,10 @@
 namespace parley::widgets {
 
 struct DocumentChange {
-    enum Kind { Checkpoint, Template, Audio, StyleMix, StyleWeight, Regions, RegionGain, ExportSettings, Everything };
+    enum Kind { Checkpoint, Template, Audio, StyleMix, StyleWeight, Regions, RegionGain, ExportSettings,
+                Character,            // the character's mesh, binding or use
+                CharacterLandmarks,   // only its landmarks
+                Everything };
     Kind kind = Everything;
     int index = -1;   // the row for StyleWeight / RegionGain, -1 otherwise
 };
@@ -40,6 +43,9 @@ public:
     void removeRegion(int row);
     void setRegionGain(int row, double gain);
     void setExportSettings(const ExportSettings& settings);
+    // The character: `text` is the undo step's (translated) name.
+    void setCharacter(const CharacterState& character, const QString& text);
+    void setCharacterLandmarks(const QVector<CharacterLandmark>& landmarks, const QString& text);
     int styleRow(const QString& id) const;
 
     // Whole-document operations (not undoable: they reset the stack). load/save throw parley::Error.

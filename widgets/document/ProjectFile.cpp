@@ -6,6 +6,7 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <algorithm>
 
 #include "parley/base/AtomicFile.h"
 #include "parley/base/Error.h"
@@ -41,6 +42,50 @@ QVector<int> readIntArray(const QJsonValue& value, const QString& file, const ch
         out.append(v.toInt());
     }
     return out;
+}
+
+QJsonObject characterObject(const CharacterState& c, const QDir& base) {
+    QJsonObject o;
+    o[QStringLiteral("mesh")] = storePath(c.meshPath, base);
+    o[QStringLiteral("binding")] = storePath(c.bindingPath, base);
+    o[QStringLiteral("inUse")] = c.inUse;
+    QJsonArray landmarks;
+    for (const CharacterLandmark& l : c.landmarks) {
+        QJsonObject lo;
+        lo[QStringLiteral("name")] = l.name;
+        lo[QStringLiteral("position")] = QJsonArray{l.position[0], l.position[1], l.position[2]};
+        if (l.guessed) lo[QStringLiteral("guessed")] = true;
+        landmarks.append(lo);
+    }
+    o[QStringLiteral("landmarks")] = landmarks;
+    return o;
+}
+
+CharacterState readCharacterState(const QJsonValue& value, const QDir& base, const std::string& file) {
+    CharacterState c;
+    if (value.isUndefined()) return c;   // projects from before characters
+    if (!value.isObject()) throw Error(file, "\"character\" must be an object");
+    const QJsonObject o = value.toObject();
+    c.meshPath = loadPath(o.value(QStringLiteral("mesh")).toString(), base);
+    c.bindingPath = loadPath(o.value(QStringLiteral("binding")).toString(), base);
+    c.inUse = o.value(QStringLiteral("inUse")).toBool(false);
+    for (const QJsonValue& v : o.value(QStringLiteral("landmarks")).toArray()) {
+        const QJsonObject lo = v.toObject();
+        CharacterLandmark l;
+        l.name = lo.value(QStringLiteral("name")).toString();
+        if (l.name.isEmpty()) throw Error(file, "a character landmark has no \"name\"");
+        const QJsonArray p = lo.value(QStringLiteral("position")).toArray();
+        if (p.size() != 3) throw Error(file, "character landmark \"" + l.name.toStdString() + "\" needs a position of three numbers");
+        for (int k = 0; k < 3; ++k) {
+            if (!p[k].isDouble()) throw Error(file, "character landmark \"" + l.name.toStdString() + "\" has a position that is not three numbers");
+            l.position[std::size_t(k)] = p[k].toDouble();
+        }
+        l.guessed = lo.value(QStringLiteral("guessed")).toBool(false);
+        const bool duplicate = std::any_of(c.landmarks.begin(), c.landmarks.end(), [&](const CharacterLandmark& o2) { return o2.name == l.name; });
+        if (duplicate) throw Error(file, "character landmark \"" + l.name.toStdString() + "\" appears twice");
+        c.landmarks.append(l);
+    }
+    return c;
 }
 
 }  // namespace
@@ -85,6 +130,7 @@ QByteArray serializeProject(const ProjectState& state, const QString& projectPat
     ex[QStringLiteral("lastFrame")] = state.exportSettings.lastFrame;
     ex[QStringLiteral("fps")] = state.exportSettings.fps;
     root[QStringLiteral("export")] = ex;
+    if (!state.character.isEmpty()) root[QStringLiteral("character")] = characterObject(state.character, base);
     return QJsonDocument(root).toJson(QJsonDocument::Indented);
 }
 
@@ -139,6 +185,7 @@ ProjectState deserializeProject(const QByteArray& json, const QString& projectPa
     s.exportSettings.firstFrame = ex.value(QStringLiteral("firstFrame")).toInt(0);
     s.exportSettings.lastFrame = ex.value(QStringLiteral("lastFrame")).toInt(0);
     s.exportSettings.fps = ex.value(QStringLiteral("fps")).toDouble(0);
+    s.character = readCharacterState(root.value(QStringLiteral("character")), base, file);
     return s;
 }
 

@@ -3,6 +3,7 @@
 // can hold the before/after of exactly the part they change.
 #include <QString>
 #include <QVector>
+#include <array>
 
 namespace parley::widgets {
 
@@ -45,6 +46,31 @@ struct ExportSettings {
     }
 };
 
+// A landmark on the user's character, in the character mesh's own coordinates and units.
+// `guessed`: placed by "Guess the rest" rather than by the user.
+struct CharacterLandmark {
+    QString name;
+    std::array<double, 3> position{0, 0, 0};
+    bool guessed = false;
+    bool operator==(const CharacterLandmark& o) const {
+        return name == o.name && position == o.position && guessed == o.guessed;
+    }
+};
+
+// The user's character: the mesh the landmarks are placed on, the fitted binding (.parleychar)
+// and whether the viewport and export use it. An empty meshPath with a binding means the
+// binding's own copy of the mesh.
+struct CharacterState {
+    QString meshPath;
+    QString bindingPath;
+    QVector<CharacterLandmark> landmarks;
+    bool inUse = false;
+    bool isEmpty() const { return meshPath.isEmpty() && bindingPath.isEmpty() && landmarks.isEmpty() && !inUse; }
+    bool operator==(const CharacterState& o) const {
+        return meshPath == o.meshPath && bindingPath == o.bindingPath && landmarks == o.landmarks && inUse == o.inUse;
+    }
+};
+
 struct ProjectState {
     QString checkpointPath;   // empty: the bundled default model
     QString templatePath;     // empty: the checkpoint's template (or the procedural head)
@@ -52,9 +78,11 @@ struct ProjectState {
     QVector<StyleEntry> styleMix;
     QVector<RegionAdjustment> regions;
     ExportSettings exportSettings;
+    CharacterState character;
     bool operator==(const ProjectState& o) const {
         return checkpointPath == o.checkpointPath && templatePath == o.templatePath && audioPath == o.audioPath &&
-               styleMix == o.styleMix && regions == o.regions && exportSettings == o.exportSettings;
+               styleMix == o.styleMix && regions == o.regions && exportSettings == o.exportSettings &&
+               character == o.character;
     }
     bool operator!=(const ProjectState& o) const { return !(*this == o); }
 };

@@ -202,6 +202,8 @@ void AnimationEngine::run() {
                         w.templ->faceStart.clear();
                         w.templ->faceVertices.clear();
                         w.templ->faceUvs.clear();
+                        w.templ->faceGroup.clear();
+                        w.templ->faceMaterial.clear();
                     }
                 }
                 if (w.templ && w.templ->faceCount() == 0 && fallback_) {
@@ -211,6 +213,11 @@ void AnimationEngine::run() {
                         w.templ->faceVertices = faces.faceVertices;
                         w.templ->uvs = faces.uvs;
                         w.templ->faceUvs = faces.faceUvs;
+                        w.templ->groupNames = faces.groupNames;
+                        w.templ->faceGroup = faces.faceGroup;
+                        w.templ->materialNames = faces.materialNames;
+                        w.templ->faceMaterial = faces.faceMaterial;
+                        w.templ->materialLibrary = faces.materialLibrary;
                     }
                 }
                 if (w.templ && w.animator) w.animator->checkTopology(*w.templ);

@@ -67,6 +67,8 @@ ExportDialog::ExportDialog(ProjectDocument* document, std::shared_ptr<const parl
     form->addRow(tr("File"), pathRow);
     form->addRow(tr("Frames"), range);
     form->addRow(tr("Frame rate"), fps_);
+    topologyLabel_ = new QLabel;
+    form->addRow(tr("Topology"), topologyLabel_);
     layout->addLayout(form);
     progress_ = new QProgressBar;
     progress_->setRange(0, 1000);
@@ -124,6 +126,11 @@ void ExportDialog::setSettings(const ExportSettings& s) {
     fps_->setValue(s.fps);
 }
 
+void ExportDialog::setCharacter(std::shared_ptr<const parley::character::CharacterBinding> binding) {
+    character_ = std::move(binding);
+    updateUi();
+}
+
 void ExportDialog::browse() {
     QString p;
     if (format_->currentData().toString() == QLatin1String("obj"))
@@ -135,7 +142,11 @@ void ExportDialog::browse() {
 
 void ExportDialog::updateUi() {
     const bool can = !running_ && animation_ && animation_->frames > 0 && !path_->text().isEmpty() &&
-                     (format_->currentData().toString() != QLatin1String("obj") || topology_);
+                     (format_->currentData().toString() != QLatin1String("obj") || topology_ || character_);
+    if (character_)
+        topologyLabel_->setText(tr("the character (%L1 vertices)").arg(character_->targetVertexCount()));
+    else
+        topologyLabel_->setText(tr("the model's (%L1 vertices)").arg(animation_ ? qulonglong(animation_->vertices) : 0ull));
     export_->setEnabled(can);
     cancel_->setText(running_ ? tr("Cancel") : tr("Close"));
     for (QWidget* w : std::initializer_list<QWidget*>{format_, path_, first_, last_, fps_}) w->setEnabled(!running_);
@@ -159,7 +170,8 @@ void ExportDialog::startExport() {
     QPointer<ExportDialog> self(this);
     auto animation = animation_;
     auto topology = topology_;
-    QThreadPool::globalInstance()->start([self, flag, s, animation, topology] {
+    auto character = character_;
+    QThreadPool::globalInstance()->start([self, flag, s, animation, topology, character] {
         QString error;
         bool cancelled = false;
         try {
@@ -174,7 +186,12 @@ void ExportDialog::startExport() {
                 flag.get());
             std::string path = s.path.toStdString();
             // An OBJ sequence goes into a folder; a bare name without '#' or '%' is that folder.
-            parley::writeSequence(path, *animation, topology.get(), o, progress);
+            if (character) {
+                const parley::VertexSequence frames = character->transfer(*animation, progress.sub(0.0, 0.5));
+                parley::writeSequence(path, frames, &character->target, o, progress.sub(0.5, 1.0));
+            } else {
+                parley::writeSequence(path, *animation, topology.get(), o, progress);
+            }
         } catch (const parley::Cancelled&) {
             cancelled = true;
         } catch (const std::exception& e) {

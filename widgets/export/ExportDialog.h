@@ -1,7 +1,9 @@
 #pragma once
 // Export the current animation as an OBJ sequence, PC2, MDD or NPY with a frame range and fps,
 // through core's writers on a worker thread, with progress and cancel. The settings used are
-// stored in the document (one undoable edit) so a project re-exports the same way.
+// stored in the document (one undoable edit) so a project re-exports the same way. With a
+// character in use, the frames are carried onto it first and written in its topology (its vertex
+// count and order, and in OBJ its faces, UVs and groups).
 #include <QDialog>
 #include <atomic>
 #include <memory>
@@ -9,6 +11,7 @@
 #include "document/ProjectDocument.h"
 #include "parley/base/Mesh.h"
 #include "parley/base/VertexSequence.h"
+#include "parley/character/CharacterBinding.h"
 
 class QComboBox;
 class QDialogButtonBox;
@@ -29,6 +32,8 @@ public:
     ~ExportDialog() override;
     ExportSettings settings() const;
     void setSettings(const ExportSettings& s);
+    // Null: the model's topology (the template given to the constructor).
+    void setCharacter(std::shared_ptr<const parley::character::CharacterBinding> binding);
     bool isExporting() const { return running_; }
 
 public slots:
@@ -47,6 +52,8 @@ private:
     ProjectDocument* doc_;
     std::shared_ptr<const parley::VertexSequence> animation_;
     std::shared_ptr<const parley::Mesh> topology_;
+    std::shared_ptr<const parley::character::CharacterBinding> character_;
+    QLabel* topologyLabel_;
     QComboBox* format_;
     QLineEdit* path_;
     QSpinBox *first_, *last_;

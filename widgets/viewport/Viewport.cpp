@@ -73,16 +73,45 @@ void Viewport::setMesh(std::shared_ptr<const parley::Mesh> mesh) {
     mesh_ = std::move(mesh);
     topologyDirty_ = positionsDirty_ = scalarsDirty_ = true;
     painted_.assign(mesh_ ? mesh_->vertexCount() : 0, 0);
+    updateMotion();
     if (!framed_) frameAll();
     update();
 }
 
 void Viewport::setAnimation(std::shared_ptr<const parley::VertexSequence> animation) {
     animation_ = std::move(animation);
-    motion_.clear();
-    if (animation_ && mesh_ && animation_->vertices == mesh_->vertexCount()) motion_ = motionMagnitude(*animation_);
+    updateMotion();
     positionsDirty_ = scalarsDirty_ = true;
     update();
+}
+
+void Viewport::setFrameMapper(std::shared_ptr<const FrameMapper> mapper) {
+    mapper_ = std::move(mapper);
+    updateMotion();
+    positionsDirty_ = scalarsDirty_ = true;
+    update();
+}
+
+bool Viewport::shows(const parley::VertexSequence* seq) const {
+    if (!seq || !mesh_ || seq->frames == 0) return false;
+    return seq->vertices == mesh_->vertexCount() || (mapper_ && mapper_->map && seq->vertices == mapper_->sourceVertices);
+}
+
+std::vector<float> Viewport::motionOf(const parley::VertexSequence& seq) const {
+    if (!shows(&seq)) return {};
+    if (seq.vertices == mesh_->vertexCount()) return motionMagnitude(seq);
+    parley::VertexSequence mapped(seq.frames, mesh_->vertexCount(), seq.fps);
+    for (std::size_t t = 0; t < seq.frames; ++t) mapper_->map(seq.frame(t), mapped.frame(t));
+    return motionMagnitude(mapped);
+}
+
+// A mapped animation's motion needs every frame mapped: done only once the heat map is shown.
+void Viewport::updateMotion() {
+    motion_.clear();
+    motionStale_ = false;
+    if (!animation_ || !shows(animation_.get())) return;
+    if (animation_->vertices == mesh_->vertexCount() || mode_ == DisplayMode::MotionHeat) motion_ = motionOf(*animation_);
+    else motionStale_ = true;
 }
 
 void Viewport::setReference(std::shared_ptr<const parley::VertexSequence> reference, const QString& label) {
@@ -113,6 +142,7 @@ void Viewport::setTime(double seconds) {
 
 void Viewport::setDisplayMode(DisplayMode mode) {
     mode_ = mode;
+    if (mode_ == DisplayMode::MotionHeat && motionStale_) updateMotion();
     scalarsDirty_ = true;
     update();
 }
@@ -162,9 +192,15 @@ void Viewport::clearPaint() { setPaintedVertices({}); }
 void Viewport::frameAll() {
     if (!mesh_ || mesh_->vertexCount() == 0) return;
     const Bounds b = boundsOf(mesh_->positions.data(), mesh_->vertexCount());
-    camera_.frame(b.center, b.radius);
+    camera_.frame(modelRotation_ * b.center, b.radius);
     framed_ = true;
     update();
+}
+
+void Viewport::setModelRotation(const glm::mat3& rotation) {
+    if (rotation == modelRotation_) return;
+    modelRotation_ = rotation;
+    frameAll();
 }
 
 void Viewport::setView(Camera::View view) {
@@ -172,10 +208,13 @@ void Viewport::setView(Camera::View view) {
     update();
 }
 
-const float* Viewport::positionsFor(const parley::VertexSequence* seq, int frame) const {
-    if (seq && mesh_ && seq->vertices == mesh_->vertexCount() && seq->frames > 0)
-        return seq->frame(std::min<std::size_t>(std::size_t(frame), seq->frames - 1));
-    return mesh_ ? mesh_->positions.data() : nullptr;
+const float* Viewport::positionsFor(const parley::VertexSequence* seq, int frame, std::vector<float>& scratch) const {
+    if (!shows(seq)) return mesh_ ? mesh_->positions.data() : nullptr;
+    const float* source = seq->frame(std::min<std::size_t>(std::size_t(frame), seq->frames - 1));
+    if (seq->vertices == mesh_->vertexCount()) return source;
+    scratch.resize(mesh_->vertexCount() * 3);
+    mapper_->map(source, scratch.data());
+    return scratch.data();
 }
 
 float Viewport::scalarMax() const {
@@ -214,13 +253,13 @@ void Viewport::paintGL() {
         secondary_->setColors(fits ? colors_ : std::vector<float>{});
         colorsDirty_ = false;
     }
-    const bool split = sideBySide_ && reference_ && reference_->vertices == mesh_->vertexCount();
+    const bool split = sideBySide_ && shows(reference_.get());
     if (positionsDirty_ || uploadedFrame_ != frame_) {
-        primary_->setPositions(positionsFor(animation_.get(), frame_));
+        primary_->setPositions(positionsFor(animation_.get(), frame_, primaryScratch_));
         if (split) {
             // The reference is shown at the same time, not the same frame index: rates may differ.
             const double t = animation_ ? frame_ / animation_->fps : frame_ / 30.0;
-            secondary_->setPositions(positionsFor(reference_.get(), int(std::floor(t * reference_->fps))));
+            secondary_->setPositions(positionsFor(reference_.get(), int(std::floor(t * reference_->fps)), secondaryScratch_));
         }
         uploadedFrame_ = frame_;
         positionsDirty_ = false;
@@ -233,7 +272,7 @@ void Viewport::paintGL() {
             primary_->setScalars(mask);
         } else if (mode_ == DisplayMode::MotionHeat) {
             primary_->setScalars(motion_);
-            secondary_->setScalars(reference_ ? motionMagnitude(*reference_) : std::vector<float>{});
+            secondary_->setScalars(reference_ ? motionOf(*reference_) : std::vector<float>{});
         } else if (mode_ == DisplayMode::Scalars) {
             primary_->setScalars(scalars_);
         }
@@ -247,7 +286,7 @@ void Viewport::paintGL() {
     }
 
     const int halfW = split ? w / 2 : w;
-    const glm::mat4 view = camera_.view();
+    const glm::mat4 view = modelView();
     const glm::mat4 proj = camera_.projection(float(halfW) / float(std::max(1, h)));
     gl_->glViewport(0, 0, halfW, h);
     primary_->draw(view, proj, style);
@@ -285,7 +324,8 @@ void Viewport::drawOverlay(int halfWidth, bool split) {
     };
     if (!mesh_) {
         p.setPen(QColor(160, 165, 175));
-        p.drawText(rect(), Qt::AlignCenter, tr("No mesh — open a project, a template mesh or a model"));
+        p.drawText(rect().adjusted(8, 8, -8, -8), Qt::AlignCenter | Qt::TextWordWrap,
+                   placeholder_.isEmpty() ? tr("No mesh — open a project, a template mesh or a model") : placeholder_);
         return;
     }
     QString mode = primaryLabel_.isEmpty() ? tr("Prediction") : primaryLabel_;
@@ -324,8 +364,8 @@ void Viewport::paintAt(const QPointF& pos, bool erase) {
     const bool split = sideBySide_ && reference_;
     const float w = float(split ? width() / 2 : width()), h = float(height());
     if (pos.x() > w) return;
-    const glm::mat4 mvp = camera_.projection(w / std::max(1.f, h)) * camera_.view();
-    const glm::vec3 eye = camera_.eye();
+    const glm::mat4 mvp = camera_.projection(w / std::max(1.f, h)) * modelView();
+    const glm::vec3 eye = glm::transpose(modelRotation_) * camera_.eye();   // in the mesh's coordinates
     const std::vector<float>& p = primary_->positions();
     const std::vector<float>& n = primary_->normals();
     bool changed = false;

@@ -4,8 +4,12 @@
 // clip. The mesh follows setFrame(); buffers are refreshed only when the frame really changes.
 // Mouse: left orbit, middle or shift+left pan, wheel or right drag zoom, double-click frame all.
 // In paint mode, left drag paints a vertex region (ctrl erases) and right drag orbits.
+// The mesh may have another topology than the animation (a user's character bound to the
+// model's template): a FrameMapper then turns each shown frame into the mesh's topology, one
+// frame at a time, so a new animation costs nothing until a frame is drawn.
 #include <QElapsedTimer>
 #include <QOpenGLWidget>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -17,6 +21,12 @@
 class QOpenGLFunctions_3_3_Core;
 
 namespace parley::widgets {
+
+// Frames of `sourceVertices` vertices (the animation's topology) to the shown mesh's topology.
+struct FrameMapper {
+    std::size_t sourceVertices = 0;
+    std::function<void(const float* sourceFrame, float* meshFrame)> map;
+};
 
 class Viewport : public QOpenGLWidget {
     Q_OBJECT
@@ -31,6 +41,8 @@ public:
     void setMesh(std::shared_ptr<const parley::Mesh> mesh);              // topology + rest pose
     void setAnimation(std::shared_ptr<const parley::VertexSequence> animation);
     void setReference(std::shared_ptr<const parley::VertexSequence> reference, const QString& label);
+    // Null: animation and reference must have the mesh's topology (frames of another are not shown).
+    void setFrameMapper(std::shared_ptr<const FrameMapper> mapper);
     void setVertexColors(std::vector<float> colors);                     // 3N sRGB, empty = plain skin
     void setFrame(int frame);
     int frame() const { return frame_; }
@@ -45,6 +57,7 @@ public:
     bool sideBySide() const { return sideBySide_; }
     void setOverlayVisible(bool on) { overlay_ = on; update(); }
     void setPrimaryLabel(const QString& label) { primaryLabel_ = label; update(); }
+    void setPlaceholderText(const QString& text) { placeholder_ = text; update(); }   // shown without a mesh
 
     void setPaintMode(bool on);
     bool paintMode() const { return paintMode_; }
@@ -54,6 +67,12 @@ public:
     void clearPaint();
 
     Camera& camera() { return camera_; }
+    const Camera& camera() const { return camera_; }
+    // Turns the mesh for display only (a character modelled Z-up, or facing -X, shown upright and
+    // facing the camera as the template is); positions, picks and exports stay the mesh's own.
+    void setModelRotation(const glm::mat3& rotation);
+    const glm::mat3& modelRotation() const { return modelRotation_; }
+    glm::mat4 modelView() const { return camera_.view() * glm::mat4(modelRotation_); }
     void frameAll();
     void setView(Camera::View view);
     double displayFps() const { return displayFps_; }
@@ -76,7 +95,10 @@ protected:
 
 private:
     void releaseGL();
-    const float* positionsFor(const parley::VertexSequence* seq, int frame) const;
+    const float* positionsFor(const parley::VertexSequence* seq, int frame, std::vector<float>& scratch) const;
+    bool shows(const parley::VertexSequence* seq) const;   // in the mesh's topology, or mapped to it
+    std::vector<float> motionOf(const parley::VertexSequence& seq) const;
+    void updateMotion();
     void paintAt(const QPointF& pos, bool erase);
     void drawOverlay(int halfWidth, bool split);
     float scalarMax() const;
@@ -84,9 +106,13 @@ private:
     QOpenGLFunctions_3_3_Core* gl_ = nullptr;
     std::unique_ptr<MeshRenderer> primary_, secondary_;
     Camera camera_;
+    glm::mat3 modelRotation_{1.f};
     std::shared_ptr<const parley::Mesh> mesh_;
     std::shared_ptr<const parley::VertexSequence> animation_, reference_;
-    QString referenceLabel_, primaryLabel_, scalarLabel_;
+    std::shared_ptr<const FrameMapper> mapper_;
+    std::vector<float> primaryScratch_, secondaryScratch_;   // mapped frames
+    bool motionStale_ = false;   // motion_ of a mapped animation, computed when first shown
+    QString referenceLabel_, primaryLabel_, scalarLabel_, placeholder_;
     std::vector<float> motion_, scalars_, colors_;
     std::vector<char> painted_;
     int frame_ = 0;
