@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "CommandRegistry.h"
+#include "parley/character/CharacterFile.h"
 #include "parley/base/Audio.h"
 #include "parley/base/Dataset.h"
 #include "parley/base/Error.h"
@@ -77,9 +78,29 @@ void printMesh(const std::string& path) {
     row("faces", std::to_string(mesh.faceCount()) + " (" + std::to_string(triangles) + " triangles, " +
                      std::to_string(quads) + " quads, " + std::to_string(other) + " other)");
     row("uvs", mesh.hasUvs() ? "yes (" + std::to_string(mesh.uvs.size() / 2) + ")" : "no");
+    auto names = [](const std::vector<std::string>& list) {
+        std::string joined;
+        for (std::size_t i = 0; i < list.size() && i < 8; ++i) joined += (i ? ", " : "") + list[i];
+        return std::to_string(list.size()) + (list.empty() ? "" : " (" + joined + (list.size() > 8 ? ", ..." : "") + ")");
+    };
+    if (mesh.hasGroups()) row("groups", names(mesh.groupNames));
+    if (mesh.hasMaterials()) row("materials", names(mesh.materialNames));
     row("bbox min", general(lo[0]) + " " + general(lo[1]) + " " + general(lo[2]));
     row("bbox max", general(hi[0]) + " " + general(hi[1]) + " " + general(hi[2]));
     row("bbox size", general(hi[0] - lo[0]) + " " + general(hi[1] - lo[1]) + " " + general(hi[2] - lo[2]));
+}
+
+void printCharacter(const std::string& path) {
+    const auto b = character::readCharacter(path);
+    row("type", "character binding (.parleychar)");
+    row("vertices", std::to_string(b.targetVertexCount()));
+    row("faces", std::to_string(b.target.faceCount()));
+    row("template vertices", std::to_string(b.sourceVertexCount()));
+    row("scale", general(b.sourceToTarget.scale) + " character units per template unit");
+    for (const auto& p : b.parts)
+        row("part", p.name + " (" + std::to_string(p.vertices) + " vertices): " + character::partMotionName(p.motion));
+    for (const auto& r : b.report.regions)
+        row("residual " + r.region, "rms " + general(r.rms) + ", max " + general(r.max));
 }
 
 void printNpy(const std::string& path, double fps) {
@@ -225,8 +246,11 @@ int runInfo(Arguments& args) {
                 printSequence(path, fps);
             else if (ext == ".npy")
                 printNpy(path, fps);
-            else if (ext == ".obj" || ext == ".ply" || ext == ".off" || ext == ".stl")
+            else if (ext == ".obj" || ext == ".ply" || ext == ".off" || ext == ".stl" || ext == ".fbx" || ext == ".gltf" ||
+                     ext == ".glb" || ext == ".dae")
                 printMesh(path);
+            else if (ext == ".parleychar")
+                printCharacter(path);
             else if (ext == ".pkl" || ext == ".pickle")
                 printPickle(path);
             else if (ext == ".txt")
@@ -248,7 +272,9 @@ const RegisterCommand reg{{"info", "describe an audio, mesh, npy, point-cache, p
 
 Prints what each FILE or DIR is, as "key: value" lines:
   audio (.wav .flac .ogg .opus .mp3 ...)  format, sample rate, channels, frames, duration
-  mesh (.obj .ply .off .stl)              vertices, faces, UVs, bounding box
+  mesh (.obj .ply .off .stl .fbx .gltf .glb .dae)
+                                          vertices, faces, UVs, groups, materials, bounding box
+  .parleychar                             a fitted character: its mesh, template, parts, fit residual
   .npy                                    shape, dtype, npy version, frames x vertices if a sequence
   .pc2 .mdd, OBJ sequence folder/pattern  frames, vertices, fps, duration
   .pkl                                    templates.pkl (subjects, vertices) or FLAME_masks.pkl (masks)

@@ -10,6 +10,8 @@
 #include "parley/base/Npy.h"
 #include "parley/base/RegionMask.h"
 #include "parley/base/SequenceIO.h"
+#include "parley/character/CharacterFile.h"
+#include "parley/character/CharacterPictures.h"
 #include "parley/render/Png.h"
 #include "parley/render/SoftwareRenderer.h"
 #include "parley/synth/FaceRig.h"
@@ -21,13 +23,16 @@ namespace {
 
 using namespace parley;
 
-const char* kUsage = R"(usage: parley-cli render (--template MESH | --head) --out PNG [options]
+const char* kUsage = R"(usage: parley-cli render (--template MESH | --head | --character CHAR) --out PNG [options]
 
 Renders a mesh to a PNG with Parley's offscreen software rasteriser (z-buffer, smooth
 shading, supersampled); no GPU or display is needed.
 
-  --template MESH     a mesh file (.obj .ply .off .stl) to draw
+  --template MESH     a mesh file (.obj .ply .off .stl .fbx .gltf .glb .dae) to draw
   --head              the procedural head (the synthetic corpus' neutral speaker), coloured
+  --character CHAR    a fitted character (.parleychar, see `parley-cli character`), turned to
+                      face the camera whatever its orientation; with --sequence, a frame of its
+                      animation (as `animate --character` writes it)
   --sequence FILE     a vertex sequence (.npy .pc2 .mdd or OBJ sequence) with the template's
                       topology; draws one frame of it instead of the template's positions
   --frame N           the frame of --sequence to draw (default 0)
@@ -84,6 +89,7 @@ std::vector<float> readHeat(const std::string& path, std::size_t vertices) {
 
 int run(cli::Arguments& args) {
     const auto templatePath = args.option("template");
+    const auto characterPath = args.option("character");
     const bool useHead = args.flag("head");
     const auto sequencePath = args.option("sequence");
     const long frame = args.integer("frame", 0);
@@ -94,7 +100,22 @@ int run(cli::Arguments& args) {
     const double yaw = args.number("yaw", 0.0);
     const std::string out = args.required("out");
     args.finish();
-    if (useHead == bool(templatePath)) throw Error("give exactly one of --template MESH or --head");
+    if (int(useHead) + int(bool(templatePath)) + int(bool(characterPath)) != 1)
+        throw Error("give exactly one of --template MESH, --head or --character CHAR");
+    if (characterPath) {
+        if (controlText || visemes || heatPath) throw Error("--controls, --visemes and --heat do not apply to --character");
+        const auto binding = character::readCharacter(*characterPath);
+        std::vector<float> positions = binding.target.positions;
+        if (sequencePath) {
+            const VertexSequence seq = readSequence(*sequencePath, 30.0, binding.targetVertexCount());
+            if (frame < 0 || std::size_t(frame) >= seq.frames)
+                throw Error(*sequencePath, "has " + std::to_string(seq.frames) + " frames, no frame " + std::to_string(frame));
+            positions.assign(seq.frame(frame), seq.frame(frame) + 3 * seq.vertices);
+        }
+        render::writePng(out, character::renderCharacter(binding, positions.data(), width, height, yaw));
+        std::cout << "wrote " << out << " (" << width << "x" << height << ")\n";
+        return 0;
+    }
     if ((controlText || visemes) && !useHead) throw Error("--controls and --visemes need --head");
 
     if (visemes) {
