@@ -2,6 +2,8 @@
 // lower teeth follow the jaw rigidly, whether the parts are named or only placed.
 #include <gtest/gtest.h>
 
+#include <iostream>
+
 #include "CharacterFixtures.h"
 #include "parley/character/CharacterFitter.h"
 
@@ -120,7 +122,8 @@ void checkParts(bool named) {
         motion2 += truth.squaredNorm();
     }
     EXPECT_GT(std::sqrt(motion2 / double(c.lowerTeeth.size())), 0.3);  // centimetres: the jaw did move them
-    EXPECT_LT(std::sqrt(error2 / motion2), 0.2);
+    EXPECT_LT(std::sqrt(error2 / motion2), 0.05);
+    std::cout << "  lower teeth vs the rig's jaw: " << 100 * std::sqrt(error2 / motion2) << "% of their motion\n";
     // Rigid: distances within the lower teeth are kept.
     for (std::size_t i = 1; i < c.lowerTeeth.size(); ++i) {
         const auto a = c.lowerTeeth[0], b = c.lowerTeeth[i];

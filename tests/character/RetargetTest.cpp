@@ -2,6 +2,8 @@
 // target vertex must match the head's motion at the same surface point, in the target's frame.
 #include <gtest/gtest.h>
 
+#include <iostream>
+
 #include "CharacterFixtures.h"
 #include "parley/character/CharacterFitter.h"
 
@@ -56,6 +58,9 @@ Outcome retargetError(const DerivedTarget& target, const CharacterBinding& bindi
         }
     }
     outcome.relativeError = std::sqrt(error2 / motion2);
+    // Printed for docs/character.md: the measured figure, not only the bound.
+    std::cout << "  retarget error " << 100 * outcome.relativeError << "% of the motion's RMS over " << outcome.faceVertices
+              << " face vertices of " << target.mesh.vertexCount() << "\n";
     return outcome;
 }
 
