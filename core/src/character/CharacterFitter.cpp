@@ -150,23 +150,41 @@ FitReport makeReport(const SourceRig& rig, const std::vector<Eigen::Vector3d>& r
     return report;
 }
 
+// What fitting and guessing share: the target prepared, the landmarks matched, the template
+// aligned by the similarity, and the character split into parts.
+struct Alignment {
+    PreparedTarget target;
+    std::vector<std::pair<const Landmark*, Eigen::Vector3d>> pairs;
+    Similarity similarity;
+    std::vector<Eigen::Vector3d> aligned;
+    double faceSize = 0;
+    PartClassification parts;
+};
+
+Alignment align(const Mesh& targetMesh, const LandmarkSet& placed, const SourceRig& rig) {
+    Alignment a;
+    a.target = prepareTarget(targetMesh);
+    a.pairs = matchLandmarks(placed, rig, a.target);
+    const auto sourcePoints = toPoints(rig.templ.positions);
+    const double templateSize = boundingDiagonal(sourcePoints);
+    a.similarity = alignTemplate(a.pairs, templateSize);
+    a.aligned = transformed(sourcePoints, a.similarity);
+    a.faceSize = a.similarity.scale * templateSize;
+    std::vector<Eigen::Vector3d> placedPoints;
+    for (const auto& l : placed.landmarks) placedPoints.push_back(toVector(l.position));
+    a.parts = classifyParts(targetMesh, a.target.points, a.target.triangles, a.target.triangleFace, faceLandmarks(rig, a.aligned),
+                            placedPoints);
+    return a;
+}
+
 }  // namespace
 
 CharacterBinding fitCharacter(const Mesh& targetMesh, const LandmarkSet& targetLandmarks, const SourceRig& rig,
                               const FitOptions& options, const Progress& progress) {
     const auto start = std::chrono::steady_clock::now();
-    const PreparedTarget target = prepareTarget(targetMesh);
-    const auto pairs = matchLandmarks(targetLandmarks, rig, target);
-    progress.report(0.02, "aligning the template to the landmarks");
-    const auto sourcePoints = toPoints(rig.templ.positions);
-    const Similarity similarity = alignTemplate(pairs, boundingDiagonal(sourcePoints));
-    const auto aligned = transformed(sourcePoints, similarity);
-    const double faceSize = similarity.scale * boundingDiagonal(sourcePoints);
-
-    std::vector<Eigen::Vector3d> placedPoints;
-    for (const auto& l : targetLandmarks.landmarks) placedPoints.push_back(toVector(l.position));
-    const PartClassification parts =
-        classifyParts(targetMesh, target.points, target.triangles, target.triangleFace, faceLandmarks(rig, aligned), placedPoints);
+    progress.report(0.01, "aligning the template to the landmarks");
+    const Alignment a = align(targetMesh, targetLandmarks, rig);
+    const auto& [target, pairs, similarity, aligned, faceSize, parts] = a;
 
     const IcpResult icp = registerTemplate(aligned, rig, pairs, target, parts.skinTriangle, options, faceSize,
                                            options.stiffness.size(), progress.sub(0.05, 0.9));
@@ -207,16 +225,8 @@ CharacterBinding fitCharacter(const Mesh& targetMesh, const LandmarkSet& targetL
 }
 
 LandmarkSet guessLandmarks(const Mesh& targetMesh, const LandmarkSet& placed, const SourceRig& rig) {
-    const PreparedTarget target = prepareTarget(targetMesh);
-    const auto pairs = matchLandmarks(placed, rig, target);
-    const auto sourcePoints = toPoints(rig.templ.positions);
-    const Similarity similarity = alignTemplate(pairs, boundingDiagonal(sourcePoints));
-    const auto aligned = transformed(sourcePoints, similarity);
-    const double faceSize = similarity.scale * boundingDiagonal(sourcePoints);
-    std::vector<Eigen::Vector3d> placedPoints;
-    for (const auto& l : placed.landmarks) placedPoints.push_back(toVector(l.position));
-    const PartClassification parts =
-        classifyParts(targetMesh, target.points, target.triangles, target.triangleFace, faceLandmarks(rig, aligned), placedPoints);
+    const Alignment a = align(targetMesh, placed, rig);
+    const auto& [target, pairs, similarity, aligned, faceSize, parts] = a;
     // Two stiff stages move the template as a near-rigid whole onto the skin: enough to put the
     // remaining landmarks near their features without the detail a full fit needs.
     const IcpResult icp = registerTemplate(aligned, rig, pairs, target, parts.skinTriangle, FitOptions{}, faceSize, 2, {});
