@@ -155,7 +155,8 @@ TEST(LipMetrics, EnvelopeOfDigitalSilenceIsFiniteAndFlat) {
 }
 
 TEST(LipMetrics, SilenceOpeningIsAFractionOfTheSpeechRange) {
-    // Speech moves the gap between 0 and 1 (range 1); in the pauses the lips stand 0.5 apart.
+    // Speech opens the lips from the template's 0 to 1; in the pauses they stand 0.5 apart.
+    // The jaw moves between 10 (its rest) and 11 in speech and stands at 10.25 in the pauses.
     LipTracks t = restTracks();
     for (std::size_t i = frameAt(0.5); i < frameAt(2.0); ++i) t.gap[i] = (i % 2) ? 1.0 : 0.0;
     set(t.gap, 0.0, 0.5, 0.5);

@@ -193,7 +193,7 @@ int runEvalSpeech(cli::Arguments& args) {
     const bool align = args.flag("align");
     const bool noModel = args.flag("no-model");
     const bool markdown = args.flag("markdown");
-    const int threads = int(args.integer("threads", 0));
+    const int threads = args.threads();
     args.finish();
     if (audio.empty() == dataDir.empty()) throw Error("give --audio WAV (repeatable) or --data CORPUS, not both");
     if (!dataDir.empty() && !transcripts.empty()) throw Error("--transcript goes with --audio; the corpus has its own texts");
@@ -226,7 +226,7 @@ const cli::RegisterCommand reg{{
     "Animates speech with a model (neutral style, the checkpoint's template) and measures the lips\n"
     "against the phones: p b m closed, f v lower lip at the upper lip, uw w ow mouth narrowed, open\n"
     "vowels opened wider than the speech median, the lip gap's correlation with loudness, and how far\n"
-    "lips and jaw stand open in silence as a share of their speech range (definitions:\n"
+    "lips and jaw stand open in silence as a share of how far speech opens them (definitions:\n"
     "core/include/parley/speech/LipMetrics.h; docs/model-evaluation.md#real-speech).\n"
     "\n"
     "Recordings: phones by PocketSphinx forced alignment of the transcript, or its phone decoder\n"

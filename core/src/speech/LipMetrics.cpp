@@ -20,7 +20,7 @@ double percentile(std::vector<double> v, double q) {
 }
 
 struct SpeechStats {
-    double low = 0, median = 0, range = 0;
+    double low = 0, median = 0, high = 0, range = 0;
 };
 
 SpeechStats statsOver(const std::vector<double>& track, const std::vector<char>& speech) {
@@ -31,7 +31,8 @@ SpeechStats statsOver(const std::vector<double>& track, const std::vector<char>&
     if (values.empty()) return s;
     s.low = percentile(values, 0.05);
     s.median = percentile(values, 0.5);
-    s.range = percentile(values, 0.95) - s.low;
+    s.high = percentile(values, 0.95);
+    s.range = s.high - s.low;
     return s;
 }
 
@@ -141,8 +142,9 @@ LipMetricsReport computeLipMetrics(const LipTracks& tracks, const LipTracks& res
         lipOpen += std::max(0.0, tracks.gap[t] - rest.gap[0]);
         jawOpen += std::max(0.0, tracks.jaw[t] - rest.jaw[0]);
     }
-    if (r.silentFrames && gap.range > 0) r.silenceLipOpening = lipOpen / double(r.silentFrames) / gap.range;
-    if (r.silentFrames && jaw.range > 0) r.silenceJawOpening = jawOpen / double(r.silentFrames) / jaw.range;
+    const double lipSpan = gap.high - rest.gap[0], jawSpan = jaw.high - rest.jaw[0];
+    if (r.silentFrames && r.speechFrames && lipSpan > 0) r.silenceLipOpening = lipOpen / double(r.silentFrames) / lipSpan;
+    if (r.silentFrames && r.speechFrames && jawSpan > 0) r.silenceJawOpening = jawOpen / double(r.silentFrames) / jawSpan;
     r.envelopeCorrelation = pearson(tracks.gap, envelope);
     return r;
 }

@@ -28,6 +28,12 @@ std::string numberCell(double v, bool percent) {
     return buf;
 }
 
+// With the number of silent frames measured: a figure from a handful of frames says little.
+std::string silenceCell(double v, std::size_t frames) {
+    if (!std::isfinite(v)) return "-";
+    return numberCell(v, true) + " (" + std::to_string(frames) + " fr)";
+}
+
 std::vector<std::string> cells(const LipMetricsRow& row) {
     const LipMetricsReport& r = row.report;
     return {row.name,
@@ -36,8 +42,8 @@ std::vector<std::string> cells(const LipMetricsRow& row) {
             rateCell(r.rounding),
             rateCell(r.openVowelAperture),
             numberCell(r.envelopeCorrelation, false),
-            numberCell(r.silenceLipOpening, true),
-            numberCell(r.silenceJawOpening, true)};
+            silenceCell(r.silenceLipOpening, r.silentFrames),
+            silenceCell(r.silenceJawOpening, r.silentFrames)};
 }
 
 nlohmann::ordered_json number(double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(); }

@@ -24,10 +24,13 @@
 //  * openVowelAperture (aa ae ao aw ay): max g > med(g) + marginFraction R(g).
 //  * envelopeCorrelation: Pearson correlation over all frames of g with the loudness envelope
 //    (LoudnessEnvelope.h).
-//  * silenceLipOpening: mean over silent frames of max(0, g - g0) / R(g): how far the lips stand
-//    open at rest, as a fraction of how far they move in speech (issue 11's goal: under 0.15).
-//  * silenceJawOpening: the same for the jaw, max(0, j - j0) / R(j).
-// A metric with nothing to measure (no phone of the class, no silent frame, R = 0) is NaN.
+//  * silenceLipOpening: mean over silent frames of max(0, g - g0) / (p95(g) - g0): how far the
+//    lips stand open when nobody speaks, as a fraction of how far speech opens them from the
+//    template (issue 11's goal: under 0.15). Normalised by the opening from rest, not by R: a
+//    jaw rarely closes fully in running speech, so p5(j) sits well above j0 and R(j) would
+//    make a small offset look large.
+//  * silenceJawOpening: the same for the jaw, max(0, j - j0) / (p95(j) - j0).
+// A metric with nothing to measure (no phone of the class, no silent frame, no motion) is NaN.
 #include <cmath>
 #include <cstddef>
 #include <vector>

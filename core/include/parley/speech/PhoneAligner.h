@@ -22,9 +22,10 @@
 namespace parley::speech {
 
 // A transcript whose forced alignment scores below this (mean nats per speech frame, relative to
-// the best senone) is rejected as not matching the audio. Measured on PocketSphinx's LibriVox
-// and cards recordings: the right transcript scores -1.0 to -2.0 (-2.5 with white noise at
-// 10 dB SNR), two wrong words in eight -2.6, an unrelated sentence -2.9 to -4.8 or no alignment.
+// the best senone) is rejected as not matching the audio. Measured on the ten LibriVox and cards
+// recordings of pocketsphinx-testdata: the right transcript scores -1.0 to -2.0 (-2.5 with
+// white noise at 10 dB SNR); one or two wrong words in eight -1.9 to -2.6 (accepted: the rest
+// still aligns); an unrelated sentence -4.2 to -6.4, or no alignment at all.
 inline constexpr double kMinAlignmentScore = -2.8;
 // Audio whose loudest 25 ms stays below this (dBFS) holds no speech to align.
 inline constexpr double kSilenceDbfs = -50.0;
