@@ -44,6 +44,31 @@ inline void moveInto(Mesh& mesh, const character::Similarity& s) {
 inline DerivedTarget subdividedTarget(const Mesh& head) { return character::subdivideMidpoints(head); }
 inline DerivedTarget decimatedTarget(const Mesh& head, std::size_t keep) { return character::decimateMesh(head, keep); }
 
+// Only the front of the head, as a face scan arrives: an open surface with a rim (faces whose
+// vertices all lie in front of the ears), re-indexed.
+inline DerivedTarget faceMaskTarget(const Mesh& head) {
+    const auto tri = render::triangulate(head);
+    std::vector<long> newIndex(head.vertexCount(), -1);
+    DerivedTarget t;
+    for (std::size_t i = 0; i < tri.size(); i += 3) {
+        bool front = true;
+        for (int k = 0; k < 3; ++k) front = front && head.positions[3 * tri[i + k] + 2] > 0.02f;  // 2 cm in front of the ears
+        if (!front) continue;
+        std::uint32_t corner[3];
+        for (int k = 0; k < 3; ++k) {
+            const std::uint32_t v = tri[i + k];
+            if (newIndex[v] < 0) {
+                newIndex[v] = long(t.mesh.vertexCount());
+                for (int c = 0; c < 3; ++c) t.mesh.positions.push_back(head.positions[3 * v + c]);
+                t.source.push_back({{v, 1.f}});
+            }
+            corner[k] = std::uint32_t(newIndex[v]);
+        }
+        t.mesh.addFace({corner[0], corner[1], corner[2]});
+    }
+    return t;
+}
+
 // The same vertices in a shuffled order, each quad of two triangles cut along its other diagonal
 // where the pair shares an edge.
 inline DerivedTarget retriangulatedTarget(const Mesh& head, unsigned seed = 7) {

@@ -105,6 +105,15 @@ TEST(Retarget, RetriangulatedShuffledTargetFollowsTheHeadWithinFivePercent) {
     EXPECT_LT((binding.sourceToTarget.rotation - characterFrame().rotation).norm(), 0.02);
 }
 
+TEST(Retarget, OpenFaceMaskFollowsTheHeadWithinFivePercent) {
+    DerivedTarget target = faceMaskTarget(shared().head.mesh);
+    const CharacterBinding binding = fit(target);
+    expectRestExact(binding);
+    const Outcome o = retargetError(target, binding);
+    EXPECT_GT(o.faceVertices, 1500u);
+    EXPECT_LT(o.relativeError, 0.05);
+}
+
 TEST(Retarget, FitReportsSmallResidualOnAnExactCopy) {
     DerivedTarget target = retriangulatedTarget(shared().head.mesh);
     const CharacterBinding binding = fit(target);

@@ -86,6 +86,9 @@ void printReport(const character::CharacterBinding& b) {
                   << std::setw(9) << g.max << "  (" << std::setprecision(2) << 100 * g.rms / r.headSize << "% rms)"
                   << std::setprecision(4) << "\n";
     std::cout << "landmarks: rms " << r.landmarkRms << "\n";
+    if (r.unmatched > 0)
+        std::cout << "template vertices with nothing to fit on the character: " << r.unmatched
+                  << " (they follow their neighbours; the back of the head of a face mask, say)\n";
     std::cout << "parts:\n";
     for (const auto& p : b.parts)
         std::cout << "  " << p.name << " (" << p.vertices << " vertices): " << character::partMotionName(p.motion) << ", "

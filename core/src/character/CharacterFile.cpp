@@ -95,7 +95,7 @@ std::vector<std::uint8_t> motionBytes(const std::vector<PartMotion>& motion) {
 json reportToJson(const FitReport& r) {
     json regions = json::array();
     for (const auto& g : r.regions) regions.push_back({{"region", g.region}, {"rms", g.rms}, {"max", g.max}, {"vertices", g.vertices}});
-    return {{"regions", regions}, {"landmark_rms", r.landmarkRms}, {"head_size", r.headSize},
+    return {{"regions", regions}, {"landmark_rms", r.landmarkRms}, {"unmatched", r.unmatched}, {"head_size", r.headSize},
             {"seconds", r.seconds}, {"iterations", r.iterations}};
 }
 
@@ -105,6 +105,7 @@ FitReport reportFromJson(const json& j) {
     for (const auto& g : j.value("regions", json::array()))
         r.regions.push_back({g.value("region", ""), g.value("rms", 0.0), g.value("max", 0.0), g.value("vertices", std::size_t(0))});
     r.landmarkRms = j.value("landmark_rms", 0.0);
+    r.unmatched = j.value("unmatched", std::size_t(0));
     r.headSize = j.value("head_size", 0.0);
     r.seconds = j.value("seconds", 0.0);
     r.iterations = j.value("iterations", 0);

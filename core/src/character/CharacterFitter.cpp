@@ -121,15 +121,22 @@ IcpResult registerTemplate(const std::vector<Eigen::Vector3d>& aligned, const So
     return nonRigidIcp(aligned, rig.triangles, rig.fitWeight, landmarks, icpTarget, settings, progress);
 }
 
-FitReport makeReport(const SourceRig& rig, const std::vector<Eigen::Vector3d>& registered, const PreparedTarget& target,
+// Residuals over the template vertices that found the character: the back of the template's
+// head has nothing to match on a face mask, and that is no misfit.
+FitReport makeReport(const SourceRig& rig, const IcpResult& icp, const PreparedTarget& target,
                      const std::vector<bool>& skinTriangle,
                      const std::vector<std::pair<const Landmark*, Eigen::Vector3d>>& pairs) {
+    const auto& registered = icp.points;
     FitReport report;
     const TriangleBvh skin(target.points, target.triangles, skinTriangle);
     std::vector<double> sum(rig.regionNames.size(), 0.0), max(rig.regionNames.size(), 0.0);
     std::vector<std::size_t> count(rig.regionNames.size(), 0);
     for (std::size_t v = 0; v < registered.size(); ++v) {
         if (rig.fitWeight[v] <= 0) continue;
+        if (!icp.matched[v]) {
+            ++report.unmatched;
+            continue;
+        }
         const double d = skin.closest(registered[v]).distance;
         const std::size_t r = rig.region[v];
         sum[r] += d * d;
@@ -208,7 +215,7 @@ CharacterBinding fitCharacter(const Mesh& targetMesh, const LandmarkSet& targetL
     BindSettings bind{options.falloffStart * faceSize, options.falloffEnd * faceSize};
     const auto residual = bindToSurface(target.points, target.triangles, parts.motion, rig, icp.points, bind, binding.bindings);
 
-    binding.report = makeReport(rig, icp.points, target, parts.skinTriangle, pairs);
+    binding.report = makeReport(rig, icp, target, parts.skinTriangle, pairs);
     binding.report.targetResidual = residual;
     binding.report.headSize = faceSize;
     binding.report.iterations = icp.iterations;

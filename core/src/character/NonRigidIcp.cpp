@@ -124,6 +124,8 @@ IcpResult nonRigidIcp(const std::vector<Eigen::Vector3d>& source, const std::vec
             if (change < 1e-4) break;
         }
     }
+    result.matched.resize(n);
+    for (std::size_t i = 0; i < n; ++i) result.matched[i] = weights[i] > 0;
     result.points = std::move(deformed);
     return result;
 }

@@ -39,6 +39,7 @@ struct IcpResult {
     std::vector<Eigen::Vector3d> points;   // the deformed template
     int iterations = 0;
     double acceptedFraction = 0;            // of the weighted vertices, in the last iteration
+    std::vector<bool> matched;              // per vertex: found the target in the last iteration
 };
 
 // `source` is the template already similarity-aligned into the target's frame.

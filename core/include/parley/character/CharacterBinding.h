@@ -44,6 +44,7 @@ struct RegionResidual {
 struct FitReport {
     std::vector<RegionResidual> regions;  // distance of the registered template to the target surface
     double landmarkRms = 0;               // registered landmark vertices to the placed landmarks
+    std::size_t unmatched = 0;            // template vertices with no counterpart (the back of a face mask)
     double headSize = 0;                  // the target's face size in its units (for relative figures)
     double seconds = 0;
     int iterations = 0;
