@@ -4,6 +4,9 @@
 #include <QActionGroup>
 #include <QApplication>
 #include <QCloseEvent>
+#include <QDialog>
+#include <QDialogButtonBox>
+#include <QTextBrowser>
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -27,7 +30,9 @@
 #include "character/CharacterPanel.h"
 #include "common/Resources.h"
 #include "document/Autosave.h"
+#include "document/InputGate.h"
 #include "document/RecentFiles.h"
+#include "document/UndoToolbarActions.h"
 #include "engine/AnimationEngine.h"
 #include "engine/StyleMixing.h"
 #include "export/ExportDialog.h"
@@ -42,6 +47,7 @@
 #include "timeline/AudioPlayer.h"
 #include "timeline/TimelineWidget.h"
 #include "training/TrainingMonitor.h"
+#include "viewport/FrameLabel.h"
 #include "viewport/Viewport.h"
 
 namespace parley::gui {
@@ -66,6 +72,13 @@ MainWindow::MainWindow()
     resize(1600, 1000);
     engine_->setFallbackTemplate([] { return proceduralHead().mesh; });
     engine_->setHubertWeights(HubertWeightsSetting::path());
+    inputs_ = new InputGate(&doc_, this);
+    inputs_->setVertexCounts(
+        [this] {
+            auto a = engine_->animator();
+            return a ? a->info().vertexCount : std::size_t(0);
+        },
+        proceduralHead().mesh.vertexCount());
 
     viewport_ = new Viewport;
     setCentralWidget(viewport_);
@@ -144,11 +157,14 @@ MainWindow::MainWindow()
     connect(player_, &AudioPlayer::positionChanged, this, [this](double t) {
         timeline_->setPosition(t);
         viewport_->setTime(t);
-        frameLabel_->setText(tr("%1 s · frame %2").arg(t, 0, 'f', 2).arg(viewport_->frame()));
+        const auto anim = engine_->animation();
+        frameLabel_->setText(anim ? tr("%1 s · %2").arg(t, 0, 'f', 2).arg(frameLabel(viewport_->frame(), int(anim->frames)))
+                                  : tr("%1 s").arg(t, 0, 'f', 2));
     });
     connect(player_, &AudioPlayer::playingChanged, this, [this](bool on) {
         playAction_->setChecked(on);
         playAction_->setIcon(style()->standardIcon(on ? QStyle::SP_MediaPause : QStyle::SP_MediaPlay));
+        playAction_->setIconText(on ? tr("Pause") : tr("Play"));   // the button says what a click does
     });
     connect(player_, &AudioPlayer::notice, this, [this](const QString& m) { statusBar()->showMessage(m, 10000); });
     connect(timeline_, &TimelineWidget::scrubbed, player_, &AudioPlayer::seek);
@@ -157,6 +173,8 @@ MainWindow::MainWindow()
         fpsLabel_->setText(player_->isPlaying() ? tr("viewport %1 fps").arg(fps, 0, 'f', 0) : QString());
     });
 
+    // Remembered so a training monitor opened later starts on the dataset the library shows.
+    connect(library_, &LibraryPanel::datasetOpened, this, [this](const QString& folder) { lastDataset_ = folder; });
     connect(library_, &LibraryPanel::addToMixRequested, this, [this](const QVector<StyleEntry>& e) { doc_.addStyleClips(e); });
     connect(library_, &LibraryPanel::previewRequested, this,
             [this](const LibraryClip& c) { previewClip(c.path, c.name, c.fps, c.stride); });
@@ -205,7 +223,7 @@ void MainWindow::buildActions() {
     file->addAction(tr("&New Project"), QKeySequence::New, this, [this] {
         if (maybeSave()) newDefaultProject();
     });
-    file->addAction(s->standardIcon(QStyle::SP_DialogOpenButton), tr("&Open…"), QKeySequence::Open, this, &MainWindow::openDialog);
+    QAction* openAct = file->addAction(s->standardIcon(QStyle::SP_DialogOpenButton), tr("&Open…"), QKeySequence::Open, this, &MainWindow::openDialog);
     recentMenu_ = file->addMenu(tr("Open &Recent"));
     QAction* saveAct = file->addAction(s->standardIcon(QStyle::SP_DialogSaveButton), tr("&Save"), QKeySequence::Save, this, &MainWindow::save);
     file->addAction(tr("Save &As…"), QKeySequence::SaveAs, this, &MainWindow::saveAs);
@@ -275,7 +293,30 @@ void MainWindow::buildActions() {
     sideAction_->setIconText(tr("Side by Side"));
     sideAction_->setCheckable(true);
     sideAction_->setToolTip(tr("Show the reference clip (double-click one in the library) beside the prediction"));
-    connect(sideAction_, &QAction::toggled, viewport_, &Viewport::setSideBySide);
+    connect(sideAction_, &QAction::toggled, this, [this](bool on) {
+        if (on && !viewport_->hasReference()) {
+            // Nothing to show beside the prediction: say how to get a reference instead of silently doing nothing.
+            const QSignalBlocker block(sideAction_);
+            sideAction_->setChecked(false);
+            libraryDock_->show();
+            statusBar()->showMessage(tr("Side by Side needs a reference clip: double-click a clip in the Style Library."), 10000);
+            return;
+        }
+        viewport_->setSideBySide(on);
+    });
+    fixedScaleAction_ = view->addAction(tr("Fi&xed Motion Scale"));
+    fixedScaleAction_->setCheckable(true);
+    fixedScaleAction_->setToolTip(tr("Keep the motion heat map's top where it is now, so other styles are compared on the same scale"));
+    connect(fixedScaleAction_, &QAction::toggled, this, [this](bool on) {
+        viewport_->setFixedMotionScale(on ? viewport_->currentMotionScale() : 0.f);
+        if (on && viewport_->fixedMotionScale() <= 0) {
+            const QSignalBlocker block(fixedScaleAction_);
+            fixedScaleAction_->setChecked(false);
+            statusBar()->showMessage(tr("There is no motion to take a scale from yet."), 6000);
+        } else if (on) {
+            statusBar()->showMessage(tr("Motion heat map fixed at %1 mm").arg(viewport_->fixedMotionScale() * 1000.0, 0, 'g', 3), 6000);
+        }
+    });
     view->addSeparator();
     view->addAction(tr("&Frame All"), QKeySequence(tr("F")), viewport_, &Viewport::frameAll);
     view->addAction(tr("F&ront View"), QKeySequence(tr("1")), this, [this] { viewport_->setView(Camera::View::Front); });
@@ -319,6 +360,9 @@ void MainWindow::buildActions() {
         }
     });
     QMenu* help = menuBar()->addMenu(tr("&Help"));
+    help->addAction(tr("Parley &Manual"), QKeySequence::HelpContents, this, &MainWindow::showManual);
+    help->addAction(tr("&Keyboard Shortcuts"), this, &MainWindow::showShortcuts);
+    help->addSeparator();
     help->addAction(tr("&About Parley"), this, [this] {
         QMessageBox::about(this, tr("About Parley"),
                            tr("<h3>Parley %1</h3><p>Speech-driven 3D face animation with composite and regional facial movements "
@@ -331,13 +375,18 @@ void MainWindow::buildActions() {
     tb->setObjectName(QStringLiteral("mainToolbar"));
     tb->setMovable(false);
     tb->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
-    tb->addAction(file->actions().at(1));
+    tb->addAction(openAct);
     tb->addAction(saveAct);
     tb->addAction(audioAct);
     tb->addAction(exportAct);
     tb->addSeparator();
-    tb->addAction(undo);
-    tb->addAction(redo);
+    // Fixed-width Undo/Redo on the toolbar (the text of the step is in the tooltip); the menu's
+    // actions keep the descriptive text.
+    auto* toolbarUndo = new UndoToolbarActions(doc_.undoStack(), this);
+    toolbarUndo->undo()->setIcon(undo->icon());
+    toolbarUndo->redo()->setIcon(redo->icon());
+    tb->addAction(toolbarUndo->undo());
+    tb->addAction(toolbarUndo->redo());
     tb->addSeparator();
     tb->addAction(toStart);
     tb->addAction(playAction_);
@@ -380,6 +429,7 @@ TrainingMonitor* MainWindow::trainingMonitor() {
             statusBar()->showMessage(tr("Loaded checkpoint %1").arg(p), 5000);
         });
         connect(library_, &LibraryPanel::datasetOpened, training_, &TrainingMonitor::setDatasetFolder);
+        if (!lastDataset_.isEmpty()) training_->setDatasetFolder(lastDataset_);
         // A generated corpus is listed at once, so its clips can be mixed without another step.
         connect(training_, &TrainingMonitor::corpusGenerated, library_, &LibraryPanel::openDataset);
         connect(training_, &TrainingMonitor::preferencesRequested, this, [this] { showPreferences(); });
@@ -523,12 +573,12 @@ void MainWindow::openDialog() {
 
 void MainWindow::importAudioDialog() {
     const QString f = QFileDialog::getOpenFileName(this, tr("Import Audio"), {}, tr("Audio (*.wav *.flac *.mp3 *.ogg *.opus);;All files (*)"));
-    if (!f.isEmpty()) doc_.setAudioPath(f);
+    if (!f.isEmpty()) inputs_->setAudio(f);   // a file that is not audio is refused, the audio stays
 }
 
 void MainWindow::setTemplateDialog() {
     const QString f = QFileDialog::getOpenFileName(this, tr("Template Mesh"), {}, tr("Meshes (*.obj *.ply *.off *.stl *.fbx *.gltf *.glb *.dae);;All files (*)"));
-    if (!f.isEmpty()) doc_.setTemplatePath(f);
+    if (!f.isEmpty()) inputs_->setTemplate(f);
 }
 
 void MainWindow::setModelDialog() {
@@ -618,6 +668,58 @@ void MainWindow::showTemplateOrCharacter() {
     showingCharacter_ = bool(binding);
 }
 
+// The manual is docs/gui.md, shown as rendered Markdown from the installed docs or the source tree.
+void MainWindow::showManual() {
+    const QString root = resourceDir();
+    QString found;
+    for (const QString& c : {root + QStringLiteral("/docs/gui.md"), root + QStringLiteral("/../docs/gui.md"),
+                             root + QStringLiteral("/../doc/parley/gui.md")})
+        if (QFileInfo::exists(c)) {
+            found = QFileInfo(c).absoluteFilePath();
+            break;
+        }
+    if (found.isEmpty()) {
+        showError(tr("The manual (docs/gui.md) was not found beside %1.").arg(root));
+        return;
+    }
+    QFile f(found);
+    f.open(QIODevice::ReadOnly);
+    auto* dialog = new QDialog(this);
+    dialog->setWindowTitle(tr("Parley Manual"));
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    auto* layout = new QVBoxLayout(dialog);
+    auto* text = new QTextBrowser;
+    text->setSearchPaths({QFileInfo(found).absolutePath()});   // the screenshots are relative to it
+    text->setMarkdown(QString::fromUtf8(f.readAll()));
+    layout->addWidget(text);
+    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close);
+    connect(buttons, &QDialogButtonBox::rejected, dialog, &QDialog::reject);
+    layout->addWidget(buttons);
+    dialog->resize(900, 800);
+    dialog->show();
+}
+
+// Every menu action with a shortcut, read from the menus so the list cannot go stale.
+void MainWindow::showShortcuts() {
+    QString rows;
+    for (QAction* menuAction : menuBar()->actions()) {
+        if (!menuAction->menu()) continue;
+        for (QAction* a : menuAction->menu()->actions()) {
+            if (a->shortcut().isEmpty()) continue;
+            QString name = a->text();
+            name.remove(QLatin1Char('&'));
+            rows += QStringLiteral("<tr><td>%1</td><td><b>%2</b></td></tr>")
+                        .arg(name.toHtmlEscaped(), a->shortcut().toString(QKeySequence::NativeText).toHtmlEscaped());
+        }
+    }
+    rows += tr("<tr><td>Viewport: orbit / pan / zoom</td><td><b>left drag / middle or shift+left drag / wheel</b></td></tr>");
+    rows += tr("<tr><td>Timeline: zoom / scroll</td><td><b>wheel / shift+wheel</b></td></tr>");
+    auto* box = new QMessageBox(QMessageBox::NoIcon, tr("Keyboard Shortcuts"), QStringLiteral("<table cellpadding=3>%1</table>").arg(rows),
+                                QMessageBox::Close, this);
+    box->setAttribute(Qt::WA_DeleteOnClose);
+    box->open();
+}
+
 void MainWindow::showError(const QString& message) {
     qWarning("parley: %s", qPrintable(message));
     statusBar()->showMessage(message, 12000);
@@ -654,8 +756,8 @@ void MainWindow::dropEvent(QDropEvent* e) {
         if (suffix == QLatin1String("parley")) {
             if (maybeSave()) openProject(f);
         } else if (kAudioSuffixes.contains(suffix)) {
-            doc_.setAudioPath(f);   // undoable; the engine re-encodes in the background
-            statusBar()->showMessage(tr("Animating %1…").arg(QFileInfo(f).fileName()));
+            // Undoable; the engine re-encodes in the background. A bad file is refused with a dialog.
+            if (inputs_->setAudio(f)) statusBar()->showMessage(tr("Animating %1…").arg(QFileInfo(f).fileName()));
         } else {
             continue;
         }

@@ -19,6 +19,7 @@ class AnimationEngine;
 class AudioPlayer;
 class Autosave;
 class CharacterPanel;
+class InputGate;
 class InspectorPanel;
 class LibraryPanel;
 class MixerPanel;
@@ -74,6 +75,8 @@ private:
     void setTemplateDialog();
     void setModelDialog();
     void showError(const QString& message);
+    void showManual();
+    void showShortcuts();
     void showHubertInstructions(const QString& checkpoint, const QString& instructions);
     // The viewport shows the model's template, or the character in use (its own topology, the
     // engine's frames carried onto it).
@@ -89,17 +92,19 @@ private:
     widgets::InspectorPanel* inspector_;
     widgets::CharacterPanel* character_;
     widgets::TrainingMonitor* training_ = nullptr;
+    widgets::InputGate* inputs_;
     widgets::RecentFiles* recent_;
     widgets::Autosave* autosave_;
     QDockWidget *libraryDock_, *mixerDock_, *inspectorDock_, *characterDock_, *timelineDock_;
     bool showingCharacter_ = false;
     QMenu* recentMenu_;
-    QAction *playAction_, *loopAction_, *wireAction_, *sideAction_;
+    QAction *playAction_, *loopAction_, *wireAction_, *sideAction_, *fixedScaleAction_;
     QActionGroup* modeGroup_;
     QAction *shadedAction_, *motionAction_;
     QLabel *fpsLabel_, *latencyLabel_, *frameLabel_;
     QProgressBar* busy_;
     QString lastProgress_;
+    QString lastDataset_;   // the library's dataset folder, for the training monitor
 };
 
 }  // namespace parley::gui

@@ -74,8 +74,10 @@ TEST(LibraryTrainingSet, MissingFolderListsNothingAndSaysWhere) {
     EXPECT_EQ(missing.count(), 1);
     EXPECT_EQ(panel.model()->rowCount(), 0);
     EXPECT_TRUE(panel.trainingSetGroup().isEmpty());
-    EXPECT_TRUE(panel.statusText().contains(gone)) << panel.statusText().toStdString();
-    EXPECT_TRUE(panel.statusText().contains(QStringLiteral("not found")));
+    // The folder is on the machine the model was trained on: not in the message, only in its tooltip.
+    EXPECT_FALSE(panel.statusText().contains(gone)) << panel.statusText().toStdString();
+    EXPECT_TRUE(panel.statusText().contains(QStringLiteral("not on this machine"))) << panel.statusText().toStdString();
+    EXPECT_TRUE(panel.statusToolTip().contains(gone)) << panel.statusToolTip().toStdString();
     // ... and points at the way to get a corpus: the Generate… button, which asks the window for it.
     EXPECT_TRUE(panel.statusText().contains(QStringLiteral("Generate…"))) << panel.statusText().toStdString();
     QSignalSpy generate(&panel, &LibraryPanel::generateCorpusRequested);

@@ -150,9 +150,16 @@ void SetRegionGainCommand::apply(double g) {
     doc_->notify({DocumentChange::RegionGain, row_});
 }
 
-SetExportSettingsCommand::SetExportSettingsCommand(ProjectDocument* doc, ExportSettings settings)
-    : doc_(doc), before_(doc->state().exportSettings), after_(std::move(settings)) {
+SetExportSettingsCommand::SetExportSettingsCommand(ProjectDocument* doc, ExportSettings settings, quintptr session)
+    : doc_(doc), before_(doc->state().exportSettings), after_(std::move(settings)), session_(session) {
     setText(QStringLiteral("Change Export Settings"));
+}
+
+bool SetExportSettingsCommand::mergeWith(const QUndoCommand* other) {
+    const auto* o = static_cast<const SetExportSettingsCommand*>(other);
+    if (session_ == 0 || o->session_ != session_) return false;
+    after_ = o->after_;
+    return true;
 }
 
 void SetExportSettingsCommand::apply(const ExportSettings& s) {

@@ -113,16 +113,21 @@ private:
     double before_, after_;
 };
 
+// `session` (non-zero: one export dialog) merges every change made in that dialog into one step.
 class SetExportSettingsCommand : public QUndoCommand {
 public:
-    SetExportSettingsCommand(ProjectDocument* doc, ExportSettings settings);
+    enum { Id = 0x5045 };
+    SetExportSettingsCommand(ProjectDocument* doc, ExportSettings settings, quintptr session = 0);
     void undo() override { apply(before_); }
     void redo() override { apply(after_); }
+    int id() const override { return Id; }
+    bool mergeWith(const QUndoCommand* other) override;
 
 private:
     void apply(const ExportSettings& s);
     ProjectDocument* doc_;
     ExportSettings before_, after_;
+    quintptr session_;
 };
 
 // Load a character mesh or binding, use it or not: the whole character state at once.

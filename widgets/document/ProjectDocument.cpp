@@ -77,8 +77,8 @@ void ProjectDocument::setRegionGain(int row, double gain) {
     if (gain != state_.regions[row].gain) undo_.push(new SetRegionGainCommand(this, row, gain));
 }
 
-void ProjectDocument::setExportSettings(const ExportSettings& settings) {
-    if (!(settings == state_.exportSettings)) undo_.push(new SetExportSettingsCommand(this, settings));
+void ProjectDocument::setExportSettings(const ExportSettings& settings, quintptr session) {
+    if (!(settings == state_.exportSettings)) undo_.push(new SetExportSettingsCommand(this, settings, session));
 }
 
 void ProjectDocument::setCharacter(const CharacterState& character, const QString& text) {

@@ -42,7 +42,8 @@ public:
     void addRegion(const RegionAdjustment& region);
     void removeRegion(int row);
     void setRegionGain(int row, double gain);
-    void setExportSettings(const ExportSettings& settings);
+    // Calls with the same non-zero `session` (one export dialog) are one undo step.
+    void setExportSettings(const ExportSettings& settings, quintptr session = 0);
     // The character: `text` is the undo step's (translated) name.
     void setCharacter(const CharacterState& character, const QString& text);
     void setCharacterLandmarks(const QVector<CharacterLandmark>& landmarks, const QString& text);

@@ -8,6 +8,7 @@
 #include <map>
 
 #include "engine/RegionalGains.h"
+#include "parley/model/SilenceGate.h"
 #include "engine/StyleMixing.h"
 #include "parley/base/Error.h"
 #include "parley/base/MeshIO.h"
@@ -300,6 +301,8 @@ void AnimationEngine::run() {
                 if (bad > 0)
                     throw parley::Error(in.checkpoint.toStdString(), "the model produced " + std::to_string(bad) +
                                                                         " non-finite vertex coordinates");
+                // The mouth rests where the audio is silent, as animate() does (SilenceGate.h).
+                if (w.audio) parley::model::restInSilence(*decoded, *w.templ, *w.audio);
                 result = decoded;
             } catch (const std::exception& e) {
                 const QString msg = QString::fromUtf8(e.what());

@@ -19,6 +19,7 @@
 
 #include "parley/base/Error.h"
 #include "parley/base/SequenceIO.h"
+#include "parley/base/SequenceResampling.h"
 
 namespace parley::widgets {
 namespace {
@@ -49,8 +50,10 @@ ExportDialog::ExportDialog(ProjectDocument* document, std::shared_ptr<const parl
     pathRow->addWidget(browse);
     const int frames = animation_ ? int(animation_->frames) : 0;
     first_ = new QSpinBox;
+    first_->setKeyboardTracking(false);   // typed values count once complete
     first_->setRange(1, std::max(1, frames));
     last_ = new QSpinBox;
+    last_->setKeyboardTracking(false);   // typed values count once complete
     last_->setRange(1, std::max(1, frames));
     last_->setValue(std::max(1, frames));
     auto* range = new QHBoxLayout;
@@ -60,6 +63,7 @@ ExportDialog::ExportDialog(ProjectDocument* document, std::shared_ptr<const parl
     range->addWidget(new QLabel(tr("of %1").arg(frames)));
     range->addStretch(1);
     fps_ = new QDoubleSpinBox;
+    fps_->setKeyboardTracking(false);   // typed values count once complete
     fps_->setRange(0, 240);
     fps_->setDecimals(3);
     fps_->setSpecialValueText(tr("as animated (%1)").arg(animation_ ? animation_->fps : 30.0));
@@ -69,6 +73,9 @@ ExportDialog::ExportDialog(ProjectDocument* document, std::shared_ptr<const parl
     form->addRow(tr("Frame rate"), fps_);
     topologyLabel_ = new QLabel;
     form->addRow(tr("Topology"), topologyLabel_);
+    outputLabel_ = new QLabel;
+    outputLabel_->setToolTip(tr("Another frame rate resamples the motion in time: the duration stays, the frame count changes"));
+    form->addRow(tr("Output"), outputLabel_);
     layout->addLayout(form);
     progress_ = new QProgressBar;
     progress_->setRange(0, 1000);
@@ -93,6 +100,8 @@ ExportDialog::ExportDialog(ProjectDocument* document, std::shared_ptr<const parl
         updateUi();
     });
     connect(path_, &QLineEdit::textChanged, this, &ExportDialog::updateUi);
+    for (QSpinBox* box : {first_, last_}) connect(box, &QSpinBox::valueChanged, this, &ExportDialog::updateUi);
+    connect(fps_, &QDoubleSpinBox::valueChanged, this, &ExportDialog::updateUi);
     setSettings(doc_->state().exportSettings);
     if (path_->text().isEmpty()) {
         const QString base = doc_->filePath().isEmpty() ? QDir::homePath() + QStringLiteral("/parley_animation")
@@ -147,6 +156,17 @@ void ExportDialog::updateUi() {
         topologyLabel_->setText(tr("the character (%L1 vertices)").arg(character_->targetVertexCount()));
     else
         topologyLabel_->setText(tr("the model's (%L1 vertices)").arg(animation_ ? qulonglong(animation_->vertices) : 0ull));
+    if (animation_) {
+        const int first = first_->value() - 1, last = last_->value();
+        const std::size_t range = std::size_t(std::max(0, last - first));
+        const double fps = fps_->value() > 0 ? fps_->value() : animation_->fps;
+        const std::size_t frames = parley::resampledFrameCount(range, animation_->fps, fps);
+        QString text = tr("%1 frames at %2 fps (%3 s)").arg(frames).arg(fps, 0, 'g', 6).arg(frames / fps, 0, 'f', 2);
+        if (fps != animation_->fps) text += tr(", resampled from %1 frames at %2 fps").arg(range).arg(animation_->fps, 0, 'g', 6);
+        outputLabel_->setText(text);
+    } else {
+        outputLabel_->setText(tr("nothing to export"));
+    }
     export_->setEnabled(can);
     cancel_->setText(running_ ? tr("Cancel") : tr("Close"));
     for (QWidget* w : std::initializer_list<QWidget*>{format_, path_, first_, last_, fps_}) w->setEnabled(!running_);
@@ -160,7 +180,7 @@ void ExportDialog::startExport() {
         status_->setText(tr("The first frame must come before the last."));
         return;
     }
-    doc_->setExportSettings(s);
+    doc_->setExportSettings(s, quintptr(this));   // every export of this dialog is one undo step
     running_ = true;
     progress_->setValue(0);
     status_->setText(tr("Exporting…"));
@@ -175,10 +195,14 @@ void ExportDialog::startExport() {
         QString error;
         bool cancelled = false;
         try {
-            parley::SequenceWriteOptions o;
-            o.firstFrame = std::size_t(s.firstFrame);
-            o.lastFrame = std::size_t(s.lastFrame);
-            o.fps = s.fps;
+            // The range first, then the frame rate: another rate resamples in time (the same
+            // duration, more or fewer frames), never just relabels the frames.
+            const std::size_t first = std::size_t(s.firstFrame);
+            const std::size_t last = s.lastFrame > 0 ? std::size_t(s.lastFrame) : animation->frames;
+            parley::VertexSequence range(last - first, animation->vertices, animation->fps);
+            std::copy(animation->frame(first), animation->frame(first) + range.data.size(), range.data.begin());
+            if (s.fps > 0 && s.fps != animation->fps) range = parley::resampleInTime(range, s.fps);
+            const parley::SequenceWriteOptions o;
             const parley::Progress progress(
                 [self](double f, const std::string&) {
                     QMetaObject::invokeMethod(self, [self, f] { if (self) self->progress_->setValue(int(f * 1000)); }, Qt::QueuedConnection);
@@ -187,10 +211,10 @@ void ExportDialog::startExport() {
             std::string path = s.path.toStdString();
             // An OBJ sequence goes into a folder; a bare name without '#' or '%' is that folder.
             if (character) {
-                const parley::VertexSequence frames = character->transfer(*animation, progress.sub(0.0, 0.5));
+                const parley::VertexSequence frames = character->transfer(range, progress.sub(0.0, 0.5));
                 parley::writeSequence(path, frames, &character->target, o, progress.sub(0.5, 1.0));
             } else {
-                parley::writeSequence(path, *animation, topology.get(), o, progress);
+                parley::writeSequence(path, range, topology.get(), o, progress);
             }
         } catch (const parley::Cancelled&) {
             cancelled = true;

@@ -1,5 +1,6 @@
 #pragma once
-// Export the current animation as an OBJ sequence, PC2, MDD or NPY with a frame range and fps,
+// Export the current animation as an OBJ sequence, PC2, MDD or NPY with a frame range and fps
+// (another fps resamples in time; the dialog says how many frames at what rate it will write),
 // through core's writers on a worker thread, with progress and cancel. The settings used are
 // stored in the document (one undoable edit) so a project re-exports the same way. With a
 // character in use, the frames are carried onto it first and written in its topology (its vertex
@@ -53,7 +54,7 @@ private:
     std::shared_ptr<const parley::VertexSequence> animation_;
     std::shared_ptr<const parley::Mesh> topology_;
     std::shared_ptr<const parley::character::CharacterBinding> character_;
-    QLabel* topologyLabel_;
+    QLabel *topologyLabel_, *outputLabel_;
     QComboBox* format_;
     QLineEdit* path_;
     QSpinBox *first_, *last_;

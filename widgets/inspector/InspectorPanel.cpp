@@ -26,8 +26,9 @@
 
 namespace parley::widgets {
 namespace {
-constexpr int kThumb = 68;
+constexpr int kThumb = 104;   // at 68 px an element's region was hard to make out
 constexpr int kThumbsPerTick = 12;
+constexpr float kThumbSaturation = 0.6f;
 
 QListView* makeGrid(ElementGridModel* model) {
     auto* v = new QListView;
@@ -86,7 +87,7 @@ InspectorPanel::InspectorPanel(ProjectDocument* document, QWidget* parent)
     auto* rightLayout = new QVBoxLayout(right);
     rightLayout->setContentsMargins(0, 0, 0, 0);
     large_ = new Viewport;
-    large_->setMinimumSize(260, 220);
+    large_->setMinimumSize(260, 340);   // the one place an element is seen in detail
     large_->setDisplayMode(Viewport::DisplayMode::Scalars);
     large_->setPrimaryLabel(tr("W element"));
     largeLabel_ = new QLabel(tr("Click an element to see it large."));
@@ -99,6 +100,7 @@ InspectorPanel::InspectorPanel(ProjectDocument* document, QWidget* parent)
     gain_->setSingleStep(0.05);
     gain_->setValue(1.5);
     gain_->setPrefix(QStringLiteral("× "));
+    gain_->setKeyboardTracking(false);
     auto* scaleSel = new QPushButton(tr("Scale Selected Elements"));
     gainRow->addWidget(new QLabel(tr("Gain")));
     gainRow->addWidget(gain_);
@@ -145,7 +147,7 @@ InspectorPanel::InspectorPanel(ProjectDocument* document, QWidget* parent)
     rl->addLayout(paintRow);
     rl->addLayout(presetRow);
     rl->addWidget(regions_);
-    rightLayout->addWidget(large_, 3);
+    rightLayout->addWidget(large_, 5);
     rightLayout->addWidget(largeLabel_);
     rightLayout->addWidget(regional, 2);
     split->addWidget(right);
@@ -340,7 +342,9 @@ void InspectorPanel::bakeSomeThumbnails() {
             std::vector<float> row(mags->begin() + long(std::size_t(e) * n), mags->begin() + long(std::size_t(e + 1) * n));
             RenderStyle style;
             style.shading = RenderStyle::Shading::Heat;
-            style.scalarMax = std::max(1e-12f, grid->statistics()[std::size_t(e)].peak);
+            // Saturate at 60% of the element's peak: scaled to the peak itself most of a region
+            // sat in the dark end of the map and the thumbnails read as black.
+            style.scalarMax = std::max(1e-12f, kThumbSaturation * grid->statistics()[std::size_t(e)].peak);
             grid->setThumbnail(e, offscreen_->render(nullptr, row, cam, {kThumb, kThumb}, style));
             ++done;
         }
@@ -363,6 +367,9 @@ void InspectorPanel::rebuildRegions() {
         spin->setSingleStep(0.05);
         spin->setPrefix(QStringLiteral("× "));
         spin->setValue(r.gain);
+        // Commit on Enter, focus out or a step, not per keystroke: a keystroke's value ("1" of
+        // "1.5") went into the document, which wrote "× 1.00" back and swallowed the rest.
+        spin->setKeyboardTracking(false);
         connect(spin, &QDoubleSpinBox::valueChanged, this, [this, row](double g) { doc_->setRegionGain(row, g); });
         regions_->setCellWidget(row, 2, spin);
         auto* remove = new QToolButton;

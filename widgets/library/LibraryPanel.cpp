@@ -39,12 +39,13 @@ public:
         if (!thumb.isNull()) p->drawPixmap(thumbRect, thumb);
         const QRect text = r.adjusted(84, 3, -6, -3);
         p->setPen(QColor(225, 228, 235));
-        const QString duration = QStringLiteral("%1 s").arg(index.data(StyleLibraryModel::DurationRole).toDouble(), 0, 'f', 1);
-        p->drawText(text, Qt::AlignTop | Qt::AlignRight, duration);
-        const int dw = option.fontMetrics.horizontalAdvance(duration) + 8;
-        p->drawText(text.adjusted(0, 0, -dw, 0), Qt::AlignTop | Qt::AlignLeft,
-                    option.fontMetrics.elidedText(index.data(Qt::DisplayRole).toString(), Qt::ElideMiddle, text.width() - dw));
+        // The name gets the whole first line and is cut at its end (the full name is the tooltip):
+        // cut in the middle, "Speaker01_Sentence01" became "Speaker01...entence01". The duration
+        // goes to the second line.
+        p->drawText(text, Qt::AlignTop | Qt::AlignLeft, elidedClipName(option.fontMetrics, index.data(Qt::DisplayRole).toString(), text.width()));
         p->setPen(QColor(140, 145, 155));
+        const QString duration = QStringLiteral("%1 s").arg(index.data(StyleLibraryModel::DurationRole).toDouble(), 0, 'f', 1);
+        p->drawText(text, Qt::AlignBottom | Qt::AlignRight, duration);
         p->drawText(text, Qt::AlignBottom | Qt::AlignLeft,
                     tr("%1 · %2 frames").arg(index.data(StyleLibraryModel::GroupRole).toString()).arg(index.data(StyleLibraryModel::FramesRole).toInt()));
         p->restore();
@@ -128,7 +129,12 @@ LibraryPanel::~LibraryPanel() {
     if (trainingFlag_) *trainingFlag_ = true;
 }
 
+QString elidedClipName(const QFontMetrics& metrics, const QString& name, int width) {
+    return metrics.elidedText(name, Qt::ElideRight, width);
+}
+
 QString LibraryPanel::statusText() const { return status_->text(); }
+QString LibraryPanel::statusToolTip() const { return status_->toolTip(); }
 
 void LibraryPanel::setBusy(bool busy, const QString& message) {
     progress_->setVisible(busy);
@@ -199,11 +205,13 @@ void LibraryPanel::showTrainingSet(const QString& modelName, const QString& data
     if (!cancelFlag_) setBusy(false);
     if (modelName.isEmpty() || datasetDir.isEmpty()) return;
     if (!QFileInfo(datasetDir).isDir()) {
-        // Usual for a model trained elsewhere (the bundled one): say so quietly, list nothing.
-        const QString note = tr("The training data of %1 was not found at %2. Generate… makes a synthetic corpus "
-                                "(the bundled model's, with the dialog's defaults).").arg(modelName, datasetDir);
-        status_->setText(note);
-        status_->setToolTip(note);
+        // Usual for a model trained elsewhere (the bundled one): list nothing, and say what the
+        // user can do here. The folder is on the machine the model was trained on and means
+        // nothing on this one, so it is only in the tooltip.
+        status_->setText(tr("No clips yet: %1's training data is not on this machine. Open a dataset folder (Dataset…), "
+                            "import sequences, or make a synthetic corpus with Generate… (the bundled model's, with the "
+                            "dialog's defaults).").arg(modelName));
+        status_->setToolTip(tr("The training data of %1 was looked for at %2 and not found.").arg(modelName, datasetDir));
         emit trainingSetMissing(datasetDir);
         return;
     }

@@ -4,6 +4,7 @@
 // and cancel. Drag clips onto the mixer; double-click previews one beside the prediction.
 // The loaded model's training set (the train split of the dataset its checkpoint names) is
 // listed as its own group, "Training set of <model>", when that folder still exists.
+#include <QFontMetrics>
 #include <QWidget>
 #include <atomic>
 #include <memory>
@@ -19,6 +20,10 @@ class QToolButton;
 
 namespace parley::widgets {
 
+// How a clip's name is fitted into `width` pixels on the library's first line: whole if it fits,
+// else cut at the end ("Speaker01_Sent…"), so the speaker and the start of the clip stay readable.
+QString elidedClipName(const QFontMetrics& metrics, const QString& name, int width);
+
 class LibraryPanel : public QWidget {
     Q_OBJECT
 public:
@@ -27,6 +32,7 @@ public:
     StyleLibraryModel* model() const { return model_; }
     QListView* view() const { return view_; }
     QString statusText() const;
+    QString statusToolTip() const;
     QString trainingSetGroup() const { return trainingGroup_; }   // empty: none listed
 
 public slots:

@@ -1,5 +1,7 @@
 #include "timeline/TimelineWidget.h"
 
+#include "viewport/FrameLabel.h"
+
 #include <QMouseEvent>
 #include <QPainter>
 #include <QPainterPath>
@@ -127,7 +129,9 @@ void TimelineWidget::paintEvent(QPaintEvent*) {
     handle.closeSubpath();
     p.fillPath(handle, kPlayhead);
     const int frame = int(std::floor(position_ * fps_ + 1e-6));
-    const QString label = QStringLiteral("%1 s · frame %2").arg(position_, 0, 'f', 2).arg(frame);
+    // Named as the viewport and the status bar name it (1-based, of the whole).
+    const int frames = std::max(1, int(std::ceil(duration_ * fps_ - 1e-6)));
+    const QString label = QStringLiteral("%1 s · %2").arg(position_, 0, 'f', 2).arg(frameLabel(frame, frames));
     p.setPen(QColor(255, 210, 180));
     QFont f = font();
     f.setPointSizeF(f.pointSizeF() * 0.85);

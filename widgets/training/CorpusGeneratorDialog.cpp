@@ -72,10 +72,13 @@ CorpusGeneratorDialog::CorpusGeneratorDialog(QWidget* parent) : QDialog(parent),
     folderRow->addWidget(browse_);
     form->addRow(tr("Output folder"), folderRow);
     speakers_ = new QSpinBox;
+    speakers_->setKeyboardTracking(false);   // typed values count once complete
     speakers_->setRange(1, 500);
     sentences_ = new QSpinBox;
+    sentences_->setKeyboardTracking(false);   // typed values count once complete
     sentences_->setRange(1, 1000);
     seed_ = new QSpinBox;
+    seed_->setKeyboardTracking(false);   // typed values count once complete
     seed_->setRange(0, INT_MAX);
     seed_->setToolTip(tr("The same options and seed give byte-identical files"));
     form->addRow(tr("Speakers"), speakers_);

@@ -19,6 +19,7 @@
 #include <QPushButton>
 #include <QSpinBox>
 #include <QStandardPaths>
+#include <QRegularExpression>
 #include <QValueAxis>
 #include <QVBoxLayout>
 #include <cmath>
@@ -100,6 +101,7 @@ TrainingMonitor::TrainingMonitor(QWidget* parent) : QWidget(parent, Qt::Window),
     preset_->addItem(tr("config file…"), QString());
     preset_->setToolTip(tr("A JSON config (see docs) may set \"encoder\": \"hubert\"; its weights are set in Preferences"));
     epochs_ = new QSpinBox;
+    epochs_->setKeyboardTracking(false);   // typed values count once complete
     epochs_->setRange(-1, 10000);
     epochs_->setValue(-1);
     epochs_->setSpecialValueText(tr("preset's"));
@@ -166,6 +168,8 @@ TrainingMonitor::TrainingMonitor(QWidget* parent) : QWidget(parent, Qt::Window),
     lipMean_ = series(valChart, tr("lip mean"), QColor(240, 190, 90));
     upper_ = series(valChart, tr("upper face mean"), QColor(150, 130, 240));
     face_ = series(valChart, tr("face mean"), QColor(90, 200, 210));
+    // Validation may run only at the end: one point is no line, so every point is drawn as a dot.
+    for (QLineSeries* v : {lipMax_, lipMean_, upper_, face_}) v->setPointsVisible(true);
     valX_ = new QValueAxis;
     valX_->setTitleText(tr("epoch"));
     valY_ = new QValueAxis;
@@ -301,9 +305,33 @@ void TrainingMonitor::startTraining() {
             return;
         }
     }
+    // A run folder that holds an earlier run is not reused silently (its checkpoints would be
+    // overwritten): the new run goes to the next free folder, and the status line says so.
+    const QString asked = runDir_->text();
+    const QString fresh = freshRunFolder(asked);
+    if (fresh != asked) runDir_->setText(fresh);
     QDir().mkpath(runDir_->text());
     resetCharts();
     session_->start(options());
+    if (fresh != asked)
+        status_->setText(tr("%1 holds an earlier run; this run goes to %2.").arg(QDir::toNativeSeparators(asked), QDir::toNativeSeparators(fresh)));
+}
+
+QString TrainingMonitor::freshRunFolder(const QString& folder) {
+    auto used = [](const QString& f) { return !QDir(f).isEmpty(QDir::AllEntries | QDir::NoDotAndDotDot | QDir::Hidden); };
+    if (!QFileInfo(folder).exists() || !used(folder)) return folder;
+    // run1 -> run2, runs/voca -> runs/voca-2
+    QString stem = QDir::cleanPath(folder);
+    int n = 2;
+    static const QRegularExpression trailing(QStringLiteral("^(.*?)(\\d+)$"));
+    const auto m = trailing.match(stem);
+    QString pattern = stem + QStringLiteral("-%1");
+    if (m.hasMatch()) {
+        pattern = m.captured(1) + QStringLiteral("%1");
+        n = m.captured(2).toInt() + 1;
+    }
+    while (QFileInfo(pattern.arg(n)).exists() && used(pattern.arg(n))) ++n;
+    return pattern.arg(n);
 }
 
 parley::model::TrainOptions TrainingMonitor::options() const {
@@ -342,6 +370,7 @@ void TrainingMonitor::addLoss(const QVector<parley::model::LossPoint>& points) {
     }
     if (!points.isEmpty()) {
         lossX_->setRange(0, std::max(10.0, double(points.back().step) * 1.05));
+        lossX_->applyNiceNumbers();   // ticks at round steps, not at 1.05 x the last one
         if (lossMax_ > 0) lossY_->setRange(std::pow(10.0, std::floor(std::log10(lossMin_))), std::pow(10.0, std::ceil(std::log10(lossMax_))));
     }
 }
@@ -354,6 +383,8 @@ void TrainingMonitor::addValidation(const parley::model::ValidationPoint& p) {
     valMax_ = std::max({valMax_, p.lipMax, p.lipMean, p.upperMean, p.faceMean});
     valX_->setRange(0, std::max(1.0, p.epoch * 1.05));
     valY_->setRange(0, valMax_ * 1.1);
+    valX_->applyNiceNumbers();
+    valY_->applyNiceNumbers();
 }
 
 void TrainingMonitor::onState(TrainingSession::State s) {
@@ -366,6 +397,8 @@ void TrainingMonitor::onState(TrainingSession::State s) {
     load_->setEnabled(!session_->latestCheckpoint().isEmpty());
     for (QWidget* w : std::initializer_list<QWidget*>{dataDir_, runDir_, preset_, epochs_, noComposite_, noRegional_, generate_})
         w->setEnabled(!active && s != S::Paused);
+    // An ETA means something only while training runs; idle, paused or stopping it was stale.
+    if (s != S::Running) eta_->setText(formatEta(-1));
     switch (s) {
     case S::Idle: status_->setText(tr("Idle.")); break;
     case S::Running: status_->setText(tr("Training…")); break;

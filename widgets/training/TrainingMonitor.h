@@ -31,6 +31,8 @@ class TrainingMonitor : public QWidget {
     Q_OBJECT
 public:
     explicit TrainingMonitor(QWidget* parent = nullptr);
+    // `folder` if it is new or empty, else the next free one (run1 -> run2, voca -> voca-2).
+    static QString freshRunFolder(const QString& folder);
     TrainingSession* session() const { return session_; }
     void setDatasetFolder(const QString& folder);
     QString datasetFolder() const;

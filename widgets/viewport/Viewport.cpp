@@ -1,5 +1,7 @@
 #include "viewport/Viewport.h"
 
+#include "viewport/FrameLabel.h"
+
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QOpenGLFunctions_3_3_Core>
@@ -154,6 +156,16 @@ void Viewport::setScalars(std::vector<float> scalars, const QString& label) {
     update();
 }
 
+void Viewport::setFixedMotionScale(float maximum) {
+    fixedMotionMax_ = std::max(0.f, maximum);
+    update();
+}
+
+float Viewport::currentMotionScale() const {
+    if (fixedMotionMax_ > 0) return fixedMotionMax_;
+    return motion_.empty() ? 0.f : robustMax(motion_);
+}
+
 void Viewport::setWireframe(bool on) {
     wireframe_ = on;
     update();
@@ -218,8 +230,12 @@ const float* Viewport::positionsFor(const parley::VertexSequence* seq, int frame
 }
 
 float Viewport::scalarMax() const {
+    if (mode_ == DisplayMode::MotionHeat && fixedMotionMax_ > 0) return fixedMotionMax_;
     const std::vector<float>& s = mode_ == DisplayMode::MotionHeat ? motion_ : scalars_;
-    if (s.empty()) return 1.f;
+    return s.empty() ? 1.f : robustMax(s);
+}
+
+float Viewport::robustMax(const std::vector<float>& s) {
     // The 99th percentile, so a few outliers do not wash out the map.
     std::vector<float> sorted(s);
     const std::size_t k = std::min(sorted.size() - 1, std::size_t(sorted.size() * 0.99));
@@ -338,8 +354,9 @@ void Viewport::drawOverlay(int halfWidth, bool split) {
         p.setPen(QPen(QColor(0, 0, 0, 160), 2));
         p.drawLine(halfWidth, 0, halfWidth, height());
     }
-    const int frames = animation_ ? int(animation_->frames) : 1;
-    const QString info = tr("%1 vertices · frame %2 / %3").arg(mesh_->vertexCount()).arg(std::min(frame_ + 1, frames)).arg(frames);
+    // Frames mean something only with an animation: a still (a W element) shows no "frame 1 / 1".
+    QString info = tr("%1 vertices").arg(mesh_->vertexCount());
+    if (animation_) info += QStringLiteral(" · ") + frameLabel(frame_, int(animation_->frames));
     label({10, height() - 32}, info);
 
     const bool heat = (mode_ == DisplayMode::MotionHeat && !motion_.empty()) || (mode_ == DisplayMode::Scalars && !scalars_.empty());
@@ -352,8 +369,9 @@ void Viewport::drawOverlay(int halfWidth, bool split) {
         p.drawRect(bar);
         p.setPen(QColor(210, 212, 220));
         const float top = scalarMax();
-        const QString topText = mode_ == DisplayMode::MotionHeat ? QString::number(top * 1000.0, 'g', 3) + tr(" mm")
-                                                                 : QString::number(top, 'g', 3);
+        QString topText = mode_ == DisplayMode::MotionHeat ? QString::number(top * 1000.0, 'g', 3) + tr(" mm")
+                                                           : QString::number(top, 'g', 3);
+        if (mode_ == DisplayMode::MotionHeat && fixedMotionMax_ > 0) topText = tr("fixed ") + topText;
         p.drawText(QRect(width() - 140, bar.top() - 22, 122, 18), Qt::AlignRight | Qt::AlignVCenter, topText);
         p.drawText(QRect(width() - 140, bar.bottom() + 4, 122, 18), Qt::AlignRight | Qt::AlignVCenter, QStringLiteral("0"));
     }

@@ -55,6 +55,12 @@ public:
     bool wireframe() const { return wireframe_; }
     void setSideBySide(bool on);
     bool sideBySide() const { return sideBySide_; }
+    bool hasReference() const { return shows(reference_.get()); }
+    // The motion heat map's top, in model units: 0 rescales to each animation's own (99th
+    // percentile) maximum; a fixed top lets two styles be compared on one scale.
+    void setFixedMotionScale(float maximum);
+    float fixedMotionScale() const { return fixedMotionMax_; }
+    float currentMotionScale() const;   // the top the heat map uses now (0 without motion)
     void setOverlayVisible(bool on) { overlay_ = on; update(); }
     void setPrimaryLabel(const QString& label) { primaryLabel_ = label; update(); }
     void setPlaceholderText(const QString& text) { placeholder_ = text; update(); }   // shown without a mesh
@@ -96,6 +102,7 @@ protected:
 private:
     void releaseGL();
     const float* positionsFor(const parley::VertexSequence* seq, int frame, std::vector<float>& scratch) const;
+    static float robustMax(const std::vector<float>& values);   // the 99th percentile
     bool shows(const parley::VertexSequence* seq) const;   // in the mesh's topology, or mapped to it
     std::vector<float> motionOf(const parley::VertexSequence& seq) const;
     void updateMotion();
@@ -117,6 +124,7 @@ private:
     std::vector<char> painted_;
     int frame_ = 0;
     DisplayMode mode_ = DisplayMode::Shaded;
+    float fixedMotionMax_ = 0.f;
     bool wireframe_ = false, sideBySide_ = false, paintMode_ = false, overlay_ = true;
     bool colorsDirty_ = true, topologyDirty_ = true, positionsDirty_ = true, scalarsDirty_ = true, framed_ = false, drawnMesh_ = false;
     int uploadedFrame_ = -1;
