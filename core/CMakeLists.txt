@@ -11,6 +11,8 @@ find_package(OpenMesh REQUIRED)
 # CMake package (assimp-5.2) also puts draco, minizip and a static librt on every link line.
 pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET assimp)
 find_package(nlohmann_json 3 REQUIRED)
+# glTF 2.0 export (blend shapes). Debian ships tinygltf as a shared library with its own config.
+find_package(TinyGLTF REQUIRED)
 
 # parley_area(NAME DIR): a static library of every .cpp under src/DIR.
 function(parley_area name dir)
@@ -26,7 +28,7 @@ parley_area(parley_base base)
 target_link_libraries(parley_base
   PUBLIC Eigen3::Eigen
   PRIVATE PkgConfig::SNDFILE PkgConfig::SAMPLERATE nlohmann_json::nlohmann_json)
-target_link_libraries(parley_base PRIVATE OpenMeshCore PkgConfig::ASSIMP)
+target_link_libraries(parley_base PRIVATE OpenMeshCore PkgConfig::ASSIMP TinyGLTF::TinyGLTF)
 get_target_property(_om_inc OpenMeshCore INTERFACE_INCLUDE_DIRECTORIES)
 if(_om_inc)
   target_include_directories(parley_base SYSTEM PRIVATE ${_om_inc})
@@ -42,6 +44,16 @@ target_link_libraries(parley_render PUBLIC parley_base PRIVATE ZLIB::ZLIB)
 parley_area(parley_synth synth)
 target_link_libraries(parley_synth PUBLIC parley_base parley_render
   PRIVATE PkgConfig::ESPEAKNG nlohmann_json::nlohmann_json)
+# flite, the corpus' second speech engine (voices from recorded speakers). Debian's flite1-dev
+# has no pkg-config file: the voice, language and lexicon libraries are found one by one.
+find_path(FLITE_INCLUDE_DIR flite/flite.h REQUIRED)
+set(_flite_libs "")
+foreach(_lib flite_cmu_us_slt flite_cmu_us_rms flite_cmu_us_awb flite_cmu_us_kal16 flite_usenglish flite_cmulex flite)
+  find_library(FLITE_${_lib}_LIBRARY ${_lib} REQUIRED)
+  list(APPEND _flite_libs ${FLITE_${_lib}_LIBRARY})
+endforeach()
+target_include_directories(parley_synth SYSTEM PRIVATE ${FLITE_INCLUDE_DIR})
+target_link_libraries(parley_synth PRIVATE ${_flite_libs} m)
 
 # HuBERT / wav2vec 2.0 in libtorch and the safetensors reader.
 parley_area(parley_hubert hubert)
@@ -51,7 +63,7 @@ target_precompile_headers(parley_hubert PRIVATE <torch/torch.h>)
 # The paper's network, training, inference, checkpoints. Public headers never include
 # torch (pimpl), so widgets/ and the GUI never compile torch headers.
 parley_area(parley_model model)
-target_link_libraries(parley_model PUBLIC parley_base PRIVATE parley_hubert parley::torch nlohmann_json::nlohmann_json)
+target_link_libraries(parley_model PUBLIC parley_base PRIVATE parley_hubert parley_synth parley::torch nlohmann_json::nlohmann_json)
 target_precompile_headers(parley_model PRIVATE <torch/torch.h>)
 
 # Characters: fitting the model's template to a user's own head mesh and retargeting onto it.
@@ -81,7 +93,12 @@ target_link_libraries(parley_speech PUBLIC parley_base
   PRIVATE parley_synth ${POCKETSPHINX_LINK_LIBRARIES} nlohmann_json::nlohmann_json)
 target_compile_definitions(parley_speech PRIVATE PARLEY_POCKETSPHINX_MODELDIR="${POCKETSPHINX_MODELDIR}")
 
+# Blend shapes of a trained model (W's elements as named targets, on the template or a character)
+# and their export, shared by the CLI and the GUI.
+parley_area(parley_blendshape blendshape)
+target_link_libraries(parley_blendshape PUBLIC parley_base parley_model parley_character)
+
 add_library(parley_core INTERFACE)
 target_link_libraries(parley_core INTERFACE parley_base parley_render parley_synth parley_hubert parley_model
-                      parley_character parley_speech)
+                      parley_character parley_speech parley_blendshape)
 add_library(parley::core ALIAS parley_core)

@@ -8,8 +8,8 @@ set -euo pipefail
 core_pkgs=(
   build-essential cmake ninja-build ccache pkg-config git
   libeigen3-dev libsndfile1-dev libsamplerate0-dev libopenmesh-dev libassimp-dev libglm-dev
-  nlohmann-json3-dev libespeak-ng-dev espeak-ng-data zlib1g-dev
-  libpocketsphinx-dev pocketsphinx-en-us pocketsphinx-testdata
+  nlohmann-json3-dev libtinygltf-dev libespeak-ng-dev espeak-ng-data zlib1g-dev
+  libpocketsphinx-dev pocketsphinx-en-us pocketsphinx-testdata flite1-dev
   libtorch-dev libopenblas0-pthread
   libgtest-dev libgmock-dev libbenchmark-dev
 )

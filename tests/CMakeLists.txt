@@ -42,6 +42,12 @@ if(TARGET parley_tests_character)
   target_compile_definitions(parley_tests_character PRIVATE _USE_MATH_DEFINES)
 endif()
 parley_test_suite(parley_tests_speech speech speech parley_speech parley_synth)
+# Blend-shape exports (glTF, weights tables, projection onto W); read back with tinygltf's loader.
+find_package(TinyGLTF QUIET)
+if(TinyGLTF_FOUND)
+  parley_test_suite(parley_tests_blendshape blendshape blendshape parley_base parley_model parley_character
+                    TinyGLTF::TinyGLTF)
+endif()
 parley_test_suite(parley_tests_cli cli cli parley_base parley_synth parley_character)
 if(TARGET parley_tests_cli)
   add_dependencies(parley_tests_cli parley-cli)

@@ -1,6 +1,11 @@
 #include "Arguments.h"
 
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
 #include <cstdlib>
+#include <iostream>
+#include <thread>
 
 #include "parley/base/Error.h"
 
@@ -61,22 +66,66 @@ std::string Arguments::required(const std::string& name) {
     return *v;
 }
 
+namespace {
+
+double toNumber(const std::string& name, const std::string& v) {
+    char* end = nullptr;
+    const double d = std::strtod(v.c_str(), &end);
+    if (v.empty() || *end != '\0') throw Error("option --" + name + " expects a number, got '" + v + "'");
+    // strtod reads "nan" and "inf"; no option of Parley means either.
+    if (!std::isfinite(d)) throw Error("option --" + name + " expects a finite number, got '" + v + "'");
+    return d;
+}
+
+long toInteger(const std::string& name, const std::string& v) {
+    char* end = nullptr;
+    errno = 0;
+    const long n = std::strtol(v.c_str(), &end, 10);
+    if (v.empty() || *end != '\0') throw Error("option --" + name + " expects an integer, got '" + v + "'");
+    if (errno == ERANGE) throw Error("option --" + name + " is out of range: " + v);
+    return n;
+}
+
+}  // namespace
+
 double Arguments::number(const std::string& name, double fallback) {
     auto v = option(name);
-    if (!v) return fallback;
-    char* end = nullptr;
-    double d = std::strtod(v->c_str(), &end);
-    if (v->empty() || *end != '\0') throw Error("option --" + name + " expects a number, got '" + *v + "'");
-    return d;
+    return v ? toNumber(name, *v) : fallback;
 }
 
 long Arguments::integer(const std::string& name, long fallback) {
     auto v = option(name);
+    return v ? toInteger(name, *v) : fallback;
+}
+
+long Arguments::atLeast(const std::string& name, long fallback, long minimum) {
+    auto v = option(name);
     if (!v) return fallback;
-    char* end = nullptr;
-    long n = std::strtol(v->c_str(), &end, 10);
-    if (v->empty() || *end != '\0') throw Error("option --" + name + " expects an integer, got '" + *v + "'");
+    const long n = toInteger(name, *v);
+    if (n < minimum)
+        throw Error("option --" + name + " must be at least " + std::to_string(minimum) + ", got " + *v);
+    // Counts are kept in an int by most callers: refuse what would wrap there.
+    if (n > 2147483647L) throw Error("option --" + name + " is out of range: " + *v);
     return n;
+}
+
+double Arguments::positive(const std::string& name, double fallback) {
+    auto v = option(name);
+    if (!v) return fallback;
+    const double d = toNumber(name, *v);
+    if (!(d > 0)) throw Error("option --" + name + " must be greater than 0, got " + *v);
+    return d;
+}
+
+int Arguments::threads(const std::string& name) {
+    const long n = atLeast(name, 0, 1);
+    const long hardware = long(std::max(1u, std::thread::hardware_concurrency()));
+    if (n > hardware) {
+        std::cerr << "note: --" << name << " " << n << " is more than this machine's " << hardware
+                  << " hardware threads; using " << hardware << "\n";
+        return int(hardware);
+    }
+    return int(n);
 }
 
 std::vector<std::string> Arguments::positionals() {

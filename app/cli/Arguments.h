@@ -18,6 +18,15 @@ public:
     std::string required(const std::string& name);                        // throws if absent
     double number(const std::string& name, double fallback);
     long integer(const std::string& name, long fallback);
+    // An integer that must be at least `minimum` when given (--epochs -1 is a mistake, not "the
+    // default"); the fallback is returned untouched when the option is absent.
+    long atLeast(const std::string& name, long fallback, long minimum);
+    // A number that must be > 0 when given (--fps 0); the fallback when absent.
+    double positive(const std::string& name, double fallback);
+    // --threads N (or the given name): 0 when absent (all cores); below 1 is an error, and more
+    // than the hardware's threads is capped there with a note on stderr, since creating tens of
+    // thousands of compute threads only hangs the machine.
+    int threads(const std::string& name = "threads");
     std::vector<std::string> repeated(const std::string& name);           // --name A --name B
     std::vector<std::string> positionals();                                // after options are taken
     // The first argument when it is a word (not an option): a verb's sub-verb, e.g. "fit" in

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <sys/resource.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <csignal>
 #include <filesystem>
@@ -148,4 +149,21 @@ TEST(AtomicFile, WriteAfterCommitIsAnError) {
     EXPECT_THROW(f.write("2"), parley::Error);
     EXPECT_THROW(f.commit(), parley::Error);
     EXPECT_EQ(slurp(dir.path() / "c.txt"), "1");
+}
+
+// kill -9 mid-export leaves NAME.tmp-PID-XXXX (issue 15: up to 70 MB, never removed). The next
+// write of NAME removes those whose process is gone and keeps those of a live writer.
+TEST(AtomicFile, NextWriteRemovesTemporariesOfDeadWriters) {
+    ScratchDir dir("atomic-stale");
+    const std::string target = dir.file("face.pc2");
+    const std::string dead = target + ".tmp-999999999-0123456789ab";  // above any pid_max
+    const std::string live = target + ".tmp-" + std::to_string(::getpid()) + "-0123456789ab";
+    const std::string other = dir.file("other.pc2.tmp-999999999-0123456789ab");
+    for (const auto& p : {dead, live, other}) put(p, "partial");
+    AtomicFile f(target);
+    f.write(std::string("new"));
+    f.commit();
+    EXPECT_FALSE(fs::exists(dead));
+    EXPECT_TRUE(fs::exists(live));
+    EXPECT_TRUE(fs::exists(other));  // another target's temporaries are not ours to judge
 }

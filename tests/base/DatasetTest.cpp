@@ -179,11 +179,17 @@ TEST(Dataset, MissingHalvesAreSkippedWithWarnings) {
 
 TEST(Dataset, VertexCountDisagreeingWithTheTemplateNamesFileAndCounts) {
     ScratchDir dir("dataset");
-    makeFaceFormer(dir.path(), {"F3"}, {"e01"});
+    makeFaceFormer(dir.path(), {"F3"}, {"e01", "e02"});
     writeClipVertices(dir.path() / "vertices_npy" / "F3_e01.npy", 5, kVertices + 2);
     const Dataset d = Dataset::open(dir.path().string());
+    // Found at open from the npy header (issue 15: `info` said "warnings: 0"), and skipped.
+    EXPECT_EQ(names(d.clips()), (std::set<std::string>{"F3/e02"}));
+    ASSERT_EQ(d.warnings().size(), 1u);
+    EXPECT_THAT(d.warnings()[0], HasSubstr("F3_e01.npy: 6 vertices per frame, but the template of F3 has 4; skipped"));
+    const ClipRef bad{"F3", "e01", (dir.path() / "wav" / "F3_e01.wav").string(),
+                      (dir.path() / "vertices_npy" / "F3_e01.npy").string()};
     try {
-        d.loadVertices(d.clips().front());
+        d.loadVertices(bad);
         FAIL() << "no error";
     } catch (const Error& e) {
         EXPECT_THAT(e.what(), HasSubstr("F3_e01.npy: 6 vertices per frame, but the template of F3 has 4"));

@@ -24,7 +24,7 @@ const std::map<std::string, VertexIndices>& masks() {
 }  // namespace
 
 TEST(RegionMasks, AllRegionsExistSortedAndInRange) {
-    for (const char* name : {"lips", "upper", "eyelids", "eyes", "face"}) {
+    for (const char* name : {"lips", "upper", "eyelids", "eyes", "face", "brows"}) {
         ASSERT_TRUE(masks().count(name)) << name;
         const auto& m = masks().at(name);
         EXPECT_FALSE(m.empty()) << name;
@@ -71,4 +71,17 @@ TEST(RegionMasks, EyelidsAndFaceContainWhatTheyShould) {
     for (const char* name : {"lips", "upper", "eyelids"})
         for (std::uint32_t v : masks().at(name)) EXPECT_TRUE(faceSet.count(v)) << name << " " << v;
     EXPECT_LT(face.size(), head().rest.size());  // not the back of the head or the neck
+}
+
+// The brows preset of the W inspector: skin above the eyes, inside the upper face.
+TEST(RegionMasks, BrowsSitAboveTheEyesInTheUpperFace) {
+    const auto& brows = masks().at("brows");
+    const auto& upper = masks().at("upper");
+    EXPECT_GT(brows.size(), 20u);
+    double eyeTop = -1e9;
+    for (std::uint32_t v : masks().at("eyes")) eyeTop = std::max(eyeTop, head().rest[v].y);
+    for (std::uint32_t v : brows) {
+        EXPECT_GT(head().rest[v].y, eyeTop - 0.5) << v;
+        EXPECT_TRUE(std::binary_search(upper.begin(), upper.end(), v)) << v;
+    }
 }

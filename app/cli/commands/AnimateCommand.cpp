@@ -1,6 +1,7 @@
 // parley-cli animate: speech in, vertex animation out, with the bundled default model unless
 // --model names another checkpoint.
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <optional>
 #include <iostream>
@@ -10,9 +11,12 @@
 #include "ResourcePaths.h"
 #include "parley/base/Audio.h"
 #include "parley/base/Error.h"
+#include "parley/base/FiniteCheck.h"
 #include "parley/base/MeshIO.h"
 #include "parley/base/SequenceIO.h"
+#include "parley/blendshape/ModelBlendShapes.h"
 #include "parley/character/CharacterFile.h"
+#include "parley/character/MorphTransfer.h"
 #include "parley/model/Animator.h"
 #include "parley/model/Trainer.h"
 
@@ -51,6 +55,7 @@ std::vector<float> readGains(const std::string& path, std::size_t channels) {
         if (!end || *end != '\0') throw parley::Error(path, "not a number: '" + token + "'");
         gains.push_back(v);
     }
+    parley::requireFinite(path, gains.data(), gains.size(), "gains");
     if (gains.size() != channels)
         throw parley::Error(path, "has " + std::to_string(gains.size()) + " gains, the model has " +
                                       std::to_string(channels) + " elements");
@@ -66,16 +71,25 @@ int runAnimate(parley::cli::Arguments& args) {
     const auto styles = args.repeated("style");
     const std::string gainsPath = args.option("gains", "");
     const std::string hubert = args.option("hubert", "");
-    const int threads = int(args.integer("threads", 0));
+    const int threads = args.threads();
+    const bool dense = args.flag("dense");
+    const bool keepSilenceMotion = args.flag("keep-silence-motion");
+    const double sparseThreshold = args.number("sparse-threshold", 0.0);
     args.finish();
+    if (!(sparseThreshold >= 0) || sparseThreshold >= 1) throw parley::Error("--sparse-threshold must be in [0, 1)");
     if (!templatePath.empty() && !characterPath.empty())
         throw parley::Error("give --template or --character, not both (a character carries the template it was fitted to)");
 
     parley::model::setComputeThreads(threads);
     const std::string checkpoint = modelPath.empty() ? parley::cli::defaultModelPath() : modelPath;
     parley::model::Animator animator(checkpoint, hubert);
+    animator.setRestInSilence(!keepSilenceMotion);
     std::optional<parley::character::CharacterBinding> character;
     parley::Mesh templ = templatePath.empty() ? animator.defaultTemplate() : parley::readMesh(templatePath);
+    // A point cloud has the right vertices but exports faceless OBJ frames and renders blank.
+    if (!templatePath.empty() && templ.faceCount() == 0)
+        throw parley::Error(templatePath, "has no faces; a template must be a surface mesh (its faces are what "
+                                          "OBJ frames, the GUI and renders draw)");
     if (!characterPath.empty()) {
         character = parley::character::readCharacter(characterPath);
         if (!character->modelFingerprint.empty() && character->modelFingerprint != animator.info().topologyFingerprint)
@@ -102,6 +116,27 @@ int runAnimate(parley::cli::Arguments& args) {
     const auto gains = gainsPath.empty() ? parley::model::ElementGains{} : readGains(gainsPath, animator.info().channels);
 
     const parley::AudioClip audio = parley::loadAudio(audioPath);
+    if (parley::blendshape::isBlendShapePath(outPath)) {
+        // Blend shapes: W's elements as targets and their decoded weights, gains and style baked in.
+        const auto features = animator.encodeAudio(audio);
+        auto shapes = parley::blendshape::modelBlendShapes(animator, templ);
+        const auto weights = parley::blendshape::decodedWeights(animator, features, style, templ, gains, shapes.names);
+        if (character) shapes = parley::character::transferBlendShapes(*character, shapes);
+        parley::GltfExportOptions options;
+        options.sparse = !dense;
+        options.sparseThreshold = float(sparseThreshold);
+        options.audioName = std::filesystem::path(audioPath).filename().string();
+        const auto written = parley::blendshape::writeBlendShapeAnimation(outPath, character ? character->target : templ,
+                                                                         shapes, weights, options);
+        std::cout << "wrote " << outPath << ": " << weights.frames << " frames at " << weights.fps << " fps, "
+                  << shapes.count() << " blend shapes";
+        if (!written.table)
+            std::cout << " on " << shapes.vertices << " vertices (" << written.gltf.sparseTargets << " sparse, "
+                      << written.gltf.denseTargets << " dense; morph data " << written.gltf.targetBytes / 1024 << " KiB of "
+                      << written.gltf.denseTargetBytes / 1024 << " KiB dense)";
+        std::cout << " (model " << checkpoint << ")\n";
+        return 0;
+    }
     auto sequence = animator.animate(audio, style, templ, gains);
     if (character) sequence = character->transfer(sequence);
     parley::writeSequence(outPath, sequence, character ? &character->target : &templ);
@@ -117,6 +152,9 @@ const parley::cli::RegisterCommand reg{{
     "\n"
     "Runs a trained model on speech and writes the vertex animation. The output format follows the\n"
     "extension: .npy (T x 3N float32), .pc2, .mdd, or anything else as a folder of OBJ frames.\n"
+    "Blend shapes instead: .glb / .gltf writes the mesh with one morph target per element of W\n"
+    "(named e<index>_<region>) and the animation of their weights; .csv / .json writes only the\n"
+    "weights table (time, one column per element). Style mix and gains are baked into the weights.\n"
     "Any audio libsndfile reads, at any rate; long audio runs in overlapping windows.\n"
     "\n"
     "options:\n"
@@ -134,7 +172,12 @@ const parley::cli::RegisterCommand reg{{
     "                        checkpoint's neutral style (the mean over its training set)\n"
     "  --gains FILE          one gain per motion element (C numbers; JSON array or plain list)\n"
     "  --hubert DIR|FILE     HuBERT weights, for checkpoints with the hubert audio encoder\n"
-    "  --threads N           compute threads (default: all cores)\n",
+    "  --keep-silence-motion leave the mouth as the model has it where the audio is silent (by\n"
+    "                        default it returns to the template's rest pose there)\n"
+    "  --threads N           compute threads (default: all cores)\n"
+    "  --dense               glTF: store every morph target densely (default: sparse where smaller)\n"
+    "  --sparse-threshold F  glTF: leave out of sparse targets the vertices that move less than F x\n"
+    "                        the element's largest displacement (default 0: only exact zeros)\n",
     runAnimate}};
 
 }  // namespace

@@ -36,10 +36,10 @@ Mesh largeCharacter(const Mesh& templ, std::size_t vertices, const character::Si
 }
 
 int run(cli::Arguments& args) {
-    const std::size_t vertices = std::size_t(args.integer("vertices", 50000));
-    const double seconds = args.number("seconds", 10.0);
+    const std::size_t vertices = std::size_t(args.atLeast("vertices", 50000, 1));
+    const double seconds = args.positive("seconds", 10.0);
     const std::string modelPath = args.option("model", "");
-    const int threads = int(args.integer("threads", 0));
+    const int threads = args.threads();
     args.finish();
     if (vertices < 100 || vertices > 2000000) throw Error("--vertices must be between 100 and 2000000");
     if (seconds < 1 || seconds > 600) throw Error("--seconds must be between 1 and 600");

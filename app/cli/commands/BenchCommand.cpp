@@ -14,10 +14,10 @@ constexpr double kPaperSecondsPerSecond = 0.007;  // RTX 3090, the paper's figur
 int runBench(parley::cli::Arguments& args) {
     auto presets = args.repeated("preset");
     parley::model::BenchOptions o;
-    o.seconds = args.number("seconds", 10.0);
-    o.vertices = std::size_t(args.integer("vertices", 5023));
-    o.threads = int(args.integer("threads", 0));
-    o.trainSteps = int(args.integer("train-steps", 4));
+    o.seconds = args.positive("seconds", 10.0);
+    o.vertices = std::size_t(args.atLeast("vertices", 5023, 1));
+    o.threads = args.threads();
+    o.trainSteps = int(args.atLeast("train-steps", 4, 1));
     args.finish();
     if (presets.empty()) presets = {"default", "paper"};
     if (o.seconds <= 0.5) throw parley::Error("--seconds must be above 0.5");

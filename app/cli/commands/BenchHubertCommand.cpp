@@ -78,10 +78,10 @@ PythonRun runTorchaudio(double seconds, int threads, bool large, int repeats, bo
 int runBenchHubert(Arguments& args) {
     hubert::HubertBenchOptions o;
     const auto shape = args.option("shape", "large");
-    o.seconds = args.number("seconds", 10.0);
-    o.repeats = int(args.integer("repeats", 1));
+    o.seconds = args.positive("seconds", 10.0);
+    o.repeats = int(args.atLeast("repeats", 1, 1));
     o.weights = args.option("weights", "");
-    o.windowSeconds = args.number("window", 20.0);
+    o.windowSeconds = args.positive("window", 20.0);
     o.overlapSeconds = args.number("overlap", 2.0);
     const bool skipTorchaudio = args.flag("no-torchaudio");
     o.bf16 = !args.flag("no-bf16");

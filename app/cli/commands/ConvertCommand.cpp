@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <iostream>
 
+#include "BlendShapeConvert.h"
 #include "CommandRegistry.h"
 #include "parley/base/Error.h"
 #include "parley/base/MeshIO.h"
@@ -44,15 +45,27 @@ void parseFrames(const std::string& spec, std::size_t frames, SequenceWriteOptio
     const std::size_t first = parseBound(spec.substr(0, colon), spec);
     const bool openEnd = colon + 1 == spec.size();
     const std::size_t last = openEnd ? frames : parseBound(spec.substr(colon + 1), spec);
-    if (last <= first || last > frames)
-        throw Error("option --frames " + spec + " selects no frames of the input's " + std::to_string(frames));
+    if (last > frames)
+        throw Error("option --frames " + spec + " reaches past the end: the input has " + std::to_string(frames) +
+                    " frames (0 to " + std::to_string(frames ? frames - 1 : 0) + "; A:B takes A up to, not including, B)");
+    if (last <= first)
+        throw Error("option --frames " + spec + " selects no frames (A:B needs A < B; the input has " +
+                    std::to_string(frames) + " frames)");
     options.firstFrame = first;
     options.lastFrame = last;
 }
 
 int runConvert(Arguments& args) {
+    {
+        // Weights tables and glTF go through a model's W (BlendShapeConvert).
+        Arguments peek = args;
+        for (const char* name : {"template", "fps", "frames", "start-frame", "model", "character", "hubert"}) peek.option(name);
+        for (const char* name : {"quiet", "dense"}) peek.flag(name);
+        const auto p = peek.positionals();
+        if (p.size() == 2 && isBlendShapeConversion(p[0], p[1])) return runBlendShapeConvert(p[0], p[1], args);
+    }
     const auto templatePath = args.option("template");
-    const double fps = args.number("fps", 0.0);
+    const double fps = args.positive("fps", 0.0);
     const auto frames = args.option("frames");
     const double startFrame = args.number("start-frame", 0.0);
     const bool quiet = args.flag("quiet");
@@ -68,6 +81,8 @@ int runConvert(Arguments& args) {
     const std::size_t expected = templatePath ? topology.vertexCount() : 0;
     if (!templatePath && sequenceFormatFor(out) == SequenceFormat::ObjSequence)
         throw Error(out, "OBJ output needs the template's faces: pass --template MESH");
+    if (templatePath && topology.faceCount() == 0 && sequenceFormatFor(out) == SequenceFormat::ObjSequence)
+        throw Error(*templatePath, "has no faces, so OBJ frames made with it would be faceless (use a surface mesh)");
 
     VertexSequence sequence = readSequence(in, fps > 0 ? fps : 30.0, expected);
     SequenceWriteOptions options;
@@ -115,6 +130,18 @@ options:
   --start-frame N   PC2 start frame; OBJ files are numbered from N+1 (default 0: NAME_0001.obj)
   --quiet           print nothing on success
 
+Blend shapes (through a model's W; see docs/blend-shapes.md):
+  X.glb / X.gltf    output only: the template with one morph target per element of W and the
+                    animation of their weights. From a vertex sequence, the weights are its
+                    least-squares projection onto W; the residual RMS is reported.
+  X.csv / X.json    weights table (time, one column per element e<index>_<region>): as output,
+                    the projection's weights; as input, weights edited elsewhere, turned back into
+                    .npy/.pc2/.mdd/OBJ or glTF (columns match by name or e<index> prefix)
+  --model CKPT      the checkpoint whose W to use (default: the bundled model)
+  --character CHAR  write caches and glTF on a fitted character's mesh (.parleychar)
+  --dense           glTF: store every morph target densely
+  --hubert DIR      HuBERT weights, for checkpoints with the hubert audio encoder
+
 An existing output is replaced only once the new one is complete: on any error, or Ctrl-C, no
 output file is left behind and a previous one is unchanged. Already existing OBJ frames of the
 same name beyond the new sequence's end are removed, so the folder holds one sequence.
@@ -122,7 +149,9 @@ same name beyond the new sequence's end are removed, so the folder holds one seq
 examples:
   parley-cli convert clip.npy clip.pc2 --fps 30
   parley-cli convert clip.npy frames/face_####.obj --template neutral.obj
-  parley-cli convert capture/ clip.npy --fps 60 --frames 120:)",
+  parley-cli convert capture/ clip.npy --fps 60 --frames 120:
+  parley-cli convert clip.npy clip.glb --model CKPT       # any motion as W's blend shapes
+  parley-cli convert edited.csv edited.pc2 --model CKPT   # edited weights back into a cache)",
     runConvert,
 }};
 

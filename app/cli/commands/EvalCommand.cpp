@@ -15,7 +15,7 @@ int runEval(parley::cli::Arguments& args) {
     const std::string split = args.option("split", "test");
     o.styleReference = args.option("style-ref", "other");
     o.baselines = !args.flag("no-baselines");
-    o.threads = int(args.integer("threads", 0));
+    o.threads = args.threads();
     o.hubertWeights = args.option("hubert", "");
     const bool markdown = args.flag("markdown");
     for (const auto& p : args.positionals()) o.models.push_back(p);  // after every option is taken

@@ -25,7 +25,7 @@ int runFeatures(Arguments& args) {
     const auto outPath = args.required("out");
     const int layer = int(args.integer("layer", -1));
     const auto precision = hubert::parsePrecision(args.option("dtype", "fp32"));
-    const double window = args.number("window", 20.0);
+    const double window = args.positive("window", 20.0);
     const double overlap = args.number("overlap", 2.0);
     const bool quiet = args.flag("quiet");
     args.finish();

@@ -218,10 +218,10 @@ void printFolder(const std::string& path, const DatasetOptions& options, bool al
 }
 
 int runInfo(Arguments& args) {
-    const double fps = args.number("fps", 30.0);
+    const double fps = args.positive("fps", 30.0);
     DatasetOptions options;
     options.biwiUnseenTest = args.flag("biwi-unseen-test");
-    options.fps = args.number("dataset-fps", 0.0);
+    options.fps = args.positive("dataset-fps", 0.0);
     const bool allWarnings = args.flag("warnings");
     const std::vector<std::string> paths = args.positionals();
     args.finish();

@@ -145,7 +145,7 @@ int runMetrics(Arguments& args) {
     const std::string upperPath = args.required("upper");
     const auto facePath = args.option("face");
     const auto templatePath = args.option("template");
-    const double fps = args.number("fps", 30.0);
+    const double fps = args.positive("fps", 30.0);
     const bool json = args.flag("json");
     args.finish();
     if (!(fps > 0)) throw Error("option --fps must be a positive frame rate");

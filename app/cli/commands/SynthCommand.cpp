@@ -15,7 +15,8 @@ namespace {
 using namespace parley;
 
 const char* kUsage = R"(usage: parley-cli synth --out DIR [--speakers K] [--sentences M] [--seed S]
-                        [--languages en,de,...] [--text bank|composed] [--fps 30] [--jobs N]
+                        [--languages en,de,...] [--engines espeak,flite] [--text bank|composed]
+                        [--fps 30] [--jobs N]
                         [--quiet]
 
 Generates Parley's synthetic 4D speech corpus: K speakers with their own procedural head
@@ -31,6 +32,10 @@ the jaw. The same options always give byte-identical files.
   --seed S            random seed (default 1)
   --languages LIST    comma-separated espeak-ng languages; speakers take them in turn
                       (default en; available: %LANGS%)
+  --engines LIST      comma-separated speech engines, taken by speakers in turn: espeak
+                      (espeak-ng, default) and flite (voices built from recordings of real
+                      speakers: cmu_us_slt, cmu_us_rms, cmu_us_awb, cmu_us_kal16; English
+                      only, a non-English speaker's flite turn stays with espeak-ng)
   --text SOURCE       bank: all speakers say the same sentence list (default);
                       composed: every clip its own sentence from an English grammar, so
                       held-out sentences are new (English only; what the default model
@@ -67,19 +72,20 @@ std::vector<std::string> splitList(const std::string& text) {
 int run(cli::Arguments& args) {
     synth::CorpusOptions o;
     o.outDir = args.required("out");
-    o.speakers = int(args.integer("speakers", 12));
-    o.sentences = int(args.integer("sentences", 40));
+    o.speakers = int(args.atLeast("speakers", 12, 1));
+    o.sentences = int(args.atLeast("sentences", 40, 1));
     const long seed = args.integer("seed", 1);
     if (seed < 0) throw Error("option --seed must not be negative");
     o.seed = std::uint64_t(seed);
     o.languages = splitList(args.option("languages", "en"));
+    o.engines = splitList(args.option("engines", "espeak"));
     const std::string text = args.option("text", "bank");
     if (text != "bank" && text != "composed") throw Error("option --text must be 'bank' or 'composed', got '" + text + "'");
     o.text = text == "composed" ? synth::CorpusOptions::Text::Composed : synth::CorpusOptions::Text::Bank;
-    o.fps = args.number("fps", 30.0);
+    o.fps = args.positive("fps", 30.0);
     const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-    o.workers = int(args.integer("jobs", long(cores)));
-    if (o.workers < 1) throw Error("option --jobs must be at least 1");
+    o.workers = args.threads("jobs");  // capped at the hardware, like --threads
+    if (o.workers == 0) o.workers = int(cores);
     const bool quiet = args.flag("quiet");
     args.finish();
 

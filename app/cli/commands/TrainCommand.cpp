@@ -28,17 +28,18 @@ int runTrain(parley::cli::Arguments& args) {
     o.dataDir = args.required("data");
     o.runDir = args.required("out");
     o.config = args.option("config", "default");
-    o.epochs = args.integer("epochs", -1);
-    o.maxSteps = args.integer("steps", -1);
+    o.epochs = args.atLeast("epochs", -1, 1);
+    o.maxSteps = args.atLeast("steps", -1, 1);
     o.resume = args.flag("resume");
     o.noComposite = args.flag("no-composite");
     o.noRegional = args.flag("no-regional");
     o.styleReference = args.option("style-ref", "target");
     o.hubertWeights = args.option("hubert", "");
-    o.threads = int(args.integer("threads", 0));
+    o.threads = args.threads();
     o.seed = unsigned(args.integer("seed", 0));
     o.shipPath = args.option("ship", "");
-    o.keepEvery = args.integer("keep-every", 0);
+    o.keepEvery = args.atLeast("keep-every", 0, 0);
+    o.augment = args.option("augment", "");
     const bool quiet = args.flag("quiet");
     args.finish();
 
@@ -61,6 +62,8 @@ int runTrain(parley::cli::Arguments& args) {
                   << ", lip mean " << v.lipMean << ", upper " << v.upperMean << ", face " << v.faceMean
                   << "\033[K\n";
     };
+    // Always shown, --quiet or not: a skipped clip changes what the model learns.
+    events.onWarning = [](const std::string& w) { std::cerr << "\rwarning: " << w << "\033[K\n"; };
     const std::string checkpoint = parley::model::train(o, events, progress);
     std::cerr << "\n";
     std::signal(SIGINT, SIG_DFL);
@@ -93,6 +96,9 @@ const parley::cli::RegisterCommand reg{{
     "  --no-composite       ablation: no style modulation (sigma 1, mu 0)\n"
     "  --no-regional        ablation: no L1 on the embedding (beta 0)\n"
     "  --style-ref MODE     target (the clip itself, default) | same-speaker (another clip of the speaker)\n"
+    "  --augment PRESET     training-time audio augmentation: off | real-voices (4 seeded copies of\n"
+    "                       every training clip: level, noise, room, telephone line, speed, VTLP);\n"
+    "                       default: the config's \"augment\" key (off in every preset)\n"
     "  --hubert FILE        HuBERT weights, for configs with \"encoder\": \"hubert\"\n"
     "  --threads N          compute threads (default: all cores)\n"
     "  --seed S             random seed (default 0)\n"

@@ -2,11 +2,14 @@
 // crosses a file system and is atomic: readers see either the old file or the complete new one.
 #include "parley/base/AtomicFile.h"
 
+#include <dirent.h>
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <random>
 
@@ -35,6 +38,27 @@ std::string parentFolder(const std::string& path) {
     return slash == 0 ? "/" : path.substr(0, slash);
 }
 
+// A process killed mid-write (kill -9, power loss) leaves its NAME.tmp-PID-XXXX behind, up to the
+// size of the export. The next write of the same NAME removes those whose writer is gone: the
+// PID in the name says whose it is, so a temporary another live process is writing is kept.
+void removeStaleTemporaries(const std::string& target) {
+    const std::string folder = parentFolder(target);
+    const auto slash = target.find_last_of('/');
+    const std::string prefix = (slash == std::string::npos ? target : target.substr(slash + 1)) + ".tmp-";
+    DIR* dir = ::opendir(folder.c_str());
+    if (!dir) return;
+    while (const dirent* e = ::readdir(dir)) {
+        const std::string name = e->d_name;
+        if (name.compare(0, prefix.size(), prefix) != 0) continue;
+        char* end = nullptr;
+        const long pid = std::strtol(name.c_str() + prefix.size(), &end, 10);
+        if (pid <= 0 || !end || *end != '-') continue;  // not one of ours
+        if (::kill(pid_t(pid), 0) == 0 || errno == EPERM) continue;  // its writer is still running
+        ::unlink((folder + "/" + name).c_str());
+    }
+    ::closedir(dir);
+}
+
 }  // namespace
 
 AtomicFile::AtomicFile(std::string target) : target_(std::move(target)) {
@@ -45,7 +69,7 @@ AtomicFile::AtomicFile(std::string target) : target_(std::move(target)) {
     if (hadOld && S_ISDIR(old.st_mode)) throw Error(target_, "is a folder, not a file");
     int fd = -1;
     for (int attempt = 0; attempt < 16 && fd < 0; ++attempt) {
-        tmp_ = target_ + ".tmp-" + randomSuffix();
+        tmp_ = target_ + ".tmp-" + std::to_string(::getpid()) + "-" + randomSuffix();
         fd = ::open(tmp_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
         if (fd < 0 && errno != EEXIST) break;
     }
@@ -55,6 +79,7 @@ AtomicFile::AtomicFile(std::string target) : target_(std::move(target)) {
         throw Error(target_, systemError("cannot create a file in " + parentFolder(target_), err));
     }
     if (hadOld) (void)::fchmod(fd, old.st_mode & 07777);
+    removeStaleTemporaries(target_);
     file_ = ::fdopen(fd, "wb");
     if (!file_) {
         const int err = errno;

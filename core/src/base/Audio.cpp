@@ -14,8 +14,10 @@
 #include <memory>
 
 #include "base/AudioFormatName.h"
+#include "base/WavTruncation.h"
 #include "parley/base/AtomicFile.h"
 #include "parley/base/Error.h"
+#include "parley/base/FiniteCheck.h"
 
 namespace parley {
 namespace {
@@ -81,6 +83,18 @@ AudioClip loadAudio(const std::string& path, double minSeconds) {
         if (sf_error(file.get()) != SF_ERR_NO_ERROR)
             throw Error(path, std::string("audio data is corrupt (") + sf_strerror(file.get()) + ")");
         throw Error(path, "audio file is empty (no samples)");
+    }
+    // libsndfile shortens a cut-off WAV without a word; say so rather than animate half of it.
+    if ((info.format & SF_FORMAT_TYPEMASK) == SF_FORMAT_WAV)
+        if (auto problem = wavTruncation(path)) throw Error(path, *problem);
+    // Float WAVs can hold NaN/Inf, which the clamp below keeps and the model spreads to every frame.
+    const std::size_t bad = firstNonFinite(clip.original.data(), clip.original.size());
+    if (bad < clip.original.size()) {
+        char buf[200];
+        std::snprintf(buf, sizeof buf, "audio sample %zu (channel %zu, at %.3f s) is not a finite number",
+                      bad / std::size_t(clip.channels), bad % std::size_t(clip.channels),
+                      double(bad / std::size_t(clip.channels)) / clip.originalRate);
+        throw Error(path, buf);
     }
     if (clip.duration() < minSeconds) {
         char buf[160];

@@ -7,6 +7,7 @@
 #include "base/DatasetFiles.h"
 #include "parley/base/Error.h"
 #include "parley/base/MeshIO.h"
+#include "parley/base/Npy.h"
 
 namespace parley {
 namespace fs = std::filesystem;
@@ -230,6 +231,34 @@ void DatasetLoader::checkVertexCounts() {
             throw Error(root_.string(), "templates disagree on the vertex count: " + first + " has " +
                                             std::to_string(data_.vertexCount_) + ", " + s + " has " + std::to_string(n));
     }
+    // Each clip's npy header (a few hundred bytes) against its template, so `info` reports a clip
+    // that training could not use, and training skips it with a warning instead of failing late.
+    std::vector<ClipRef> usable;
+    for (ClipRef& clip : data_.clips_) {
+        const std::size_t expected = data_.templates_.at(clip.subject).vertexCount();
+        std::string problem;
+        try {
+            const std::vector<std::size_t> shape = readNpyShape(clip.verticesPath);
+            const std::size_t n = shape.size() == 2 && shape[1] % 3 == 0   ? shape[1] / 3
+                                  : shape.size() == 3 && shape[2] == 3 ? shape[1]
+                                                                       : 0;
+            if (n == 0)
+                problem = "not a vertex sequence (expected a (T, 3N) or (T, N, 3) array)";
+            else if (n != expected)
+                problem = std::to_string(n) + " vertices per frame, but the template of " + clip.subject + " has " +
+                          std::to_string(expected);
+        } catch (const Error& e) {
+            data_.warnings_.push_back(std::string(e.what()) + "; skipped");  // names the file itself
+            continue;
+        }
+        if (problem.empty())
+            usable.push_back(std::move(clip));
+        else
+            data_.warnings_.push_back(relative(clip.verticesPath) + ": " + problem + "; skipped");
+    }
+    data_.clips_ = std::move(usable);
+    if (data_.clips_.empty())
+        throw Error(root_.string(), "dataset has no usable clip (first problem: " + data_.warnings_.back() + ")");
 }
 
 void DatasetLoader::decideKind() {

@@ -122,7 +122,8 @@ void MetricAccumulator::add(const VertexSequence& prediction, const VertexSequen
         for (std::uint32_t v = 0; v < n; ++v) d[v] = distance(p, g, v);
         double lipMax = 0, lipSum = 0, lipMaxSq = 0, upperSum = 0, faceSum = 0;
         for (auto v : regions_.lips) {
-            lipMax = std::max(lipMax, d[v]);
+            // Not std::max: it drops a NaN distance, and NaN predictions then score a perfect 0.
+            if (!(d[v] <= lipMax)) lipMax = d[v];
             lipSum += d[v];
         }
         lipMaxSq = lipMax * lipMax;  // the max of squares is the square of the max

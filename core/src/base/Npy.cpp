@@ -12,6 +12,7 @@
 #include "NpyHeader.h"
 #include "parley/base/AtomicFile.h"
 #include "parley/base/Error.h"
+#include "parley/base/FiniteCheck.h"
 
 namespace parley {
 namespace {
@@ -53,27 +54,20 @@ std::string shapeText(const std::vector<std::size_t>& shape) {
     return s + (shape.size() == 1 ? ",)" : ")");
 }
 
-}  // namespace
-
-NpyArray readNpy(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw Error(path, "cannot open for reading");
-    in.seekg(0, std::ios::end);
-    const auto fileSize = static_cast<std::size_t>(in.tellg());
-    in.seekg(0);
-
+// Reads the magic, version and header dict; leaves `in` at the data, whose offset it returns.
+npy::Header readHeader(std::ifstream& in, const std::string& path, std::size_t fileSize, int& version,
+                       std::size_t& dataOffsetOut) {
     unsigned char prefix[12] = {};
     in.read(reinterpret_cast<char*>(prefix), 10);
     if (in.gcount() < 10 || std::memcmp(prefix, kMagic, kMagicSize) != 0)
         throw Error(path, "not a NumPy .npy file (bad magic)");
-    NpyArray array;
-    array.version = prefix[6];
-    if ((array.version < 1 || array.version > 3) || prefix[7] != 0)
+    version = prefix[6];
+    if ((version < 1 || version > 3) || prefix[7] != 0)
         throw Error(path, "unsupported npy format version " + std::to_string(prefix[6]) + "." +
                               std::to_string(prefix[7]) + " (Parley reads 1.0, 2.0 and 3.0)");
     std::size_t headerLength = std::size_t(prefix[8]) | std::size_t(prefix[9]) << 8;
     std::size_t dataOffset = 10;
-    if (array.version >= 2) {
+    if (version >= 2) {
         in.read(reinterpret_cast<char*>(prefix + 10), 2);
         if (in.gcount() < 2) throw Error(path, "truncated npy header");
         headerLength = littleU32(prefix + 8);
@@ -87,7 +81,33 @@ NpyArray readNpy(const std::string& path) {
     dataOffset += headerLength;
     // Version 1/2 headers are latin-1, 3 is UTF-8; either way a valid header is plain ASCII
     // outside its strings, which the strict parser enforces.
-    const npy::Header header = npy::parseHeader(headerText, path);
+    dataOffsetOut = dataOffset;
+    return npy::parseHeader(headerText, path);
+}
+
+}  // namespace
+
+std::vector<std::size_t> readNpyShape(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw Error(path, "cannot open for reading");
+    in.seekg(0, std::ios::end);
+    const auto fileSize = static_cast<std::size_t>(in.tellg());
+    in.seekg(0);
+    int version = 0;
+    std::size_t dataOffset = 0;
+    return readHeader(in, path, fileSize, version, dataOffset).shape;
+}
+
+NpyArray readNpy(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw Error(path, "cannot open for reading");
+    in.seekg(0, std::ios::end);
+    const auto fileSize = static_cast<std::size_t>(in.tellg());
+    in.seekg(0);
+
+    NpyArray array;
+    std::size_t dataOffset = 0;
+    const npy::Header header = readHeader(in, path, fileSize, array.version, dataOffset);
     array.dtype = header.descr;
     array.shape = header.shape;
 
@@ -178,10 +198,12 @@ VertexSequence readSequenceNpy(const std::string& path, double fps, std::size_t 
     } else {
         throw Error(path, "shape " + shapeText(a.shape) + " is not a vertex sequence (expected (T, 3N) or (T, N, 3))");
     }
+    if (s.vertices == 0) throw Error(path, "shape " + shapeText(a.shape) + " has no vertices");
     if (expectedVertices > 0 && s.vertices != expectedVertices)
         throw Error(path, "has " + std::to_string(s.vertices) + " vertices per frame, the template has " +
                               std::to_string(expectedVertices));
     s.data = std::move(a.data);
+    requireFinite(path, s);
     return s;
 }
 

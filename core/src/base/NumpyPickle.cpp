@@ -205,10 +205,19 @@ std::vector<std::pair<std::string, NdArray>> readArrayDict(const std::string& pa
     const Value* root = parse(path, bytes, arena);
     if (root->kind != Kind::Dict) throw Error(path, "expected a dict of numpy arrays, found " + describe(*root));
     std::vector<std::pair<std::string, NdArray>> result;
+    // Memoised data may be shared by many keys; each key copies it, so a small file naming one big
+    // array a million times would copy it a million times. Real files store every array once.
+    const std::size_t maxDecoded = std::max<std::size_t>(4 * bytes.size(), std::size_t(16) << 20);
+    std::size_t decoded = 0;
     for (std::size_t i = 0; i + 1 < root->items.size(); i += 2) {
         const Value* key = root->items[i];
         if (!key->isText()) throw Error(path, "expected a dict with string keys, found a " + describe(*key) + " key");
         NdArray array = toNdArray(path, "key '" + key->text + "'", *root->items[i + 1]);
+        decoded += array.bytes.size();
+        if (decoded > maxDecoded)
+            throw Error(path, "arrays decode to more than " + std::to_string(maxDecoded) +
+                                  " bytes from a file of " + std::to_string(bytes.size()) +
+                                  " (the same data referenced over and over: corrupt or hostile)");
         // A repeated key replaces the earlier value, as it does when Python loads the dict.
         auto same = std::find_if(result.begin(), result.end(), [&](const auto& e) { return e.first == key->text; });
         if (same != result.end())

@@ -10,6 +10,7 @@
 
 #include "FramePattern.h"
 #include "parley/base/Error.h"
+#include "parley/base/FiniteCheck.h"
 #include "parley/base/SequenceIO.h"
 
 namespace fs = std::filesystem;
@@ -144,6 +145,7 @@ VertexSequence readObjSequence(const std::string& path, double fps, std::size_t 
         parseVertices(slurp(files[t].path), file, frame);
         const std::size_t n = frame.size() / 3;
         if (n == 0) throw Error(file, "has no vertices");
+        requireFinite(file, frame.data(), frame.size(), "vertex coordinates");
         if (t == 0) {
             if (expectedVertices > 0 && n != expectedVertices)
                 throw Error(file, "has " + std::to_string(n) + " vertices, the template has " +

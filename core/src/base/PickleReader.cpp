@@ -12,6 +12,10 @@
 namespace parley::pickle {
 namespace {
 
+// Each opcode byte can make a value of ~150 bytes, so a 100 MB pickle of ')' would need 15 GB.
+// Templates and region masks are a few dozen values; 262144 is far beyond any real file.
+constexpr std::size_t kMaxValues = std::size_t(1) << 18;
+
 class Machine {
 public:
     Machine(const std::string& path, const std::string& bytes, Arena& arena)
@@ -82,7 +86,12 @@ private:
         return items;
     }
 
-    Value* make(Kind kind) { return arena_.make(kind); }
+    Value* make(Kind kind) {
+        if (++made_ > kMaxValues)
+            fail("more than " + std::to_string(kMaxValues) + " objects (not a pickle of templates or masks)");
+        return arena_.make(kind);
+    }
+    std::size_t made_ = 0;
     Value* makeInt(std::int64_t v) {
         Value* x = make(Kind::Int);
         x->integer = v;

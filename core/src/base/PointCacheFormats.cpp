@@ -13,6 +13,7 @@
 #include "FrameSpan.h"
 #include "parley/base/AtomicFile.h"
 #include "parley/base/Error.h"
+#include "parley/base/FiniteCheck.h"
 #include "parley/base/SequenceIO.h"
 
 namespace parley {
@@ -150,6 +151,8 @@ VertexSequence readPc2(const std::string& path, double fps, std::size_t expected
     const std::int32_t samples = bytes::getI32(h + 28, false);
     if (version != 1) throw Error(path, "unsupported PC2 version " + std::to_string(version) + " (expected 1)");
     if (points < 0 || samples < 0) throw Error(path, "corrupt PC2 header (negative point or sample count)");
+    // A cache of no points is no animation; read on, it would convert to a (T, 0) array.
+    if (points == 0) throw Error(path, "PC2 header says 0 points (an empty point cache)");
     if (!(sampleRate > 0) || !std::isfinite(sampleRate))
         throw Error(path, "corrupt PC2 header (sample rate " + std::to_string(sampleRate) + ")");
     checkPayload(path, size, kPc2HeaderSize, std::size_t(samples), std::size_t(points), "samples");
@@ -159,6 +162,7 @@ VertexSequence readPc2(const std::string& path, double fps, std::size_t expected
     s.vertices = std::size_t(points);
     s.fps = fps / sampleRate;  // one sample every `sampleRate` frames of the scene
     readPayload(in, path, s, false);
+    requireFinite(path, s);
     return s;
 }
 
@@ -172,6 +176,7 @@ VertexSequence readMdd(const std::string& path, double fallbackFps, std::size_t 
     const std::int32_t points = bytes::getI32(h + 4, true);
     // MDD has no magic: a negative count or a size that disagrees is how a wrong file shows.
     if (frames < 0 || points < 0) throw Error(path, "not an MDD cache (negative frame or point count)");
+    if (points == 0) throw Error(path, "MDD header says 0 points (an empty point cache)");
     if (std::size_t(frames) > (size - 8) / 4) throw Error(path, "truncated MDD header (frame times missing)");
     const std::size_t headerSize = 8 + std::size_t(frames) * 4;
     checkPayload(path, size, headerSize, std::size_t(frames), std::size_t(points), "frames");
@@ -196,6 +201,7 @@ VertexSequence readMdd(const std::string& path, double fallbackFps, std::size_t 
         s.fps = rate;
     }
     readPayload(in, path, s, true);
+    requireFinite(path, s);
     return s;
 }
 

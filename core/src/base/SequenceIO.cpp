@@ -76,6 +76,7 @@ void writeSequence(const std::string& path, const VertexSequence& sequence, cons
         return;
     case SequenceFormat::ObjSequence: {
         if (!topology) throw Error(path, "an OBJ sequence needs a template mesh for its faces");
+        if (topology->faceCount() == 0) throw Error(path, "the template has no faces: OBJ frames would be faceless");
         if (span.frames == 0) throw Error(path, "no frames to write");
         const double first = 1.0 + options.startFrameNumber;
         if (first < 0 || first != std::floor(first)) throw Error(path, "OBJ frame numbers must be whole and not negative");

@@ -7,13 +7,19 @@
 #include <map>
 #include <memory>
 
+#include "base/ZipRecordCheck.h"
 #include "parley/base/Error.h"
 
 namespace parley::hubert {
 namespace {
 
+// Every value lives in the machine's arena and refers to others by raw pointer: destruction is
+// flat, so a million nested tuples (a 1 MB data.pkl) cannot overflow the stack the way a chain
+// of shared_ptr destructors would, and cycles (a list appended to itself) cannot leak.
 struct Value;
-using Ref = std::shared_ptr<Value>;
+using Ref = Value*;
+// Real state dicts (fairseq's included) build a few tens of thousands of values.
+constexpr std::size_t kMaxValues = std::size_t(1) << 20;
 
 struct Value {
     enum class Kind { None, Bool, Int, Float, Text, Tuple, List, Dict, Global, Object, Storage, Tensor } kind;
@@ -26,7 +32,6 @@ struct Value {
     explicit Value(Kind k) : kind(k) {}
 };
 
-Ref make(Value::Kind kind) { return std::make_shared<Value>(kind); }
 
 torch::ScalarType storageType(const std::string& name) {
     static const std::map<std::string, torch::ScalarType> kTypes = {
@@ -65,6 +70,13 @@ private:
     std::vector<std::size_t> marks_;
     std::map<std::uint64_t, Ref> memo_;
     std::map<std::string, torch::Tensor> storages_;
+    std::vector<std::unique_ptr<Value>> values_;
+
+    Ref make(Value::Kind kind) {
+        if (values_.size() >= kMaxValues) fail("more than " + std::to_string(kMaxValues) + " objects in data.pkl");
+        values_.push_back(std::make_unique<Value>(kind));
+        return values_.back().get();
+    }
 
     [[noreturn]] void fail(const std::string& what) const {
         throw std::runtime_error(what + " at byte " + std::to_string(pos_) + " of data.pkl");
@@ -145,6 +157,8 @@ private:
         if (pid->kind != Value::Kind::Tuple || pid->items.size() < 5 || pid->items[0]->text != "storage")
             fail("unsupported persistent id");
         auto v = make(Value::Kind::Storage);
+        if (pid->items[4]->kind != Value::Kind::Int || pid->items[4]->integer < 0)
+            fail("storage with a negative or missing element count");
         v->dtype = storageType(pid->items[1]->text);
         v->text = pid->items[2]->text;
         const std::int64_t numel = pid->items[4]->integer;
@@ -153,8 +167,10 @@ private:
             const std::string record = "data/" + v->text;
             if (!zip_.hasRecord(record)) fail("missing record " + record);
             auto [ptr, size] = zip_.getRecord(record);
+            // Divides rather than multiplies: a hostile count must not wrap to a small size.
+            if (std::size_t(numel) > size / c10::elementSize(v->dtype))
+                fail("record " + record + " is shorter than its storage");
             const std::size_t need = std::size_t(numel) * c10::elementSize(v->dtype);
-            if (size < need) fail("record " + record + " is shorter than its storage");
             auto bytes = torch::empty({std::int64_t(need)}, torch::kUInt8);
             std::memcpy(bytes.data_ptr(), ptr.get(), need);
             it = storages_.emplace(v->text, bytes.view(v->dtype)).first;
@@ -168,12 +184,25 @@ private:
         if (callable->kind == Value::Kind::Global && name == "torch._utils._rebuild_tensor_v2") {
             if (args->items.size() < 4 || args->items[0]->kind != Value::Kind::Storage) fail("bad _rebuild_tensor_v2");
             const auto& storage = args->items[0]->tensor;
+            if (args->items[1]->kind != Value::Kind::Int) fail("bad _rebuild_tensor_v2 offset");
             const auto offset = args->items[1]->integer;
             auto sizes = ints(args->items[2]);
             auto strides = ints(args->items[3]);
+            if (sizes.size() != strides.size()) fail("tensor sizes and strides differ in length");
+            // Every term is bounded by the storage before it is added, so nothing can overflow.
+            const std::int64_t numel = storage.numel();
+            if (offset < 0 || offset > numel) fail("tensor offset outside its storage");
             std::int64_t last = offset;
-            for (std::size_t i = 0; i < sizes.size(); ++i) last += sizes[i] > 0 ? (sizes[i] - 1) * strides[i] : 0;
-            if (last >= storage.numel() && !sizes.empty()) fail("tensor reaches beyond its storage");
+            bool empty = false;
+            for (std::size_t i = 0; i < sizes.size(); ++i) {
+                if (sizes[i] < 0 || strides[i] < 0) fail("negative tensor size or stride");
+                if (sizes[i] == 0) empty = true;
+                if (sizes[i] > 1 && strides[i] > 0) {
+                    if (sizes[i] - 1 > (numel - last) / strides[i]) fail("tensor reaches beyond its storage");
+                    last += (sizes[i] - 1) * strides[i];
+                }
+            }
+            if (!empty && last >= numel && !sizes.empty()) fail("tensor reaches beyond its storage");
             auto v = make(Value::Kind::Tensor);
             v->tensor = storage.as_strided(sizes, strides, offset);
             return v;
@@ -287,13 +316,18 @@ std::vector<std::pair<std::string, torch::Tensor>> readTorchStateDict(const std:
             throw Error(path, "not a zip-format torch.save file (re-save it with PyTorch >= 1.6, or use the "
                               "Hugging Face model.safetensors + config.json)");
     }
+    checkZipRecordSizes(path);
     Ref root;
+    // The machine owns every value: it lives until the tensors are copied out below.
+    std::unique_ptr<caffe2::serialize::PyTorchStreamReader> zip;
+    std::string pickle;
+    std::unique_ptr<Machine> machine;
     try {
-        caffe2::serialize::PyTorchStreamReader zip(path);
-        auto [ptr, size] = zip.getRecord("data.pkl");
-        const std::string pickle(static_cast<const char*>(ptr.get()), size);
-        Machine machine(pickle, zip);
-        root = machine.run();
+        zip = std::make_unique<caffe2::serialize::PyTorchStreamReader>(path);
+        auto [ptr, size] = zip->getRecord("data.pkl");
+        pickle.assign(static_cast<const char*>(ptr.get()), size);
+        machine = std::make_unique<Machine>(pickle, *zip);
+        root = machine->run();
     } catch (const parley::Error&) {
         throw;
     } catch (const std::exception& e) {

@@ -1,6 +1,7 @@
 // Inference from a checkpoint: audio features once per clip, then any number of decodes with
 // different styles or gains. Long clips run in overlapping windows (Windowing.h).
 #include "parley/model/Animator.h"
+#include "parley/model/SilenceGate.h"
 
 #include <cmath>
 #include <filesystem>
@@ -30,6 +31,7 @@ struct Animator::Impl {
     FaceModel model{nullptr};
     CheckpointInfo info;
     int64_t windowFrames = 900;
+    bool restInSilence = true;
 };
 
 namespace {
@@ -222,14 +224,81 @@ VertexSequence Animator::animate(const AudioClip& audio, const StyleStats& style
                                  const ElementGains& gains, const Progress& progress) const {
     checkTopology(templ);
     auto features = encodeAudio(audio, progress.sub(0.0, 0.3));
-    return decode(features, style, templ, gains, progress.sub(0.3, 1.0));
+    VertexSequence sequence = decode(features, style, templ, gains, progress.sub(0.3, 1.0));
+    if (impl_->restInSilence) restInSilence(sequence, templ, audio);
+    return sequence;
 }
+
+void Animator::setRestInSilence(bool enabled) { impl_->restInSilence = enabled; }
+bool Animator::restsInSilence() const { return impl_->restInSilence; }
 
 std::vector<float> Animator::elementMagnitudes() const {
     torch::NoGradGuard guard;
     const auto& W = impl_->model->embedding();
     auto mag = W.view({W.size(0), -1, 3}).pow(2).sum(2).sqrt().contiguous();
     return std::vector<float>(mag.data_ptr<float>(), mag.data_ptr<float>() + mag.numel());
+}
+
+std::vector<float> Animator::morphTargets() const {
+    torch::NoGradGuard guard;
+    // invert(t + alpha W^T z) = invert(t) + std * alpha * W^T z: the mean cancels, std scales.
+    const float scale = float(impl_->model->config().alpha) * impl_->meta.normalisation.std;
+    auto targets = (impl_->model->embedding() * scale).contiguous();
+    return std::vector<float>(targets.data_ptr<float>(), targets.data_ptr<float>() + targets.numel());
+}
+
+std::vector<float> Animator::decodeWeights(const AudioFeatures& features, const StyleStats& style, const Mesh& templ,
+                                           const ElementGains& gains, const Progress& progress) const {
+    torch::NoGradGuard guard;
+    checkTopology(templ);
+    if (!features.impl) throw Error("decodeWeights: empty audio features");
+    const auto& m = impl_->meta;
+    auto& model = *impl_->model;
+    const auto C = std::size_t(m.config.channels);
+    if (style.sigma.size() != C || style.mu.size() != C)
+        throw Error(impl_->path, "style has " + std::to_string(style.sigma.size()) + " channels, the model " +
+                                     std::to_string(C));
+    if (!gains.empty() && gains.size() != C)
+        throw Error(impl_->path, "element gains have " + std::to_string(gains.size()) + " entries, the model has " +
+                                     std::to_string(C) + " elements");
+    const torch::Tensor& z = features.impl->z;
+    const int64_t T = z.size(2);
+    auto t = m.normalisation.fromData(templ.positions.data(), {1, int64_t(templ.positions.size())});
+    torch::Tensor sigma, mu;
+    if (m.config.composite) {
+        sigma = vectorTensor(style.sigma);
+        mu = vectorTensor(style.mu);
+    } else {
+        std::tie(sigma, mu) = model.identityStyle(1);
+    }
+    auto fused = model.fuse(z, timeStats(z, m.config.adainEps), sigma, mu, t);
+    torch::Tensor gain = gains.empty() ? torch::Tensor() : vectorTensor(gains).unsqueeze(2);
+    // The same windows and crossfade weights as decode(): the vertices are linear in Z_pred, so
+    // crossfading Z_pred here equals crossfading the vertices there.
+    std::vector<float> out(std::size_t(T) * C, 0.f), weightSum(std::size_t(T), 0.f);
+    WindowPlan plan(T, impl_->windowFrames, model.decoderContext(), 8);
+    for (std::size_t w = 0; w < plan.windows().size(); ++w) {
+        progress.checkCancelled();
+        const Window win = plan.windows()[w];
+        auto zPred = model.decode(fused.narrow(2, win.begin, win.end - win.begin));
+        if (gain.defined()) zPred = zPred * gain;
+        auto frames = zPred[0].t().contiguous();  // (len, C)
+        const float* src = frames.data_ptr<float>();
+        for (int64_t i = 0; i < win.end - win.begin; ++i) {
+            const float wgt = plan.weight(w, i);
+            if (wgt <= 0.f) continue;
+            float* dst = out.data() + std::size_t(win.begin + i) * C;
+            for (std::size_t c = 0; c < C; ++c) dst[c] += wgt * src[std::size_t(i) * C + c];
+            weightSum[std::size_t(win.begin + i)] += wgt;
+        }
+        progress.report(double(w + 1) / plan.windows().size(), "decoding");
+    }
+    for (std::size_t f = 0; f < std::size_t(T); ++f) {
+        const float inv = 1.f / std::max(weightSum[f], 1e-6f);
+        if (inv != 1.f)
+            for (std::size_t c = 0; c < C; ++c) out[f * C + c] *= inv;
+    }
+    return out;
 }
 
 void Animator::setWindowFrames(std::size_t frames) {

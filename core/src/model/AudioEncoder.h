@@ -16,6 +16,12 @@ public:
     ~AudioEncoderImpl() override = default;
     // 16 kHz mono samples (S) -> (D, F) input frames; no learned parameters involved.
     virtual torch::Tensor prepare(const torch::Tensor& samples) const = 0;
+    // prepare() with the vocal tract warp of training-time augmentation (VTLP, see
+    // MelSpectrogram). Encoders without a filterbank (HuBERT reads raw samples) ignore it.
+    virtual torch::Tensor prepareWarped(const torch::Tensor& samples, double warp) const {
+        (void)warp;
+        return prepare(samples);
+    }
     virtual double inputRate() const = 0;        // input frames per second (50 for mel, 16000 raw)
     virtual int inputPerOutput() const = 0;      // input frames per 50 Hz output frame
     virtual int inputExtra() const { return 0; } // extra input frames the last output frame needs

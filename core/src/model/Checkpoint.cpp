@@ -1,12 +1,17 @@
 #include "model/Checkpoint.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iterator>
 #include <sstream>
 
+#include "base/ZipRecordCheck.h"
+#include "model/TensorChecksum.h"
 #include "parley/base/AtomicFile.h"
 #include "parley/base/Error.h"
+#include "parley/base/FiniteCheck.h"
 
 namespace parley::model {
 
@@ -60,18 +65,24 @@ void saveCheckpoint(const std::string& path, const CheckpointWrite& what) {
     archive.write("config", c10::IValue(m.config.toJson().dump()));
     archive.write("epoch", c10::IValue(m.epoch));
     archive.write("step", c10::IValue(m.step));
-    archive.write("norm_mean", torch::tensor({m.normalisation.mean[0], m.normalisation.mean[1], m.normalisation.mean[2]}));
     archive.write("norm_std", c10::IValue(double(m.normalisation.std)));
     archive.write("vertex_count", c10::IValue(m.vertexCount));
     archive.write("topology", c10::IValue(m.topology));
     archive.write("fps", c10::IValue(m.fps));
     archive.write("dataset", c10::IValue(m.dataset));
     archive.write("fp16", c10::IValue(what.fp16));
-    archive.write("template_positions", floatVector(m.templ.positions));
-    archive.write("template_face_start", uintVector(m.templ.faceStart));
-    archive.write("template_faces", uintVector(m.templ.faceVertices));
-    archive.write("neutral_sigma", floatVector(m.neutralSigma));
-    archive.write("neutral_mu", floatVector(m.neutralMu));
+    // Every tensor that inference reads gets a checksum under the same name (see TensorChecksum.h).
+    torch::serialize::OutputArchive checksums;
+    auto meta = [&](const std::string& name, const torch::Tensor& t) {
+        archive.write(name, t);
+        checksums.write(name, c10::IValue(tensorChecksum(name, t)));
+    };
+    meta("norm_mean", torch::tensor({m.normalisation.mean[0], m.normalisation.mean[1], m.normalisation.mean[2]}));
+    meta("template_positions", floatVector(m.templ.positions));
+    meta("template_face_start", uintVector(m.templ.faceStart));
+    meta("template_faces", uintVector(m.templ.faceVertices));
+    meta("neutral_sigma", floatVector(m.neutralSigma));
+    meta("neutral_mu", floatVector(m.neutralMu));
 
     torch::serialize::OutputArchive weights;
     torch::NoGradGuard guard;
@@ -79,10 +90,12 @@ void saveCheckpoint(const std::string& path, const CheckpointWrite& what) {
         auto v = t.detach();
         if (what.fp16 && v.is_floating_point()) v = v.to(torch::kFloat16);
         weights.write(name, v, buffer);
+        checksums.write("model." + name, c10::IValue(tensorChecksum(name, v)));
     };
     for (const auto& p : what.model->named_parameters()) store(p.key(), p.value(), false);
     for (const auto& b : what.model->named_buffers()) store(b.key(), b.value(), true);
     archive.write("model", weights);
+    archive.write("checksums", checksums);
 
     if (what.optimizer && what.training) {
         torch::serialize::OutputArchive opt;
@@ -104,6 +117,12 @@ CheckpointReader::CheckpointReader(const std::string& path) : path_(path) {
     if (!in) throw Error(path, "cannot open model checkpoint");
     std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     if (bytes.empty()) throw Error(path, "empty file, not a Parley model checkpoint");
+    // libtorch allocates each record at its claimed size; refuse claims the file cannot back.
+    try {
+        checkZipRecordSizes(path, bytes.data(), bytes.size());
+    } catch (const Error& e) {
+        throw Error(std::string(e.what()) + " (not a Parley model checkpoint, or a damaged one)");
+    }
     try {
         archive_.load_from(bytes.data(), bytes.size());
     } catch (const std::exception&) {
@@ -122,9 +141,13 @@ CheckpointReader::CheckpointReader(const std::string& path) : path_(path) {
         // Each tensor is read into a fresh handle: InputArchive::read into a defined tensor
         // calls set_(), which keeps the old dtype and reinterprets the bytes (int64 faces
         // read after float positions came back as zeros).
+        // Checkpoints written before checksums existed (the first shipped model) have none and
+        // still load; a file that has them must match every one.
+        hasChecksums_ = archive_.try_read("checksums", checksums_);
         auto readTensor = [this](const char* key) {
             torch::Tensor fresh;
             archive_.read(key, fresh);
+            verify(key, key, fresh);
             return fresh;
         };
         torch::Tensor t = readTensor("norm_mean");
@@ -158,6 +181,13 @@ CheckpointReader::CheckpointReader(const std::string& path) : path_(path) {
     } catch (const std::exception& e) {
         throw Error(path, std::string("damaged Parley model checkpoint: ") + e.what());
     }
+    requireFinite(path, meta_.templ.positions.data(), meta_.templ.positions.size(), "template positions");
+    requireFinite(path, meta_.neutralSigma.data(), meta_.neutralSigma.size(), "neutral style statistics");
+    requireFinite(path, meta_.neutralMu.data(), meta_.neutralMu.size(), "neutral style statistics");
+    if (!std::isfinite(meta_.normalisation.std) || !(meta_.normalisation.std > 0) || !std::isfinite(meta_.fps) ||
+        !(meta_.fps > 0))
+        throw Error(path, "damaged Parley model checkpoint (normalisation or frame rate is not a positive number)");
+    checkTemplateFaces();
     if (meta_.templ.vertexCount() != std::size_t(meta_.vertexCount) ||
         meta_.neutralSigma.size() != std::size_t(meta_.config.channels) ||
         meta_.neutralMu.size() != std::size_t(meta_.config.channels))
@@ -177,10 +207,33 @@ void CheckpointReader::loadModel(FaceModelImpl& model) {
         if (!weights.try_read(name, t, buffer)) throw Error(path_, "checkpoint lacks tensor '" + name + "'");
         if (t.sizes() != target.sizes())
             throw Error(path_, "tensor '" + name + "' has the wrong shape for this network");
+        verify("model." + name, name, t);
         target.copy_(t);
     };
     for (auto& p : model.named_parameters()) fill(p.key(), p.value(), false);
     for (auto& b : model.named_buffers()) fill(b.key(), b.value(), true);
+}
+
+void CheckpointReader::verify(const std::string& key, const std::string& name, const torch::Tensor& t) {
+    if (!hasChecksums_) return;
+    c10::IValue stored;
+    if (!checksums_.try_read(key, stored) || !stored.isInt())
+        throw Error(path_, "damaged Parley model checkpoint: no checksum for tensor '" + name + "'");
+    if (stored.toInt() != tensorChecksum(name, t))
+        throw Error(path_, "damaged Parley model checkpoint: tensor '" + name +
+                               "' does not match its checksum (the file was corrupted after it was written; "
+                               "copy or download it again)");
+}
+
+// Faces index the template: a damaged index would read outside the vertices when rendering.
+void CheckpointReader::checkTemplateFaces() const {
+    const Mesh& m = meta_.templ;
+    const bool startsOk = !m.faceStart.empty() && m.faceStart.front() == 0 && m.faceStart.back() == m.faceVertices.size() &&
+                          std::is_sorted(m.faceStart.begin(), m.faceStart.end());
+    const std::size_t n = m.vertexCount();
+    const bool indicesOk = std::all_of(m.faceVertices.begin(), m.faceVertices.end(), [n](std::uint32_t v) { return v < n; });
+    if (!(m.faceStart.empty() && m.faceVertices.empty()) && (!startsOk || !indicesOk))
+        throw Error(path_, "damaged Parley model checkpoint (template faces index outside its vertices)");
 }
 
 bool CheckpointReader::hasTrainingState() {

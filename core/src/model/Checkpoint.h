@@ -59,7 +59,13 @@ public:
 private:
     std::string path_;
     torch::serialize::InputArchive archive_;
+    torch::serialize::InputArchive checksums_;
+    bool hasChecksums_ = false;
     CheckpointMeta meta_;
+
+    // Throws when the file has checksums and `t` (stored as `key`) does not match its own.
+    void verify(const std::string& key, const std::string& name, const torch::Tensor& t);
+    void checkTemplateFaces() const;
 };
 
 // Builds the model for a checkpoint and loads its weights (eval mode). `hubertWeights`: where a

@@ -20,6 +20,13 @@ torch::Tensor MelAudioEncoderImpl::prepare(const torch::Tensor& samples) const {
     return mel_(samples).squeeze(0);
 }
 
+torch::Tensor MelAudioEncoderImpl::prepareWarped(const torch::Tensor& samples, double warp) const {
+    if (warp == 1.0) return prepare(samples);
+    // A filterbank per warp: cheap (bins x 201 weights) next to the spectrogram it is used on.
+    torch::NoGradGuard guard;
+    return MelSpectrogram(mel_.bins(), 16000, warp)(samples).squeeze(0);
+}
+
 torch::Tensor MelAudioEncoderImpl::forward(const torch::Tensor& inputs) {
     auto x = stemAct_(stemBn_(stem_(inputNorm_(inputs))));
     return blocks_ > 0 ? units_->forward(x) : x;

@@ -11,6 +11,7 @@ class MelAudioEncoderImpl : public AudioEncoderImpl {
 public:
     explicit MelAudioEncoderImpl(const ModelConfig& config);
     torch::Tensor prepare(const torch::Tensor& samples) const override;
+    torch::Tensor prepareWarped(const torch::Tensor& samples, double warp) const override;
     double inputRate() const override { return 50.0; }
     int inputPerOutput() const override { return 1; }
     int featureChannels() const override { return channels_; }

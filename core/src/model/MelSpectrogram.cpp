@@ -1,5 +1,6 @@
 #include "model/MelSpectrogram.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace parley::model {
@@ -9,7 +10,16 @@ double hzToMel(double hz) { return 2595.0 * std::log10(1.0 + hz / 700.0); }
 double melToHz(double mel) { return 700.0 * (std::pow(10.0, mel / 2595.0) - 1.0); }
 }  // namespace
 
-MelSpectrogram::MelSpectrogram(int bins, int sampleRate) : bins_(bins) {
+double MelSpectrogram::warpFrequency(double hz, double warp, int sampleRate) {
+    if (warp == 1.0) return hz;  // exactly the unwarped filterbank, bit for bit
+    // Piecewise linear so that Nyquist stays Nyquist: no energy is warped out of the band.
+    const double nyquist = sampleRate / 2.0, high = 4800.0 * std::min(warp, 1.0);
+    const double knee = high / warp;
+    if (hz <= knee) return hz * warp;
+    return nyquist - (nyquist - high) / (nyquist - knee) * (nyquist - hz);
+}
+
+MelSpectrogram::MelSpectrogram(int bins, int sampleRate, double warp) : bins_(bins) {
     const int n = kWindow, fftBins = kWindow / 2 + 1;
     auto opts = torch::TensorOptions().dtype(torch::kFloat32);
     window_ = torch::hann_window(n, /*periodic=*/true, opts);
@@ -28,7 +38,7 @@ MelSpectrogram::MelSpectrogram(int bins, int sampleRate) : bins_(bins) {
     for (int m = 0; m < bins; ++m) {
         const double lo = edges[m], mid = edges[m + 1], hi = edges[m + 2];
         for (int f = 0; f < fftBins; ++f) {
-            const double hz = double(f) * sampleRate / n;
+            const double hz = warpFrequency(double(f) * sampleRate / n, warp, sampleRate);
             double w = 0;
             if (hz > lo && hz <= mid) w = (hz - lo) / (mid - lo);
             else if (hz > mid && hz < hi) w = (hi - hz) / (hi - mid);

@@ -10,11 +10,17 @@ class MelSpectrogram {
 public:
     static constexpr int kHop = 320;      // 20 ms at 16 kHz -> 50 Hz frames
     static constexpr int kWindow = 400;   // 25 ms
-    explicit MelSpectrogram(int bins, int sampleRate = 16000);
+    // `warp` != 1 warps the filterbank's frequency axis for vocal tract length perturbation
+    // (VTLP, Jaitly & Hinton 2013): the energy at f Hz is read as if it were at warp * f (up to
+    // 4.8 kHz, then linearly back to Nyquist), as a shorter (warp > 1) or longer vocal tract
+    // would move the formants. Training-time augmentation only; 1 is the plain filterbank.
+    explicit MelSpectrogram(int bins, int sampleRate = 16000, double warp = 1.0);
 
     // (S) or (B, S) samples -> (B, bins, 1 + S / hop) log-mel frames.
     torch::Tensor operator()(const torch::Tensor& samples) const;
     int bins() const { return bins_; }
+    // The VTLP frequency map itself: f Hz -> the frequency the filterbank reads it at.
+    static double warpFrequency(double hz, double warp, int sampleRate);
     // The filterbank itself (fft bins x mel bins), for tests.
     const torch::Tensor& filterbank() const { return filterbank_; }
 

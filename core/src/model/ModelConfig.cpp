@@ -2,6 +2,7 @@
 
 #include <fstream>
 
+#include "model/AugmentationConfig.h"
 #include "parley/base/Error.h"
 
 namespace parley::model {
@@ -80,7 +81,7 @@ ModelConfig ModelConfig::resolve(const std::string& nameOrFile) {
 }
 
 nlohmann::json ModelConfig::toJson() const {
-    return {{"preset", preset},
+    nlohmann::json j = {{"preset", preset},
             {"channels", channels},
             {"style_channels", styleChannels},
             {"style_blocks", styleBlocks},
@@ -107,6 +108,8 @@ nlohmann::json ModelConfig::toJson() const {
             {"validation_interval", validationInterval},
             {"max_crop_frames", maxCropFrames},
             {"lr_note", lrNote}};
+    if (augment.enabled()) j["augment"] = augmentationToJson(augment);
+    return j;
 }
 
 ModelConfig ModelConfig::fromJson(const nlohmann::json& j) {
@@ -119,7 +122,7 @@ ModelConfig ModelConfig::fromJson(const nlohmann::json& j) {
                                   "decoder_blocks", "alpha", "beta", "composite", "modulation", "style_mean",
                                   "adain_eps", "encoder", "mel_bins", "mel_channels", "mel_blocks",
                                   "hubert_layer", "hubert_weighted_sum", "hubert_freeze_epochs", "lr", "lr_schedule", "lr_final", "batch",
-                                  "epochs", "validation_interval", "max_crop_frames", "lr_note"};
+                                  "epochs", "validation_interval", "max_crop_frames", "lr_note", "augment"};
     for (auto it = j.begin(); it != j.end(); ++it) {
         bool ok = false;
         for (const char* k : known) ok = ok || it.key() == k;
@@ -164,6 +167,7 @@ ModelConfig ModelConfig::fromJson(const nlohmann::json& j) {
         get("validation_interval", c.validationInterval);
         get("max_crop_frames", c.maxCropFrames);
         get("lr_note", c.lrNote);
+        if (j.contains("augment")) c.augment = augmentationFromJson(j["augment"]);
     } catch (const nlohmann::json::exception& e) {
         throw Error(std::string("model config: wrong type: ") + e.what());
     }
@@ -177,6 +181,11 @@ void ModelConfig::validate() const {
     };
     need(channels > 0 && styleChannels > 0 && melChannels > 0 && melBins > 0, "channel counts must be positive");
     need(styleBlocks >= 1 && decoderBlocks >= 1 && melBlocks >= 0, "block counts out of range");
+    // Upper bounds too: a checkpoint's config is read before its weights, and a corrupt one asking
+    // for a billion channels would otherwise allocate the network before anything can object.
+    need(channels <= 8192 && styleChannels <= 8192 && melChannels <= 8192 && melBins <= 1024,
+         "channel counts above 8192 (or mel bins above 1024) are not a model Parley can build");
+    need(styleBlocks <= 256 && decoderBlocks <= 256 && melBlocks <= 256, "block counts above 256");
     need(alpha > 0, "alpha must be positive");
     need(beta >= 0, "beta must be >= 0");
     need(encoder == "mel" || encoder == "hubert", "encoder must be 'mel' or 'hubert'");

@@ -5,6 +5,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "parley/base/AudioAugmentation.h"
+
 namespace parley::model {
 
 enum class Modulation { AdaIN, Reference };     // paper Eq. 2 | Z*sigma + mu on batch-normed Z
@@ -41,6 +43,9 @@ struct ModelConfig {
     int validationInterval = 200;  // steps
     int maxCropFrames = 0;         // 0 = no cap beyond the shortest clip of the batch
     std::string lrNote;            // why a preset deviates from the paper's lr
+    // Training-time augmentation of the training split's audio ("augment"; off by default, and
+    // then absent from the JSON so configs and checkpoints without it stay as they were).
+    AugmentationSettings augment;
 
     static ModelConfig fromPreset(const std::string& name);  // throws for unknown names
     static bool isPresetName(const std::string& name);       // paper, paper-hubert, default, tiny

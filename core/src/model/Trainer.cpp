@@ -36,8 +36,9 @@ bool configUsesHubert(const std::string& nameOrFile) { return ModelConfig::resol
 
 int setComputeThreads(int threads) {
     keepTensorBlocksOnHeap();
-    int n = threads > 0 ? threads : int(std::thread::hardware_concurrency());
-    if (n <= 0) n = 1;
+    const int hardware = std::max(1, int(std::thread::hardware_concurrency()));
+    // More threads than the hardware only adds contention (and 100000 hangs creating them).
+    const int n = threads > 0 ? std::min(threads, hardware) : hardware;
     torch::set_num_threads(n);
     return n;
 }
@@ -84,6 +85,10 @@ public:
         if (!reader) {
             if (opt_.noComposite) config_.composite = false;
             if (opt_.noRegional) config_.beta = 0.0;
+            if (!opt_.augment.empty()) config_.augment = AugmentationSettings::preset(opt_.augment);
+            // The copies are drawn from the run's seed; the checkpoint's config keeps it, so a
+            // resume rebuilds them exactly.
+            if (config_.augment.enabled()) config_.augment.seed = opt_.seed;
         }
         if (opt_.epochs >= 0) config_.epochs = int(opt_.epochs);
         // Missing HuBERT weights fail here, with the download instructions, before any data is read
@@ -95,6 +100,8 @@ public:
         fs::create_directories(opt_.runDir);
 
         data_ = std::make_unique<Dataset>(Dataset::open(opt_.dataDir));
+        if (events_.onWarning)
+            for (const std::string& w : data_->warnings()) events_.onWarning(opt_.dataDir + ": " + w);
         torch::manual_seed(opt_.seed);
         rng_.seed(opt_.seed);
         norm_ = reader ? reader->meta().normalisation
@@ -107,8 +114,9 @@ public:
         optimizer_ = std::make_unique<torch::optim::Adam>(
             model_->parameters(), torch::optim::AdamOptions(config_.lr).weight_decay(0.0));
 
+        // Only the training split is augmented: validation measures the clean clips.
         train_ = std::make_unique<TrainingSet>(*data_, Split::Train, model_->audioEncoder(), norm_,
-                                               progress_.sub(0.02, 0.08));
+                                               progress_.sub(0.02, 0.08), 0, config_.augment);
         if (train_->clips().empty()) throw Error(opt_.dataDir, "no usable training clips");
         val_ = std::make_unique<TrainingSet>(*data_, Split::Val, model_->audioEncoder(), norm_,
                                              progress_.sub(0.08, 0.1), 24);
@@ -208,11 +216,30 @@ private:
         int64_t length = 0;
     };
 
+    // A clip as one step sees it: the clip itself or, with augmentation, one of its copies (the
+    // clean clip is one of the copies + 1 choices). The RNG is only drawn from when there are
+    // copies, so a run without augmentation draws exactly what it drew before they existed.
+    struct ClipView {
+        const torch::Tensor* input;
+        const torch::Tensor* vertices;
+        int64_t frames;
+    };
+    ClipView viewOf(std::size_t i, std::mt19937_64& rng) const {
+        const PreparedClip& c = train_->clips()[i];
+        if (!c.variants.empty()) {
+            const auto k = std::uniform_int_distribution<std::size_t>(0, c.variants.size())(rng);
+            if (k > 0) return {&c.variants[k - 1].input, &c.variants[k - 1].vertices, c.variants[k - 1].frames};
+        }
+        return {&c.input, &c.vertices, c.frames};
+    }
+
     // Every sample is cropped to the shortest clip of the batch (random start from `rng`).
     Batch makeBatch(const std::vector<std::size_t>& batch, std::mt19937_64& rng) {
         const auto& clips = train_->clips();
-        int64_t length = clips[batch[0]].frames;
-        for (auto i : batch) length = std::min(length, clips[i].frames);
+        std::vector<ClipView> views;
+        for (auto i : batch) views.push_back(viewOf(i, rng));
+        int64_t length = views[0].frames;
+        for (const auto& v : views) length = std::min(length, v.frames);
         if (config_.maxCropFrames > 0) length = std::min<int64_t>(length, config_.maxCropFrames);
         std::vector<std::size_t> styleClips(batch);
         if (opt_.styleReference == "same-speaker") {
@@ -231,9 +258,10 @@ private:
         std::vector<torch::Tensor> inputs, targets, styles, templates;
         for (std::size_t b = 0; b < batch.size(); ++b) {
             const auto& c = clips[batch[b]];
-            const int64_t start = std::uniform_int_distribution<int64_t>(0, c.frames - length)(rng);
-            targets.push_back(c.vertices.narrow(0, start, length));
-            inputs.push_back(cropInput(model_->audioEncoder(), c.input, start / fps, length / fps));
+            const ClipView& view = views[b];
+            const int64_t start = std::uniform_int_distribution<int64_t>(0, view.frames - length)(rng);
+            targets.push_back(view.vertices->narrow(0, start, length));
+            inputs.push_back(cropInput(model_->audioEncoder(), *view.input, start / fps, length / fps));
             templates.push_back(train_->templateOf(c.ref.subject));
             if (styleClips[b] == batch[b]) {
                 styles.push_back(targets.back());

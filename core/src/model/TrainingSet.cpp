@@ -4,6 +4,7 @@
 
 #include "parley/base/Audio.h"
 #include "parley/base/Error.h"
+#include "parley/base/VertexSequence.h"
 
 namespace parley::model {
 
@@ -41,9 +42,14 @@ Normalisation TrainingSet::statistics(const Dataset& data, Split split, const Pr
 }
 
 TrainingSet::TrainingSet(const Dataset& data, Split split, const AudioEncoderImpl& encoder, const Normalisation& norm,
-                         const Progress& progress, std::size_t limit) {
+                         const Progress& progress, std::size_t limit, const AugmentationSettings& augment) {
     const auto& refs = data.splits().get(split);
     const std::size_t n = limit > 0 ? std::min(limit, refs.size()) : refs.size();
+    // With augmentation the clean audio of every clip is kept until the copies are made: babble
+    // noise mixes other clips of the split.
+    const Progress loading = augment.enabled() ? progress.sub(0.0, 0.3) : progress;
+    std::vector<std::vector<float>> kept;
+    std::vector<std::size_t> splitIndex;
     for (std::size_t i = 0; i < n; ++i) {
         progress.checkCancelled();
         const ClipRef& ref = refs[i];
@@ -56,13 +62,55 @@ TrainingSet::TrainingSet(const Dataset& data, Split split, const AudioEncoderImp
         const AudioClip audio = loadAudio(ref.audioPath);
         const auto samples = std::size_t(std::lround(seq.frames / data.fps() * kModelSampleRate));
         clip.input = prepareAudio(encoder, audio.mono16k, samples);
+        if (augment.enabled()) {
+            kept.emplace_back(audio.mono16k.begin(), audio.mono16k.begin() + long(std::min(samples, audio.mono16k.size())));
+            kept.back().resize(samples, 0.f);
+            splitIndex.push_back(i);
+        }
         if (!templates_.count(ref.subject)) {
             const Mesh& m = data.templateOf(ref.subject);
             templates_[ref.subject] = norm.fromData(m.positions.data(), {int64_t(m.positions.size())});
         }
         bySubject_[ref.subject].push_back(clips_.size());
         clips_.push_back(std::move(clip));
-        progress.report(double(i + 1) / n, "loading clips");
+        loading.report(double(i + 1) / n, "loading clips");
+    }
+    if (augment.enabled()) addVariants(encoder, augment, data.fps(), splitIndex, kept, progress.sub(0.3, 1.0));
+}
+
+void TrainingSet::addVariants(const AudioEncoderImpl& encoder, const AugmentationSettings& augment, double fps,
+                              const std::vector<std::size_t>& splitIndex, const std::vector<std::vector<float>>& audio,
+                              const Progress& progress) {
+    for (std::size_t c = 0; c < clips_.size(); ++c) {
+        PreparedClip& clip = clips_[c];
+        std::vector<const std::vector<float>*> others;
+        for (std::size_t o = 0; o < audio.size(); ++o)
+            if (o != c) others.push_back(&audio[o]);
+        // The motion is resampled in normalised units: the normalisation is affine, so this is the
+        // same as resampling in data units and normalising after.
+        const auto vertexCount = std::size_t(clip.vertices.size(1) / 3);
+        VertexSequence motion(std::size_t(clip.frames), vertexCount, fps);
+        const auto flat = clip.vertices.contiguous();
+        std::copy(flat.data_ptr<float>(), flat.data_ptr<float>() + flat.numel(), motion.data.begin());
+        for (int k = 0; k < augment.copies; ++k) {
+            progress.checkCancelled();
+            const AugmentationRecipe recipe =
+                drawRecipe(augment, augmentationSeed(augment.seed, splitIndex[c], std::uint64_t(k)));
+            ClipVariant v;
+            v.recipe = recipe.describe();
+            const std::vector<float> sound = applyRecipe(audio[c], recipe, others);
+            VertexSequence moved = recipe.speed != 1.0 ? speedPerturbMotion(motion, recipe.speed) : motion;
+            if (moved.frames < 2) continue;  // a crop and a style need two frames; keep the clean clip only
+            v.frames = int64_t(moved.frames);
+            v.vertices = torch::from_blob(moved.data.data(), {v.frames, int64_t(vertexCount * 3)}, torch::kFloat32).clone();
+            const auto samples = std::size_t(std::lround(double(moved.frames) / fps * kModelSampleRate));
+            auto tensor = torch::zeros({int64_t(samples)});
+            std::copy(sound.begin(), sound.begin() + long(std::min(samples, sound.size())), tensor.data_ptr<float>());
+            v.input = encoder.prepareWarped(tensor, recipe.vtlp);
+            clip.variants.push_back(std::move(v));
+            progress.report(double(c * augment.copies + k + 1) / double(clips_.size() * augment.copies),
+                            "augmenting clips");
+        }
     }
 }
 

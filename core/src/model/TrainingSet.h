@@ -10,24 +10,38 @@
 
 #include "model/AudioEncoder.h"
 #include "model/Normalisation.h"
+#include "parley/base/AudioAugmentation.h"
 #include "parley/base/Dataset.h"
 #include "parley/base/Progress.h"
 
 namespace parley::model {
+
+// One augmented copy of a clip: its own input and, since speed perturbation changes the
+// duration, its own (resampled) motion.
+struct ClipVariant {
+    torch::Tensor input;     // (D, F)
+    torch::Tensor vertices;  // (T', 3N) normalised
+    int64_t frames = 0;
+    std::string recipe;      // AugmentationRecipe::describe(), for logs and tests
+};
 
 struct PreparedClip {
     ClipRef ref;
     torch::Tensor input;     // (D, F) encoder input at encoder.inputRate()
     torch::Tensor vertices;  // (T, 3N) normalised
     int64_t frames = 0;
+    std::vector<ClipVariant> variants;  // augmented copies (training split with "augment" only)
 };
 
 class TrainingSet {
 public:
     // Reads every clip of `split`; vertices are normalised with `norm`, audio cut or zero-padded
     // to the motion's duration. `limit` > 0 keeps only the first clips (validation).
+    // With `augment` enabled every clip also gets augment.copies augmented copies, drawn from
+    // augmentationSeed(augment.seed, clip's index in the split, copy): the same for every run
+    // with that seed, so a resumed run sees the same copies as the one it continues.
     TrainingSet(const Dataset& data, Split split, const AudioEncoderImpl& encoder, const Normalisation& norm,
-                const Progress& progress, std::size_t limit = 0);
+                const Progress& progress, std::size_t limit = 0, const AugmentationSettings& augment = {});
 
     const std::vector<PreparedClip>& clips() const { return clips_; }
     const torch::Tensor& templateOf(const std::string& subject) const;  // (3N) normalised
@@ -38,6 +52,10 @@ public:
     static Normalisation statistics(const Dataset& data, Split split, const Progress& progress);
 
 private:
+    void addVariants(const AudioEncoderImpl& encoder, const AugmentationSettings& augment, double fps,
+                     const std::vector<std::size_t>& splitIndex, const std::vector<std::vector<float>>& audio,
+                     const Progress& progress);
+
     std::vector<PreparedClip> clips_;
     std::map<std::string, torch::Tensor> templates_;
     std::map<std::string, std::vector<std::size_t>> bySubject_;

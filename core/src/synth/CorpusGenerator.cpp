@@ -23,6 +23,7 @@
 #include "parley/base/RegionMask.h"
 #include "parley/synth/FaceAnimator.h"
 #include "parley/synth/FaceRig.h"
+#include "parley/synth/Flite.h"
 #include "parley/synth/ProceduralHead.h"
 #include "parley/synth/Random.h"
 #include "parley/synth/SentenceBank.h"
@@ -42,7 +43,7 @@ struct ClipJob {
 };
 
 struct ClipRecord {
-    std::string subject, sentence, text, language;
+    std::string subject, sentence, text, language, engine, voice;
     std::size_t frames = 0, samples = 0;
     std::vector<PhonemeEvent> phonemes;
     int sampleRate = 0;
@@ -60,6 +61,10 @@ void validate(const CorpusOptions& o) {
     if (o.sentences < 1) throw Error("synth: --sentences must be at least 1");
     if (!(o.fps >= 1 && o.fps <= 240)) throw Error("synth: --fps must be in 1..240");
     if (o.languages.empty()) throw Error("synth: no languages given");
+    if (o.engines.empty()) throw Error("synth: no speech engines given");
+    for (const std::string& engine : o.engines)
+        if (engine != "espeak-ng" && engine != "espeak" && engine != "flite")
+            throw Error("synth: unknown speech engine '" + engine + "' (expected espeak or flite)");
     for (const std::string& language : o.languages) {
         const auto& list = sentencesFor(language);  // throws for unknown languages
         if (o.text == CorpusOptions::Text::Composed && language != "en")
@@ -113,6 +118,8 @@ ClipRecord renderClip(const ClipJob& job, const SyntheticSpeaker& speaker, const
     r.sentence = sentenceName(job.sentence);
     r.text = text;
     r.language = speaker.voice.language;
+    r.engine = speaker.engine;
+    r.voice = speaker.engine == "flite" ? speaker.fliteVoice : speaker.voice.espeakName();
     r.sampleRate = job.utterance.sampleRate;
     r.phonemes = job.utterance.phonemes;
     const std::size_t frames = framesFor(job.utterance.samples.size(), job.utterance.sampleRate, o.fps);
@@ -131,6 +138,15 @@ ClipRecord renderClip(const ClipJob& job, const SyntheticSpeaker& speaker, const
     writeWav((fs::path(o.outDir) / "wav" / (stem + ".wav")).string(), audio, job.utterance.sampleRate);
     writeSequenceNpy((fs::path(o.outDir) / "vertices_npy" / (stem + ".npy")).string(), seq);
     return r;
+}
+
+// Speakers take the engines in turn; flite speakers take its voices in turn. flite speaks
+// English only, so a speaker of another language whose turn is flite's stays with espeak-ng.
+void assignEngine(SyntheticSpeaker& speaker, const std::string& engine, int& fliteSpeakers) {
+    if (engine != "flite" || speaker.voice.language != "en") return;
+    const auto& voices = FliteEngine::voiceNames();
+    speaker.engine = "flite";
+    speaker.fliteVoice = voices[std::size_t(fliteSpeakers++) % voices.size()];
 }
 
 Json fieldsJson(const std::vector<std::pair<std::string, double>>& fields) {
@@ -154,9 +170,11 @@ CorpusSummary generateCorpus(const CorpusOptions& o, const Progress& progress) {
     std::vector<SyntheticSpeaker> speakers;
     std::vector<std::unique_ptr<HeadModel>> heads;
     std::vector<std::unique_ptr<FaceRig>> rigs;
+    int fliteSpeakers = 0;
     for (int s = 0; s < o.speakers; ++s) {
         progress.checkCancelled();
         speakers.push_back(makeSpeaker(o.seed, s, o.languages[s % o.languages.size()]));
+        assignEngine(speakers.back(), o.engines[s % o.engines.size()], fliteSpeakers);
         heads.push_back(std::make_unique<HeadModel>(buildHead(speakers.back().identity)));
         rigs.push_back(std::make_unique<FaceRig>(*heads.back()));
         writeMesh((root / "templates" / (speakers.back().name + ".obj")).string(),
@@ -227,7 +245,10 @@ CorpusSummary generateCorpus(const CorpusOptions& o, const Progress& progress) {
             job.speaker = int(i / o.sentences);
             job.sentence = int(i % o.sentences);
             const SyntheticSpeaker& sp = speakers[job.speaker];
-            job.utterance = espeak.speak(texts[i], sp.voice);
+            job.utterance = sp.engine == "flite"
+                                ? FliteEngine::instance().speak(texts[i], sp.fliteVoice, sp.fliteStretch(),
+                                                                espeak.sampleRate())
+                                : espeak.speak(texts[i], sp.voice);
             if (threads == 0) {
                 process(job);
             } else {
@@ -270,6 +291,9 @@ CorpusSummary generateCorpus(const CorpusOptions& o, const Progress& progress) {
     doc["seed"] = o.seed;
     doc["vertexCount"] = average.rest.size();
     doc["languages"] = o.languages;
+    Json engines = Json::array();
+    for (const std::string& e : o.engines) engines.push_back(e == "espeak" ? "espeak-ng" : e);
+    doc["engines"] = engines;
     doc["sentencesPerSpeaker"] = o.sentences;
     doc["text"] = o.text == CorpusOptions::Text::Composed ? "composed" : "bank";
     doc["splits"] = {{"train", {{"subjects", trainSubjects}, {"sentences", trainRange}}},
@@ -285,9 +309,12 @@ CorpusSummary generateCorpus(const CorpusOptions& o, const Progress& progress) {
     for (const SyntheticSpeaker& s : speakers)
         speakerList.push_back({{"name", s.name},
                                {"language", s.voice.language},
-                               {"voice",
-                                {{"name", s.voice.espeakName()}, {"variant", s.voice.variant}, {"pitch", s.voice.pitch},
-                                 {"range", s.voice.range}, {"rate", s.voice.rate}}},
+                               {"engine", s.engine},
+                               {"voice", s.engine == "flite"
+                                             ? Json{{"name", s.fliteVoice}, {"durationStretch", s.fliteStretch()}}
+                                             : Json{{"name", s.voice.espeakName()}, {"variant", s.voice.variant},
+                                                    {"pitch", s.voice.pitch}, {"range", s.voice.range},
+                                                    {"rate", s.voice.rate}}},
                                {"identity", fieldsJson(s.identity.fields())},
                                {"style", fieldsJson(s.style.fields())}});
     doc["speakers"] = speakerList;
@@ -299,7 +326,7 @@ CorpusSummary generateCorpus(const CorpusOptions& o, const Progress& progress) {
             phonemes.push_back({{"phoneme", e.phoneme}, {"startSample", e.start}, {"endSample", e.end},
                                 {"startTime", double(e.start) / r.sampleRate}});
         clips.push_back({{"subject", r.subject}, {"sentence", r.sentence}, {"text", r.text}, {"language", r.language},
-                         {"frames", r.frames}, {"samples", r.samples}, {"phonemes", phonemes}});
+                         {"engine", r.engine}, {"voice", r.voice}, {"frames", r.frames}, {"samples", r.samples}, {"phonemes", phonemes}});
         summary.frames += r.frames;
         summary.audioSeconds += double(r.samples) / r.sampleRate;
     }

@@ -13,6 +13,8 @@ std::map<std::string, VertexIndices> headRegionMasks(const HeadModel& head) {
     VertexIndices& eyelids = masks["eyelids"];
     VertexIndices& eyes = masks["eyes"];
     VertexIndices& face = masks["face"];
+    // The brows, as the head's appearance paints them: the region users scale first (brows x1.5).
+    VertexIndices& brows = masks["brows"];
     // The lower edge of the eyes: the lowest lower-lid margin vertex.
     double eyeBottom = 1e9;
     for (const auto& lid : head.lowerLid)
@@ -28,6 +30,7 @@ std::map<std::string, VertexIndices> headRegionMasks(const HeadModel& head) {
                               (info.part == VertexPart::Skin && std::abs(info.row - head.eyeRow) <= 2)))
             eyelids.push_back(v);
         if (info.part == VertexPart::Eyeball) eyes.push_back(v);
+        if (info.part == VertexPart::Skin && eyebrowWeight(head, p) > 0.25) brows.push_back(v);
         const double fw = faceWeight(head, p);
         if (fw > 0.5 || info.part != VertexPart::Skin) face.push_back(v);
         if ((fw > 0.5 || info.eye != 0) && p.y >= eyeBottom - 0.05 && std::abs(p.x) < 6.8 && info.part != VertexPart::MouthCavity)

@@ -18,6 +18,8 @@ struct NpyArray {
 };
 
 NpyArray readNpy(const std::string& path);
+// Only the shape, from the header: cheap enough to check every clip of a dataset up front.
+std::vector<std::size_t> readNpyShape(const std::string& path);
 // Writes little-endian float32, version 1 (version 2 only if the header needs it). Atomic.
 void writeNpy(const std::string& path, const float* data, const std::vector<std::size_t>& shape);
 

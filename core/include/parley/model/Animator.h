@@ -84,6 +84,8 @@ public:
                           const ElementGains& gains = {}, const Progress& progress = {}) const;
 
     // Convenience: encode + decode, windowed for long audio (overlap + crossfade, flat memory).
+    // Where the audio is silent the mouth and jaw return to the template (SilenceGate.h) unless
+    // setRestInSilence(false); decode() alone never does this (it has no audio).
     VertexSequence animate(const AudioClip& audio, const StyleStats& style, const Mesh& templ,
                            const ElementGains& gains = {}, const Progress& progress = {}) const;
 
@@ -91,8 +93,21 @@ public:
     // row-major C x N.
     std::vector<float> elementMagnitudes() const;
 
+    // The same output as a linear blend-shape model (what the glTF export writes): decode() is
+    // template + sum_c weights[t][c] * targets[c] to float rounding. Targets are alpha * W row c
+    // in the data's units (the normalisation's std folded in), row-major C x 3N; they do not
+    // depend on the template, the style or the audio.
+    std::vector<float> morphTargets() const;
+    // Per-frame element weights gains ⊙ Z_pred (style modulation, regional gains and the window
+    // crossfade applied exactly as decode() applies them), row-major T x C.
+    std::vector<float> decodeWeights(const AudioFeatures& features, const StyleStats& style, const Mesh& templ,
+                                     const ElementGains& gains = {}, const Progress& progress = {}) const;
+
     // Window length (mesh frames) for long clips; smaller values only cost speed. Default 900.
     void setWindowFrames(std::size_t frames);
+    // Rest in silence in animate() (default on).
+    void setRestInSilence(bool enabled);
+    bool restsInSilence() const;
     std::size_t windowFrames() const;
 
 private:

@@ -25,6 +25,9 @@ struct TrainOptions {
     long maxSteps = -1;              // stop after this many optimizer steps in total (-1 = none)
     std::string shipPath;            // also write an fp16 inference-only copy here when done
     long keepEvery = 0;              // > 0: also keep RUN/checkpoint-step<N>.parleymodel every N steps
+    // Training-time augmentation preset ("off", "real-voices"); empty = the config's "augment".
+    // Like the ablation switches, only for a new run: a resumed run keeps its checkpoint's.
+    std::string augment;
 };
 
 struct LossPoint {
@@ -45,6 +48,9 @@ struct TrainEvents {
     std::function<void(const LossPoint&)> onLoss;
     std::function<void(const ValidationPoint&)> onValidation;
     std::function<void(const std::string& checkpointPath)> onCheckpoint;
+    // Each problem the dataset reader found (a clip without audio, skipped; a clip whose vertex
+    // count disagrees with its template), once, before training: a skipped clip is never silent.
+    std::function<void(const std::string& warning)> onWarning;
 };
 
 // Blocks until done or cancelled (then saves a checkpoint and returns normally).

@@ -20,9 +20,12 @@
 //       "sentenceNN". With fewer than 5 sentences every split uses all of them.
 //   "heldOutSentences": [names of the sentences only val/test use]
 //   "masks": {"lips": "masks/lips.txt", ...}
-//   "speakers": [{"name", "language", "voice": {"name", "variant", "pitch", "range", "rate"},
+//   "engines":     ["espeak-ng", "flite"]: the speech engines speakers take in turn
+//   "speakers": [{"name", "language", "engine",
+//                 "voice": {"name", "variant", "pitch", "range", "rate"} (espeak-ng) or
+//                          {"name", "durationStretch"} (flite: cmu_us_slt, cmu_us_rms, ...),
 //                 "identity": {...HeadIdentity fields}, "style": {...TalkingStyle fields}}]
-//   "clips": [{"subject", "sentence", "text", "language", "frames", "samples",
+//   "clips": [{"subject", "sentence", "text", "language", "engine", "voice", "frames", "samples",
 //              "phonemes": [{"phoneme" (IPA), "startSample", "endSample", "startTime" (s)}]}]
 // Files are byte-identical for the same options: no timestamps, fixed iteration order, and
 // every random stream is seeded from (seed, speaker, sentence).
@@ -41,6 +44,9 @@ struct CorpusOptions {
     int sentences = 40;
     std::uint64_t seed = 1;
     std::vector<std::string> languages{"en"};  // speakers take them in turn
+    // Speech engines, which speakers also take in turn: "espeak-ng" (or "espeak") and "flite"
+    // (English only: a flite turn of a speaker of another language goes to espeak-ng).
+    std::vector<std::string> engines{"espeak-ng"};
     // Bank: every speaker says the same sentence list (like VOCASET). Composed (English only):
     // every clip gets its own sentence from SentenceComposer, so held-out sentences are new
     // and a model cannot learn the sentences by heart.

@@ -1,0 +1,102 @@
+#include "parley/model/SilenceGate.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "parley/base/Error.h"
+#include "parley/synth/ProceduralHead.h"
+
+namespace parley::model {
+namespace {
+
+double smoothstep(double a, double b, double x) {
+    const double t = std::clamp((x - a) / (b - a), 0.0, 1.0);
+    return t * t * (3 - 2 * t);
+}
+
+// RMS level (dBFS) of a window two frames long centred on each frame.
+std::vector<double> frameLevels(const std::vector<float>& mono, double fps, std::size_t frames) {
+    const double rate = kModelSampleRate;
+    const long half = long(std::lround(rate / fps));
+    std::vector<double> level(frames, -120.0);
+    for (std::size_t f = 0; f < frames; ++f) {
+        const long centre = long(std::lround(double(f) / fps * rate));
+        const long a = std::max(0L, centre - half), b = std::min(long(mono.size()), centre + half);
+        double sum = 0;
+        for (long i = a; i < b; ++i) sum += double(mono[std::size_t(i)]) * mono[std::size_t(i)];
+        if (b > a && sum > 0) level[f] = 10 * std::log10(sum / double(b - a));
+    }
+    return level;
+}
+
+}  // namespace
+
+std::vector<float> speechPresence(const AudioClip& audio, double fps, std::size_t frames, const SilenceGateOptions& o) {
+    if (frames == 0) return {};
+    if (!(fps > 0)) throw Error(audio.path, "the frame rate must be positive");
+    const auto level = frameLevels(audio.mono16k, fps, frames);
+    std::vector<double> sorted = level;
+    std::sort(sorted.begin(), sorted.end());
+    const double speech = sorted[std::min(sorted.size() - 1, std::size_t(0.95 * double(sorted.size())))];
+    const double threshold = std::max(o.floorDb, speech - o.relativeDb);
+    std::vector<double> raw(frames);
+    for (std::size_t f = 0; f < frames; ++f) raw[f] = smoothstep(threshold - 3, threshold + 3, level[f]);
+    // Hold: a frame counts as speech if speech is within holdSeconds of it.
+    const long hold = long(std::lround(o.holdSeconds * fps));
+    std::vector<double> held(frames);
+    for (long f = 0; f < long(frames); ++f) {
+        double m = 0;
+        for (long g = std::max(0L, f - hold); g <= std::min(long(frames) - 1, f + hold); ++g) m = std::max(m, raw[std::size_t(g)]);
+        held[std::size_t(f)] = m;
+    }
+    // Ramp: a centred moving average, so the mouth eases shut rather than snapping.
+    const long ramp = std::max(0L, long(std::lround(0.5 * o.rampSeconds * fps)));
+    std::vector<float> presence(frames);
+    for (long f = 0; f < long(frames); ++f) {
+        double sum = 0;
+        long count = 0;
+        for (long g = f - ramp; g <= f + ramp; ++g, ++count) sum += held[std::size_t(std::clamp(g, 0L, long(frames) - 1))];
+        presence[std::size_t(f)] = float(sum / double(count));
+    }
+    return presence;
+}
+
+std::vector<float> mouthRegionWeights(const Mesh& templ) {
+    static const synth::HeadModel head = synth::buildHead();
+    if (templ.vertexCount() != head.mesh.vertexCount() || templ.faceVertices != head.mesh.faceVertices) return {};
+    std::vector<float> weight(head.rest.size());
+    for (std::size_t v = 0; v < head.rest.size(); ++v) {
+        const synth::Vec3& p = head.rest[v];
+        const auto& info = head.info[v];
+        // Around the mouth (lips, cavity, perioral skin), and the jaw below the lip line in front.
+        const double mouth = 1.0 - smoothstep(2.5, 5.0, synth::length(p - head.mouthCenter));
+        const double jaw = (1.0 - info.upperness) * smoothstep(0.5, 3.0, p.z) * smoothstep(head.chin.y - 2.0, head.chin.y, p.y);
+        weight[v] = float(std::max(mouth, jaw));
+        if (info.part == synth::VertexPart::MouthCavity) weight[v] = 1.f;
+    }
+    return weight;
+}
+
+void restInSilence(VertexSequence& seq, const Mesh& templ, const std::vector<float>& presence, const std::vector<float>& mouth) {
+    if (mouth.empty()) return;
+    if (mouth.size() != seq.vertices || templ.vertexCount() != seq.vertices || presence.size() != seq.frames)
+        throw Error("silence gate: the animation, template, weights and presence do not match");
+    for (std::size_t f = 0; f < seq.frames; ++f) {
+        if (presence[f] >= 1.f) continue;
+        float* frame = seq.frame(f);
+        for (std::size_t v = 0; v < seq.vertices; ++v) {
+            const float keep = 1.f - mouth[v] * (1.f - presence[f]);
+            for (int k = 0; k < 3; ++k) {
+                const float rest = templ.positions[3 * v + k];
+                frame[3 * v + k] = rest + keep * (frame[3 * v + k] - rest);
+            }
+        }
+    }
+}
+
+void restInSilence(VertexSequence& seq, const Mesh& templ, const AudioClip& audio, const SilenceGateOptions& options) {
+    const auto mouth = mouthRegionWeights(templ);
+    if (!mouth.empty()) restInSilence(seq, templ, speechPresence(audio, seq.fps, seq.frames, options), mouth);
+}
+
+}  // namespace parley::model
