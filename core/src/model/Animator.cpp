@@ -32,6 +32,16 @@ struct Animator::Impl {
     CheckpointInfo info;
     int64_t windowFrames = 900;
     bool restInSilence = true;
+
+    // What decode() and decodeWeights() share: the inputs checked, Z_audio modulated by the style
+    // with the whole clip's statistics (so every window is modulated alike), the normalised
+    // template, and the gains as a (1, C, 1) tensor (undefined when there are none).
+    struct Modulated {
+        torch::Tensor fused, templ, gain;
+        int64_t frames = 0;
+    };
+    Modulated modulate(const AudioFeatures& features, const StyleStats& style, const Mesh& templ, const ElementGains& gains,
+                       const char* what);
 };
 
 namespace {
@@ -162,33 +172,38 @@ StyleStats Animator::mix(const std::vector<WeightedStyle>& styles) {
     return out;
 }
 
+Animator::Impl::Modulated Animator::Impl::modulate(const AudioFeatures& features, const StyleStats& style, const Mesh& templ,
+                                                    const ElementGains& gains, const char* what) {
+    if (!features.impl) throw Error(std::string(what) + ": empty audio features");
+    const auto C = std::size_t(meta.config.channels);
+    if (style.sigma.size() != C || style.mu.size() != C)
+        throw Error(path, "style has " + std::to_string(style.sigma.size()) + " channels, the model " + std::to_string(C));
+    if (!gains.empty() && gains.size() != C)
+        throw Error(path, "element gains have " + std::to_string(gains.size()) + " entries, the model has " +
+                              std::to_string(C) + " elements");
+    const torch::Tensor& z = features.impl->z;
+    Modulated out;
+    out.frames = z.size(2);
+    out.templ = meta.normalisation.fromData(templ.positions.data(), {1, int64_t(templ.positions.size())});
+    torch::Tensor sigma, mu;
+    if (meta.config.composite) {
+        sigma = vectorTensor(style.sigma);
+        mu = vectorTensor(style.mu);
+    } else {
+        std::tie(sigma, mu) = model->identityStyle(1);
+    }
+    out.fused = model->fuse(z, timeStats(z, meta.config.adainEps), sigma, mu, out.templ);
+    if (!gains.empty()) out.gain = vectorTensor(gains).unsqueeze(2);
+    return out;
+}
+
 VertexSequence Animator::decode(const AudioFeatures& features, const StyleStats& style, const Mesh& templ,
                                 const ElementGains& gains, const Progress& progress) const {
     torch::NoGradGuard guard;
     checkTopology(templ);
-    if (!features.impl) throw Error("decode: empty audio features");
     const auto& m = impl_->meta;
     auto& model = *impl_->model;
-    const auto C = std::size_t(m.config.channels);
-    if (style.sigma.size() != C || style.mu.size() != C)
-        throw Error(impl_->path, "style has " + std::to_string(style.sigma.size()) + " channels, the model " +
-                                     std::to_string(C));
-    if (!gains.empty() && gains.size() != C)
-        throw Error(impl_->path, "element gains have " + std::to_string(gains.size()) + " entries, the model has " +
-                                     std::to_string(C) + " elements");
-    const torch::Tensor& z = features.impl->z;
-    const int64_t T = z.size(2);
-    auto t = m.normalisation.fromData(templ.positions.data(), {1, int64_t(templ.positions.size())});
-    torch::Tensor sigma, mu;
-    if (m.config.composite) {
-        sigma = vectorTensor(style.sigma);
-        mu = vectorTensor(style.mu);
-    } else {
-        std::tie(sigma, mu) = model.identityStyle(1);
-    }
-    // Z_audio's statistics over the whole clip, so every window is modulated alike.
-    auto fused = model.fuse(z, timeStats(z, m.config.adainEps), sigma, mu, t);
-    torch::Tensor gain = gains.empty() ? torch::Tensor() : vectorTensor(gains).unsqueeze(2);
+    const auto [fused, t, gain, T] = impl_->modulate(features, style, templ, gains, "decode");
 
     VertexSequence out(std::size_t(T), templ.vertexCount(), m.fps);
     std::vector<float> weightSum(std::size_t(T), 0.f);
@@ -251,28 +266,9 @@ std::vector<float> Animator::decodeWeights(const AudioFeatures& features, const 
                                            const ElementGains& gains, const Progress& progress) const {
     torch::NoGradGuard guard;
     checkTopology(templ);
-    if (!features.impl) throw Error("decodeWeights: empty audio features");
-    const auto& m = impl_->meta;
     auto& model = *impl_->model;
-    const auto C = std::size_t(m.config.channels);
-    if (style.sigma.size() != C || style.mu.size() != C)
-        throw Error(impl_->path, "style has " + std::to_string(style.sigma.size()) + " channels, the model " +
-                                     std::to_string(C));
-    if (!gains.empty() && gains.size() != C)
-        throw Error(impl_->path, "element gains have " + std::to_string(gains.size()) + " entries, the model has " +
-                                     std::to_string(C) + " elements");
-    const torch::Tensor& z = features.impl->z;
-    const int64_t T = z.size(2);
-    auto t = m.normalisation.fromData(templ.positions.data(), {1, int64_t(templ.positions.size())});
-    torch::Tensor sigma, mu;
-    if (m.config.composite) {
-        sigma = vectorTensor(style.sigma);
-        mu = vectorTensor(style.mu);
-    } else {
-        std::tie(sigma, mu) = model.identityStyle(1);
-    }
-    auto fused = model.fuse(z, timeStats(z, m.config.adainEps), sigma, mu, t);
-    torch::Tensor gain = gains.empty() ? torch::Tensor() : vectorTensor(gains).unsqueeze(2);
+    const auto C = std::size_t(impl_->meta.config.channels);
+    const auto [fused, t, gain, T] = impl_->modulate(features, style, templ, gains, "decodeWeights");
     // The same windows and crossfade weights as decode(): the vertices are linear in Z_pred, so
     // crossfading Z_pred here equals crossfading the vertices there.
     std::vector<float> out(std::size_t(T) * C, 0.f), weightSum(std::size_t(T), 0.f);
