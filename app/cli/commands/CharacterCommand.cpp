@@ -2,6 +2,7 @@
 // that `animate --character` retargets through.
 #include <iomanip>
 #include <iostream>
+#include <optional>
 
 #include "CommandRegistry.h"
 #include "ResourcePaths.h"
@@ -118,20 +119,39 @@ int runLandmarks(cli::Arguments& args) {
     return 0;
 }
 
-int runGuess(cli::Arguments& args) {
-    const std::string targetPath = args.required("target");
-    const std::string landmarksPath = args.required("landmarks");
-    const std::string out = args.required("out");
-    const auto picture = args.option("picture");
+// What guess and fit both take: the character, its landmarks, the output, the template's rig.
+struct TargetJob {
+    std::string targetPath, landmarksPath, out;
+    std::optional<std::string> picture;
+    bool quiet = false;
+    ModelTemplate model;
+    character::SourceRig rig;
+    Mesh target;
+    character::LandmarkSet landmarks;
+};
+
+TargetJob readTargetJob(cli::Arguments& args) {
+    TargetJob job;
+    job.targetPath = args.required("target");
+    job.landmarksPath = args.required("landmarks");
+    job.out = args.required("out");
+    job.picture = args.option("picture");
     const auto sourceLandmarks = args.option("source-landmarks");
-    const ModelTemplate model = loadTemplate(args);
-    args.flag("quiet");
+    job.quiet = args.flag("quiet");
+    job.model = loadTemplate(args);
     args.finish();
-    const auto rig = loadRig(model.templ, sourceLandmarks);
-    const Mesh target = readTarget(targetPath);
+    job.rig = loadRig(job.model.templ, sourceLandmarks);
+    job.target = readTarget(job.targetPath);
+    job.landmarks = character::readLandmarks(job.landmarksPath);
+    return job;
+}
+
+int runGuess(cli::Arguments& args) {
+    const TargetJob job = readTargetJob(args);
+    const auto& [targetPath, landmarksPath, out, picture, quiet, model, rig, target, landmarks] = job;
     character::LandmarkSet guessed;
     try {
-        guessed = character::guessLandmarks(target, character::readLandmarks(landmarksPath), rig);
+        guessed = character::guessLandmarks(target, landmarks, rig);
     } catch (const Cancelled&) {
         throw;
     } catch (const Error& e) {
@@ -154,17 +174,8 @@ int runGuess(cli::Arguments& args) {
 }
 
 int runFit(cli::Arguments& args) {
-    const std::string targetPath = args.required("target");
-    const std::string landmarksPath = args.required("landmarks");
-    const std::string out = args.required("out");
-    const auto picture = args.option("picture");
-    const auto sourceLandmarks = args.option("source-landmarks");
-    const bool quiet = args.flag("quiet");
-    const ModelTemplate model = loadTemplate(args);
-    args.finish();
-    const auto rig = loadRig(model.templ, sourceLandmarks);
-    const Mesh target = readTarget(targetPath);
-    const auto landmarks = character::readLandmarks(landmarksPath);
+    const TargetJob job = readTargetJob(args);
+    const auto& [targetPath, landmarksPath, out, picture, quiet, model, rig, target, landmarks] = job;
     character::CharacterBinding binding;
     {
         cli::TerminalProgress progress("fitting " + targetPath, quiet);
