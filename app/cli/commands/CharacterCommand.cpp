@@ -71,12 +71,6 @@ character::SourceRig loadRig(const Mesh& templ, const std::optional<std::string>
     return character::sourceRigFor(templ);
 }
 
-Mesh readTarget(const std::string& path) {
-    Mesh mesh = readMesh(path);
-    if (mesh.faceCount() == 0) throw Error(path, "has no faces: a point cloud cannot be fitted or animated");
-    return mesh;
-}
-
 void printReport(const character::CharacterBinding& b) {
     const auto& r = b.report;
     std::cout << "fit: " << r.iterations << " iterations in " << std::fixed << std::setprecision(1) << r.seconds
@@ -141,7 +135,7 @@ TargetJob readTargetJob(cli::Arguments& args) {
     job.model = loadTemplate(args);
     args.finish();
     job.rig = loadRig(job.model.templ, sourceLandmarks);
-    job.target = readTarget(job.targetPath);
+    job.target = readMesh(job.targetPath);  // a faceless one is refused by the fit, naming the file
     job.landmarks = character::readLandmarks(job.landmarksPath);
     return job;
 }

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "base/MeshFormats.h"
 #include "parley/base/Error.h"
 #include "parley/character/Retargeter.h"
 
@@ -30,21 +31,8 @@ void CharacterBinding::validate(const std::string& where) const {
     for (auto i : jawVertices)
         if (i >= ns) fail("a jaw vertex is out of range");
     if (target.positions.size() % 3 || nt == 0) fail("no character vertices");
-    if (target.faceStart.empty() || target.faceStart.front() != 0 || target.faceStart.back() != target.faceVertices.size())
-        fail("the character's face offsets do not match its face list");
-    for (std::size_t f = 0; f + 1 < target.faceStart.size(); ++f)
-        if (target.faceStart[f + 1] < target.faceStart[f] + 3) fail("a character face has fewer than 3 corners");
-    for (auto i : target.faceVertices)
-        if (i >= nt) fail("a character face refers to a missing vertex");
-    if (!target.faceUvs.empty()) {
-        if (target.faceUvs.size() != target.faceVertices.size()) fail("UV indices do not match the face corners");
-        for (auto i : target.faceUvs)
-            if (i >= target.uvs.size() / 2) fail("a UV index is out of range");
-    }
-    for (auto g : target.faceGroup)
-        if (g >= target.groupNames.size()) fail("a group index is out of range");
-    for (auto m : target.faceMaterial)
-        if (m >= target.materialNames.size()) fail("a material index is out of range");
+    if (target.faceCount() == 0) fail("the character has no faces");
+    meshio::validateMesh(where, target);  // faces, UVs, groups and materials address what exists
     if (bindings.size() != nt || motion.size() != nt) fail("the binding does not cover every character vertex");
     const std::size_t triangles = sourceTriangles.size() / 3;
     for (const auto& b : bindings) {

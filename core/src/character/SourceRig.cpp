@@ -77,11 +77,7 @@ std::vector<std::pair<std::string, std::uint32_t>> headLandmarkVertices(const He
 
 }  // namespace
 
-bool isProceduralHeadTopology(const Mesh& templ) {
-    static const Mesh reference = synth::buildHead().mesh;
-    return templ.vertexCount() == reference.vertexCount() && templ.faceStart == reference.faceStart &&
-           templ.faceVertices == reference.faceVertices;
-}
+bool isProceduralHeadTopology(const Mesh& templ) { return synth::hasHeadTopology(templ); }
 
 SourceRig sourceRigFor(const Mesh& templ) {
     if (!isProceduralHeadTopology(templ))

@@ -41,30 +41,32 @@ std::vector<Eigen::Vector3d> vertexNormals(const std::vector<Eigen::Vector3d>& p
     return n;
 }
 
-std::vector<std::pair<std::uint32_t, std::uint32_t>> uniqueEdges(const std::vector<std::uint32_t>& tri) {
+namespace {
+
+// Every triangle's three edges as (low, high) pairs, sorted, an edge once per triangle using it.
+std::vector<std::pair<std::uint32_t, std::uint32_t>> sortedEdgeUses(const std::vector<std::uint32_t>& tri) {
     std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;
     edges.reserve(tri.size());
     for (std::size_t t = 0; t + 2 < tri.size(); t += 3)
         for (int k = 0; k < 3; ++k) {
-            std::uint32_t a = tri[t + k], b = tri[t + (k + 1) % 3];
-            if (a > b) std::swap(a, b);
-            if (a != b) edges.emplace_back(a, b);
+            const std::uint32_t a = tri[t + k], b = tri[t + (k + 1) % 3];
+            edges.emplace_back(std::min(a, b), std::max(a, b));
         }
     std::sort(edges.begin(), edges.end());
+    return edges;
+}
+
+}  // namespace
+
+std::vector<std::pair<std::uint32_t, std::uint32_t>> uniqueEdges(const std::vector<std::uint32_t>& tri) {
+    auto edges = sortedEdgeUses(tri);
     edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+    edges.erase(std::remove_if(edges.begin(), edges.end(), [](const auto& e) { return e.first == e.second; }), edges.end());
     return edges;
 }
 
 std::vector<bool> boundaryVertices(std::size_t vertexCount, const std::vector<std::uint32_t>& tri) {
-    std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;
-    edges.reserve(tri.size());
-    for (std::size_t t = 0; t + 2 < tri.size(); t += 3)
-        for (int k = 0; k < 3; ++k) {
-            std::uint32_t a = tri[t + k], b = tri[t + (k + 1) % 3];
-            if (a > b) std::swap(a, b);
-            edges.emplace_back(a, b);
-        }
-    std::sort(edges.begin(), edges.end());
+    const auto edges = sortedEdgeUses(tri);
     std::vector<bool> boundary(vertexCount, false);
     for (std::size_t i = 0; i < edges.size();) {
         std::size_t j = i;

@@ -62,8 +62,8 @@ std::vector<float> speechPresence(const AudioClip& audio, double fps, std::size_
 }
 
 std::vector<float> mouthRegionWeights(const Mesh& templ) {
+    if (!synth::hasHeadTopology(templ)) return {};
     static const synth::HeadModel head = synth::buildHead();
-    if (templ.vertexCount() != head.mesh.vertexCount() || templ.faceVertices != head.mesh.faceVertices) return {};
     std::vector<float> weight(head.rest.size());
     for (std::size_t v = 0; v < head.rest.size(); ++v) {
         const synth::Vec3& p = head.rest[v];

@@ -293,4 +293,10 @@ HeadModel HeadBuilder::build() {
 
 HeadModel buildHead(const HeadIdentity& identity) { return HeadBuilder(identity).build(); }
 
+bool hasHeadTopology(const Mesh& mesh) {
+    static const Mesh reference = buildHead().mesh;
+    return mesh.vertexCount() == reference.vertexCount() && mesh.faceStart == reference.faceStart &&
+           mesh.faceVertices == reference.faceVertices;
+}
+
 }  // namespace parley::synth

@@ -57,6 +57,10 @@ struct HeadModel {
 
 HeadModel buildHead(const HeadIdentity& identity = {});
 
+// Whether a mesh has the procedural head's topology (vertex count and faces; any speaker's
+// positions): what the rigs, masks and landmarks built from HeadModel address.
+bool hasHeadTopology(const Mesh& mesh);
+
 // Region masks in the index-list form the metrics read: "lips", "upper" (forehead and eyes),
 // "eyelids", "face", plus "eyes" (the eyeball sheets). Sorted ascending.
 std::map<std::string, VertexIndices> headRegionMasks(const HeadModel& head);
