@@ -82,7 +82,6 @@ TEST(ElementStats, ConcentrationAndOrder) {
     EXPECT_FLOAT_EQ(stats[0].centroid.y, 5.f);
     EXPECT_EQ(orderElements(stats, ElementOrder::Locality), (std::vector<int>{0, 2, 1}));
     EXPECT_EQ(orderElements(stats, ElementOrder::Position), (std::vector<int>{1, 0, 2}));   // highest centroid first
-    EXPECT_NEAR(meanConcentration(stats), (0.01 + 0.9 + 0.09) / 3, 1e-6);
 }
 
 TEST(Camera, FramesAndOrbits) {

@@ -1,8 +1,9 @@
 #include "inspector/ElementStats.h"
 
 #include <algorithm>
-#include <functional>
 #include <numeric>
+
+#include "parley/model/ElementLocality.h"
 
 namespace parley::widgets {
 
@@ -10,11 +11,12 @@ std::vector<ElementStat> elementStatistics(const std::vector<float>& m, std::siz
                                            const float* positions, double massFraction) {
     std::vector<ElementStat> out;
     if (vertices == 0 || m.size() < channels * vertices) return out;
-    std::vector<float> sorted(vertices);
+    const ElementLocality locality = elementLocality(m, channels, vertices, nullptr, massFraction);
     for (std::size_t c = 0; c < channels; ++c) {
         const float* row = m.data() + c * vertices;
         ElementStat s;
         s.element = int(c);
+        s.concentration = locality.concentration[c];
         double total = 0;
         glm::dvec3 centroid(0.0);
         for (std::size_t v = 0; v < vertices; ++v) {
@@ -23,15 +25,7 @@ std::vector<ElementStat> elementStatistics(const std::vector<float>& m, std::siz
             if (positions) centroid += double(row[v]) * glm::dvec3(positions[v * 3], positions[v * 3 + 1], positions[v * 3 + 2]);
         }
         s.mass = float(total);
-        if (total > 0) {
-            s.centroid = glm::vec3(centroid / total);
-            std::copy(row, row + vertices, sorted.begin());
-            std::sort(sorted.begin(), sorted.end(), std::greater<float>());
-            double acc = 0;
-            std::size_t k = 0;
-            while (k < vertices && acc < massFraction * total) acc += sorted[k++];
-            s.concentration = float(k) / float(vertices);
-        }
+        if (total > 0) s.centroid = glm::vec3(centroid / total);
         out.push_back(s);
     }
     return out;
@@ -46,13 +40,6 @@ std::vector<int> orderElements(const std::vector<ElementStat>& stats, ElementOrd
         std::stable_sort(idx.begin(), idx.end(), [&](int a, int b) { return stats[a].centroid.y > stats[b].centroid.y; });
     for (int& i : idx) i = stats[i].element;
     return idx;
-}
-
-double meanConcentration(const std::vector<ElementStat>& stats) {
-    if (stats.empty()) return 0;
-    double s = 0;
-    for (const ElementStat& e : stats) s += e.concentration;
-    return s / double(stats.size());
 }
 
 }  // namespace parley::widgets

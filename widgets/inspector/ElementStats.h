@@ -1,7 +1,8 @@
 #pragma once
 // Per-element figures of W (the regional nature): how concentrated each element's per-vertex
 // magnitude is, and where on the face it sits. The sparsity figure is the smallest fraction of
-// vertices that together hold `massFraction` (90%) of the element's mass — small means local.
+// vertices that together hold `massFraction` (90%) of the element's mass — small means local
+// (parley::elementLocality, the same figure `parley-cli info MODEL` prints).
 #include <glm/glm.hpp>
 #include <vector>
 
@@ -22,6 +23,5 @@ std::vector<ElementStat> elementStatistics(const std::vector<float>& magnitudes,
                                            const float* positions = nullptr, double massFraction = 0.9);
 // Element indices in display order: most local first, top-to-bottom of the face, or by index.
 std::vector<int> orderElements(const std::vector<ElementStat>& stats, ElementOrder order);
-double meanConcentration(const std::vector<ElementStat>& stats);
 
 }  // namespace parley::widgets

@@ -20,7 +20,9 @@
 #include <QVBoxLayout>
 
 #include "inspector/ElementGridModel.h"
+#include "parley/character/TemplateRegions.h"
 #include "parley/model/Animator.h"
+#include "parley/model/ElementLocality.h"
 #include "viewport/OffscreenRenderer.h"
 #include "viewport/Viewport.h"
 
@@ -288,11 +290,19 @@ void InspectorPanel::updateSummary() {
         summary_->setText(tr("Load a model to inspect its embedding matrix W."));
         return;
     }
-    QString text = tr("%1 elements. On average %2% of the vertices hold 90% of an element's magnitude")
-                       .arg(gridA_->rowCount())
-                       .arg(meanConcentration(gridA_->statistics()) * 100.0, 0, 'f', 1);
-    if (gridB_->rowCount() > 0)
-        text += tr("; %1: %2% (right grid)").arg(nameB_).arg(meanConcentration(gridB_->statistics()) * 100.0, 0, 'f', 1);
+    // The same figures as `parley-cli info MODEL` (parley::elementLocality).
+    const auto masks = templ_ ? character::templateRegionMasks(*templ_) : std::map<std::string, VertexIndices>{};
+    const auto face = masks.find("face");
+    const VertexIndices* inside = face != masks.end() ? &face->second : nullptr;
+    const std::size_t n = templ_ ? templ_->vertexCount() : 0;
+    auto describe = [&](const std::vector<float>& mags, std::size_t channels) {
+        const ElementLocality l = elementLocality(mags, channels, n, inside);
+        QString s = tr("a median element has 90% of its magnitude on %1% of the vertices").arg(l.median * 100.0, 0, 'f', 1);
+        if (l.outsideShare >= 0) s += tr(", %1% of W lies outside the face").arg(l.outsideShare * 100.0, 0, 'f', 1);
+        return s;
+    };
+    QString text = tr("%1 elements: %2").arg(gridA_->rowCount()).arg(describe(*magA_, channels_));
+    if (gridB_->rowCount() > 0 && magB_) text += tr("; %1 (right grid): %2").arg(nameB_, describe(*magB_, channelsB_));
     summary_->setText(text + QLatin1Char('.'));
 }
 

@@ -11,6 +11,7 @@
 
 #include "CommandRegistry.h"
 #include "parley/character/CharacterFile.h"
+#include "parley/character/TemplateRegions.h"
 #include "parley/base/Audio.h"
 #include "parley/base/Dataset.h"
 #include "parley/base/Error.h"
@@ -18,6 +19,8 @@
 #include "parley/base/Npy.h"
 #include "parley/base/RegionMask.h"
 #include "parley/base/SequenceIO.h"
+#include "parley/model/Animator.h"
+#include "parley/model/ElementLocality.h"
 
 namespace parley::cli {
 namespace {
@@ -101,6 +104,29 @@ void printCharacter(const std::string& path) {
         row("part", p.name + " (" + std::to_string(p.vertices) + " vertices): " + character::partMotionName(p.motion));
     for (const auto& r : b.report.regions)
         row("residual " + r.region, "rms " + general(r.rms) + ", max " + general(r.max));
+}
+
+void printModel(const std::string& path) {
+    const model::Animator animator(path);
+    const auto& info = animator.info();
+    row("type", "Parley model (.parleymodel)");
+    row("preset", info.preset);
+    row("audio encoder", info.audioEncoder);
+    row("vertices", std::to_string(info.vertexCount));
+    row("elements", std::to_string(info.channels) + " (rows of W)");
+    row("fps", general(info.fps));
+    row("composite", info.composite ? "yes" : "no (ablation)");
+    row("beta", general(info.beta));
+    row("trained", std::to_string(info.epochs) + " epochs, " + std::to_string(info.steps) + " steps");
+    // The W inspector's figures (parley::elementLocality), with the face mask where the template
+    // is Parley's head.
+    const auto masks = character::templateRegionMasks(animator.defaultTemplate());
+    const auto face = masks.find("face");
+    const ElementLocality l = elementLocality(animator.elementMagnitudes(), info.channels, info.vertexCount,
+                                              face != masks.end() ? &face->second : nullptr);
+    row("W locality", "a median element holds 90% of its magnitude on " + number(100 * l.median, 1) +
+                          "% of the vertices (mean " + number(100 * l.mean, 1) + "%)");
+    if (l.outsideShare >= 0) row("W off face", number(100 * l.outsideShare, 1) + "% of W's magnitude lies outside the face mask");
 }
 
 void printNpy(const std::string& path, double fps) {
@@ -251,6 +277,8 @@ int runInfo(Arguments& args) {
                 printMesh(path);
             else if (ext == ".parleychar")
                 printCharacter(path);
+            else if (ext == ".parleymodel")
+                printModel(path);
             else if (ext == ".pkl" || ext == ".pickle")
                 printPickle(path);
             else if (ext == ".txt")
@@ -275,6 +303,7 @@ Prints what each FILE or DIR is, as "key: value" lines:
   mesh (.obj .ply .off .stl .fbx .gltf .glb .dae)
                                           vertices, faces, UVs, groups, materials, bounding box
   .parleychar                             a fitted character: its mesh, template, parts, fit residual
+  .parleymodel                            preset, encoder, vertices, elements, training, how local W is
   .npy                                    shape, dtype, npy version, frames x vertices if a sequence
   .pc2 .mdd, OBJ sequence folder/pattern  frames, vertices, fps, duration
   .pkl                                    templates.pkl (subjects, vertices) or FLAME_masks.pkl (masks)

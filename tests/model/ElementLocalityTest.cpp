@@ -1,0 +1,41 @@
+// elementLocality: the concentration and face-share figures of W, on magnitudes whose answer is
+// known by construction.
+#include <gtest/gtest.h>
+
+#include "parley/model/ElementLocality.h"
+
+namespace parley {
+namespace {
+
+TEST(ElementLocality, ConcentrationMedianAndOutsideShare) {
+    const std::size_t n = 100;
+    std::vector<float> m(4 * n, 0.f);
+    m[0 * n + 5] = 2.f;                                        // #0: one vertex
+    for (std::size_t v = 0; v < n; ++v) m[1 * n + v] = 1.f;    // #1: everywhere
+    for (std::size_t v = 0; v < 10; ++v) m[2 * n + v] = 1.f;   // #2: ten vertices
+    // #3: 95% of the mass on vertex 50, the rest spread thinly: one vertex holds 90%.
+    m[3 * n + 50] = 9.5f;
+    for (std::size_t v = 60; v < 70; ++v) m[3 * n + v] = 0.05f;
+    const VertexIndices face{0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 50};   // #1 mostly outside
+    const ElementLocality l = elementLocality(m, 4, n, &face);
+    ASSERT_EQ(l.concentration.size(), 4u);
+    EXPECT_FLOAT_EQ(l.concentration[0], 0.01f);
+    EXPECT_FLOAT_EQ(l.concentration[1], 0.90f);
+    EXPECT_FLOAT_EQ(l.concentration[2], 0.09f);   // nine of the ten equal ones hold 90%
+    EXPECT_FLOAT_EQ(l.concentration[3], 0.01f);
+    EXPECT_NEAR(l.median, (0.01 + 0.09) / 2, 1e-6);
+    EXPECT_NEAR(l.mean, (0.01 + 0.90 + 0.09 + 0.01) / 4, 1e-6);
+    // Outside the face: 89 of #1's 100 and #3's 0.5 spread, of a total 2 + 100 + 10 + 10.
+    EXPECT_NEAR(l.outsideShare, (89.0 + 0.5) / 122.0, 1e-6);
+    EXPECT_EQ(elementLocality(m, 4, n).outsideShare, -1.0);
+}
+
+TEST(ElementLocality, EmptyElementsCountAsSpread) {
+    const std::vector<float> m(2 * 10, 0.f);
+    const ElementLocality l = elementLocality(m, 2, 10);
+    EXPECT_EQ(l.concentration, (std::vector<float>{1.f, 1.f}));
+    EXPECT_EQ(elementLocality({}, 2, 10).concentration.size(), 0u);   // too few magnitudes: nothing
+}
+
+}  // namespace
+}  // namespace parley
