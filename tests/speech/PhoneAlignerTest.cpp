@@ -94,6 +94,32 @@ TEST(PhoneAligner, AlignsTheRecordingWordByWordInOrder) {
     EXPECT_NEAR(word(a, "himself").end, 2.94, 0.06);
 }
 
+TEST(PhoneAligner, SilenceBeforeTheSpeechShiftsEveryWordByItsLength) {
+    // PocketSphinx's voice-activity detector, when it is left on, drops silent frames before
+    // decoding and so moved every word of a padded recording earlier by the silence removed.
+    const std::vector<float>& speech = recording().mono16k;
+    std::mt19937 rng(5);
+    std::normal_distribution<float> floor(0.f, 0.001f);   // a -60 dBFS noise floor
+    for (bool digital : {true, false}) {
+        std::vector<float> padded(16000, 0.f);
+        if (!digital)
+            for (float& x : padded) x = floor(rng);
+        padded.insert(padded.end(), speech.begin(), speech.end());
+        padded.resize(padded.size() + 8000, 0.f);
+        PhoneAligner aligner;
+        const PhoneAlignment plain = aligner.align(speech, transcript(), kWav);
+        const PhoneAlignment a = aligner.align(padded, transcript(), kWav);
+        ASSERT_EQ(a.words.size(), plain.words.size());
+        for (std::size_t i = 0; i < a.words.size(); ++i) {
+            // Within 0.1 s (three animation frames; the bug moved them by 0.7 s).
+            EXPECT_NEAR(a.words[i].start, plain.words[i].start + 1.0, 0.1) << a.words[i].word << (digital ? " (digital silence)" : " (noise floor)");
+            EXPECT_NEAR(a.words[i].end, plain.words[i].end + 1.0, 0.1) << a.words[i].word;
+        }
+        EXPECT_EQ(a.phones.back().phone, "sil");
+        EXPECT_NEAR(a.phones.back().end, padded.size() / 16000.0, 0.02);   // to the last whole 10 ms frame
+    }
+}
+
 TEST(PhoneAligner, BilabialsFallInsideTheirWords) {
     PhoneAligner aligner;
     const PhoneAlignment a = aligner.align(recording().mono16k, transcript(), kWav);

@@ -3,6 +3,7 @@
 // alignment of a transcript, or phone decoding without one); the synthetic corpus has its exact
 // phoneme timings, and its ground-truth motion gives the target figures.
 #include <filesystem>
+#include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <limits>
@@ -75,8 +76,25 @@ void report(const Output& out, bool markdown, const std::string& jsonPath) {
     }
 }
 
+// The phones as an Audacity label track (start, end, label; seconds, tab-separated), so the
+// alignment can be checked by ear against the recording.
+void writePhoneLabels(const std::string& dir, const std::string& audioPath, const std::vector<PhoneSpan>& phones) {
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    const fs::path path = fs::path(dir) / (fs::path(audioPath).stem().string() + ".phones.txt");
+    std::ofstream out(path);
+    if (!out) throw Error(path.string(), "cannot write the phone labels");
+    char line[128];
+    for (const PhoneSpan& p : phones) {
+        std::snprintf(line, sizeof line, "%.3f\t%.3f\t", p.start, p.end);
+        out << line << p.phone << '\n';
+    }
+    if (!out) throw Error(path.string(), "cannot write the phone labels");
+}
+
 Output evalRecordings(const std::vector<std::string>& audio, const std::vector<std::string>& transcripts,
-                      model::Animator& animator, const std::string& language, const std::string& lipVertices) {
+                      model::Animator& animator, const std::string& language, const std::string& lipVertices,
+                      const std::string& phonesDir) {
     if (!transcripts.empty() && transcripts.size() != 1 && transcripts.size() != audio.size())
         throw Error("give one --transcript per --audio (" + std::to_string(audio.size()) + "), or one transcription file for all");
     PhoneAligner aligner(language);
@@ -99,6 +117,7 @@ Output evalRecordings(const std::vector<std::string>& audio, const std::vector<s
             progress(i, audio.size(), audio[i] + ": " + std::to_string(phones.words.size()) + " words, " +
                                           std::to_string(phones.phones.size()) + " phones aligned (score " + score + ")");
         }
+        if (!phonesDir.empty()) writePhoneLabels(phonesDir, audio[i], phones.phones);
         const VertexSequence sequence = animator.animate(clip, style, templ);
         const auto envelope = loudnessEnvelope(clip.mono16k, kModelSampleRate, sequence.fps, sequence.frames);
         all.push_back(computeLipMetrics(sequence, templ.positions, geometry, phones.phones, envelope));
@@ -190,13 +209,16 @@ int runEvalSpeech(cli::Arguments& args) {
     const std::string jsonPath = args.option("json", "");
     const std::string lipVertices = args.option("lip-vertices", "");
     const std::string hubert = args.option("hubert", "");
+    const std::string phonesDir = args.option("phones", "");
     const bool align = args.flag("align");
     const bool noModel = args.flag("no-model");
     const bool markdown = args.flag("markdown");
+    const bool keepSilenceMotion = args.flag("keep-silence-motion");
     const int threads = args.threads();
     args.finish();
     if (audio.empty() == dataDir.empty()) throw Error("give --audio WAV (repeatable) or --data CORPUS, not both");
     if (!dataDir.empty() && !transcripts.empty()) throw Error("--transcript goes with --audio; the corpus has its own texts");
+    if (!phonesDir.empty() && !dataDir.empty()) throw Error("--phones goes with --audio (the corpus' phones are in its parley-corpus.json)");
     if (noModel && dataDir.empty()) throw Error("--no-model goes with --data (recordings have no ground truth to measure)");
     Split split = Split::Test;
     if (splitName == "val") split = Split::Val;
@@ -209,10 +231,12 @@ int runEvalSpeech(cli::Arguments& args) {
     if (!noModel) {
         checkpoint = modelPath.empty() ? cli::defaultModelPath() : modelPath;
         animator = std::make_unique<model::Animator>(checkpoint, hubert);
+        animator->setRestInSilence(!keepSilenceMotion);
     }
-    Output out = dataDir.empty() ? evalRecordings(audio, transcripts, *animator, language, lipVertices)
+    Output out = dataDir.empty() ? evalRecordings(audio, transcripts, *animator, language, lipVertices, phonesDir)
                                  : evalCorpus(dataDir, split, splitName, animator.get(), align, language, lipVertices);
     if (animator) out.info.push_back({"model", checkpoint});
+    if (animator && keepSilenceMotion) out.info.push_back({"silence gate", "off (--keep-silence-motion)"});
     report(out, markdown, jsonPath);
     return 0;
 }
@@ -249,6 +273,10 @@ const cli::RegisterCommand reg{{
     "                        topologies other than the procedural head's\n"
     "  --json FILE           also write every row and clip as JSON\n"
     "  --markdown            print the table as Markdown\n"
+    "  --phones DIR          recordings: also write each one's phones as DIR/<stem>.phones.txt, an\n"
+    "                        Audacity label track (start, end, phone), to check the alignment by ear\n"
+    "  --keep-silence-motion the network's own motion in silence, without the rest-in-silence gate that\n"
+    "                        `animate` applies by default (to measure the model itself)\n"
     "  --hubert DIR|FILE     HuBERT weights, for checkpoints with the hubert audio encoder\n"
     "  --threads N           compute threads (default: all cores)\n",
     runEvalSpeech}};

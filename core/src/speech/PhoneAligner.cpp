@@ -132,8 +132,13 @@ PhoneAligner::PhoneAligner(const std::string& language) : impl_(std::make_unique
     impl_->model = acousticModelFor(language);
     detail::installSphinxLog();
     // -bestpath no: keep the Viterbi segmentation of the grammar, not a lattice rescoring of it.
+    // -remove_silence no: this PocketSphinx drops the frames its voice-activity detector calls
+    // silence before decoding (on by default), which shifts every later phone earlier by the
+    // silence removed: in a recording with 1 s of silence before the speech, the words came out
+    // 0.7 s early and the last phone ended 1.7 s before the audio did.
     impl_->config = cmd_ln_init(nullptr, ps_args(), TRUE, "-hmm", impl_->model.acousticDir.c_str(), "-dict",
-                                impl_->model.dictionary.c_str(), "-bestpath", "no", "-fsgusefiller", "no", nullptr);
+                                impl_->model.dictionary.c_str(), "-bestpath", "no", "-fsgusefiller", "no",
+                                "-remove_silence", "no", nullptr);
     if (impl_->config) impl_->ps = ps_init(impl_->config);
     if (!impl_->ps)
         throw SpeechError(Reason::DecoderFailure, impl_->model.acousticDir,
