@@ -18,8 +18,10 @@
 #include "model/MelSpectrogram.h"
 #include "model/ModelConfig.h"
 #include "model/TrainingSet.h"
+#include "parley/base/AudioEffects.h"
 #include "parley/base/Dataset.h"
 #include "parley/base/Error.h"
+#include "parley/base/VertexSequence.h"
 #include "parley/model/Trainer.h"
 
 using namespace parley;
@@ -103,11 +105,21 @@ TEST(AugmentedTrainingSet, CopiesAreSeededAndTheirMotionFollowsTheSpeed) {
         for (std::size_t k = 0; k < 2; ++k) {
             const ClipVariant& v = c.variants[k];
             EXPECT_TRUE(torch::equal(v.input, b.clips()[i].variants[k].input)) << v.recipe;
-            EXPECT_TRUE(torch::equal(v.vertices, b.clips()[i].variants[k].vertices));
+            EXPECT_EQ(v.speed, b.clips()[i].variants[k].speed);
             anyDifferent = anyDifferent || !torch::equal(v.input, other.clips()[i].variants[k].input);
             // Speed perturbation: the motion has round(T / f) frames and the input (50 Hz mel
             // frames) covers the same duration.
-            EXPECT_EQ(v.vertices.size(0), v.frames);
+            // The copy's motion, made per crop, is speedPerturbMotion of the clean motion.
+            const auto motion = v.motion(c.vertices, 0, v.frames);
+            EXPECT_EQ(motion.size(0), v.frames);
+            VertexSequence clip(std::size_t(c.frames), std::size_t(c.vertices.size(1) / 3), data.fps());
+            const auto flat = c.vertices.contiguous();
+            std::copy(flat.data_ptr<float>(), flat.data_ptr<float>() + flat.numel(), clip.data.begin());
+            const VertexSequence moved = speedPerturbMotion(clip, v.speed);
+            ASSERT_EQ(int64_t(moved.frames), v.frames);
+            const auto expected = torch::from_blob(const_cast<float*>(moved.data.data()), {v.frames, c.vertices.size(1)});
+            EXPECT_TRUE(torch::allclose(motion, expected, 1e-5, 1e-5)) << v.recipe;
+            EXPECT_TRUE(torch::allclose(v.motion(c.vertices, 3, 5), expected.narrow(0, 3, 5), 1e-5, 1e-5));
             EXPECT_NE(v.frames, c.frames) << v.recipe;  // every copy here is sped up or slowed down
             EXPECT_NEAR(double(v.input.size(1)) / 50.0, double(v.frames) / data.fps(), 0.03) << v.recipe;
             EXPECT_NE(v.recipe, "clean");

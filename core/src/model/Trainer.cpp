@@ -221,16 +221,20 @@ private:
     // copies, so a run without augmentation draws exactly what it drew before they existed.
     struct ClipView {
         const torch::Tensor* input;
-        const torch::Tensor* vertices;
+        const torch::Tensor* vertices;   // the clean clip's motion
+        const ClipVariant* variant;      // null for the clean clip
         int64_t frames;
+        torch::Tensor motion(int64_t start, int64_t length) const {
+            return variant ? variant->motion(*vertices, start, length) : vertices->narrow(0, start, length);
+        }
     };
     ClipView viewOf(std::size_t i, std::mt19937_64& rng) const {
         const PreparedClip& c = train_->clips()[i];
         if (!c.variants.empty()) {
             const auto k = std::uniform_int_distribution<std::size_t>(0, c.variants.size())(rng);
-            if (k > 0) return {&c.variants[k - 1].input, &c.variants[k - 1].vertices, c.variants[k - 1].frames};
+            if (k > 0) return {&c.variants[k - 1].input, &c.vertices, &c.variants[k - 1], c.variants[k - 1].frames};
         }
-        return {&c.input, &c.vertices, c.frames};
+        return {&c.input, &c.vertices, nullptr, c.frames};
     }
 
     // Every sample is cropped to the shortest clip of the batch (random start from `rng`).
@@ -260,7 +264,7 @@ private:
             const auto& c = clips[batch[b]];
             const ClipView& view = views[b];
             const int64_t start = std::uniform_int_distribution<int64_t>(0, view.frames - length)(rng);
-            targets.push_back(view.vertices->narrow(0, start, length));
+            targets.push_back(view.motion(start, length));
             inputs.push_back(cropInput(model_->audioEncoder(), *view.input, start / fps, length / fps));
             templates.push_back(train_->templateOf(c.ref.subject));
             if (styleClips[b] == batch[b]) {

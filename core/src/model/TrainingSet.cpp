@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "parley/base/Audio.h"
+#include "parley/base/AudioEffects.h"
 #include "parley/base/Error.h"
 #include "parley/base/VertexSequence.h"
 
@@ -86,12 +87,6 @@ void TrainingSet::addVariants(const AudioEncoderImpl& encoder, const Augmentatio
         std::vector<const std::vector<float>*> others;
         for (std::size_t o = 0; o < audio.size(); ++o)
             if (o != c) others.push_back(&audio[o]);
-        // The motion is resampled in normalised units: the normalisation is affine, so this is the
-        // same as resampling in data units and normalising after.
-        const auto vertexCount = std::size_t(clip.vertices.size(1) / 3);
-        VertexSequence motion(std::size_t(clip.frames), vertexCount, fps);
-        const auto flat = clip.vertices.contiguous();
-        std::copy(flat.data_ptr<float>(), flat.data_ptr<float>() + flat.numel(), motion.data.begin());
         for (int k = 0; k < augment.copies; ++k) {
             progress.checkCancelled();
             const AugmentationRecipe recipe =
@@ -99,11 +94,12 @@ void TrainingSet::addVariants(const AudioEncoderImpl& encoder, const Augmentatio
             ClipVariant v;
             v.recipe = recipe.describe();
             const std::vector<float> sound = applyRecipe(audio[c], recipe, others);
-            VertexSequence moved = recipe.speed != 1.0 ? speedPerturbMotion(motion, recipe.speed) : motion;
-            if (moved.frames < 2) continue;  // a crop and a style need two frames; keep the clean clip only
-            v.frames = int64_t(moved.frames);
-            v.vertices = torch::from_blob(moved.data.data(), {v.frames, int64_t(vertexCount * 3)}, torch::kFloat32).clone();
-            const auto samples = std::size_t(std::lround(double(moved.frames) / fps * kModelSampleRate));
+            // The motion is resampled in normalised units: the normalisation is affine, so this is
+            // the same as resampling in data units and normalising after.
+            v.speed = quantisedSpeed(recipe.speed);
+            v.frames = v.speed == 1.0 ? clip.frames : std::max<int64_t>(1, std::llround(double(clip.frames) / v.speed));
+            if (v.frames < 2) continue;  // a crop and a style need two frames; keep the clean clip only
+            const auto samples = std::size_t(std::lround(double(v.frames) / fps * kModelSampleRate));
             auto tensor = torch::zeros({int64_t(samples)});
             std::copy(sound.begin(), sound.begin() + long(std::min(samples, sound.size())), tensor.data_ptr<float>());
             v.input = encoder.prepareWarped(tensor, recipe.vtlp);
@@ -112,6 +108,17 @@ void TrainingSet::addVariants(const AudioEncoderImpl& encoder, const Augmentatio
                             "augmenting clips");
         }
     }
+}
+
+torch::Tensor ClipVariant::motion(const torch::Tensor& clean, int64_t start, int64_t length) const {
+    if (speed == 1.0) return clean.narrow(0, start, length);
+    const int64_t last = clean.size(0) - 1;
+    auto at = (torch::arange(start, start + length, torch::kFloat64) * speed).clamp_max(double(last));
+    auto a = at.floor();
+    auto w = (at - a).to(torch::kFloat32).unsqueeze(1);
+    auto ia = a.to(torch::kLong), ib = (ia + 1).clamp_max(last);
+    auto fa = clean.index_select(0, ia), fb = clean.index_select(0, ib);
+    return fa + w * (fb - fa);
 }
 
 const torch::Tensor& TrainingSet::templateOf(const std::string& subject) const {
