@@ -2,6 +2,7 @@
 // determinism. One small corpus (2 speakers x 2 sentences) is generated for the suite.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <unistd.h>
@@ -149,6 +150,58 @@ TEST_F(Corpus, SameSeedIsByteIdenticalOtherSeedDiffers) {
     EXPECT_FALSE(slurp(dir() / "vertices_npy" / "Speaker01_sentence01.npy") ==
                  slurp(tempRoot() / "c" / "vertices_npy" / "Speaker01_sentence01.npy"));
     EXPECT_FALSE(slurp(dir() / "templates" / "Speaker01.obj") == slurp(tempRoot() / "c" / "templates" / "Speaker01.obj"));
+}
+
+TEST_F(Corpus, SilencePadPutsTheSameSpeechBetweenSilentRestingEnds) {
+    CorpusOptions o = smallCorpus(tempRoot() / "padded", 5);
+    o.silencePad = {0.3, 0.5};
+    generateCorpus(o);
+    std::ifstream in(tempRoot() / "padded" / "parley-corpus.json");
+    const auto padded = nlohmann::json::parse(in);
+    EXPECT_EQ(padded["silencePad"], nlohmann::json::array({0.3, 0.5}));
+    const auto plain = description();
+    const Dataset d = Dataset::open((tempRoot() / "padded").string());
+    const auto& lips = d.masks().at("lips");
+    for (std::size_t c = 0; c < plain["clips"].size(); ++c) {
+        const auto& p = padded["clips"][c];
+        const auto& ph = p["phonemes"];
+        const std::string stem = p["subject"].get<std::string>() + "_" + p["sentence"].get<std::string>();
+        // A pause at each end, 0.3-0.5 s long; inside, the unpadded clip's phones, shifted.
+        ASSERT_GE(ph.size(), 3u);
+        EXPECT_EQ(ph.front()["phoneme"], "_");
+        EXPECT_EQ(ph.back()["phoneme"], "_");
+        const long lead = ph.front()["endSample"].get<long>();
+        EXPECT_GE(lead, long(0.3 * 22050) - 1);
+        EXPECT_LE(lead, long(0.5 * 22050) + 1);
+        const auto& orig = plain["clips"][c]["phonemes"];
+        const long shift = ph[1]["startSample"].get<long>() - orig[0]["startSample"].get<long>();
+        std::size_t matched = 0;
+        for (std::size_t i = 0; i < orig.size(); ++i) {
+            if (orig[i]["phoneme"] == "_") continue;   // an engine's own end pause merges with the pad
+            const auto& q = ph[i + (orig[0]["phoneme"] == "_" ? 0 : 1)];
+            EXPECT_EQ(q["phoneme"], orig[i]["phoneme"]) << stem;
+            EXPECT_EQ(q["startSample"].get<long>(), orig[i]["startSample"].get<long>() + shift) << stem;
+            ++matched;
+        }
+        EXPECT_GT(matched, 5u);
+        // The lead is digital silence, and the lips rest there: at the template, as in a scan.
+        const AudioClip audio = loadAudio((tempRoot() / "padded" / "wav" / (stem + ".wav")).string());
+        for (long i = 0; i < lead / 2; ++i) ASSERT_EQ(audio.original[std::size_t(i)], 0.f) << stem << " sample " << i;
+        const auto clip = std::find_if(d.clips().begin(), d.clips().end(), [&](const ClipRef& r) {
+            return r.subject == p["subject"] && r.sentence == p["sentence"];
+        });
+        ASSERT_NE(clip, d.clips().end()) << stem;
+        const VertexSequence seq = d.loadVertices(*clip);
+        const Mesh& templ = d.templateOf(p["subject"].get<std::string>());
+        double worst = 0;
+        for (std::uint32_t v : lips)
+            for (int k = 0; k < 3; ++k) worst = std::max(worst, double(std::abs(seq.frame(0)[3 * v + k] - templ.positions[3 * v + k])));
+        // Within 1 mm of the template (speech opens them 6-12 mm; coarticulation of the first
+        // phone may start inside the lead).
+        EXPECT_LT(worst, 1e-3) << stem << ": lips off rest in the leading silence";
+    }
+    o.silencePad = {0.5, 0.3};
+    EXPECT_THROW(generateCorpus(o), Error);
 }
 
 TEST(CorpusOptionsCheck, RejectsBadOptions) {

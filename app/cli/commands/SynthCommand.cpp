@@ -3,6 +3,8 @@
 #include <chrono>
 #include <iostream>
 #include <sstream>
+#include <stdexcept>
+#include <string>
 #include <thread>
 
 #include "CommandRegistry.h"
@@ -16,7 +18,7 @@ using namespace parley;
 
 const char* kUsage = R"(usage: parley-cli synth --out DIR [--speakers K] [--sentences M] [--seed S]
                         [--languages en,de,...] [--engines espeak,flite] [--text bank|composed]
-                        [--fps 30] [--jobs N]
+                        [--fps 30] [--silence-pad LO,HI] [--jobs N]
                         [--quiet]
 
 Generates Parley's synthetic 4D speech corpus: K speakers with their own procedural head
@@ -41,6 +43,9 @@ the jaw. The same options always give byte-identical files.
                       held-out sentences are new (English only; what the default model
                       trains on)
   --fps F             motion frame rate (default 30)
+  --silence-pad LO,HI seconds of silence (rest pose) before and after each clip's speech,
+                      drawn per clip and side from [LO, HI] (default 0: none; the default
+                      model's corpus uses 0.2,0.8, so the model learns to rest in silence)
   --jobs N            threads (default: all cores); espeak-ng speaks on one, the others
                       animate and write clips
   --quiet             no progress output
@@ -83,6 +88,17 @@ int run(cli::Arguments& args) {
     if (text != "bank" && text != "composed") throw Error("option --text must be 'bank' or 'composed', got '" + text + "'");
     o.text = text == "composed" ? synth::CorpusOptions::Text::Composed : synth::CorpusOptions::Text::Bank;
     o.fps = args.positive("fps", 30.0);
+    const std::vector<std::string> pad = splitList(args.option("silence-pad", "0"));
+    try {
+        if (pad.empty() || pad.size() > 2) throw std::invalid_argument("count");
+        std::size_t used = 0;
+        o.silencePad[0] = std::stod(pad[0], &used);
+        if (used != pad[0].size()) throw std::invalid_argument("trailing");
+        o.silencePad[1] = pad.size() == 2 ? std::stod(pad[1], &used) : o.silencePad[0];
+        if (pad.size() == 2 && used != pad[1].size()) throw std::invalid_argument("trailing");
+    } catch (const std::logic_error&) {
+        throw Error("option --silence-pad must be SECONDS or LO,HI seconds (e.g. 0.2,0.8)");
+    }
     const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
     o.workers = args.threads("jobs");  // capped at the hardware, like --threads
     if (o.workers == 0) o.workers = int(cores);

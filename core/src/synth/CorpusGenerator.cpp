@@ -60,6 +60,8 @@ void validate(const CorpusOptions& o) {
     if (o.speakers < 1 || o.speakers > 999) throw Error("synth: --speakers must be 1..999, got " + std::to_string(o.speakers));
     if (o.sentences < 1) throw Error("synth: --sentences must be at least 1");
     if (!(o.fps >= 1 && o.fps <= 240)) throw Error("synth: --fps must be in 1..240");
+    if (!(o.silencePad[0] >= 0 && o.silencePad[0] <= o.silencePad[1] && o.silencePad[1] <= 10))
+        throw Error("synth: --silence-pad must be LO,HI seconds with 0 <= LO <= HI <= 10");
     if (o.languages.empty()) throw Error("synth: no languages given");
     if (o.engines.empty()) throw Error("synth: no speech engines given");
     for (const std::string& engine : o.engines)
@@ -110,6 +112,27 @@ std::vector<std::string> clipTexts(const CorpusOptions& o, const std::vector<Syn
     return texts;
 }
 
+// Adds `lead` and `trail` samples of silence around the speech, as pauses ("_"); a pause the
+// engine already put at either end is lengthened instead.
+Utterance withSilence(Utterance u, long lead, long trail) {
+    if (lead > 0) {
+        u.samples.insert(u.samples.begin(), std::size_t(lead), 0.0f);
+        for (PhonemeEvent& e : u.phonemes) {
+            e.start += lead;
+            e.end += lead;
+        }
+        if (!u.phonemes.empty() && u.phonemes.front().phoneme == "_") u.phonemes.front().start = 0;
+        else u.phonemes.insert(u.phonemes.begin(), PhonemeEvent{"_", 0, lead});
+    }
+    if (trail > 0) {
+        const long end = long(u.samples.size());
+        u.samples.resize(u.samples.size() + std::size_t(trail), 0.0f);
+        if (!u.phonemes.empty() && u.phonemes.back().phoneme == "_") u.phonemes.back().end = end + trail;
+        else u.phonemes.push_back(PhonemeEvent{"_", end, end + trail});
+    }
+    return u;
+}
+
 // Animates one clip and writes its audio and vertices.
 ClipRecord renderClip(const ClipJob& job, const SyntheticSpeaker& speaker, const FaceRig& rig,
                       const CorpusOptions& o, const std::string& text) {
@@ -120,22 +143,30 @@ ClipRecord renderClip(const ClipJob& job, const SyntheticSpeaker& speaker, const
     r.language = speaker.voice.language;
     r.engine = speaker.engine;
     r.voice = speaker.engine == "flite" ? speaker.fliteVoice : speaker.voice.espeakName();
-    r.sampleRate = job.utterance.sampleRate;
-    r.phonemes = job.utterance.phonemes;
-    const std::size_t frames = framesFor(job.utterance.samples.size(), job.utterance.sampleRate, o.fps);
+    // Its own stream, so padding leaves every other draw of the clip as it was.
+    Rng padRng(mixSeed(o.seed, hashTag("silence-pad"), std::uint64_t(job.speaker), std::uint64_t(job.sentence)));
+    auto padSamples = [&] {
+        return std::lround(padRng.uniform(o.silencePad[0], o.silencePad[1]) * job.utterance.sampleRate);
+    };
+    const long lead = o.silencePad[1] > 0 ? padSamples() : 0;
+    const long trail = o.silencePad[1] > 0 ? padSamples() : 0;
+    const Utterance utterance = lead > 0 || trail > 0 ? withSilence(job.utterance, lead, trail) : job.utterance;
+    r.sampleRate = utterance.sampleRate;
+    r.phonemes = utterance.phonemes;
+    const std::size_t frames = framesFor(utterance.samples.size(), utterance.sampleRate, o.fps);
     // Pad the audio with silence to exactly the motion's duration.
-    std::vector<float> audio = job.utterance.samples;
-    audio.resize(std::size_t(std::llround(frames * double(job.utterance.sampleRate) / o.fps)), 0.0f);
+    std::vector<float> audio = utterance.samples;
+    audio.resize(std::size_t(std::llround(frames * double(utterance.sampleRate) / o.fps)), 0.0f);
     r.frames = frames;
     r.samples = audio.size();
 
     Rng rng(mixSeed(o.seed, hashTag("clip"), std::uint64_t(job.speaker), std::uint64_t(job.sentence)));
-    const auto controls = animateUtterance(job.utterance, speaker.style, o.fps, frames, rng);
+    const auto controls = animateUtterance(utterance, speaker.style, o.fps, frames, rng);
     VertexSequence seq(frames, rig.head().rest.size(), o.fps);
     for (std::size_t f = 0; f < frames; ++f) rig.evaluate(controls[f], seq.frame(f));
 
     const std::string stem = r.subject + "_" + r.sentence;
-    writeWav((fs::path(o.outDir) / "wav" / (stem + ".wav")).string(), audio, job.utterance.sampleRate);
+    writeWav((fs::path(o.outDir) / "wav" / (stem + ".wav")).string(), audio, utterance.sampleRate);
     writeSequenceNpy((fs::path(o.outDir) / "vertices_npy" / (stem + ".npy")).string(), seq);
     return r;
 }
@@ -294,6 +325,7 @@ CorpusSummary generateCorpus(const CorpusOptions& o, const Progress& progress) {
     Json engines = Json::array();
     for (const std::string& e : o.engines) engines.push_back(e == "espeak" ? "espeak-ng" : e);
     doc["engines"] = engines;
+    if (o.silencePad[1] > 0) doc["silencePad"] = Json::array({o.silencePad[0], o.silencePad[1]});
     doc["sentencesPerSpeaker"] = o.sentences;
     doc["text"] = o.text == CorpusOptions::Text::Composed ? "composed" : "bank";
     doc["splits"] = {{"train", {{"subjects", trainSubjects}, {"sentences", trainRange}}},

@@ -30,6 +30,7 @@
 // Files are byte-identical for the same options: no timestamps, fixed iteration order, and
 // every random stream is seeded from (seed, speaker, sentence).
 #include <cstdint>
+#include <array>
 #include <string>
 #include <vector>
 
@@ -52,6 +53,10 @@ struct CorpusOptions {
     // and a model cannot learn the sentences by heart.
     enum class Text { Bank, Composed } text = Text::Bank;
     double fps = 30.0;
+    // Seconds of digital silence (the rest pose, a "_" phoneme) before and after each clip's
+    // speech, drawn per clip and side uniformly from [lo, hi]; {0, 0} = none. Real recordings
+    // begin and end in silence, and a model that never heard silence opens the mouth for it.
+    std::array<double, 2> silencePad{0.0, 0.0};
     // Threads that animate and write clips while espeak-ng (a global, single-threaded library)
     // speaks the next ones on the calling thread. 1 = everything on the calling thread.
     int workers = 1;
