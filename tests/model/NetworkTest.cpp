@@ -80,6 +80,33 @@ TEST(Network, OutputIsTemplatePlusAlphaWTransposeZ) {
     EXPECT_EQ(model->embedding().sizes(), (std::vector<int64_t>{16, 30}));
 }
 
+TEST(Network, TemplateGradDecidesWhetherTheTemplateEmbeddingTrainsW) {
+    for (bool templateGrad : {true, false}) {
+        ModelConfig c = tinyConfig();
+        c.templateGrad = templateGrad;
+        torch::manual_seed(4);
+        FaceModel model(c, 10);
+        auto z = torch::randn({1, 16, 6}).requires_grad_();   // so the result has a graph either way
+        auto templ = torch::randn({1, 30});
+        auto sigma = torch::ones({1, 16}), mu = torch::zeros({1, 16});
+        auto fused = model->fuse(z, timeStats(z, c.adainEps), sigma, mu, templ);
+        // The forward value is the same either way: W x template added to every frame.
+        auto expected = applyModulation(z, timeStats(z, c.adainEps), sigma, mu, c.modulation) +
+                        torch::matmul(templ, model->embedding().t()).unsqueeze(2);
+        EXPECT_TRUE(torch::allclose(fused, expected, 1e-5, 1e-6));
+        auto g = torch::autograd::grad({fused.sum()}, {model->embedding()}, {}, false, false, /*allow_unused=*/true)[0];
+        if (templateGrad)
+            EXPECT_TRUE(g.defined() && g.abs().max().item<float>() > 0.f);
+        else
+            EXPECT_TRUE(!g.defined() || g.abs().max().item<float>() == 0.f);
+    }
+    // Configs written before the key existed trained with the gradient; new presets say so.
+    nlohmann::json old = ModelConfig::fromPreset("default").toJson();
+    old.erase("template_grad");
+    EXPECT_TRUE(ModelConfig::fromJson(old).templateGrad);
+    EXPECT_TRUE(ModelConfig::fromPreset("paper").templateGrad);
+}
+
 TEST(Loss, L1GradientOnlyWhenBetaPositive) {
     for (double beta : {0.0, 1e-2}) {
         ModelConfig c = tinyConfig();
@@ -113,6 +140,32 @@ TEST(MelSpectrogram, FiftyHertzFramesAndAPeakAtTheTone) {
     const auto band = m[0].select(1, 25).argmax().item<int64_t>();
     EXPECT_GT(mel.filterbank()[25][band].item<float>(), 0.3f);
     EXPECT_THROW(ModelConfig::fromJson(nlohmann::json{{"encoder", "wav2vec"}}), Error);
+}
+
+TEST(MelSpectrogram, UtteranceNormalisationIgnoresLevelAndSilence) {
+    MelSpectrogram mel(40);
+    // Broadband sound whose spectrum changes over time, well above the log floor in every bin.
+    torch::manual_seed(9);
+    auto t = torch::arange(16000, torch::kFloat32) / 16000.0;
+    auto sound = torch::randn({16000}) * 0.3 * (1.2 + torch::sin(2 * M_PI * 3.0 * t)) +
+                 torch::sin(2 * M_PI * 440.0 * t) * (1.0 + torch::cos(2 * M_PI * 2.0 * t));
+    auto withSilence = torch::cat({torch::zeros({8000}), sound * 0.1});
+    const auto loud = utteranceNormalised(mel(sound * 0.8)[0]);
+    const auto quiet = utteranceNormalised(mel(withSilence)[0]);
+    // 18 dB quieter and half a second of silence before it: the sound's frames come out the same.
+    // (The frames at the seam differ: their window holds both.)
+    const auto frames = loud.size(1);
+    auto a = loud.narrow(1, 2, frames - 4), b = quiet.narrow(1, 25 + 2, frames - 4);
+    EXPECT_LT((a - b).abs().max().item<float>(), 0.15);   // against a 4.2 shift without it
+    // Without it the level shows: log(0.1^2 / 0.8^2) = -4.2 in every bin.
+    auto rawA = mel(sound * 0.8)[0].narrow(1, 2, frames - 4), rawB = mel(withSilence)[0].narrow(1, 27, frames - 4);
+    EXPECT_NEAR((rawB - rawA).mean().item<float>(), std::log(0.01 / 0.64), 0.05);
+    // The speech frames' mean is zero in every bin; the silence sits far below it.
+    EXPECT_LT(quiet.narrow(1, 27, frames - 4).mean(1).abs().max().item<float>(), 0.3);   // seam frames count too
+    EXPECT_LT(quiet.narrow(1, 0, 20).mean().item<float>(), -5.f);
+    nlohmann::json j = ModelConfig::fromPreset("tiny").toJson();
+    j["mel_normalisation"] = "cepstral";
+    EXPECT_THROW(ModelConfig::fromJson(j), Error);
 }
 
 TEST(Windowing, WeightsSumToOneEverywhere) {

@@ -50,7 +50,7 @@ std::pair<torch::Tensor, torch::Tensor> FaceModelImpl::identityStyle(int64_t bat
 torch::Tensor FaceModelImpl::fuse(const torch::Tensor& zAudio, const TimeStats& stats, const torch::Tensor& sigma,
                                   const torch::Tensor& mu, const torch::Tensor& templates) {
     auto fused = applyModulation(zAudio, stats, sigma, mu, config_.modulation);
-    auto templEmbedding = torch::matmul(templates, W_.t());  // (B, C)
+    auto templEmbedding = torch::matmul(templates, (config_.templateGrad ? W_ : W_.detach()).t());  // (B, C)
     return fused + templEmbedding.unsqueeze(2);
 }
 

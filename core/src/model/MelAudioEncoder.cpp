@@ -5,7 +5,7 @@ namespace parley::model {
 namespace nn = torch::nn;
 
 MelAudioEncoderImpl::MelAudioEncoderImpl(const ModelConfig& config)
-    : mel_(config.melBins), channels_(config.melChannels), blocks_(config.melBlocks) {
+    : mel_(config.melBins), utteranceNorm_(config.melNormalisation == "utterance"), channels_(config.melChannels), blocks_(config.melBlocks) {
     inputNorm_ = register_module("input_norm", nn::BatchNorm1d(config.melBins));
     stem_ = register_module("stem", nn::Conv1d(nn::Conv1dOptions(config.melBins, channels_, 3).padding(1).bias(false)));
     stemBn_ = register_module("stem_bn", nn::BatchNorm1d(channels_));
@@ -17,14 +17,16 @@ MelAudioEncoderImpl::MelAudioEncoderImpl(const ModelConfig& config)
 
 torch::Tensor MelAudioEncoderImpl::prepare(const torch::Tensor& samples) const {
     torch::NoGradGuard guard;
-    return mel_(samples).squeeze(0);
+    auto x = mel_(samples).squeeze(0);
+    return utteranceNorm_ ? utteranceNormalised(x) : x;
 }
 
 torch::Tensor MelAudioEncoderImpl::prepareWarped(const torch::Tensor& samples, double warp) const {
     if (warp == 1.0) return prepare(samples);
     // A filterbank per warp: cheap (bins x 201 weights) next to the spectrogram it is used on.
     torch::NoGradGuard guard;
-    return MelSpectrogram(mel_.bins(), 16000, warp)(samples).squeeze(0);
+    auto x = MelSpectrogram(mel_.bins(), 16000, warp)(samples).squeeze(0);
+    return utteranceNorm_ ? utteranceNormalised(x) : x;
 }
 
 torch::Tensor MelAudioEncoderImpl::forward(const torch::Tensor& inputs) {

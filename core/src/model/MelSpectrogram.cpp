@@ -66,4 +66,13 @@ torch::Tensor MelSpectrogram::operator()(const torch::Tensor& samples) const {
     return torch::log(mel + 1e-6).transpose(1, 2).contiguous();
 }
 
+torch::Tensor utteranceNormalised(const torch::Tensor& logMel) {
+    if (logMel.size(1) == 0) return logMel;
+    const double floor40dB = std::log(1e4);   // 40 dB of power in natural-log units
+    auto energy = logMel.mean(0);                               // (frames)
+    auto speech = (energy > energy.max() - floor40dB).to(logMel.dtype());
+    auto mean = (logMel * speech).sum(1, /*keepdim=*/true) / speech.sum().clamp_min(1.0);
+    return logMel - mean;
+}
+
 }  // namespace parley::model

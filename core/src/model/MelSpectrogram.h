@@ -6,6 +6,12 @@
 
 namespace parley::model {
 
+// Per-utterance cepstral-mean-style normalisation of (bins, frames) log-mel frames: subtracts
+// each bin's mean over the utterance's speech frames (those within 40 dB of its loudest), so a
+// microphone's or room's colouring and the recording level, constant over a clip, leave the
+// features alone; silence frames are left out of the mean so a long pause does not shift it.
+torch::Tensor utteranceNormalised(const torch::Tensor& logMel);
+
 class MelSpectrogram {
 public:
     static constexpr int kHop = 320;      // 20 ms at 16 kHz -> 50 Hz frames

@@ -93,10 +93,12 @@ nlohmann::json ModelConfig::toJson() const {
             {"modulation", modulation == Modulation::AdaIN ? "adain" : "reference"},
             {"style_mean", styleMean == StyleMean::Clip ? "clip" : "template"},
             {"adain_eps", adainEps},
+            {"template_grad", templateGrad},
             {"encoder", encoder},
             {"mel_bins", melBins},
             {"mel_channels", melChannels},
             {"mel_blocks", melBlocks},
+            {"mel_normalisation", melNormalisation},
             {"hubert_layer", hubertLayer},
             {"hubert_weighted_sum", hubertWeightedSum},
             {"hubert_freeze_epochs", hubertFreezeEpochs},
@@ -120,7 +122,7 @@ ModelConfig ModelConfig::fromJson(const nlohmann::json& j) {
                         : ModelConfig{};
     static const char* known[] = {"preset", "channels", "style_channels", "style_blocks", "style_diff_std",
                                   "decoder_blocks", "alpha", "beta", "composite", "modulation", "style_mean",
-                                  "adain_eps", "encoder", "mel_bins", "mel_channels", "mel_blocks",
+                                  "adain_eps", "template_grad", "encoder", "mel_bins", "mel_channels", "mel_blocks", "mel_normalisation",
                                   "hubert_layer", "hubert_weighted_sum", "hubert_freeze_epochs", "lr", "lr_schedule", "lr_final", "batch",
                                   "epochs", "validation_interval", "max_crop_frames", "lr_note", "augment"};
     for (auto it = j.begin(); it != j.end(); ++it) {
@@ -152,10 +154,16 @@ ModelConfig ModelConfig::fromJson(const nlohmann::json& j) {
             c.styleMean = m == "clip" ? StyleMean::Clip : StyleMean::Template;
         }
         get("adain_eps", c.adainEps);
+        get("template_grad", c.templateGrad);
+        // A config written before the key existed (toJson always writes lr_note) trained with it on.
+        if (!j.contains("template_grad") && j.contains("lr_note")) c.templateGrad = true;
         get("encoder", c.encoder);
         get("mel_bins", c.melBins);
         get("mel_channels", c.melChannels);
         get("mel_blocks", c.melBlocks);
+        get("mel_normalisation", c.melNormalisation);
+        // Configs written before these keys existed (toJson always writes lr_note) had neither.
+        if (!j.contains("mel_normalisation") && j.contains("lr_note")) c.melNormalisation = "none";
         get("hubert_layer", c.hubertLayer);
         get("hubert_weighted_sum", c.hubertWeightedSum);
         get("hubert_freeze_epochs", c.hubertFreezeEpochs);
@@ -186,6 +194,7 @@ void ModelConfig::validate() const {
     need(channels <= 8192 && styleChannels <= 8192 && melChannels <= 8192 && melBins <= 1024,
          "channel counts above 8192 (or mel bins above 1024) are not a model Parley can build");
     need(styleBlocks <= 256 && decoderBlocks <= 256 && melBlocks <= 256, "block counts above 256");
+    need(melNormalisation == "none" || melNormalisation == "utterance", "mel_normalisation must be 'none' or 'utterance'");
     need(alpha > 0, "alpha must be positive");
     need(beta >= 0, "beta must be >= 0");
     need(encoder == "mel" || encoder == "hubert", "encoder must be 'mel' or 'hubert'");

@@ -26,11 +26,19 @@ struct ModelConfig {
     Modulation modulation = Modulation::AdaIN;
     StyleMean styleMean = StyleMean::Clip;
     double adainEps = 1e-5;
+    // Whether the template embedding W x template trains W (the paper's and reference
+    // implementation's tied form: yes). The template is non-zero on every vertex, neck and scalp
+    // included, so its gradient reaches every column of W and spreads the elements that the L1
+    // keeps local; false uses the same W in the forward pass but lets only motion shape it.
+    bool templateGrad = true;
     // Audio encoder.
     std::string encoder = "mel";   // "mel" | "hubert"
     int melBins = 80;
     int melChannels = 256;         // width of the learned conv encoder over log-mel frames
     int melBlocks = 4;
+    // "none" | "utterance": subtract each mel bin's mean over the clip's speech frames
+    // (utteranceNormalised in MelSpectrogram.h), against microphone and room colouring.
+    std::string melNormalisation = "none";
     int hubertLayer = -1;          // -1 = last transformer layer
     bool hubertWeightedSum = false;
     int hubertFreezeEpochs = 10;
