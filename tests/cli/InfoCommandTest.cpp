@@ -136,6 +136,26 @@ TEST(InfoCommand, ErrorsNameTheFileAndExitNonZero) {
     EXPECT_THAT(r.output, HasSubstr("--bogus"));
 }
 
+TEST(InfoCommand, DescribesAModelAndHowLocalItsElementsAre) {
+    const std::string model = std::string(PARLEY_RESOURCE_DIR) + "/models/default.parleymodel";
+    const CliResult r = info(quoted(model) + " --elements");
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_THAT(r.output, HasSubstr("type:        Parley model (.parleymodel)"));
+    EXPECT_THAT(r.output, HasSubstr("elements:    64 (rows of W)"));
+    EXPECT_THAT(r.output, HasSubstr("W locality:  a median element holds 90% of its magnitude on "));
+    EXPECT_THAT(r.output, HasSubstr("% of W's magnitude lies outside the face mask"));
+    EXPECT_THAT(r.output, HasSubstr("element 63:"));
+    // A model file that is not one names itself.
+    ScratchDir dir("info-model");
+    const std::string bad = dir.file("broken.parleymodel");
+    std::FILE* f = std::fopen(bad.c_str(), "wb");
+    std::fputs("not a model", f);
+    std::fclose(f);
+    const CliResult e = info(quoted(bad));
+    EXPECT_NE(e.status, 0);
+    EXPECT_THAT(e.output, HasSubstr(bad));
+}
+
 TEST(InfoCommand, HelpDescribesEveryKind) {
     const CliResult r = info("--help");
     EXPECT_EQ(r.status, 0);

@@ -19,6 +19,7 @@ TEST(ElementLocality, ConcentrationMedianAndOutsideShare) {
     const VertexIndices face{0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 50};   // #1 mostly outside
     const ElementLocality l = elementLocality(m, 4, n, &face);
     ASSERT_EQ(l.concentration.size(), 4u);
+    EXPECT_EQ(l.unused, 0u);
     EXPECT_FLOAT_EQ(l.concentration[0], 0.01f);
     EXPECT_FLOAT_EQ(l.concentration[1], 0.90f);
     EXPECT_FLOAT_EQ(l.concentration[2], 0.09f);   // nine of the ten equal ones hold 90%
@@ -30,10 +31,15 @@ TEST(ElementLocality, ConcentrationMedianAndOutsideShare) {
     EXPECT_EQ(elementLocality(m, 4, n).outsideShare, -1.0);
 }
 
-TEST(ElementLocality, EmptyElementsCountAsSpread) {
-    const std::vector<float> m(2 * 10, 0.f);
-    const ElementLocality l = elementLocality(m, 2, 10);
-    EXPECT_EQ(l.concentration, (std::vector<float>{1.f, 1.f}));
+TEST(ElementLocality, ZeroElementsAreUnusedAndLeftOutOfTheMedian) {
+    std::vector<float> m(3 * 10, 0.f);
+    m[1 * 10 + 4] = 1.f;   // #1: one vertex of ten; #0 and #2 drive nothing
+    const ElementLocality l = elementLocality(m, 3, 10);
+    EXPECT_EQ(l.concentration, (std::vector<float>{1.f, 0.1f, 1.f}));
+    EXPECT_EQ(l.unused, 2u);
+    EXPECT_FLOAT_EQ(l.median, 0.1f);
+    EXPECT_FLOAT_EQ(l.mean, 0.1f);
+    EXPECT_EQ(elementLocality(std::vector<float>(20, 0.f), 2, 10).median, 1.0);   // nothing used
     EXPECT_EQ(elementLocality({}, 2, 10).concentration.size(), 0u);   // too few magnitudes: nothing
 }
 

@@ -105,6 +105,7 @@ TEST(Network, TemplateGradDecidesWhetherTheTemplateEmbeddingTrainsW) {
     old.erase("template_grad");
     EXPECT_TRUE(ModelConfig::fromJson(old).templateGrad);
     EXPECT_TRUE(ModelConfig::fromPreset("paper").templateGrad);
+    EXPECT_FALSE(ModelConfig::fromPreset("default").templateGrad);
 }
 
 TEST(Loss, L1GradientOnlyWhenBetaPositive) {
@@ -252,6 +253,31 @@ TEST(Training, ResumeIsExact) {
     for (const auto& p : px) EXPECT_TRUE(torch::equal(p.value(), py[p.key()])) << p.key();
     auto bx = x->named_buffers(), by = y->named_buffers();
     for (const auto& p : bx) EXPECT_TRUE(torch::equal(p.value(), by[p.key()])) << p.key();
+}
+
+TEST(Training, ProximalL1ZeroesTheEntriesTheMotionDoesNotNeed) {
+    // The tiny corpus' grid moves only some vertices; the same short run with the L1 through
+    // Adam (the paper) and as a proximal step. Strength 0.5 so that a 30-step run shows it.
+    auto run = [](const std::string& name, double proximal) {
+        const std::string dir = test::tempDir(name);
+        std::filesystem::remove_all(dir);
+        std::filesystem::create_directories(dir);
+        const std::string config = dir + "/c.json";
+        std::ofstream(config) << nlohmann::json{{"preset", "tiny"}, {"l1_proximal", proximal}, {"epochs", 5}}.dump();
+        TrainOptions o;
+        o.dataDir = test::trainedModel().corpus;
+        o.runDir = dir + "/run";
+        o.config = config;
+        o.threads = 1;
+        o.seed = 3;
+        return loadModel(train(o, {}, {}));
+    };
+    const FaceModel paper = run("l1-adam", 0.0), proximal = run("l1-prox", 0.5);
+    const auto zeros = [](const FaceModel& m) { return (m->embedding() == 0).sum().item<int64_t>(); };
+    EXPECT_EQ(zeros(paper), 0);   // Adam's steps never land on zero
+    EXPECT_GT(zeros(proximal), proximal->embedding().numel() / 10);
+    EXPECT_EQ(proximal->config().l1Proximal, 0.5);
+    EXPECT_THROW(ModelConfig::fromJson(nlohmann::json{{"preset", "tiny"}, {"l1_proximal", -1}}), Error);
 }
 
 TEST(Training, CosineScheduleAndRecalibratedBatchNorm) {

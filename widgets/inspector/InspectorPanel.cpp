@@ -299,6 +299,7 @@ void InspectorPanel::updateSummary() {
         const ElementLocality l = elementLocality(mags, channels, n, inside);
         QString s = tr("a median element has 90% of its magnitude on %1% of the vertices").arg(l.median * 100.0, 0, 'f', 1);
         if (l.outsideShare >= 0) s += tr(", %1% of W lies outside the face").arg(l.outsideShare * 100.0, 0, 'f', 1);
+        if (l.unused > 0) s += tr(", %n element(s) unused (zero)", nullptr, int(l.unused));
         return s;
     };
     QString text = tr("%1 elements: %2").arg(gridA_->rowCount()).arg(describe(*magA_, channels_));

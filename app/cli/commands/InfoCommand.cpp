@@ -106,7 +106,7 @@ void printCharacter(const std::string& path) {
         row("residual " + r.region, "rms " + general(r.rms) + ", max " + general(r.max));
 }
 
-void printModel(const std::string& path) {
+void printModel(const std::string& path, bool elements) {
     const model::Animator animator(path);
     const auto& info = animator.info();
     row("type", "Parley model (.parleymodel)");
@@ -125,8 +125,22 @@ void printModel(const std::string& path) {
     const ElementLocality l = elementLocality(animator.elementMagnitudes(), info.channels, info.vertexCount,
                                               face != masks.end() ? &face->second : nullptr);
     row("W locality", "a median element holds 90% of its magnitude on " + number(100 * l.median, 1) +
-                          "% of the vertices (mean " + number(100 * l.mean, 1) + "%)");
+                          "% of the vertices (mean " + number(100 * l.mean, 1) + "%)" +
+                          (l.unused ? "; " + std::to_string(l.unused) + " elements are zero (unused)" : std::string()));
     if (l.outsideShare >= 0) row("W off face", number(100 * l.outsideShare, 1) + "% of W's magnitude lies outside the face mask");
+    if (!elements) return;
+    // Per element: its concentration and its share of W's magnitude (an element with a small
+    // share is one the network hardly uses).
+    const auto mags = animator.elementMagnitudes();
+    std::vector<double> mass(info.channels, 0.0);
+    double total = 0;
+    for (std::size_t c = 0; c < info.channels; ++c) {
+        for (std::size_t v = 0; v < info.vertexCount; ++v) mass[c] += mags[c * info.vertexCount + v];
+        total += mass[c];
+    }
+    for (std::size_t c = 0; c < info.channels; ++c)
+        row("element " + std::to_string(c), number(100 * l.concentration[c], 1) + "% of the vertices hold 90%; " +
+                                                number(total > 0 ? 100 * mass[c] / total : 0, 2) + "% of W");
 }
 
 void printNpy(const std::string& path, double fps) {
@@ -249,6 +263,7 @@ int runInfo(Arguments& args) {
     options.biwiUnseenTest = args.flag("biwi-unseen-test");
     options.fps = args.positive("dataset-fps", 0.0);
     const bool allWarnings = args.flag("warnings");
+    const bool elements = args.flag("elements");
     const std::vector<std::string> paths = args.positionals();
     args.finish();
     if (paths.empty()) throw Error("info needs a FILE or DIR (see parley-cli info --help)");
@@ -278,7 +293,7 @@ int runInfo(Arguments& args) {
             else if (ext == ".parleychar")
                 printCharacter(path);
             else if (ext == ".parleymodel")
-                printModel(path);
+                printModel(path, elements);
             else if (ext == ".pkl" || ext == ".pickle")
                 printPickle(path);
             else if (ext == ".txt")
@@ -296,7 +311,7 @@ int runInfo(Arguments& args) {
 }
 
 const RegisterCommand reg{{"info", "describe an audio, mesh, npy, point-cache, pickle or dataset",
-                           R"(usage: parley-cli info FILE|DIR... [--fps F] [--dataset-fps F] [--biwi-unseen-test] [--warnings]
+                           R"(usage: parley-cli info FILE|DIR... [--fps F] [--dataset-fps F] [--biwi-unseen-test] [--warnings] [--elements]
 
 Prints what each FILE or DIR is, as "key: value" lines:
   audio (.wav .flac .ogg .opus .mp3 ...)  format, sample rate, channels, frames, duration
@@ -315,6 +330,7 @@ options:
   --dataset-fps F      frame rate of a custom dataset's vertex files when it has no manifest (default 30)
   --biwi-unseen-test   for BIWI, count the paper's unseen-subject test as the test split
   --warnings           list every dataset warning (default: the first 5)
+  --elements           .parleymodel: also every element of W (concentration, share of W)
 
 Errors name the file and the problem; the exit status is then 1.)",
                            runInfo}};

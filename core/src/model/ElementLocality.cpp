@@ -20,6 +20,7 @@ ElementLocality elementLocality(const std::vector<float>& m, std::size_t channel
         total += mass;
         if (mass <= 0) {
             out.concentration.push_back(1.f);
+            ++out.unused;
             continue;
         }
         double acc = 0;
@@ -27,7 +28,13 @@ ElementLocality elementLocality(const std::vector<float>& m, std::size_t channel
         while (k < vertices && acc < massFraction * mass) acc += sorted[k++];
         out.concentration.push_back(float(k) / float(vertices));
     }
-    std::vector<float> c = out.concentration;
+    std::vector<float> c;
+    for (std::size_t e = 0; e < channels; ++e) {
+        double mass = 0;
+        for (std::size_t v = 0; v < vertices; ++v) mass += m[e * vertices + v];
+        if (mass > 0) c.push_back(out.concentration[e]);
+    }
+    if (c.empty()) return out;
     std::sort(c.begin(), c.end());
     out.median = c.size() % 2 ? c[c.size() / 2] : 0.5 * (double(c[c.size() / 2 - 1]) + c[c.size() / 2]);
     out.mean = 0;

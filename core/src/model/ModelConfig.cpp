@@ -34,6 +34,9 @@ ModelConfig ModelConfig::fromPreset(const std::string& name) {
         c.lrSchedule = "cosine";
         c.validationInterval = 250;
         c.maxCropFrames = 60;
+        // W learns from motion only (docs/model-evaluation.md#w-locality): the template's
+        // gradient spread every element over the neck and cost lip accuracy.
+        c.templateGrad = false;
         c.lrNote = "lr 1e-3 instead of the paper's 1e-4: a small corpus and a 20-minute CPU budget "
                    "(about 5k steps) need the larger step; Adam stays stable at this size. Crops capped "
                    "at 60 frames (2 s) to bound the cost of a step. Cosine decay to 5% so the last "
@@ -89,6 +92,7 @@ nlohmann::json ModelConfig::toJson() const {
             {"decoder_blocks", decoderBlocks},
             {"alpha", alpha},
             {"beta", beta},
+            {"l1_proximal", l1Proximal},
             {"composite", composite},
             {"modulation", modulation == Modulation::AdaIN ? "adain" : "reference"},
             {"style_mean", styleMean == StyleMean::Clip ? "clip" : "template"},
@@ -121,7 +125,7 @@ ModelConfig ModelConfig::fromJson(const nlohmann::json& j) {
                         ? fromPreset(j["preset"].get<std::string>())
                         : ModelConfig{};
     static const char* known[] = {"preset", "channels", "style_channels", "style_blocks", "style_diff_std",
-                                  "decoder_blocks", "alpha", "beta", "composite", "modulation", "style_mean",
+                                  "decoder_blocks", "alpha", "beta", "l1_proximal", "composite", "modulation", "style_mean",
                                   "adain_eps", "template_grad", "encoder", "mel_bins", "mel_channels", "mel_blocks", "mel_normalisation",
                                   "hubert_layer", "hubert_weighted_sum", "hubert_freeze_epochs", "lr", "lr_schedule", "lr_final", "batch",
                                   "epochs", "validation_interval", "max_crop_frames", "lr_note", "augment"};
@@ -142,6 +146,8 @@ ModelConfig ModelConfig::fromJson(const nlohmann::json& j) {
         get("decoder_blocks", c.decoderBlocks);
         get("alpha", c.alpha);
         get("beta", c.beta);
+        get("l1_proximal", c.l1Proximal);
+        if (!j.contains("l1_proximal") && j.contains("lr_note")) c.l1Proximal = 0.0;
         get("composite", c.composite);
         if (j.contains("modulation")) {
             const auto m = j["modulation"].get<std::string>();
@@ -197,6 +203,7 @@ void ModelConfig::validate() const {
     need(melNormalisation == "none" || melNormalisation == "utterance", "mel_normalisation must be 'none' or 'utterance'");
     need(alpha > 0, "alpha must be positive");
     need(beta >= 0, "beta must be >= 0");
+    need(l1Proximal >= 0 && l1Proximal < 1, "l1_proximal must be in [0, 1)");
     need(encoder == "mel" || encoder == "hubert", "encoder must be 'mel' or 'hubert'");
     need(lr > 0 && batch >= 1 && epochs >= 0 && validationInterval >= 1, "training settings out of range");
     need(lrSchedule == "constant" || lrSchedule == "cosine", "lr_schedule must be 'constant' or 'cosine'");

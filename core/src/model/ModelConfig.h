@@ -22,6 +22,13 @@ struct ModelConfig {
     int decoderBlocks = 8;
     double alpha = 0.1;
     double beta = 1e-4;            // L1 weight on W; 0 = "w/o Regional"
+    // 0 (the paper): the L1 term's subgradient goes through Adam, which scales every entry's step
+    // to about lr, so an entry the motion does not need oscillates around zero instead of
+    // reaching it, and those entries spread every element over the whole mesh. > 0: the L1 acts
+    // as a proximal step after each Adam step instead (decoupled, as AdamW decouples weight decay),
+    // W <- sign(W) max(|W| - lr * l1Proximal, 0): unused entries become exactly zero. beta still
+    // names the term's weight in the logged loss.
+    double l1Proximal = 0.0;
     bool composite = true;         // false = "w/o Composite" (sigma 1, mu 0)
     Modulation modulation = Modulation::AdaIN;
     StyleMean styleMean = StyleMean::Clip;

@@ -328,6 +328,11 @@ private:
         const Loss loss = trainingLoss(*model_, pred, target);
         loss.total.backward();
         optimizer_->step();
+        if (config_.l1Proximal > 0 && config_.beta > 0) {
+            torch::NoGradGuard guard;
+            auto W = model_->named_parameters()["W"];
+            W.copy_(W.sign() * (W.abs() - last_.lr * config_.l1Proximal).clamp_min(0.0));
+        }
         ++step_;
 
         last_.step = step_;

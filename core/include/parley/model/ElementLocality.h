@@ -12,7 +12,8 @@ namespace parley {
 
 struct ElementLocality {
     std::vector<float> concentration;  // per element, (0, 1]; 1 for an element with no mass
-    double median = 1.0;               // over elements
+    std::size_t unused = 0;            // elements that are exactly zero (drive nothing)
+    double median = 1.0;               // over the used elements
     double mean = 1.0;
     // Share of W's total magnitude on vertices outside `inside` (the face mask); -1 without a mask.
     double outsideShare = -1.0;
