@@ -1,5 +1,7 @@
 #include "library/LibraryPanel.h"
 
+#include <algorithm>
+
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QHBoxLayout>
@@ -46,8 +48,12 @@ public:
         p->setPen(QColor(140, 145, 155));
         const QString duration = QStringLiteral("%1 s").arg(index.data(StyleLibraryModel::DurationRole).toDouble(), 0, 'f', 1);
         p->drawText(text, Qt::AlignBottom | Qt::AlignRight, duration);
-        p->drawText(text, Qt::AlignBottom | Qt::AlignLeft,
-                    tr("%1 · %2 frames").arg(index.data(StyleLibraryModel::GroupRole).toString()).arg(index.data(StyleLibraryModel::FramesRole).toInt()));
+        // The group and frame count share the line with the duration: cut at their end so they
+        // never run under it ("Training set of default · 79 frames" did, in a narrow library).
+        const int room = std::max(0, text.width() - option.fontMetrics.horizontalAdvance(duration) - 8);
+        const QString detail =
+            tr("%1 · %2 frames").arg(index.data(StyleLibraryModel::GroupRole).toString()).arg(index.data(StyleLibraryModel::FramesRole).toInt());
+        p->drawText(text, Qt::AlignBottom | Qt::AlignLeft, option.fontMetrics.elidedText(detail, Qt::ElideRight, room));
         p->restore();
     }
 };
