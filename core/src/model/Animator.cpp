@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <functional>
 
 #include "model/Checkpoint.h"
 #include "model/FaceModel.h"
@@ -42,6 +43,12 @@ struct Animator::Impl {
     };
     Modulated modulate(const AudioFeatures& features, const StyleStats& style, const Mesh& templ, const ElementGains& gains,
                        const char* what);
+    // Decodes Z_pred window by window (gains applied) and crossfades what `rows` makes of each
+    // window, a (len, width) float tensor, into `out` (frames x width), weighted by the window
+    // plan and normalised by the summed weights. decode() passes vertices, decodeWeights() Z_pred
+    // itself: the vertices are linear in Z_pred, so both see the same crossfade.
+    void crossfade(const Modulated& m, int64_t width, float* out,
+                   const std::function<torch::Tensor(const torch::Tensor&)>& rows, const Progress& progress);
 };
 
 namespace {
@@ -197,41 +204,46 @@ Animator::Impl::Modulated Animator::Impl::modulate(const AudioFeatures& features
     return out;
 }
 
+void Animator::Impl::crossfade(const Modulated& m, int64_t width, float* out,
+                               const std::function<torch::Tensor(const torch::Tensor&)>& rows, const Progress& progress) {
+    std::vector<float> weightSum(std::size_t(m.frames), 0.f);
+    WindowPlan plan(m.frames, windowFrames, model->decoderContext(), 8);
+    for (std::size_t w = 0; w < plan.windows().size(); ++w) {
+        progress.checkCancelled();
+        const Window win = plan.windows()[w];
+        auto zPred = model->decode(m.fused.narrow(2, win.begin, win.end - win.begin));
+        if (m.gain.defined()) zPred = zPred * m.gain;
+        const auto values = rows(zPred);
+        const float* src = values.data_ptr<float>();
+        for (int64_t i = 0; i < win.end - win.begin; ++i) {
+            const float wgt = plan.weight(w, i);
+            if (wgt <= 0.f) continue;
+            float* dst = out + (win.begin + i) * width;
+            const float* row = src + i * width;
+            for (int64_t k = 0; k < width; ++k) dst[k] += wgt * row[k];
+            weightSum[std::size_t(win.begin + i)] += wgt;
+        }
+        progress.report(double(w + 1) / plan.windows().size(), "decoding");
+    }
+    for (int64_t f = 0; f < m.frames; ++f) {
+        const float inv = 1.f / std::max(weightSum[std::size_t(f)], 1e-6f);
+        float* dst = out + f * width;
+        if (inv != 1.f)
+            for (int64_t k = 0; k < width; ++k) dst[k] *= inv;
+    }
+}
+
 VertexSequence Animator::decode(const AudioFeatures& features, const StyleStats& style, const Mesh& templ,
                                 const ElementGains& gains, const Progress& progress) const {
     torch::NoGradGuard guard;
     checkTopology(templ);
     const auto& m = impl_->meta;
     auto& model = *impl_->model;
-    const auto [fused, t, gain, T] = impl_->modulate(features, style, templ, gains, "decode");
-
-    VertexSequence out(std::size_t(T), templ.vertexCount(), m.fps);
-    std::vector<float> weightSum(std::size_t(T), 0.f);
-    const int64_t D = int64_t(templ.positions.size());
-    WindowPlan plan(T, impl_->windowFrames, model.decoderContext(), 8);
-    for (std::size_t w = 0; w < plan.windows().size(); ++w) {
-        progress.checkCancelled();
-        const Window win = plan.windows()[w];
-        auto zPred = model.decode(fused.narrow(2, win.begin, win.end - win.begin));
-        if (gain.defined()) zPred = zPred * gain;
-        auto verts = m.normalisation.invert(model.toVertices(zPred, t))[0].contiguous();  // (len, 3N)
-        const float* src = verts.data_ptr<float>();
-        for (int64_t i = 0; i < win.end - win.begin; ++i) {
-            const float wgt = plan.weight(w, i);
-            if (wgt <= 0.f) continue;
-            float* dst = out.frame(std::size_t(win.begin + i));
-            const float* row = src + i * D;
-            for (int64_t k = 0; k < D; ++k) dst[k] += wgt * row[k];
-            weightSum[std::size_t(win.begin + i)] += wgt;
-        }
-        progress.report(double(w + 1) / plan.windows().size(), "decoding");
-    }
-    for (std::size_t f = 0; f < out.frames; ++f) {
-        const float inv = 1.f / std::max(weightSum[f], 1e-6f);
-        float* dst = out.frame(f);
-        if (inv != 1.f)
-            for (int64_t k = 0; k < D; ++k) dst[k] *= inv;
-    }
+    const Impl::Modulated mod = impl_->modulate(features, style, templ, gains, "decode");
+    VertexSequence out(std::size_t(mod.frames), templ.vertexCount(), m.fps);
+    impl_->crossfade(mod, int64_t(templ.positions.size()), out.data.data(), [&](const torch::Tensor& zPred) {
+        return m.normalisation.invert(model.toVertices(zPred, mod.templ))[0].contiguous();  // (len, 3N)
+    }, progress);
     return out;
 }
 
@@ -266,34 +278,12 @@ std::vector<float> Animator::decodeWeights(const AudioFeatures& features, const 
                                            const ElementGains& gains, const Progress& progress) const {
     torch::NoGradGuard guard;
     checkTopology(templ);
-    auto& model = *impl_->model;
     const auto C = std::size_t(impl_->meta.config.channels);
-    const auto [fused, t, gain, T] = impl_->modulate(features, style, templ, gains, "decodeWeights");
-    // The same windows and crossfade weights as decode(): the vertices are linear in Z_pred, so
-    // crossfading Z_pred here equals crossfading the vertices there.
-    std::vector<float> out(std::size_t(T) * C, 0.f), weightSum(std::size_t(T), 0.f);
-    WindowPlan plan(T, impl_->windowFrames, model.decoderContext(), 8);
-    for (std::size_t w = 0; w < plan.windows().size(); ++w) {
-        progress.checkCancelled();
-        const Window win = plan.windows()[w];
-        auto zPred = model.decode(fused.narrow(2, win.begin, win.end - win.begin));
-        if (gain.defined()) zPred = zPred * gain;
-        auto frames = zPred[0].t().contiguous();  // (len, C)
-        const float* src = frames.data_ptr<float>();
-        for (int64_t i = 0; i < win.end - win.begin; ++i) {
-            const float wgt = plan.weight(w, i);
-            if (wgt <= 0.f) continue;
-            float* dst = out.data() + std::size_t(win.begin + i) * C;
-            for (std::size_t c = 0; c < C; ++c) dst[c] += wgt * src[std::size_t(i) * C + c];
-            weightSum[std::size_t(win.begin + i)] += wgt;
-        }
-        progress.report(double(w + 1) / plan.windows().size(), "decoding");
-    }
-    for (std::size_t f = 0; f < std::size_t(T); ++f) {
-        const float inv = 1.f / std::max(weightSum[f], 1e-6f);
-        if (inv != 1.f)
-            for (std::size_t c = 0; c < C; ++c) out[f * C + c] *= inv;
-    }
+    const Impl::Modulated mod = impl_->modulate(features, style, templ, gains, "decodeWeights");
+    std::vector<float> out(std::size_t(mod.frames) * C, 0.f);
+    impl_->crossfade(mod, int64_t(C), out.data(), [](const torch::Tensor& zPred) {
+        return zPred[0].t().contiguous();  // (len, C)
+    }, progress);
     return out;
 }
 
