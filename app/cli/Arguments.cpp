@@ -93,6 +93,19 @@ double Arguments::number(const std::string& name, double fallback) {
     return v ? toNumber(name, *v) : fallback;
 }
 
+std::vector<double> Arguments::numbers(const std::string& name, const std::vector<double>& fallback) {
+    auto v = option(name);
+    if (!v) return fallback;
+    std::vector<double> out;
+    std::size_t from = 0;
+    for (;;) {
+        const auto comma = v->find(',', from);
+        out.push_back(toNumber(name, v->substr(from, comma == std::string::npos ? std::string::npos : comma - from)));
+        if (comma == std::string::npos) return out;
+        from = comma + 1;
+    }
+}
+
 long Arguments::integer(const std::string& name, long fallback) {
     auto v = option(name);
     return v ? toInteger(name, *v) : fallback;

@@ -17,6 +17,9 @@ public:
     std::string option(const std::string& name, const std::string& fallback);
     std::string required(const std::string& name);                        // throws if absent
     double number(const std::string& name, double fallback);
+    // --name A,B,...: comma-separated finite numbers, each checked like number(); the fallback
+    // when absent.
+    std::vector<double> numbers(const std::string& name, const std::vector<double>& fallback);
     long integer(const std::string& name, long fallback);
     // An integer that must be at least `minimum` when given (--epochs -1 is a mistake, not "the
     // default"); the fallback is returned untouched when the option is absent.

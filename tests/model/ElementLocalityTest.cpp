@@ -20,6 +20,8 @@ TEST(ElementLocality, ConcentrationMedianAndOutsideShare) {
     const ElementLocality l = elementLocality(m, 4, n, &face);
     ASSERT_EQ(l.concentration.size(), 4u);
     EXPECT_EQ(l.unused, 0u);
+    EXPECT_DOUBLE_EQ(l.mass[0], 2.0);
+    EXPECT_NEAR(l.totalMass, 2.0 + 100.0 + 10.0 + 10.0, 1e-6);   // 0.05f is not exact
     EXPECT_FLOAT_EQ(l.concentration[0], 0.01f);
     EXPECT_FLOAT_EQ(l.concentration[1], 0.90f);
     EXPECT_FLOAT_EQ(l.concentration[2], 0.09f);   // nine of the ten equal ones hold 90%

@@ -131,16 +131,9 @@ void printModel(const std::string& path, bool elements) {
     if (!elements) return;
     // Per element: its concentration and its share of W's magnitude (an element with a small
     // share is one the network hardly uses).
-    const auto mags = animator.elementMagnitudes();
-    std::vector<double> mass(info.channels, 0.0);
-    double total = 0;
-    for (std::size_t c = 0; c < info.channels; ++c) {
-        for (std::size_t v = 0; v < info.vertexCount; ++v) mass[c] += mags[c * info.vertexCount + v];
-        total += mass[c];
-    }
-    for (std::size_t c = 0; c < info.channels; ++c)
+    for (std::size_t c = 0; c < l.concentration.size(); ++c)
         row("element " + std::to_string(c), number(100 * l.concentration[c], 1) + "% of the vertices hold 90%; " +
-                                                number(total > 0 ? 100 * mass[c] / total : 0, 2) + "% of W");
+                                                number(l.totalMass > 0 ? 100 * l.mass[c] / l.totalMass : 0, 2) + "% of W");
 }
 
 void printNpy(const std::string& path, double fps) {

@@ -3,8 +3,6 @@
 #include <chrono>
 #include <iostream>
 #include <sstream>
-#include <stdexcept>
-#include <string>
 #include <thread>
 
 #include "CommandRegistry.h"
@@ -88,17 +86,9 @@ int run(cli::Arguments& args) {
     if (text != "bank" && text != "composed") throw Error("option --text must be 'bank' or 'composed', got '" + text + "'");
     o.text = text == "composed" ? synth::CorpusOptions::Text::Composed : synth::CorpusOptions::Text::Bank;
     o.fps = args.positive("fps", 30.0);
-    const std::vector<std::string> pad = splitList(args.option("silence-pad", "0"));
-    try {
-        if (pad.empty() || pad.size() > 2) throw std::invalid_argument("count");
-        std::size_t used = 0;
-        o.silencePad[0] = std::stod(pad[0], &used);
-        if (used != pad[0].size()) throw std::invalid_argument("trailing");
-        o.silencePad[1] = pad.size() == 2 ? std::stod(pad[1], &used) : o.silencePad[0];
-        if (pad.size() == 2 && used != pad[1].size()) throw std::invalid_argument("trailing");
-    } catch (const std::logic_error&) {
-        throw Error("option --silence-pad must be SECONDS or LO,HI seconds (e.g. 0.2,0.8)");
-    }
+    const std::vector<double> pad = args.numbers("silence-pad", {0.0});
+    if (pad.size() > 2) throw Error("option --silence-pad must be SECONDS or LO,HI seconds (e.g. 0.2,0.8)");
+    o.silencePad = {pad.front(), pad.back()};   // the range itself is checked with the other options
     const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
     o.workers = args.threads("jobs");  // capped at the hardware, like --threads
     if (o.workers == 0) o.workers = int(cores);

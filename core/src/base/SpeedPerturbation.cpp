@@ -24,10 +24,16 @@ std::vector<float> speedPerturb(const std::vector<float>& mono16k, double factor
     return resample(mono16k, int(std::lround(kModelSampleRate * f)), kModelSampleRate);
 }
 
+std::size_t speedPerturbedFrames(std::size_t frames, double factor) {
+    const double f = quantisedSpeed(factor);
+    if (f == 1.0 || frames == 0) return frames;
+    return std::max<std::size_t>(1, std::size_t(std::llround(double(frames) / f)));
+}
+
 VertexSequence speedPerturbMotion(const VertexSequence& s, double factor) {
     const double f = quantisedSpeed(factor);
     if (f == 1.0 || s.frames == 0) return s;
-    const auto frames = std::max<std::size_t>(1, std::size_t(std::llround(double(s.frames) / f)));
+    const auto frames = speedPerturbedFrames(s.frames, f);
     VertexSequence out(frames, s.vertices, s.fps);
     const std::size_t width = s.vertices * 3;
     for (std::size_t i = 0; i < frames; ++i) {

@@ -15,17 +15,12 @@ MelAudioEncoderImpl::MelAudioEncoderImpl(const ModelConfig& config)
     initConv(*stem_);
 }
 
-torch::Tensor MelAudioEncoderImpl::prepare(const torch::Tensor& samples) const {
-    torch::NoGradGuard guard;
-    auto x = mel_(samples).squeeze(0);
-    return utteranceNorm_ ? utteranceNormalised(x) : x;
-}
+torch::Tensor MelAudioEncoderImpl::prepare(const torch::Tensor& samples) const { return prepareWarped(samples, 1.0); }
 
 torch::Tensor MelAudioEncoderImpl::prepareWarped(const torch::Tensor& samples, double warp) const {
-    if (warp == 1.0) return prepare(samples);
-    // A filterbank per warp: cheap (bins x 201 weights) next to the spectrogram it is used on.
     torch::NoGradGuard guard;
-    auto x = MelSpectrogram(mel_.bins(), 16000, warp)(samples).squeeze(0);
+    // A filterbank per warp: cheap (bins x 201 weights) next to the spectrogram it is used on.
+    auto x = (warp == 1.0 ? mel_(samples) : MelSpectrogram(mel_.bins(), 16000, warp)(samples)).squeeze(0);
     return utteranceNorm_ ? utteranceNormalised(x) : x;
 }
 

@@ -147,7 +147,6 @@ ModelConfig ModelConfig::fromJson(const nlohmann::json& j) {
         get("alpha", c.alpha);
         get("beta", c.beta);
         get("l1_proximal", c.l1Proximal);
-        if (!j.contains("l1_proximal") && j.contains("lr_note")) c.l1Proximal = 0.0;
         get("composite", c.composite);
         if (j.contains("modulation")) {
             const auto m = j["modulation"].get<std::string>();
@@ -161,15 +160,11 @@ ModelConfig ModelConfig::fromJson(const nlohmann::json& j) {
         }
         get("adain_eps", c.adainEps);
         get("template_grad", c.templateGrad);
-        // A config written before the key existed (toJson always writes lr_note) trained with it on.
-        if (!j.contains("template_grad") && j.contains("lr_note")) c.templateGrad = true;
         get("encoder", c.encoder);
         get("mel_bins", c.melBins);
         get("mel_channels", c.melChannels);
         get("mel_blocks", c.melBlocks);
         get("mel_normalisation", c.melNormalisation);
-        // Configs written before these keys existed (toJson always writes lr_note) had neither.
-        if (!j.contains("mel_normalisation") && j.contains("lr_note")) c.melNormalisation = "none";
         get("hubert_layer", c.hubertLayer);
         get("hubert_weighted_sum", c.hubertWeightedSum);
         get("hubert_freeze_epochs", c.hubertFreezeEpochs);
@@ -182,6 +177,13 @@ ModelConfig ModelConfig::fromJson(const nlohmann::json& j) {
         get("max_crop_frames", c.maxCropFrames);
         get("lr_note", c.lrNote);
         if (j.contains("augment")) c.augment = augmentationFromJson(j["augment"]);
+        // A config written by toJson (which always writes lr_note) before a key existed was
+        // trained without that key's feature, whatever the preset says now.
+        if (j.contains("lr_note")) {
+            if (!j.contains("template_grad")) c.templateGrad = true;
+            if (!j.contains("l1_proximal")) c.l1Proximal = 0.0;
+            if (!j.contains("mel_normalisation")) c.melNormalisation = "none";
+        }
     } catch (const nlohmann::json::exception& e) {
         throw Error(std::string("model config: wrong type: ") + e.what());
     }

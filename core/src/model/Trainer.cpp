@@ -330,7 +330,7 @@ private:
         optimizer_->step();
         if (config_.l1Proximal > 0 && config_.beta > 0) {
             torch::NoGradGuard guard;
-            auto W = model_->named_parameters()["W"];
+            const auto& W = model_->embedding();
             W.copy_(W.sign() * (W.abs() - last_.lr * config_.l1Proximal).clamp_min(0.0));
         }
         ++step_;

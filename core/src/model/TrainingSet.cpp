@@ -94,10 +94,8 @@ void TrainingSet::addVariants(const AudioEncoderImpl& encoder, const Augmentatio
             ClipVariant v;
             v.recipe = recipe.describe();
             const std::vector<float> sound = applyRecipe(audio[c], recipe, others);
-            // The motion is resampled in normalised units: the normalisation is affine, so this is
-            // the same as resampling in data units and normalising after.
             v.speed = quantisedSpeed(recipe.speed);
-            v.frames = v.speed == 1.0 ? clip.frames : std::max<int64_t>(1, std::llround(double(clip.frames) / v.speed));
+            v.frames = int64_t(speedPerturbedFrames(std::size_t(clip.frames), v.speed));
             if (v.frames < 2) continue;  // a crop and a style need two frames; keep the clean clip only
             const auto samples = std::size_t(std::lround(double(v.frames) / fps * kModelSampleRate));
             auto tensor = torch::zeros({int64_t(samples)});
@@ -112,6 +110,8 @@ void TrainingSet::addVariants(const AudioEncoderImpl& encoder, const Augmentatio
 
 torch::Tensor ClipVariant::motion(const torch::Tensor& clean, int64_t start, int64_t length) const {
     if (speed == 1.0) return clean.narrow(0, start, length);
+    // Resampled in normalised units: the normalisation is affine, so this is the same as
+    // resampling in data units and normalising after.
     const int64_t last = clean.size(0) - 1;
     auto at = (torch::arange(start, start + length, torch::kFloat64) * speed).clamp_max(double(last));
     auto a = at.floor();

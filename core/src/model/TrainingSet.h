@@ -16,8 +16,6 @@
 
 namespace parley::model {
 
-// One augmented copy of a clip: its own input and, since speed perturbation changes the
-// duration, its own (resampled) motion.
 // An augmented copy. Its motion is the clean clip's, resampled in time by `speed` when the copy
 // is sped up; it is made per crop (motion()) rather than stored, since a stored copy of the
 // motion costs 64 kB per frame at 5k vertices (10 GB for the default corpus at 4 copies).

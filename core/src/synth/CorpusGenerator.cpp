@@ -148,9 +148,8 @@ ClipRecord renderClip(const ClipJob& job, const SyntheticSpeaker& speaker, const
     auto padSamples = [&] {
         return std::lround(padRng.uniform(o.silencePad[0], o.silencePad[1]) * job.utterance.sampleRate);
     };
-    const long lead = o.silencePad[1] > 0 ? padSamples() : 0;
-    const long trail = o.silencePad[1] > 0 ? padSamples() : 0;
-    const Utterance utterance = lead > 0 || trail > 0 ? withSilence(job.utterance, lead, trail) : job.utterance;
+    const long lead = padSamples(), trail = padSamples();   // 0 without --silence-pad
+    const Utterance utterance = withSilence(job.utterance, lead, trail);
     r.sampleRate = utterance.sampleRate;
     r.phonemes = utterance.phonemes;
     const std::size_t frames = framesFor(utterance.samples.size(), utterance.sampleRate, o.fps);

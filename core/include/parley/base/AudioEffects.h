@@ -63,5 +63,7 @@ std::vector<float> speedPerturb(const std::vector<float>& mono16k, double factor
 // frame i being the source at time i * factor / fps (linear interpolation), so it stays in step
 // with speedPerturb's audio.
 VertexSequence speedPerturbMotion(const VertexSequence& sequence, double factor);
+// How many frames speedPerturbMotion makes of `frames` (at least 1; `frames` itself at factor 1).
+std::size_t speedPerturbedFrames(std::size_t frames, double factor);
 
 }  // namespace parley

@@ -12,6 +12,8 @@ namespace parley {
 
 struct ElementLocality {
     std::vector<float> concentration;  // per element, (0, 1]; 1 for an element with no mass
+    std::vector<double> mass;          // per element, the sum of its per-vertex magnitudes
+    double totalMass = 0;              // over all elements
     std::size_t unused = 0;            // elements that are exactly zero (drive nothing)
     double median = 1.0;               // over the used elements
     double mean = 1.0;
