@@ -10,6 +10,7 @@
 #include <cstring>
 #include <limits>
 
+#include "ErrorOf.h"
 #include "ScratchDir.h"
 #include "parley/base/Audio.h"
 #include "parley/base/Error.h"
@@ -28,14 +29,7 @@ namespace {
 constexpr float kNan = std::numeric_limits<float>::quiet_NaN();
 constexpr float kInf = std::numeric_limits<float>::infinity();
 
-std::string errorOf(const std::function<void()>& f) {
-    try {
-        f();
-    } catch (const Error& e) {
-        return e.what();
-    }
-    return "no error";
-}
+using parley::test::errorOf;
 
 VertexSequence sequenceWith(float bad, std::size_t at) {
     VertexSequence s(4, 5, 30.0);

@@ -2,12 +2,21 @@
 // A small UV-mapped grid with a seam down its middle and a few local blend shapes on it, made in
 // the test, so the glTF writer's split, sparse storage and animation are checked without a model.
 #include <cmath>
+#include <filesystem>
 #include <random>
+#include <string>
 
 #include "parley/base/BlendShapes.h"
 #include "parley/base/Mesh.h"
 
 namespace parley::test {
+
+// Where the blend-shape tests write their files.
+inline std::string tempPath(const std::string& name) {
+    const auto dir = std::filesystem::temp_directory_path() / "parley-blendshape-tests";
+    std::filesystem::create_directories(dir);
+    return (dir / name).string();
+}
 
 // (cols+1) x (rows+1) vertices of quads; the UVs of the left and right half are separate islands,
 // so the middle column of vertices carries two UVs each.

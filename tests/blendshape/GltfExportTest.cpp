@@ -13,11 +13,7 @@
 namespace parley {
 namespace {
 
-std::string tempPath(const std::string& name) {
-    const auto dir = std::filesystem::temp_directory_path() / "parley-blendshape-tests";
-    std::filesystem::create_directories(dir);
-    return (dir / name).string();
-}
+using test::tempPath;
 
 struct Fixture {
     Mesh mesh = test::seamedGrid();

@@ -10,11 +10,7 @@
 namespace parley {
 namespace {
 
-std::string tempPath(const std::string& name) {
-    const auto dir = std::filesystem::temp_directory_path() / "parley-blendshape-tests";
-    std::filesystem::create_directories(dir);
-    return (dir / name).string();
-}
+using test::tempPath;
 
 BlendShapeWeights sample() {
     auto w = test::wavyWeights(5, 40, 25.0);

@@ -10,6 +10,7 @@
 #include <functional>
 #include <iterator>
 
+#include "ErrorOf.h"
 #include "TrainedModel.h"
 #include "model/Checkpoint.h"
 #include "parley/base/Error.h"
@@ -20,14 +21,7 @@ using ::testing::HasSubstr;
 
 namespace {
 
-std::string errorOf(const std::function<void()>& f) {
-    try {
-        f();
-    } catch (const Error& e) {
-        return e.what();
-    }
-    return "no error";
-}
+using parley::test::errorOf;
 
 // Flips one bit in the middle of the stored bytes of the model's largest parameter, found by
 // its contents (the copy is fp32, so the file holds exactly the parameter's bytes).

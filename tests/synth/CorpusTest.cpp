@@ -13,6 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "LipGap.h"
 #include "parley/base/Audio.h"
 #include "parley/base/Dataset.h"
 #include "parley/base/Error.h"
@@ -110,13 +111,7 @@ TEST_F(Corpus, LipsCloseWithinTwoFramesOfEveryBilabial) {
     for (const auto& clip : j["clips"]) {
         const std::string stem = clip["subject"].get<std::string>() + "_" + clip["sentence"].get<std::string>();
         const VertexSequence seq = readSequenceNpy((dir() / "vertices_npy" / (stem + ".npy")).string(), 30.0);
-        std::vector<double> gap(seq.frames);
-        for (std::size_t f = 0; f < seq.frames; ++f) {
-            const float* p = seq.frame(f);
-            const std::size_t u = head.upperLipMid(), l = head.lowerLipMid();
-            gap[f] = std::sqrt(std::pow(p[3 * u] - p[3 * l], 2) + std::pow(p[3 * u + 1] - p[3 * l + 1], 2) +
-                               std::pow(p[3 * u + 2] - p[3 * l + 2], 2));
-        }
+        const std::vector<double> gap = test::lipGaps(seq, head);
         // The mouth really opens in between, so "closed" below means something.
         EXPECT_GT(*std::max_element(gap.begin(), gap.end()), 0.006) << stem;
         for (const auto& ph : clip["phonemes"]) {

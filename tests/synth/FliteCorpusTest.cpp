@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "LipGap.h"
 #include "parley/base/Audio.h"
 #include "parley/base/Error.h"
 #include "parley/base/Npy.h"
@@ -101,13 +102,7 @@ TEST(FliteCorpus, RecordsEngineAndVoiceAndClosesTheLipsOnBilabials) {
         EXPECT_EQ(audio.sampleRate, 22050);
         EXPECT_EQ(audio.frames, samples);
         const VertexSequence seq = readSequenceNpy((fs::path(o.outDir) / "vertices_npy" / (stem + ".npy")).string(), 30.0);
-        std::vector<double> gap(seq.frames);
-        for (std::size_t f = 0; f < seq.frames; ++f) {
-            const float* p = seq.frame(f);
-            const std::size_t u = head.upperLipMid(), l = head.lowerLipMid();
-            gap[f] = std::sqrt(std::pow(p[3 * u] - p[3 * l], 2) + std::pow(p[3 * u + 1] - p[3 * l + 1], 2) +
-                               std::pow(p[3 * u + 2] - p[3 * l + 2], 2));
-        }
+        const std::vector<double> gap = test::lipGaps(seq, head);
         EXPECT_GT(*std::max_element(gap.begin(), gap.end()), 0.006) << stem;  // the mouth opens in between
         for (const auto& ph : clip["phonemes"]) {
             const long start = ph["startSample"].get<long>(), end = ph["endSample"].get<long>();
