@@ -14,6 +14,7 @@
 #include "ResourcePaths.h"
 #include "parley/base/Audio.h"
 #include "parley/base/Dataset.h"
+#include "parley/base/AtomicFile.h"
 #include "parley/base/Error.h"
 #include "parley/model/Animator.h"
 #include "parley/model/Trainer.h"
@@ -81,15 +82,13 @@ void report(const Output& out, bool markdown, const std::string& jsonPath) {
 void writePhoneLabels(const std::string& dir, const std::string& audioPath, const std::vector<PhoneSpan>& phones) {
     std::error_code ec;
     fs::create_directories(dir, ec);
-    const fs::path path = fs::path(dir) / (fs::path(audioPath).stem().string() + ".phones.txt");
-    std::ofstream out(path);
-    if (!out) throw Error(path.string(), "cannot write the phone labels");
+    std::string labels;
     char line[128];
     for (const PhoneSpan& p : phones) {
         std::snprintf(line, sizeof line, "%.3f\t%.3f\t", p.start, p.end);
-        out << line << p.phone << '\n';
+        labels += line + p.phone + '\n';
     }
-    if (!out) throw Error(path.string(), "cannot write the phone labels");
+    writeFileAtomically((fs::path(dir) / (fs::path(audioPath).stem().string() + ".phones.txt")).string(), labels);
 }
 
 Output evalRecordings(const std::vector<std::string>& audio, const std::vector<std::string>& transcripts,
