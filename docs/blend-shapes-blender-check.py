@@ -1,4 +1,4 @@
-# Checks a Parley blend-shape .glb in Blender (by hand, not in CI):
+# Checks a Parley blend-shape .glb or .gltf in Blender (by hand, not in CI):
 #   blender -b --python docs/blend-shapes-blender-check.py -- face.glb face.npy
 # where face.npy is the same clip exported as a vertex cache (parley-cli animate --out face.npy).
 # Prints the shape keys and the action, then compares the evaluated mesh at a few frames with the
@@ -31,9 +31,15 @@ for kb in keys[1:]:
 
 # Map Blender's vertices to the file's (the importer reorders them) through the rest positions.
 data = open(glb, "rb").read()
-json_len = struct.unpack_from("<I", data, 12)[0]
-gltf = json.loads(data[20:20 + json_len])
-bin_start = 20 + json_len + 8
+if glb.endswith(".gltf"):  # text, with the buffer embedded as a base64 data URI
+    import base64
+    gltf = json.loads(data)
+    data = base64.b64decode(gltf["buffers"][0]["uri"].split(",", 1)[1])
+    bin_start = 0
+else:
+    json_len = struct.unpack_from("<I", data, 12)[0]
+    gltf = json.loads(data[20:20 + json_len])
+    bin_start = 20 + json_len + 8
 acc = gltf["accessors"][gltf["meshes"][0]["primitives"][0]["attributes"]["POSITION"]]
 view = gltf["bufferViews"][acc["bufferView"]]
 n = acc["count"]

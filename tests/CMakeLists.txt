@@ -45,7 +45,7 @@ parley_test_suite(parley_tests_speech speech speech parley_speech parley_synth)
 # Blend-shape exports (glTF, weights tables, projection onto W); read back with tinygltf's loader.
 find_package(TinyGLTF QUIET)
 if(TinyGLTF_FOUND)
-  parley_test_suite(parley_tests_blendshape blendshape blendshape parley_base parley_model parley_character
+  parley_test_suite(parley_tests_blendshape blendshape blendshape parley_base parley_model parley_character parley_blendshape
                     TinyGLTF::TinyGLTF)
 endif()
 parley_test_suite(parley_tests_cli cli cli parley_base parley_synth parley_character)

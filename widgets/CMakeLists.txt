@@ -27,4 +27,4 @@ parley_warnings(parley_widgets_objects)
 add_library(parley_widgets STATIC $<TARGET_OBJECTS:parley_widgets_objects>)
 # synth: the training monitor generates corpora; hubert: Preferences checks the HuBERT weights;
 # character: the Character panel fits and binds a user's head mesh.
-target_link_libraries(parley_widgets PUBLIC parley_widgets_objects parley_base parley_model parley_synth parley_hubert parley_character)
+target_link_libraries(parley_widgets PUBLIC parley_widgets_objects parley_base parley_model parley_synth parley_hubert parley_character parley_blendshape)

@@ -589,6 +589,7 @@ void MainWindow::setModelDialog() {
 void MainWindow::showExportDialog() {
     auto* dialog = new ExportDialog(&doc_, engine_->animation(), engine_->templateMesh(), this);
     if (showingCharacter_) dialog->setCharacter(character_->activeBinding());
+    dialog->setDecodeInputs(engine_->decodeInputs());
     dialog->setAttribute(Qt::WA_DeleteOnClose);
     connect(dialog, &ExportDialog::exported, this, [this](const QString& p) { statusBar()->showMessage(tr("Exported %1").arg(p), 6000); });
     dialog->open();

@@ -61,6 +61,10 @@ TEST(GltfExport, GlbLoadsWithOneMorphTargetPerShapeAndTheAnimation) {
     EXPECT_EQ(stats.vertices, f.mesh.vertexCount() + 9);
     EXPECT_EQ(m.accessors[std::size_t(prim.attributes.at("POSITION"))].count, stats.vertices);
     EXPECT_EQ(stats.triangles, 2 * f.mesh.faceCount());
+    // A material, so viewers shade the face instead of drawing their default.
+    ASSERT_EQ(m.materials.size(), 1u);
+    EXPECT_EQ(prim.material, 0);
+    EXPECT_DOUBLE_EQ(m.materials[0].pbrMetallicRoughness.metallicFactor, 0.0);
     const auto& names = m.meshes[0].extras.Get("targetNames");
     ASSERT_TRUE(names.IsArray());
     ASSERT_EQ(names.ArrayLen(), f.shapes.count());

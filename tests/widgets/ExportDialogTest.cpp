@@ -1,14 +1,22 @@
 // The export dialog writes through core's writers on a worker, with the frame range it shows,
 // and records the settings in the document as one undoable edit.
 #include <QLabel>
+#include <QPushButton>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <gtest/gtest.h>
+
+#include <filesystem>
+#include <iostream>
 
 #include "QtTestEnvironment.h"
 #include "export/ExportDialog.h"
 #include "parley/base/Npy.h"
 #include "parley/base/SequenceIO.h"
+#include "parley/base/WeightsTable.h"
+#include "parley/blendshape/ModelBlendShapes.h"
+#include "parley/model/Animator.h"
+#include "parley/model/SilenceGate.h"
 
 using namespace parley::widgets;
 
@@ -132,4 +140,86 @@ TEST(ExportDialog, EveryExportOfOneDialogIsOneUndoStep) {
     ASSERT_TRUE(parley::widgets::testing::processUntil([&] { return !second.isExporting(); }));
     EXPECT_EQ(doc.undoStack()->count(), 1);   // the undone step was replaced
     EXPECT_EQ(doc.undoStack()->index(), 1);
+}
+
+namespace {
+// The engine's decode inputs for the bundled model speaking the bundled sample with silence
+// after it, and the animation the engine would show for them.
+struct BundledDecode {
+    std::shared_ptr<DecodeInputs> inputs = std::make_shared<DecodeInputs>();
+    std::shared_ptr<parley::VertexSequence> animation;
+    BundledDecode() {
+        auto animator = std::make_shared<parley::model::Animator>(std::string(PARLEY_RESOURCE_DIR) + "/models/default.parleymodel");
+        auto audio = std::make_shared<parley::AudioClip>(parley::loadAudio(std::string(PARLEY_RESOURCE_DIR) + "/samples/hello.wav"));
+        audio->mono16k.resize(audio->mono16k.size() + 16000, 0.f);
+        inputs->animator = animator;
+        inputs->audio = audio;
+        inputs->templ = std::make_shared<parley::Mesh>(animator->defaultTemplate());
+        inputs->features = std::make_shared<parley::model::AudioFeatures>(animator->encodeAudio(*audio));
+        inputs->style = animator->neutralStyle();
+        animation = std::make_shared<parley::VertexSequence>(animator->decode(*inputs->features, inputs->style, *inputs->templ, {}));
+        parley::model::restInSilence(*animation, *inputs->templ, *audio);
+    }
+};
+}  // namespace
+
+// Blend shapes from the dialog: a weights table over the chosen range at another frame rate
+// whose frames (template + weights x targets) are the vertex export of the same settings, rest
+// in silence included; without decode inputs the format cannot be exported.
+TEST(ExportDialog, BlendShapeTableMatchesTheVertexExport) {
+    const BundledDecode d;
+    QTemporaryDir dir;
+    ProjectDocument doc;
+    ExportDialog dialog(&doc, d.animation, d.inputs->templ);
+    auto exportAs = [&](const QString& format, const QString& name) {
+        ExportSettings s;
+        s.format = format;
+        s.path = dir.filePath(name);
+        s.firstFrame = 10;
+        s.lastFrame = int(d.animation->frames);
+        s.fps = 60;
+        dialog.setSettings(s);
+        dialog.startExport();
+        EXPECT_TRUE(parley::widgets::testing::processUntil([&] { return !dialog.isExporting(); }));
+        return s.path.toStdString();
+    };
+    dialog.setDecodeInputs(d.inputs);
+    const std::string csv = exportAs(QStringLiteral("csv"), QStringLiteral("w.csv"));
+    const std::string npy = exportAs(QStringLiteral("npy"), QStringLiteral("v.npy"));
+    const parley::BlendShapeWeights w = parley::readWeightsTable(csv);
+    const parley::VertexSequence v = parley::readSequence(npy, 60.0, d.animation->vertices);
+    ASSERT_EQ(w.frames, v.frames);
+    EXPECT_DOUBLE_EQ(w.fps, 60.0);
+    const auto shapes = parley::blendshape::modelBlendShapes(*d.inputs->animator, *d.inputs->templ);
+    ASSERT_EQ(w.count(), shapes.count());
+    const parley::VertexSequence rebuilt = parley::evaluateBlendShapes(d.inputs->templ->positions, shapes, w);
+    double err = 0, motion = 0;
+    for (std::size_t i = 0; i < v.data.size(); ++i) {
+        err = std::max(err, double(std::abs(rebuilt.data[i] - v.data[i])));
+        motion = std::max(motion, double(std::abs(v.data[i] - d.inputs->templ->positions[i % (3 * v.vertices)])));
+    }
+    std::cout << "  weights table vs vertex export: max |error| " << err << " (motion " << motion << ")\n";
+    EXPECT_LT(err, 0.02 * motion);   // the rest in silence differs per element vs per vertex
+
+    const std::string glb = exportAs(QStringLiteral("glb"), QStringLiteral("face.glb"));
+    EXPECT_GT(std::filesystem::file_size(glb), 100000u);
+}
+
+TEST(ExportDialog, BlendShapesNeedTheModel) {
+    QTemporaryDir dir;
+    ProjectDocument doc;
+    ExportDialog dialog(&doc, ramp(10, 3), triangle());
+    ExportSettings s;
+    s.format = QStringLiteral("glb");
+    s.path = dir.filePath(QStringLiteral("face.glb"));
+    dialog.setSettings(s);
+    bool said = false, enabled = true;
+    for (QLabel* l : dialog.findChildren<QLabel*>()) said = said || l->text().contains(QStringLiteral("need the model"));
+    for (QPushButton* b : dialog.findChildren<QPushButton*>())
+        if (b->text() == QStringLiteral("Export")) enabled = b->isEnabled();
+    EXPECT_TRUE(said);
+    EXPECT_FALSE(enabled);
+    dialog.startExport();
+    ASSERT_TRUE(parley::widgets::testing::processUntil([&] { return !dialog.isExporting(); }));
+    EXPECT_FALSE(std::filesystem::exists(s.path.toStdString()));
 }

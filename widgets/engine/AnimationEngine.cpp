@@ -271,6 +271,7 @@ void AnimationEngine::run() {
 
         // Decode: cheap, done for every change.
         std::shared_ptr<const parley::VertexSequence> result;
+        std::shared_ptr<const DecodeInputs> inputs;
         if (w.animator && w.features && w.templ) {
             try {
                 const std::size_t n = w.animator->info().vertexCount;
@@ -304,6 +305,7 @@ void AnimationEngine::run() {
                 // The mouth rests where the audio is silent, as animate() does (SilenceGate.h).
                 if (w.audio) parley::model::restInSilence(*decoded, *w.templ, *w.audio);
                 result = decoded;
+                inputs = std::make_shared<const DecodeInputs>(DecodeInputs{w.animator, w.features, w.audio, w.templ, style, gains});
             } catch (const std::exception& e) {
                 const QString msg = QString::fromUtf8(e.what());
                 post([this, msg] { emit failed(msg); });
@@ -311,8 +313,9 @@ void AnimationEngine::run() {
         }
         w.have = in;
         const double latency = requestedAt >= 0 ? (clock_.nsecsElapsed() - requestedAt) / 1e6 : 0.0;
-        post([this, result, latency] {
+        post([this, result, inputs, latency] {
             animation_ = result;
+            decodeInputs_ = inputs;
             lastLatencyMs_ = latency;
             emit animationChanged(latency);
         });

@@ -13,6 +13,7 @@
 #include <memory>
 
 #include "document/ProjectState.h"
+#include "engine/DecodeInputs.h"
 #include "parley/base/Audio.h"
 #include "parley/base/Mesh.h"
 #include "parley/base/VertexSequence.h"
@@ -56,6 +57,8 @@ public:
     std::shared_ptr<const parley::AudioClip> audio() const { return audio_; }
     std::shared_ptr<const parley::VertexSequence> animation() const { return animation_; }
     std::shared_ptr<const std::vector<float>> elementMagnitudes() const { return magnitudes_; }
+    // What animation() was decoded from; null when animation() is.
+    std::shared_ptr<const DecodeInputs> decodeInputs() const { return decodeInputs_; }
     bool isBusy() const { return busy_; }
     double lastLatencyMs() const { return lastLatencyMs_; }
 
@@ -98,6 +101,7 @@ private:
     std::shared_ptr<const parley::Mesh> template_;
     std::shared_ptr<const parley::AudioClip> audio_;
     std::shared_ptr<const parley::VertexSequence> animation_;
+    std::shared_ptr<const DecodeInputs> decodeInputs_;
     std::shared_ptr<const std::vector<float>> magnitudes_;
     bool busy_ = false;
     double lastLatencyMs_ = 0;

@@ -17,7 +17,12 @@
 #include <QThreadPool>
 #include <QVBoxLayout>
 
+#include <filesystem>
+
 #include "parley/base/Error.h"
+#include "parley/blendshape/ModelBlendShapes.h"
+#include "parley/blendshape/SilentWeights.h"
+#include "parley/character/MorphTransfer.h"
 #include "parley/base/SequenceIO.h"
 #include "parley/base/SequenceResampling.h"
 
@@ -31,7 +36,51 @@ struct FormatInfo {
 constexpr FormatInfo kFormats[] = {{"obj", "OBJ sequence (folder of name_0001.obj …)", ""},
                                    {"pc2", "PC2 point cache (Blender Mesh Cache, 3ds Max, Houdini)", ".pc2"},
                                    {"mdd", "MDD point cache (LightWave, Blender)", ".mdd"},
-                                   {"npy", "NumPy .npy (T, 3N) float32", ".npy"}};
+                                   {"npy", "NumPy .npy (T, 3N) float32", ".npy"},
+                                   {"glb", "glTF 2.0 .glb blend shapes: a shape key per element, weights animated", ".glb"},
+                                   {"gltf", "glTF 2.0 .gltf blend shapes, text with the buffer embedded", ".gltf"},
+                                   {"csv", "Blend-shape weights table .csv: time, a column per element", ".csv"},
+                                   {"json", "Blend-shape weights table .json", ".json"}};
+
+bool isBlendShapeFormat(const QString& key) {
+    return key == QLatin1String("glb") || key == QLatin1String("gltf") || key == QLatin1String("csv") || key == QLatin1String("json");
+}
+
+// The blend shapes of the decode inputs, in the exported range and frame rate, carried onto the
+// character when there is one; written by core's blend-shape writer.
+void writeBlendShapes(const parley::widgets::DecodeInputs& in, const parley::character::CharacterBinding* character,
+                      const std::string& path, std::size_t first, std::size_t last, double fps, const parley::Progress& progress) {
+    auto shapes = parley::blendshape::modelBlendShapes(*in.animator, *in.templ);
+    auto weights = parley::blendshape::decodedWeights(*in.animator, *in.features, in.style, *in.templ, in.gains, shapes.names,
+                                                      progress.sub(0.0, 0.7));
+    if (in.audio) parley::blendshape::restWeightsInSilence(weights, shapes, *in.templ, *in.audio);
+    weights = parley::framesOf(weights, first, std::min(last, weights.frames));
+    if (fps > 0 && fps != weights.fps) weights = parley::resampleInTime(weights, fps);
+    progress.report(0.8, "carrying the shapes over");
+    if (character) shapes = parley::character::transferBlendShapes(*character, shapes);
+    parley::GltfExportOptions options;
+    if (in.audio) options.audioName = std::filesystem::path(in.audio->path).filename().string();
+    parley::blendshape::writeBlendShapeAnimation(path, character ? character->target : *in.templ, shapes, weights, options);
+    progress.report(1.0, "written");
+}
+// Frames [first, last) at `fps` (0: as animated) through core's sequence writers; an OBJ
+// sequence goes into a folder (a bare name without '#' or '%' is that folder).
+void writeVertices(const parley::VertexSequence& animation, const parley::Mesh* topology,
+                   const parley::character::CharacterBinding* character, const std::string& path, std::size_t first,
+                   std::size_t last, double fps, const parley::Progress& progress) {
+    // The range first, then the frame rate: another rate resamples in time (the same duration,
+    // more or fewer frames), never just relabels the frames.
+    parley::VertexSequence range(last - first, animation.vertices, animation.fps);
+    std::copy(animation.frame(first), animation.frame(first) + range.data.size(), range.data.begin());
+    if (fps > 0 && fps != animation.fps) range = parley::resampleInTime(range, fps);
+    const parley::SequenceWriteOptions o;
+    if (character) {
+        const parley::VertexSequence frames = character->transfer(range, progress.sub(0.0, 0.5));
+        parley::writeSequence(path, frames, &character->target, o, progress.sub(0.5, 1.0));
+    } else {
+        parley::writeSequence(path, range, topology, o, progress);
+    }
+}
 }  // namespace
 
 ExportDialog::ExportDialog(ProjectDocument* document, std::shared_ptr<const parley::VertexSequence> animation,
@@ -140,18 +189,28 @@ void ExportDialog::setCharacter(std::shared_ptr<const parley::character::Charact
     updateUi();
 }
 
+void ExportDialog::setDecodeInputs(std::shared_ptr<const DecodeInputs> inputs) {
+    decodeInputs_ = std::move(inputs);
+    updateUi();
+}
+
 void ExportDialog::browse() {
     QString p;
     if (format_->currentData().toString() == QLatin1String("obj"))
         p = QFileDialog::getExistingDirectory(this, tr("Export OBJ Sequence Into"), QFileInfo(path_->text()).absolutePath());
     else
-        p = QFileDialog::getSaveFileName(this, tr("Export Animation"), path_->text(), format_->currentText());
+        p = QFileDialog::getSaveFileName(this, tr("Export Animation"), path_->text(),
+                                         format_->currentText() + QStringLiteral(" (*") +
+                                             QString::fromLatin1(kFormats[format_->currentIndex()].suffix) + QLatin1Char(')'));
     if (!p.isEmpty()) path_->setText(p);
 }
 
 void ExportDialog::updateUi() {
+    const QString key = format_->currentData().toString();
+    const bool blendShapes = isBlendShapeFormat(key);
+    const bool haveInputs = decodeInputs_ && decodeInputs_->animator && decodeInputs_->features && decodeInputs_->templ;
     const bool can = !running_ && animation_ && animation_->frames > 0 && !path_->text().isEmpty() &&
-                     (format_->currentData().toString() != QLatin1String("obj") || topology_ || character_);
+                     (key != QLatin1String("obj") || topology_ || character_) && (!blendShapes || haveInputs);
     if (character_)
         topologyLabel_->setText(tr("the character (%L1 vertices)").arg(character_->targetVertexCount()));
     else
@@ -170,7 +229,14 @@ void ExportDialog::updateUi() {
     export_->setEnabled(can);
     cancel_->setText(running_ ? tr("Cancel") : tr("Close"));
     for (QWidget* w : std::initializer_list<QWidget*>{format_, path_, first_, last_, fps_}) w->setEnabled(!running_);
-    if (!animation_) status_->setText(tr("There is no animation to export yet."));
+    if (!animation_) {
+        status_->setText(tr("There is no animation to export yet."));
+    } else if (!running_ && blendShapes) {
+        const std::size_t elements = haveInputs ? decodeInputs_->animator->info().channels : 0;
+        status_->setText(haveInputs ? tr("%1 blend shapes (one per element of W); the style mix, gains and rest in silence are "
+                                         "baked into their weights.").arg(elements)
+                                    : tr("Blend shapes need the model the animation was made with; none is loaded."));
+    }
 }
 
 void ExportDialog::startExport() {
@@ -191,30 +257,24 @@ void ExportDialog::startExport() {
     auto animation = animation_;
     auto topology = topology_;
     auto character = character_;
-    QThreadPool::globalInstance()->start([self, flag, s, animation, topology, character] {
+    auto inputs = decodeInputs_;
+    QThreadPool::globalInstance()->start([self, flag, s, animation, topology, character, inputs] {
         QString error;
         bool cancelled = false;
         try {
-            // The range first, then the frame rate: another rate resamples in time (the same
-            // duration, more or fewer frames), never just relabels the frames.
             const std::size_t first = std::size_t(s.firstFrame);
             const std::size_t last = s.lastFrame > 0 ? std::size_t(s.lastFrame) : animation->frames;
-            parley::VertexSequence range(last - first, animation->vertices, animation->fps);
-            std::copy(animation->frame(first), animation->frame(first) + range.data.size(), range.data.begin());
-            if (s.fps > 0 && s.fps != animation->fps) range = parley::resampleInTime(range, s.fps);
-            const parley::SequenceWriteOptions o;
             const parley::Progress progress(
                 [self](double f, const std::string&) {
                     QMetaObject::invokeMethod(self, [self, f] { if (self) self->progress_->setValue(int(f * 1000)); }, Qt::QueuedConnection);
                 },
                 flag.get());
-            std::string path = s.path.toStdString();
-            // An OBJ sequence goes into a folder; a bare name without '#' or '%' is that folder.
-            if (character) {
-                const parley::VertexSequence frames = character->transfer(range, progress.sub(0.0, 0.5));
-                parley::writeSequence(path, frames, &character->target, o, progress.sub(0.5, 1.0));
+            const std::string path = s.path.toStdString();
+            if (isBlendShapeFormat(s.format)) {
+                if (!inputs) throw parley::Error(path, "blend shapes need the model the animation was made with");
+                writeBlendShapes(*inputs, character.get(), path, first, last, s.fps, progress);
             } else {
-                parley::writeSequence(path, range, topology.get(), o, progress);
+                writeVertices(*animation, topology.get(), character.get(), path, first, last, s.fps, progress);
             }
         } catch (const parley::Cancelled&) {
             cancelled = true;

@@ -1,6 +1,9 @@
 #pragma once
 // Export the current animation as an OBJ sequence, PC2, MDD or NPY with a frame range and fps
 // (another fps resamples in time; the dialog says how many frames at what rate it will write),
+// or as blend shapes: glTF 2.0 with one morph target per element of W and the animation of their
+// weights, or a weights table (.csv/.json), decoded again from the engine's inputs so the style
+// mix, gains and rest in silence the user saw are baked into the weights,
 // through core's writers on a worker thread, with progress and cancel. The settings used are
 // stored in the document (one undoable edit) so a project re-exports the same way. With a
 // character in use, the frames are carried onto it first and written in its topology (its vertex
@@ -10,6 +13,7 @@
 #include <memory>
 
 #include "document/ProjectDocument.h"
+#include "engine/DecodeInputs.h"
 #include "parley/base/Mesh.h"
 #include "parley/base/VertexSequence.h"
 #include "parley/character/CharacterBinding.h"
@@ -35,6 +39,8 @@ public:
     void setSettings(const ExportSettings& s);
     // Null: the model's topology (the template given to the constructor).
     void setCharacter(std::shared_ptr<const parley::character::CharacterBinding> binding);
+    // What the animation was decoded from; without it the blend-shape formats are unavailable.
+    void setDecodeInputs(std::shared_ptr<const DecodeInputs> inputs);
     bool isExporting() const { return running_; }
 
 public slots:
@@ -54,6 +60,7 @@ private:
     std::shared_ptr<const parley::VertexSequence> animation_;
     std::shared_ptr<const parley::Mesh> topology_;
     std::shared_ptr<const parley::character::CharacterBinding> character_;
+    std::shared_ptr<const DecodeInputs> decodeInputs_;
     QLabel *topologyLabel_, *outputLabel_;
     QComboBox* format_;
     QLineEdit* path_;

@@ -15,6 +15,7 @@
 #include "parley/base/MeshIO.h"
 #include "parley/base/SequenceIO.h"
 #include "parley/blendshape/ModelBlendShapes.h"
+#include "parley/blendshape/SilentWeights.h"
 #include "parley/character/CharacterFile.h"
 #include "parley/character/MorphTransfer.h"
 #include "parley/model/Animator.h"
@@ -120,7 +121,9 @@ int runAnimate(parley::cli::Arguments& args) {
         // Blend shapes: W's elements as targets and their decoded weights, gains and style baked in.
         const auto features = animator.encodeAudio(audio);
         auto shapes = parley::blendshape::modelBlendShapes(animator, templ);
-        const auto weights = parley::blendshape::decodedWeights(animator, features, style, templ, gains, shapes.names);
+        auto weights = parley::blendshape::decodedWeights(animator, features, style, templ, gains, shapes.names);
+        // The mouth rests in silence here too, so the .glb plays what the .npy of this audio does.
+        if (!keepSilenceMotion) parley::blendshape::restWeightsInSilence(weights, shapes, templ, audio);
         if (character) shapes = parley::character::transferBlendShapes(*character, shapes);
         parley::GltfExportOptions options;
         options.sparse = !dense;

@@ -210,6 +210,16 @@ GltfExportStats writeGltf(const std::string& path, const Mesh& mesh, const Blend
         prim.targets.push_back({{"POSITION", acc}});
     }
 
+    // A skin-toned, non-metallic material: without one, viewers and engines draw their default
+    // (often flat white or checkerboard), which hides the shading of the lips and folds.
+    tinygltf::Material skin;
+    skin.name = "skin";
+    skin.pbrMetallicRoughness.baseColorFactor = {0.80, 0.62, 0.55, 1.0};
+    skin.pbrMetallicRoughness.metallicFactor = 0.0;
+    skin.pbrMetallicRoughness.roughnessFactor = 0.6;
+    m.materials.push_back(skin);
+    prim.material = 0;
+
     tinygltf::Mesh gm;
     gm.name = "face";
     gm.primitives.push_back(prim);

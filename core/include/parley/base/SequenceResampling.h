@@ -3,6 +3,9 @@
 // 93 frames at 30 fps become 186 frames at 60 fps (relabelling them would halve the duration).
 #include <cstddef>
 
+#include <vector>
+
+#include "parley/base/BlendShapes.h"
 #include "parley/base/VertexSequence.h"
 
 namespace parley {
@@ -13,5 +16,11 @@ std::size_t resampledFrameCount(std::size_t frames, double fromFps, double toFps
 // Frame i of the result is the source at time i / toFps, linearly interpolated between the two
 // nearest source frames (held at the last frame). Throws Error for a rate that is not positive.
 VertexSequence resampleInTime(const VertexSequence& sequence, double toFps);
+// The same for blend-shape weights: interpolating the weights linearly is interpolating the
+// frames they make linearly, so both exports of one animation stay in step.
+BlendShapeWeights resampleInTime(const BlendShapeWeights& weights, double toFps);
+
+// Frames [first, last) of the weights. Throws Error for a range outside them.
+BlendShapeWeights framesOf(const BlendShapeWeights& weights, std::size_t first, std::size_t last);
 
 }  // namespace parley
