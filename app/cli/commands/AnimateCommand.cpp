@@ -14,6 +14,7 @@
 #include "parley/base/FiniteCheck.h"
 #include "parley/base/MeshIO.h"
 #include "parley/base/SequenceIO.h"
+#include "parley/base/SequenceStream.h"
 #include "parley/blendshape/ModelBlendShapes.h"
 #include "parley/blendshape/SilentWeights.h"
 #include "parley/character/CharacterFile.h"
@@ -140,11 +141,21 @@ int runAnimate(parley::cli::Arguments& args) {
         std::cout << " (model " << checkpoint << ")\n";
         return 0;
     }
-    auto sequence = animator.animate(audio, style, templ, gains);
-    if (character) sequence = character->transfer(sequence);
-    parley::writeSequence(outPath, sequence, character ? &character->target : &templ);
-    std::cout << "wrote " << outPath << ": " << sequence.frames << " frames at " << sequence.fps << " fps, "
-              << sequence.vertices << " vertices (model " << checkpoint << ")\n";
+    // Streamed: each decoded window goes to the file (carried onto the character first), so
+    // memory stays flat however long the audio is.
+    const auto features = animator.encodeAudio(audio);
+    const parley::Mesh& outMesh = character ? character->target : templ;
+    const double fps = animator.info().fps;
+    parley::SequenceStream stream(outPath, features.frames(), outMesh.vertexCount(), fps, &outMesh);
+    animator.animateStreaming(audio, features, style, templ, gains, [&](const float* rows, std::size_t, std::size_t count) {
+        if (!character) return stream.append(rows, count);
+        parley::VertexSequence chunk(count, templ.vertexCount(), fps);
+        std::copy(rows, rows + chunk.data.size(), chunk.data.begin());
+        stream.append(character->transfer(chunk).data.data(), count);
+    });
+    stream.commit();
+    std::cout << "wrote " << outPath << ": " << stream.frames() << " frames at " << fps << " fps, " << stream.vertices()
+              << " vertices (model " << checkpoint << ")\n";
     return 0;
 }
 

@@ -4,9 +4,6 @@
 #include <cstddef>
 #include <string>
 
-#include "FramePattern.h"
-#include "parley/base/Mesh.h"
-#include "parley/base/Progress.h"
 #include "parley/base/VertexSequence.h"
 
 namespace parley {
@@ -23,13 +20,5 @@ struct FrameSpan {
 
 // Throws naming `path` when the sequence's data does not match its frame and vertex counts.
 void checkSequenceShape(const std::string& path, const VertexSequence& s);
-
-void writePc2Span(const std::string& path, const FrameSpan& span, float startFrame, const Progress& progress);
-void writeMddSpan(const std::string& path, const FrameSpan& span, const Progress& progress);
-// Frame t goes to pattern.name(firstNumber + t). All frames are written into a hidden staging
-// folder first and moved into place only when every one succeeded, so a failed or cancelled
-// export leaves the target folder exactly as it was.
-void writeObjSpan(const FramePattern& pattern, const FrameSpan& span, const Mesh& topology, long firstNumber,
-                  const Progress& progress);
 
 }  // namespace parley

@@ -153,9 +153,9 @@ NpyArray readNpy(const std::string& path) {
     return array;
 }
 
-void writeNpy(const std::string& path, const float* data, const std::vector<std::size_t>& shape) {
-    std::size_t count = 1;
-    for (std::size_t d : shape) count *= d;
+namespace npy {
+
+std::string fileHeader(const std::vector<std::size_t>& shape) {
     const std::string dict = npy::formatHeader(shape);
     // Exactly numpy's padding: spaces then '\n' so that the data starts on a 64-byte boundary.
     auto wrap = [&](std::size_t lengthBytes) {
@@ -171,9 +171,16 @@ void writeNpy(const std::string& path, const float* data, const std::vector<std:
         const std::size_t n = header.size();
         prefix += {'\x02', '\x00', char(n & 0xff), char((n >> 8) & 0xff), char((n >> 16) & 0xff), char((n >> 24) & 0xff)};
     }
+    return prefix + header;
+}
+
+}  // namespace npy
+
+void writeNpy(const std::string& path, const float* data, const std::vector<std::size_t>& shape) {
+    std::size_t count = 1;
+    for (std::size_t d : shape) count *= d;
     AtomicFile file(path);
-    file.write(prefix);
-    file.write(header);
+    file.write(npy::fileHeader(shape));
     if (kHostLittle) {
         file.write(data, count * sizeof(float));
     } else {

@@ -21,4 +21,8 @@ Header parseHeader(const std::string& text, const std::string& path);
 // "{'descr': '<f4', 'fortran_order': False, 'shape': (2, 6), }" plus numpy's growth spaces.
 std::string formatHeader(const std::vector<std::size_t>& shape);
 
+// Everything before the data of a little-endian float32 C-order .npy of `shape`: magic, version,
+// length and the dict padded exactly as numpy pads it (data on a 64-byte boundary).
+std::string fileHeader(const std::vector<std::size_t>& shape);
+
 }  // namespace parley::npy

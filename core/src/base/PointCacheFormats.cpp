@@ -1,9 +1,6 @@
-// PC2 and MDD point caches: a fixed topology's vertex positions per frame, as Blender's Mesh
-// Cache modifier, 3ds Max and Houdini read them.
-//   PC2 (little-endian): "POINTCACHE2\0", int32 version 1, int32 points, float32 start frame,
-//       float32 sample rate (frames per sample), int32 samples; then samples x points x xyz float32.
-//   MDD (big-endian): int32 frames, int32 points, frames x float32 time in seconds; then
-//       frames x points x xyz float32.
+// Reading PC2 and MDD point caches (layouts in PointCacheLayout.h; written by CacheSink.cpp): a
+// fixed topology's vertex positions per frame, as Blender's Mesh Cache modifier, 3ds Max and
+// Houdini read them.
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -11,7 +8,8 @@
 
 #include "ByteOrder.h"
 #include "FrameSpan.h"
-#include "parley/base/AtomicFile.h"
+#include "PointCacheLayout.h"
+#include "SequenceSink.h"
 #include "parley/base/Error.h"
 #include "parley/base/FiniteCheck.h"
 #include "parley/base/SequenceIO.h"
@@ -19,34 +17,8 @@
 namespace parley {
 namespace {
 
-constexpr char kPc2Magic[12] = {'P', 'O', 'I', 'N', 'T', 'C', 'A', 'C', 'H', 'E', '2', '\0'};
-constexpr std::size_t kPc2HeaderSize = 32;
-constexpr std::size_t kFramesPerChunk = 64;  // cancel granularity and write buffer size
-
-void checkInt32(const std::string& path, std::size_t value, const char* what) {
-    if (value > std::size_t(std::numeric_limits<std::int32_t>::max()))
-        throw Error(path, std::string("too many ") + what + " for the format (" + std::to_string(value) + ")");
-}
-
-// Appends frames [begin, end) as float32 xyz in the given byte order.
-void encodeFrames(std::string& out, const FrameSpan& span, std::size_t begin, std::size_t end, bool bigEndian) {
-    const float* p = span.frame(begin);
-    const std::size_t n = (end - begin) * span.vertices * 3;
-    out.reserve(out.size() + n * 4);
-    for (std::size_t i = 0; i < n; ++i) bytes::putF32(out, p[i], bigEndian);
-}
-
-void writeFramesChunked(AtomicFile& file, const FrameSpan& span, bool bigEndian, const Progress& progress) {
-    std::string buffer;
-    for (std::size_t t = 0; t < span.frames; t += kFramesPerChunk) {
-        progress.checkCancelled();
-        const std::size_t end = std::min(span.frames, t + kFramesPerChunk);
-        buffer.clear();
-        encodeFrames(buffer, span, t, end, bigEndian);
-        file.write(buffer);
-        progress.report(double(end) / double(span.frames));
-    }
-}
+using pointcache::kPc2HeaderSize;
+using pointcache::kPc2Magic;
 
 // Opens a cache and checks that header + payload is exactly the file's size.
 std::ifstream openSized(const std::string& path, std::size_t& size) {
@@ -98,43 +70,18 @@ void checkSequenceShape(const std::string& path, const VertexSequence& s) {
                               std::to_string(s.frames) + " frames x " + std::to_string(s.vertices) + " vertices x 3");
 }
 
-void writePc2Span(const std::string& path, const FrameSpan& span, float startFrame, const Progress& progress) {
-    checkInt32(path, span.vertices, "points");
-    checkInt32(path, span.frames, "frames");
-    std::string header(kPc2Magic, sizeof kPc2Magic);
-    bytes::putI32(header, 1, false);
-    bytes::putI32(header, std::int32_t(span.vertices), false);
-    bytes::putF32(header, startFrame, false);
-    bytes::putF32(header, 1.0f, false);
-    bytes::putI32(header, std::int32_t(span.frames), false);
-    AtomicFile file(path);
-    file.write(header);
-    writeFramesChunked(file, span, false, progress);
-    file.commit();
-}
-
-void writeMddSpan(const std::string& path, const FrameSpan& span, const Progress& progress) {
-    checkInt32(path, span.vertices, "points");
-    checkInt32(path, span.frames, "frames");
-    if (!(span.fps > 0)) throw Error(path, "MDD needs a positive frame rate");
-    std::string header;
-    bytes::putI32(header, std::int32_t(span.frames), true);
-    bytes::putI32(header, std::int32_t(span.vertices), true);
-    for (std::size_t t = 0; t < span.frames; ++t) bytes::putF32(header, float(double(t) / span.fps), true);
-    AtomicFile file(path);
-    file.write(header);
-    writeFramesChunked(file, span, true, progress);
-    file.commit();
-}
-
 void writePc2(const std::string& path, const VertexSequence& s, float startFrame) {
     checkSequenceShape(path, s);
-    writePc2Span(path, FrameSpan::of(s), startFrame, Progress{});
+    auto sink = makeCacheSink(SequenceFormat::Pc2, path, s.frames, s.vertices, s.fps, startFrame);
+    sink->append(s.data.data(), s.frames);
+    sink->commit();
 }
 
 void writeMdd(const std::string& path, const VertexSequence& s) {
     checkSequenceShape(path, s);
-    writeMddSpan(path, FrameSpan::of(s), Progress{});
+    auto sink = makeCacheSink(SequenceFormat::Mdd, path, s.frames, s.vertices, s.fps, 0.f);
+    sink->append(s.data.data(), s.frames);
+    sink->commit();
 }
 
 VertexSequence readPc2(const std::string& path, double fps, std::size_t expectedVertices) {

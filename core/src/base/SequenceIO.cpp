@@ -1,14 +1,15 @@
 // Choosing a vertex-sequence format by path and applying frame range / rate options.
 #include "parley/base/SequenceIO.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <filesystem>
 
-#include "FramePattern.h"
 #include "FrameSpan.h"
 #include "parley/base/Error.h"
 #include "parley/base/Npy.h"
+#include "parley/base/SequenceStream.h"
 
 namespace fs = std::filesystem;
 
@@ -19,24 +20,6 @@ std::string lowerExtension(const std::string& path) {
     std::string ext = fs::path(path).extension().string();
     for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
     return ext;
-}
-
-// Where an OBJ sequence written to `path` goes: a pattern as given; "dir/name.obj" becomes
-// dir/name_0001.obj ...; any other path is a folder whose files are named after it.
-FramePattern objPatternFor(const std::string& path) {
-    if (auto p = parseFramePattern(path)) return *p;
-    FramePattern p;
-    fs::path target(path);
-    if (hasObjExtension(path)) {
-        p.folder = target.parent_path();
-        p.prefix = target.stem().string() + "_";
-        return p;
-    }
-    if (target.filename().empty()) target = target.parent_path();  // "frames/"
-    p.folder = target;
-    const std::string base = fs::absolute(target).lexically_normal().filename().string();
-    p.prefix = (base.empty() || base == "." ? std::string("frame") : base) + "_";
-    return p;
 }
 
 }  // namespace
@@ -62,28 +45,18 @@ void writeSequence(const std::string& path, const VertexSequence& sequence, cons
     if (options.fps > 0) span.fps = options.fps;
     if (!std::isfinite(options.startFrameNumber)) throw Error(path, "start frame must be a finite number");
 
-    switch (sequenceFormatFor(path)) {
-    case SequenceFormat::Npy:
+    // Through the stream writer, in chunks: the cancel granularity and the write buffer's size.
+    SequenceStream stream(path, span.frames, span.vertices, span.fps, topology, options.startFrameNumber);
+    const std::size_t chunk = sequenceFormatFor(path) == SequenceFormat::ObjSequence ? 1 : 64;
+    for (std::size_t t = 0; t < span.frames; t += chunk) {
         progress.checkCancelled();
-        writeNpy(path, span.data, {span.frames, span.vertices * 3});
-        progress.report(1.0);
-        return;
-    case SequenceFormat::Pc2:
-        writePc2Span(path, span, float(options.startFrameNumber), progress);
-        return;
-    case SequenceFormat::Mdd:
-        writeMddSpan(path, span, progress);
-        return;
-    case SequenceFormat::ObjSequence: {
-        if (!topology) throw Error(path, "an OBJ sequence needs a template mesh for its faces");
-        if (topology->faceCount() == 0) throw Error(path, "the template has no faces: OBJ frames would be faceless");
-        if (span.frames == 0) throw Error(path, "no frames to write");
-        const double first = 1.0 + options.startFrameNumber;
-        if (first < 0 || first != std::floor(first)) throw Error(path, "OBJ frame numbers must be whole and not negative");
-        writeObjSpan(objPatternFor(path), span, *topology, long(first), progress);
-        return;
+        const std::size_t n = std::min(chunk, span.frames - t);
+        stream.append(span.frame(t), n);
+        progress.report(double(t + n) / double(span.frames), "frame " + std::to_string(t + n));
     }
-    }
+    progress.checkCancelled();
+    stream.commit();
+    progress.report(1.0);
 }
 
 VertexSequence readSequence(const std::string& path, double fps, std::size_t expectedVertices) {

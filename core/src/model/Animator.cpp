@@ -43,12 +43,12 @@ struct Animator::Impl {
     };
     Modulated modulate(const AudioFeatures& features, const StyleStats& style, const Mesh& templ, const ElementGains& gains,
                        const char* what);
-    // Decodes Z_pred window by window (gains applied) and crossfades what `rows` makes of each
-    // window, a (len, width) float tensor, into `out` (frames x width), weighted by the window
-    // plan and normalised by the summed weights. decode() passes vertices, decodeWeights() Z_pred
-    // itself: the vertices are linear in Z_pred, so both see the same crossfade.
-    void crossfade(const Modulated& m, int64_t width, float* out,
-                   const std::function<torch::Tensor(const torch::Tensor&)>& rows, const Progress& progress);
+    // Decodes Z_pred window by window (gains applied) and crossfades the windows, weighted by the
+    // window plan and normalised by the summed weights. Frames of Z_pred (C floats each) go to
+    // `emit` (frames, first, count) in order as soon as no later window overlaps them. The
+    // vertices are affine in Z_pred and the weights sum to one, so crossfading Z_pred is
+    // crossfading the vertices; only about one window of C-wide rows is held at a time.
+    void crossfade(const Modulated& m, const FrameSink& emit, const Progress& progress);
 };
 
 namespace {
@@ -204,56 +204,111 @@ Animator::Impl::Modulated Animator::Impl::modulate(const AudioFeatures& features
     return out;
 }
 
-void Animator::Impl::crossfade(const Modulated& m, int64_t width, float* out,
-                               const std::function<torch::Tensor(const torch::Tensor&)>& rows, const Progress& progress) {
-    std::vector<float> weightSum(std::size_t(m.frames), 0.f);
+void Animator::Impl::crossfade(const Modulated& m, const FrameSink& emit, const Progress& progress) {
+    const int64_t width = int64_t(meta.config.channels);
     WindowPlan plan(m.frames, windowFrames, model->decoderContext(), 8);
-    for (std::size_t w = 0; w < plan.windows().size(); ++w) {
+    const auto& windows = plan.windows();
+    int64_t base = 0;                    // the first frame held in `held`
+    std::vector<float> held, weightSum;  // frames [base, ...) still open to later windows
+    for (std::size_t w = 0; w < windows.size(); ++w) {
         progress.checkCancelled();
-        const Window win = plan.windows()[w];
+        const Window win = windows[w];
         auto zPred = model->decode(m.fused.narrow(2, win.begin, win.end - win.begin));
         if (m.gain.defined()) zPred = zPred * m.gain;
-        const auto values = rows(zPred);
+        const torch::Tensor values = zPred[0].t().contiguous();  // (len, C)
         const float* src = values.data_ptr<float>();
+        const auto open = std::size_t(win.end - base);
+        if (weightSum.size() < open) {
+            held.resize(open * std::size_t(width), 0.f);
+            weightSum.resize(open, 0.f);
+        }
         for (int64_t i = 0; i < win.end - win.begin; ++i) {
             const float wgt = plan.weight(w, i);
             if (wgt <= 0.f) continue;
-            float* dst = out + (win.begin + i) * width;
+            const auto at = std::size_t(win.begin + i - base);
+            float* dst = held.data() + at * std::size_t(width);
             const float* row = src + i * width;
             for (int64_t k = 0; k < width; ++k) dst[k] += wgt * row[k];
-            weightSum[std::size_t(win.begin + i)] += wgt;
+            weightSum[at] += wgt;
         }
-        progress.report(double(w + 1) / plan.windows().size(), "decoding");
-    }
-    for (int64_t f = 0; f < m.frames; ++f) {
-        const float inv = 1.f / std::max(weightSum[std::size_t(f)], 1e-6f);
-        float* dst = out + f * width;
-        if (inv != 1.f)
-            for (int64_t k = 0; k < width; ++k) dst[k] *= inv;
+        // Frames before the next window's start are final: normalise and hand them on.
+        const int64_t done = w + 1 < windows.size() ? windows[w + 1].begin : m.frames;
+        if (done > base) {
+            const auto n = std::size_t(done - base);
+            for (std::size_t f = 0; f < n; ++f) {
+                const float inv = 1.f / std::max(weightSum[f], 1e-6f);
+                if (inv == 1.f) continue;
+                float* dst = held.data() + f * std::size_t(width);
+                for (int64_t k = 0; k < width; ++k) dst[k] *= inv;
+            }
+            emit(held.data(), std::size_t(base), n);
+            held.erase(held.begin(), held.begin() + std::ptrdiff_t(n * std::size_t(width)));
+            weightSum.erase(weightSum.begin(), weightSum.begin() + std::ptrdiff_t(n));
+            base = done;
+        }
+        progress.report(double(w + 1) / double(windows.size()), "decoding");
     }
 }
 
 VertexSequence Animator::decode(const AudioFeatures& features, const StyleStats& style, const Mesh& templ,
                                 const ElementGains& gains, const Progress& progress) const {
+    checkTopology(templ);
+    VertexSequence out(features.frames(), templ.vertexCount(), impl_->meta.fps);
+    const std::size_t width = templ.positions.size();
+    const std::size_t frames = decodeStreaming(features, style, templ, gains, [&](const float* rows, std::size_t first, std::size_t count) {
+        std::copy(rows, rows + count * width, out.frame(first));
+    }, progress);
+    if (frames != out.frames) throw Error(impl_->path, "decoded " + std::to_string(frames) + " frames for " + std::to_string(out.frames));
+    return out;
+}
+
+std::size_t Animator::decodeStreaming(const AudioFeatures& features, const StyleStats& style, const Mesh& templ,
+                                      const ElementGains& gains, const FrameSink& sink, const Progress& progress) const {
     torch::NoGradGuard guard;
     checkTopology(templ);
     const auto& m = impl_->meta;
     auto& model = *impl_->model;
     const Impl::Modulated mod = impl_->modulate(features, style, templ, gains, "decode");
-    VertexSequence out(std::size_t(mod.frames), templ.vertexCount(), m.fps);
-    impl_->crossfade(mod, int64_t(templ.positions.size()), out.data.data(), [&](const torch::Tensor& zPred) {
-        return m.normalisation.invert(model.toVertices(zPred, mod.templ))[0].contiguous();  // (len, 3N)
+    const int64_t C = m.config.channels;
+    // Finished Z_pred rows become vertices a few dozen frames at a time: a window of 900 frames
+    // of vertices would be 58 MB per intermediate on the procedural head.
+    constexpr int64_t kVertexChunk = 64;
+    impl_->crossfade(mod, [&](const float* z, std::size_t first, std::size_t count) {
+        for (int64_t at = 0; at < int64_t(count); at += kVertexChunk) {
+            const int64_t n = std::min(kVertexChunk, int64_t(count) - at);
+            const auto zChunk = torch::from_blob(const_cast<float*>(z) + at * C, {n, C}, torch::kFloat32).t().unsqueeze(0);
+            const torch::Tensor v = m.normalisation.invert(model.toVertices(zChunk, mod.templ))[0].contiguous();  // (n, 3N)
+            sink(v.data_ptr<float>(), first + std::size_t(at), std::size_t(n));
+        }
     }, progress);
-    return out;
+    return std::size_t(mod.frames);
 }
 
 VertexSequence Animator::animate(const AudioClip& audio, const StyleStats& style, const Mesh& templ,
                                  const ElementGains& gains, const Progress& progress) const {
     checkTopology(templ);
-    auto features = encodeAudio(audio, progress.sub(0.0, 0.3));
-    VertexSequence sequence = decode(features, style, templ, gains, progress.sub(0.3, 1.0));
-    if (impl_->restInSilence) restInSilence(sequence, templ, audio);
-    return sequence;
+    const auto features = encodeAudio(audio, progress.sub(0.0, 0.3));
+    VertexSequence out(features.frames(), templ.vertexCount(), impl_->meta.fps);
+    const std::size_t width = templ.positions.size();
+    animateStreaming(audio, features, style, templ, gains, [&](const float* rows, std::size_t first, std::size_t count) {
+        std::copy(rows, rows + count * width, out.frame(first));
+    }, progress.sub(0.3, 1.0));
+    return out;
+}
+
+std::size_t Animator::animateStreaming(const AudioClip& audio, const AudioFeatures& features, const StyleStats& style,
+                                       const Mesh& templ, const ElementGains& gains, const FrameSink& sink,
+                                       const Progress& progress) const {
+    checkTopology(templ);
+    const std::vector<float> mouth = impl_->restInSilence ? mouthRegionWeights(templ) : std::vector<float>{};
+    if (mouth.empty()) return decodeStreaming(features, style, templ, gains, sink, progress);
+    const std::vector<float> presence = speechPresence(audio, impl_->meta.fps, features.frames());
+    std::vector<float> gated;
+    return decodeStreaming(features, style, templ, gains, [&](const float* rows, std::size_t first, std::size_t count) {
+        gated.assign(rows, rows + count * templ.positions.size());
+        restInSilence(gated.data(), first, count, templ, presence, mouth);
+        sink(gated.data(), first, count);
+    }, progress);
 }
 
 void Animator::setRestInSilence(bool enabled) { impl_->restInSilence = enabled; }
@@ -281,8 +336,8 @@ std::vector<float> Animator::decodeWeights(const AudioFeatures& features, const 
     const auto C = std::size_t(impl_->meta.config.channels);
     const Impl::Modulated mod = impl_->modulate(features, style, templ, gains, "decodeWeights");
     std::vector<float> out(std::size_t(mod.frames) * C, 0.f);
-    impl_->crossfade(mod, int64_t(C), out.data(), [](const torch::Tensor& zPred) {
-        return zPred[0].t().contiguous();  // (len, C)
+    impl_->crossfade(mod, [&](const float* rows, std::size_t first, std::size_t count) {
+        std::copy(rows, rows + count * C, out.begin() + std::ptrdiff_t(first * C));
     }, progress);
     return out;
 }

@@ -50,20 +50,35 @@ MelSpectrogram::MelSpectrogram(int bins, int sampleRate, double warp) : bins_(bi
 torch::Tensor MelSpectrogram::operator()(const torch::Tensor& samples) const {
     auto x = samples.dim() == 1 ? samples.unsqueeze(0) : samples;
     x = x.to(torch::kFloat32);
-    const int64_t pad = kWindow / 2;
+    const int64_t pad = kWindow / 2, length = x.size(1);
+    namespace F = torch::nn::functional;
     // Reflect padding needs more samples than the pad; very short input is zero-padded instead.
-    if (x.size(1) > pad)
-        x = torch::nn::functional::pad(x.unsqueeze(1), torch::nn::functional::PadFuncOptions({pad, pad}).mode(torch::kReflect))
-                .squeeze(1);
-    else
-        x = torch::nn::functional::pad(x, torch::nn::functional::PadFuncOptions({pad, pad}));
-    // Frames: (B, F, window); F = 1 + S / hop for centred frames.
-    auto frames = x.unfold(1, kWindow, kHop) * window_;
-    auto re = torch::matmul(frames, cosBasis_);
-    auto im = torch::matmul(frames, sinBasis_);
-    auto power = re * re + im * im;
-    auto mel = torch::matmul(power, filterbank_);
-    return torch::log(mel + 1e-6).transpose(1, 2).contiguous();
+    if (length <= pad) return logMel(F::pad(x, F::PadFuncOptions({pad, pad})).unfold(1, kWindow, kHop)).contiguous();
+    // Centred frames (1 + S / hop of them), a block at a time: the whole clip's windowed frames
+    // and spectra at once were ~4 KB per frame (120 MB for ten minutes), a block's are a few MB
+    // whatever the length. Each block reflects the clip's ends itself where it reaches past
+    // them, which is what padding the whole clip would have put there.
+    const int64_t count = 1 + length / kHop;
+    auto out = torch::empty({x.size(0), bins_, count}, x.options());
+    constexpr int64_t kBlock = 2048;
+    for (int64_t f = 0; f < count; f += kBlock) {
+        const int64_t n = std::min(kBlock, count - f);
+        const int64_t lo = f * kHop - pad, hi = (f + n - 1) * kHop + kWindow - pad;
+        const int64_t a = std::max<int64_t>(lo, 0), b = std::min(hi, length);
+        auto piece = x.narrow(1, a, b - a);
+        if (a > lo || b < hi)
+            piece = F::pad(piece.unsqueeze(1), F::PadFuncOptions({a - lo, hi - b}).mode(torch::kReflect)).squeeze(1);
+        out.narrow(2, f, n).copy_(logMel(piece.unfold(1, kWindow, kHop)));
+    }
+    return out;
+}
+
+torch::Tensor MelSpectrogram::logMel(const torch::Tensor& frames) const {
+    const auto windowed = frames * window_;
+    const auto re = torch::matmul(windowed, cosBasis_);
+    const auto im = torch::matmul(windowed, sinBasis_);
+    const auto mel = torch::matmul(re * re + im * im, filterbank_);   // (B, frames, bins)
+    return torch::log(mel + 1e-6).transpose(1, 2);
 }
 
 torch::Tensor utteranceNormalised(const torch::Tensor& logMel) {

@@ -31,6 +31,7 @@ public:
     const torch::Tensor& filterbank() const { return filterbank_; }
 
 private:
+    torch::Tensor logMel(const torch::Tensor& frames) const;   // (B, F, window) -> (B, bins, F)
     int bins_;
     torch::Tensor window_, cosBasis_, sinBasis_, filterbank_;
 };

@@ -77,21 +77,31 @@ std::vector<float> mouthRegionWeights(const Mesh& templ) {
     return weight;
 }
 
-void restInSilence(VertexSequence& seq, const Mesh& templ, const std::vector<float>& presence, const std::vector<float>& mouth) {
+void restInSilence(float* frames, std::size_t first, std::size_t count, const Mesh& templ, const std::vector<float>& presence,
+                   const std::vector<float>& mouth) {
     if (mouth.empty()) return;
-    if (mouth.size() != seq.vertices || templ.vertexCount() != seq.vertices || presence.size() != seq.frames)
+    const std::size_t vertices = templ.vertexCount();
+    if (mouth.size() != vertices || first + count > presence.size())
         throw Error("silence gate: the animation, template, weights and presence do not match");
-    for (std::size_t f = 0; f < seq.frames; ++f) {
-        if (presence[f] >= 1.f) continue;
-        float* frame = seq.frame(f);
-        for (std::size_t v = 0; v < seq.vertices; ++v) {
-            const float keep = 1.f - mouth[v] * (1.f - presence[f]);
+    for (std::size_t i = 0; i < count; ++i) {
+        const float p = presence[first + i];
+        if (p >= 1.f) continue;
+        float* frame = frames + i * vertices * 3;
+        for (std::size_t v = 0; v < vertices; ++v) {
+            const float keep = 1.f - mouth[v] * (1.f - p);
             for (int k = 0; k < 3; ++k) {
                 const float rest = templ.positions[3 * v + k];
                 frame[3 * v + k] = rest + keep * (frame[3 * v + k] - rest);
             }
         }
     }
+}
+
+void restInSilence(VertexSequence& seq, const Mesh& templ, const std::vector<float>& presence, const std::vector<float>& mouth) {
+    if (mouth.empty()) return;
+    if (mouth.size() != seq.vertices || templ.vertexCount() != seq.vertices || presence.size() != seq.frames)
+        throw Error("silence gate: the animation, template, weights and presence do not match");
+    restInSilence(seq.data.data(), 0, seq.frames, templ, presence, mouth);
 }
 
 void restInSilence(VertexSequence& seq, const Mesh& templ, const AudioClip& audio, const SilenceGateOptions& options) {

@@ -2,6 +2,7 @@
 // Inference with a trained checkpoint, torch-free for its users (pimpl): the GUI and the CLI
 // include only this. Audio features are computed once per clip and reused while the style mix
 // or regional gains change, so re-decoding on every slider move stays cheap.
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -83,11 +84,23 @@ public:
     VertexSequence decode(const AudioFeatures& features, const StyleStats& style, const Mesh& templ,
                           const ElementGains& gains = {}, const Progress& progress = {}) const;
 
+    // decode() without holding the clip: `sink` gets consecutive frames (3N floats each) in order
+    // as each window is finished, about a window (900 frames) at a time, so a long clip can go
+    // straight to a SequenceStream in flat memory. Returns the number of frames (features.frames()).
+    using FrameSink = std::function<void(const float* frames, std::size_t first, std::size_t count)>;
+    std::size_t decodeStreaming(const AudioFeatures& features, const StyleStats& style, const Mesh& templ,
+                                const ElementGains& gains, const FrameSink& sink, const Progress& progress = {}) const;
+
     // Convenience: encode + decode, windowed for long audio (overlap + crossfade, flat memory).
     // Where the audio is silent the mouth and jaw return to the template (SilenceGate.h) unless
     // setRestInSilence(false); decode() alone never does this (it has no audio).
     VertexSequence animate(const AudioClip& audio, const StyleStats& style, const Mesh& templ,
                            const ElementGains& gains = {}, const Progress& progress = {}) const;
+    // animate() streamed like decodeStreaming, for `features` already encoded from `audio` (their
+    // frame count sizes the output file before the first frame is made).
+    std::size_t animateStreaming(const AudioClip& audio, const AudioFeatures& features, const StyleStats& style,
+                                 const Mesh& templ, const ElementGains& gains, const FrameSink& sink,
+                                 const Progress& progress = {}) const;
 
     // The regional inspector: per element c, the per-vertex magnitude sqrt(Wx^2+Wy^2+Wz^2),
     // row-major C x N.

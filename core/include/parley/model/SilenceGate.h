@@ -31,6 +31,9 @@ std::vector<float> mouthRegionWeights(const Mesh& templ);
 // Scales each frame's offset from the template by presence, on the mouth region.
 void restInSilence(VertexSequence& sequence, const Mesh& templ, const std::vector<float>& presence,
                    const std::vector<float>& mouthWeights);
+// The same for `count` consecutive frames starting at frame `first` of the clip (streamed output).
+void restInSilence(float* frames, std::size_t first, std::size_t count, const Mesh& templ, const std::vector<float>& presence,
+                   const std::vector<float>& mouthWeights);
 // All of it for one clip: presence from `audio`, weights from the template's topology.
 void restInSilence(VertexSequence& sequence, const Mesh& templ, const AudioClip& audio,
                    const SilenceGateOptions& options = {});
