@@ -15,6 +15,7 @@
 #include "parley/base/Audio.h"
 #include "parley/base/Error.h"
 #include "parley/base/FiniteCheck.h"
+#include "parley/base/MeshIO.h"
 #include "parley/base/Metrics.h"
 #include "parley/base/Npy.h"
 #include "parley/base/SequenceIO.h"
@@ -88,6 +89,25 @@ TEST(NonFiniteInput, ObjFramesRefuseNanNamingTheFrameFile) {
     const std::string frame = dir.file("f_0001.obj");
     writeBytes(frame, "v 0 0 0\nv 1 nan 0\nv 0 1 0\nf 1 2 3\n");
     EXPECT_THAT(errorOf([&] { readObjSequence(frame); }), HasSubstr(frame + ": vertex coordinates hold a non-finite value"));
+}
+
+// Templates too, in every reader: "inf" and "nan" parse as numbers in OBJ (strtof).
+TEST(NonFiniteInput, MeshesRefuseInfAndNanNamingTheFile) {
+    ScratchDir dir("nonfinite-mesh");
+    const std::vector<std::pair<std::string, std::string>> files = {
+        {"t.obj", "v 0 0 0\nv 1 inf 0\nv 0 1 0\nf 1 2 3\n"},
+        {"t.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 nan 0\n3 0 1 2\n"},
+        {"t.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+                  "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 -inf\n3 0 1 2\n"}};
+    for (const auto& [name, text] : files) {
+        const std::string path = dir.file(name);
+        writeBytes(path, text);
+        // OBJ by the finite check; OFF and PLY already by their structure checks.
+        EXPECT_THAT(errorOf([&] { readMesh(path); }),
+                    ::testing::AllOf(HasSubstr(path + ": "), ::testing::AnyOf(HasSubstr("vertex positions hold a non-finite value"),
+                                                                             HasSubstr("is not a number"))))
+            << name;
+    }
 }
 
 TEST(NonFiniteInput, FloatWavWithNanIsRefusedWithTheSample) {

@@ -7,6 +7,7 @@
 #include "base/MeshFormats.h"
 #include "parley/base/AtomicFile.h"
 #include "parley/base/Error.h"
+#include "parley/base/FiniteCheck.h"
 
 namespace parley {
 namespace {
@@ -85,6 +86,8 @@ Mesh readMesh(const std::string& path) {
     else
         throw Error(path, "unsupported mesh format '" + ext + "' (" + kReadable + ")");
     if (mesh.vertexCount() == 0) throw Error(path, "mesh has no vertices");
+    // An Inf or NaN coordinate ("v 1 inf 0" parses) would put NaN into every animated frame.
+    requireFinite(path, mesh.positions.data(), mesh.positions.size(), "vertex positions");
     meshio::validateMesh(path, mesh);
     return mesh;
 }
