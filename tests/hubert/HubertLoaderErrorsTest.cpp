@@ -149,7 +149,7 @@ TEST(WeightsLocation, NoWeightsMeansDownloadInstructions) {
     try {
         resolveWeights(std::nullopt);
         FAIL() << "expected an error";
-    } catch (const parley::Error& e) {
+    } catch (const WeightsNotFound& e) {   // its own type: the GUI offers the instructions on it
         const std::string what = e.what();
         EXPECT_THAT(what, HasSubstr("facebook/hubert-large-ll60k"));
         EXPECT_THAT(what, HasSubstr("model.safetensors"));
@@ -162,7 +162,7 @@ TEST(WeightsLocation, NoWeightsMeansDownloadInstructions) {
     fs::copy_file(hubertData("base_like/model.safetensors"), dir.file("hubert/hubert-large-ll60k/model.safetensors"));
     EXPECT_EQ(resolveWeights(std::nullopt), dir.file("hubert/hubert-large-ll60k"));
     EXPECT_EQ(resolveWeights(hubertData("large_like")), hubertData("large_like"));
-    EXPECT_THROW(resolveWeights(dir.file("missing")), parley::Error);
+    EXPECT_THROW(resolveWeights(dir.file("missing")), WeightsNotFound);
     ::unsetenv("PARLEY_HUBERT_DIR");
 }
 

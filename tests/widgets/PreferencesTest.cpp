@@ -15,6 +15,7 @@
 #include "settings/HubertWeightsSetting.h"
 #include "settings/PreferencesDialog.h"
 #include "training/TrainingMonitor.h"
+#include "training/TrainingSession.h"
 
 using namespace parley::widgets;
 
@@ -147,4 +148,23 @@ TEST_F(Preferences, PaperHubertPresetAlsoAsksForWeights) {
     for (QWidget* w : QApplication::topLevelWidgets())
         shown = shown || (w->objectName() == QLatin1String("hubertInstructions") && w->isVisible());
     EXPECT_TRUE(shown);
+}
+
+// Weights that vanish between the monitor's check and the run (or a wrong explicit path) end the
+// session with the typed error, which the session reports as its own signal, not as text to match.
+TEST_F(Preferences, SessionReportsMissingWeightsAsItsOwnSignal) {
+    QTemporaryDir dir;
+    TrainingSession session;
+    QSignalSpy failed(&session, &TrainingSession::failed);
+    QSignalSpy missing(&session, &TrainingSession::hubertWeightsMissing);
+    parley::model::TrainOptions o;
+    o.dataDir = dir.path().toStdString();
+    o.runDir = dir.filePath(QStringLiteral("run")).toStdString();
+    o.config = "paper-hubert";
+    o.hubertWeights = dir.filePath(QStringLiteral("no-such-weights")).toStdString();
+    session.start(o);
+    ASSERT_TRUE(parley::widgets::testing::processUntil([&] { return missing.count() > 0; }, 60000));
+    EXPECT_EQ(failed.count(), 1);
+    EXPECT_TRUE(missing.first().at(0).toString().contains(QStringLiteral("no-such-weights")));
+    EXPECT_EQ(session.state(), TrainingSession::State::Failed);
 }

@@ -163,14 +163,15 @@ void AnimationEngine::run() {
                     progress.report(0.0, "Loading model " + QFileInfo(in.checkpoint).fileName().toStdString());
                     w.animator = std::make_shared<Animator>(in.checkpoint.toStdString(), hubertWeights.toStdString());
                     w.magnitudes = std::make_shared<std::vector<float>>(w.animator->elementMagnitudes());
+                } catch (const parley::hubert::WeightsNotFound& e) {   // the checkpoint wants HuBERT
+                    const QString msg = QString::fromUtf8(e.what());
+                    post([this, msg, checkpoint = in.checkpoint] {
+                        emit failed(msg);
+                        emit hubertWeightsMissing(checkpoint, msg);
+                    });
                 } catch (const std::exception& e) {
                     const QString msg = QString::fromUtf8(e.what());
-                    // resolveWeights' own text: the checkpoint wants HuBERT and none was found.
-                    const bool noWeights = msg.contains(QString::fromStdString(parley::hubert::downloadInstructions()));
-                    post([this, msg, noWeights, checkpoint = in.checkpoint] {
-                        emit failed(msg);
-                        if (noWeights) emit hubertWeightsMissing(checkpoint, msg);
-                    });
+                    post([this, msg] { emit failed(msg); });
                 }
             }
             std::shared_ptr<const Animator> a = w.animator;

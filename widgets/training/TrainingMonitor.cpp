@@ -222,10 +222,8 @@ TrainingMonitor::TrainingMonitor(QWidget* parent) : QWidget(parent, Qt::Window),
         eta_->setText(formatEta(eta));
         if (!m.isEmpty()) status_->setText(m);
     });
-    connect(session_, &TrainingSession::failed, this, [this](const QString& m) {
-        status_->setText(tr("Failed: %1").arg(m));
-        if (m.contains(HubertWeightsSetting::downloadInstructions())) showHubertInstructions(m);
-    });
+    connect(session_, &TrainingSession::failed, this, [this](const QString& m) { status_->setText(tr("Failed: %1").arg(m)); });
+    connect(session_, &TrainingSession::hubertWeightsMissing, this, &TrainingMonitor::showHubertInstructions);
     onState(TrainingSession::State::Idle);
 }
 

@@ -4,6 +4,7 @@
 #include <QMetaObject>
 
 #include "parley/base/Error.h"
+#include "parley/hubert/WeightsLocation.h"
 
 namespace parley::widgets {
 namespace {
@@ -126,18 +127,23 @@ void TrainingSession::launch() {
             },
             &cancel_);
         QString error, last;
+        bool noWeights = false;
         try {
             last = QString::fromStdString(parley::model::train(options, events, progress));
         } catch (const parley::Cancelled&) {
+        } catch (const parley::hubert::WeightsNotFound& e) {
+            error = QString::fromUtf8(e.what());
+            noWeights = true;
         } catch (const std::exception& e) {
             error = QString::fromUtf8(e.what());
         }
         flush(true);
-        QMetaObject::invokeMethod(this, [this, error, last] {
+        QMetaObject::invokeMethod(this, [this, error, last, noWeights] {
             if (!last.isEmpty()) latestCheckpoint_ = last;
             if (!error.isEmpty()) {
                 setState(State::Failed);
                 emit failed(error);
+                if (noWeights) emit hubertWeightsMissing(error);
             } else if (pauseRequested_) {
                 setState(State::Paused);
             } else if (cancel_) {

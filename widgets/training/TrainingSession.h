@@ -42,6 +42,8 @@ signals:
     void progressChanged(double fraction, const QString& message, double etaSeconds);
     void stateChanged(parley::widgets::TrainingSession::State state);
     void failed(const QString& message);
+    // The run needs HuBERT weights and none were found (after failed(), with the same message).
+    void hubertWeightsMissing(const QString& message);
 
 private:
     void launch();

@@ -45,7 +45,7 @@ std::string resolveWeights(const std::optional<std::string>& requested) {
     std::error_code ec;
     if (requested && !requested->empty()) {
         if (!fs::exists(*requested, ec))
-            throw Error(*requested, "no such file or folder. " + downloadInstructions());
+            throw WeightsNotFound(*requested, "no such file or folder. " + downloadInstructions());
         return *requested;
     }
     const fs::path root(defaultWeightsRoot());
@@ -57,7 +57,7 @@ std::string resolveWeights(const std::optional<std::string>& requested) {
         std::sort(candidates.begin(), candidates.end());
         if (!candidates.empty()) return candidates.front().string();
     }
-    throw Error(downloadInstructions());
+    throw WeightsNotFound(downloadInstructions());
 }
 
 }  // namespace parley::hubert
