@@ -90,3 +90,21 @@ TEST(AnimationEngine, ReDecodesWhenGainsChange) {
         maxOffset = std::max(maxOffset, double(std::abs(still->frame(still->frames / 2)[i] - templ.positions[i])));
     EXPECT_LT(maxOffset, 1e-5);
 }
+
+// A new audio file while the previous one is still being encoded cancels that encode and starts
+// over with the new one: the animation that arrives is the new audio's, and the engine goes idle.
+TEST(AnimationEngine, NewAudioSupersedesARunningEncode) {
+    const QString checkpoint = QStringLiteral(PARLEY_RESOURCE_DIR) + QStringLiteral("/models/default.parleymodel");
+    if (!QFileInfo::exists(checkpoint)) GTEST_SKIP() << "no bundled model at " << checkpoint.toStdString();
+    QTemporaryDir longDir, shortDir;
+    const QString longAudio = writeTone(longDir, 60.0), shortAudio = writeTone(shortDir, 1.5);
+    AnimationEngine engine;
+    engine.setInputs({checkpoint, QString(), longAudio, {}, {}});
+    ASSERT_TRUE(processUntil([&] { return engine.isBusy(); }, 10000));
+    engine.setAudio(shortAudio);
+    ASSERT_TRUE(engine.waitForIdle(120000));
+    ASSERT_TRUE(processUntil([&] { return !engine.isBusy() && engine.animation() && engine.animation()->frames < 60; }, 60000));
+    EXPECT_NEAR(double(engine.animation()->frames), 1.5 * engine.animation()->fps, 2.0);
+    ASSERT_TRUE(engine.audio());
+    EXPECT_EQ(QString::fromStdString(engine.audio()->path), shortAudio);
+}

@@ -30,6 +30,7 @@ struct AnimationEngine::Worker {
     std::shared_ptr<parley::Mesh> templ;
     std::shared_ptr<parley::AudioClip> audio;
     std::shared_ptr<AudioFeatures> features;
+    bool featuresPending = false;   // the last audio encode was cancelled: encode again
     std::shared_ptr<std::vector<float>> magnitudes;
     std::map<QString, StyleStats> styles;   // by clip id, for the current model
 };
@@ -125,7 +126,8 @@ void AnimationEngine::run() {
         {
             QMutexLocker lock(&mutex_);
             if (!w.first && hubertGeneration_ == w.hubertGeneration && wanted_.checkpoint == w.have.checkpoint && wanted_.templ == w.have.templ &&
-                wanted_.audio == w.have.audio && wanted_.styleMix == w.have.styleMix && wanted_.regions == w.have.regions) {
+                wanted_.audio == w.have.audio && wanted_.styleMix == w.have.styleMix && wanted_.regions == w.have.regions &&
+                !w.featuresPending) {
                 scheduled_ = false;
                 requestedAtNs_ = -1;
                 break;
@@ -144,7 +146,7 @@ void AnimationEngine::run() {
         const bool needModel = w.first || in.checkpoint != w.have.checkpoint || hubertGeneration != w.hubertGeneration;
         w.hubertGeneration = hubertGeneration;
         const bool needTemplate = needModel || in.templ != w.have.templ;
-        const bool needAudio = needModel || in.audio != w.have.audio;
+        const bool needAudio = needModel || in.audio != w.have.audio || w.featuresPending;
         w.first = false;
         const parley::Progress progress(
             [this](double f, const std::string& m) {
@@ -263,9 +265,9 @@ void AnimationEngine::run() {
                     post([this, msg] { emit failed(msg); });
                 }
             }
+            w.featuresPending = cancelled;
             if (cancelled) {   // a newer request superseded this one; start over with it
                 w.have = in;
-                w.have.audio = QStringLiteral("\x01cancelled");
                 continue;
             }
         }
