@@ -6,6 +6,7 @@ project(Parley VERSION 0.1.0 LANGUAGES CXX
 option(PARLEY_WITH_GUI "Build the Qt 6 widgets library and the parley GUI" ON)
 option(PARLEY_WITH_TESTS "Build the test suites" ON)
 option(PARLEY_WITH_BENCH "Build Google Benchmark targets" ON)
+option(PARLEY_FUZZ "Build only the libFuzzer targets of the parsers (tests/fuzz; clang, see the fuzz preset)" OFF)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -26,6 +27,13 @@ include(ParleyWarnings)
 include(GNUInstallDirs)
 
 set(PARLEY_RESOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/resources)
+
+# The fuzz build compiles the parsers' own sources and nothing else (no libtorch, no Qt), so it
+# stays small enough for CI.
+if(PARLEY_FUZZ)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 
 add_subdirectory(core)
 add_subdirectory(app/cli)

@@ -3,6 +3,7 @@
 # Idempotent: when everything is present it only checks and exits (no apt-get update).
 #   packaging/install-deps.sh          everything (core, CLI, GUI, tests)
 #   packaging/install-deps.sh --no-gui core + CLI + tests only (no Qt)
+# clang-14 and libclang-rt-14-dev (libFuzzer, ASan, UBSan runtimes) build the fuzz and asan-ubsan presets.
 set -euo pipefail
 
 core_pkgs=(
@@ -12,6 +13,7 @@ core_pkgs=(
   libpocketsphinx-dev pocketsphinx-en-us pocketsphinx-testdata flite1-dev
   libtorch-dev libopenblas0-pthread
   libgtest-dev libgmock-dev libbenchmark-dev
+  clang-14 libclang-rt-14-dev
 )
 gui_pkgs=(
   qt6-base-dev qt6-base-dev-tools libqt6opengl6-dev libqt6openglwidgets6

@@ -32,3 +32,12 @@ if command -v xvfb-run >/dev/null; then
 else
   ctest --preset release -L widgets
 fi
+
+# Every parser's libFuzzer target, built with ASan + UBSan and run briefly on its seed corpus: a
+# smoke test that each still starts and survives a few hundred thousand mutated inputs. Longer
+# runs: tests/fuzz/README.md. FUZZ_SECONDS=0 skips the step.
+fuzz_seconds="${FUZZ_SECONDS:-10}"
+if [[ "$fuzz_seconds" != 0 ]]; then
+  echo "== fuzz: every parser for ${fuzz_seconds} s"
+  FUZZ_JOBS="$jobs" tests/fuzz/run-fuzzers.sh "$fuzz_seconds"
+fi

@@ -27,6 +27,10 @@ function(parley_test_suite name dir label)
 endfunction()
 
 parley_test_suite(parley_tests_base base base parley_base)
+if(TARGET parley_tests_base)
+  # The fuzz findings' regression tests call internal checks (ZipRecordCheck) through core/src/base.
+  target_include_directories(parley_tests_base PRIVATE ${CMAKE_SOURCE_DIR}/core/src)
+endif()
 parley_test_suite(parley_tests_synth synth synth parley_synth)
 parley_test_suite(parley_tests_model model model parley_model parley_synth parley::torch)
 if(TARGET parley_tests_model)

@@ -210,6 +210,6 @@ TEST(AssimpImport, BrokenAndEmptyScenesAreErrorsNamingTheFile) {
     writeBytes(dir.file("empty.gltf"),
                R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],"nodes":[{"name":"Camera"}]})");
     EXPECT_THAT(errorOf(dir.file("empty.gltf")), ::testing::AllOf(HasSubstr("empty.gltf: "), HasSubstr("no meshes")));
-    writeBytes(dir.file("noise.fbx"), std::string("\x01\x02\x03 definitely not fbx", 24));
+    writeBytes(dir.file("noise.fbx"), std::string("\x01\x02\x03 definitely not fbx"));
     EXPECT_THAT(errorOf(dir.file("noise.fbx")), HasSubstr("noise.fbx: cannot import ("));
 }

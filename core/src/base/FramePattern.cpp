@@ -51,9 +51,12 @@ std::optional<FramePattern> parseFramePattern(const std::string& path) {
         std::size_t i = percent + 1;
         int width = 0;
         if (i < file.size() && file[i] == '0') ++i;
-        while (i < file.size() && std::isdigit(static_cast<unsigned char>(file[i]))) width = width * 10 + (file[i++] - '0');
-        if (i >= file.size() || file[i] != 'd' || width > 9)
-            throw Error(path, "frame pattern must use %d or %0Nd (e.g. face_%04d.obj)");
+        const char* const usage = "frame pattern must use %d or %0Nd (e.g. face_%04d.obj)";
+        while (i < file.size() && std::isdigit(static_cast<unsigned char>(file[i]))) {
+            width = width * 10 + (file[i++] - '0');
+            if (width > 9) throw Error(path, usage);  // checked per digit: a long N must not overflow
+        }
+        if (i >= file.size() || file[i] != 'd') throw Error(path, usage);
         end = i + 1;
         pattern.width = width > 0 ? width : 1;
     }

@@ -28,7 +28,10 @@ OffKeyword parseKeyword(std::string_view line) {
     k.texCoords = take("ST");
     k.colors = take("C");
     k.normals = take("N");
-    const bool higherDimension = take("4") | take("n");
+    // Both prefixes are consumed ("4nOFF"), so no short-circuit.
+    const bool four = take("4");
+    const bool anyDimension = take("n");
+    const bool higherDimension = four || anyDimension;
     if (!take("OFF") || higherDimension) return k;  // OpenMesh refuses these itself
     k.supported = true;
     k.binary = line.size() >= 7 && line.substr(1, 6) == "BINARY";

@@ -3,6 +3,8 @@
 // stream, so one hostile number (a billion faces, a face of four billion corners) grows memory
 // without bound. Here every count must fit in the bytes that follow, and every ASCII value must be
 // a number OpenMesh's stream can read, before anything is allocated.
+#include <cctype>
+#include <charconv>
 #include <cstdint>
 #include <vector>
 
@@ -41,6 +43,13 @@ std::string_view trimmed(std::string_view s) {
     while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.remove_suffix(1);
     while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
     return s;
+}
+
+bool equalsIgnoringCase(std::string_view s, std::string_view lower) {
+    if (s.size() != lower.size()) return false;
+    for (std::size_t i = 0; i < s.size(); ++i)
+        if (std::tolower(static_cast<unsigned char>(s[i])) != lower[i]) return false;
+    return true;
 }
 
 long long readCount(std::string_view bytes, std::size_t at, const Property& p, bool bigEndian) {
@@ -135,43 +144,64 @@ private:
 DeclaredCounts checkPlyStructure(const std::string& path, std::string_view bytes) {
     TextScanner header(bytes);
     std::string_view line;
-    if (!header.line(line) || trimmed(line) != "ply") return {};  // OpenMesh rejects it by itself
+    // OpenMesh takes "PLY" too (and then hangs on a header without end_header): any case is PLY.
+    if (!header.line(line) || !equalsIgnoringCase(trimmed(line), "ply")) return {};  // OpenMesh rejects it by itself
     enum { Unknown, Ascii, Little, Big } format = Unknown;
     std::vector<Element> elements;
     bool ended = false;
+    // OpenMesh reads the header with >>: a token it cannot parse (a version "ly", a stray word)
+    // fails its stream inside a loop that never ends, so every line must be one it reads cleanly.
+    auto corruptHeader = [&path](const std::string& problem) { return Error(path, "corrupt ply header (" + problem + ")"); };
     while (!ended && header.line(line)) {
         TextScanner words(line);
-        std::string_view keyword, a, b, c;
+        std::string_view keyword, a, b, c, name, extra;
         if (!words.token(keyword)) continue;
+        if (keyword == "comment" || keyword == "obj_info") continue;
         if (keyword == "end_header") {
             ended = true;
-        } else if (keyword == "format" && words.token(a)) {
+        } else if (keyword == "format") {
+            // OpenMesh reads the version into a float: 1888...8.0 overflows it (and hangs it too).
+            double version = 0;
+            const bool read = words.token(a) && words.token(b) &&
+                              std::from_chars(b.data(), b.data() + b.size(), version).ptr == b.data() + b.size();
+            if (!read || !(version >= 0 && version <= 100))
+                throw corruptHeader("the format line must be 'format TYPE VERSION' (version 1.0)");
             format = a == "ascii" ? Ascii : a == "binary_little_endian" ? Little : a == "binary_big_endian" ? Big : Unknown;
-        } else if (keyword == "element" && words.token(a)) {
+            if (format == Unknown)
+                throw corruptHeader("format must be ascii, binary_little_endian or binary_big_endian, not '" +
+                                    std::string(a) + "'");
+        } else if (keyword == "element") {
             long long count = 0;
-            if (!words.token(b) || !isInteger(b, count))
-                throw Error(path, "corrupt ply header (element '" + std::string(a) + "' has no count)");
+            if (!words.token(a) || !words.token(b) || !isInteger(b, count))
+                throw corruptHeader("element '" + std::string(a) + "' has no count");
             if (count < 0)
-                throw Error(path, "corrupt ply header (element '" + std::string(a) + "' has a negative count, " +
-                                      std::to_string(count) + ")");
+                throw corruptHeader("element '" + std::string(a) + "' has a negative count, " + std::to_string(count));
             elements.push_back({std::string(a), std::uint64_t(count), {}});
-        } else if (keyword == "property" && !elements.empty() && words.token(a)) {
+        } else if (keyword == "property") {
+            // OpenMesh adds it to the last element without checking there is one (a crash).
+            if (elements.empty()) throw corruptHeader("a property comes before any element");
             Property p;
             bool isSigned = false;
+            if (!words.token(a)) throw corruptHeader("a property has no type");
             if (a == "list") {
-                if (!words.token(b) || !words.token(c)) throw Error(path, "corrupt ply header (incomplete list property)");
+                if (!words.token(b) || !words.token(c)) throw corruptHeader("incomplete list property");
                 p.countSize = typeSize(b, p.countSigned);
                 p.size = typeSize(c, isSigned);
                 if (!p.countSize || !p.size)
-                    throw Error(path, "corrupt ply header (unknown list type '" + std::string(b) + " " + std::string(c) + "')");
+                    throw corruptHeader("unknown list type '" + std::string(b) + " " + std::string(c) + "'");
             } else {
                 p.size = typeSize(a, isSigned);
-                if (!p.size) throw Error(path, "corrupt ply header (unknown property type '" + std::string(a) + "')");
+                if (!p.size) throw corruptHeader("unknown property type '" + std::string(a) + "'");
             }
+            if (!words.token(name)) throw corruptHeader("a property has no name");
             elements.back().properties.push_back(p);
+        } else {
+            throw corruptHeader("unknown header line '" + std::string(trimmed(line)) + "'");
         }
+        if (words.token(extra)) throw corruptHeader("unexpected '" + std::string(extra) + "' in '" + std::string(trimmed(line)) + "'");
     }
-    if (!ended || format == Unknown) return {};  // OpenMesh's own "cannot parse header"
+    if (!ended) throw Error(path, "corrupt or truncated ply header (no end_header line)");
+    if (format == Unknown) throw corruptHeader("no format line");
 
     DeclaredCounts declared;
     declared.known = true;

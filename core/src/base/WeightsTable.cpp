@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "parley/base/AtomicFile.h"
@@ -61,7 +62,7 @@ std::vector<std::string> splitCsvLine(const std::string& line) {
 
 // Evenly spaced times give the rate; anything else keeps the fallback (frames are relabelled,
 // never resampled, as in `convert --fps`).
-double rateFromTimes(const std::vector<double>& times, double fallback) {
+double rateFromTimes(const std::string& path, const std::vector<double>& times, double fallback) {
     if (times.size() < 2) return fallback;
     const double span = times.back() - times.front();
     if (!(span > 0)) return fallback;
@@ -70,6 +71,9 @@ double rateFromTimes(const std::vector<double>& times, double fallback) {
         if (std::abs(times[i] - times[i - 1] - step) > 0.01 * step) return fallback;
     const double fps = 1.0 / step;
     const double rounded = std::round(fps * 1000.0) / 1000.0;  // 29.97 stays 29.97, 30.0000001 becomes 30
+    // Steps of thousands of seconds would round to 0 fps, which every consumer divides by.
+    if (!(rounded > 0) || !std::isfinite(rounded))
+        throw Error(path, "the time column's step of " + number(step) + " s gives no usable frame rate");
     return rounded;
 }
 
@@ -99,6 +103,8 @@ BlendShapeWeights readCsv(const std::string& path, double fallbackFps) {
             const double v = std::strtod(cells[k].c_str(), &end);
             if (cells[k].empty() || !end || *end != '\0' || !std::isfinite(v))
                 throw Error(path, "line " + std::to_string(lineNo) + ": not a number: '" + cells[k] + "'");
+            if (k > 0 && !(std::abs(v) <= double(std::numeric_limits<float>::max())))
+                throw Error(path, "line " + std::to_string(lineNo) + ": weight '" + cells[k] + "' is beyond a float's range");
             if (k == 0)
                 times.push_back(v);
             else
@@ -107,7 +113,7 @@ BlendShapeWeights readCsv(const std::string& path, double fallbackFps) {
         ++w.frames;
     }
     if (!header) throw Error(path, "empty weights table");
-    w.fps = rateFromTimes(times, fallbackFps);
+    w.fps = rateFromTimes(path, times, fallbackFps);
     return w;
 }
 
@@ -124,7 +130,13 @@ BlendShapeWeights readJson(const std::string& path, double fallbackFps) {
         std::vector<std::vector<float>> columns;
         for (const auto& e : elements) {
             w.names.push_back(e.at("name").get<std::string>());
-            columns.push_back(e.at("weights").get<std::vector<float>>());
+            // Read as doubles: 1e300 cast to float is undefined (in practice inf), so range-check first.
+            const auto weights = e.at("weights").get<std::vector<double>>();
+            for (std::size_t t = 0; t < weights.size(); ++t)
+                if (!(std::abs(weights[t]) <= double(std::numeric_limits<float>::max())))
+                    throw Error(path, "element '" + w.names.back() + "' weight " + std::to_string(t) + " (" +
+                                          number(weights[t]) + ") is not a finite float");
+            columns.emplace_back(weights.begin(), weights.end());
         }
         std::vector<double> times = j.contains("time") ? j["time"].get<std::vector<double>>() : std::vector<double>{};
         w.frames = columns.empty() ? times.size() : columns[0].size();
@@ -137,8 +149,8 @@ BlendShapeWeights readJson(const std::string& path, double fallbackFps) {
         w.values.resize(w.frames * w.names.size());
         for (std::size_t t = 0; t < w.frames; ++t)
             for (std::size_t c = 0; c < columns.size(); ++c) w.values[t * columns.size() + c] = columns[c][t];
-        w.fps = j.contains("fps") ? j["fps"].get<double>() : rateFromTimes(times, fallbackFps);
-        if (!(w.fps > 0)) throw Error(path, "'fps' must be positive");
+        w.fps = j.contains("fps") ? j["fps"].get<double>() : rateFromTimes(path, times, fallbackFps);
+        if (!(w.fps > 0) || !std::isfinite(w.fps)) throw Error(path, "'fps' must be a positive number");
         return w;
     } catch (const nlohmann::json::exception& e) {
         throw Error(path, std::string("not a weights table: ") + e.what());

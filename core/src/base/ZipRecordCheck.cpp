@@ -39,6 +39,7 @@ public:
         if (offset > size_ || length > size_ - offset)
             throw Error(path_, "corrupt zip archive: its directory points beyond the end of the file");
         std::vector<unsigned char> out(static_cast<std::size_t>(length));
+        if (out.empty()) return out;  // an empty directory: memcpy must not get a null pointer
         if (data_) {
             std::memcpy(out.data(), data_ + offset, out.size());
         } else {

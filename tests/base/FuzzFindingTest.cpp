@@ -1,0 +1,117 @@
+// Inputs the libFuzzer targets (tests/fuzz) found crashing, hanging or misreading a parser, each
+// kept here so the fix stays: every one must end in a parley::Error naming the file. The zip case
+// is undefined behaviour only UBSan sees (build with the asan-ubsan preset).
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "ErrorOf.h"
+#include "ScratchDir.h"
+#include "base/ZipRecordCheck.h"
+#include "parley/base/MeshIO.h"
+#include "parley/base/SequenceIO.h"
+#include "parley/base/WeightsTable.h"
+
+using namespace parley;
+using parley::test::errorOf;
+using parley::test::ScratchDir;
+using parley::test::writeBytes;
+using ::testing::HasSubstr;
+
+namespace {
+
+const char* kPlyBody =
+    "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+
+// ply-fuzz: OpenMesh appends a property to the last element without checking there is one.
+TEST(FuzzFindings, PlyPropertyBeforeAnyElementIsAnErrorNotACrash) {
+    ScratchDir dir("fuzz-finding");
+    const std::string path = dir.file("early-property.ply");
+    writeBytes(path, std::string("ply\nformat ascii 1.0\nproperty double z\nelement vertex 3\nproperty float x\n"
+                                 "property float y\n") + kPlyBody);
+    const std::string message = errorOf([&] { readMesh(path); });
+    EXPECT_THAT(message, HasSubstr(path));
+    EXPECT_THAT(message, HasSubstr("a property comes before any element"));
+}
+
+// ply-fuzz: OpenMesh's header loop never ends when the file runs out before end_header, also
+// when the magic is upper case (which OpenMesh accepts and the check used to skip).
+TEST(FuzzFindings, PlyHeaderWithoutEndHeaderIsAnErrorNotAHang) {
+    ScratchDir dir("fuzz-finding");
+    for (const char* magic : {"ply", "PLY"}) {
+        const std::string path = dir.file(std::string("no-end-") + magic + ".ply");
+        writeBytes(path, std::string(magic) + "\nformat binary_little_endian 1.0\nelement vertex 5\nproperty float x\n");
+        const std::string message = errorOf([&] { readMesh(path); });
+        EXPECT_THAT(message, HasSubstr(path)) << magic;
+        EXPECT_THAT(message, HasSubstr("no end_header line")) << magic;
+    }
+}
+
+// ply-fuzz: a header line OpenMesh's >> cannot read hung it too: a version that is not a number
+// or overflows its float, an unknown keyword, a stray word after a count.
+TEST(FuzzFindings, PlyHeaderLinesOpenMeshCannotParseAreErrorsNotHangs) {
+    ScratchDir dir("fuzz-finding");
+    const std::string vertex = "element vertex 3\nproperty float x\nproperty float y\nproperty float z\n";
+    const std::pair<const char*, const char*> cases[] = {
+        {"format ascii ly\n", "the format line must be 'format TYPE VERSION'"},
+        {"format ascii 1888888888888888888888888888888888888888888888888888.0\n", "(version 1.0)"},
+        {"format ascii 1.0\nelemenuble y\n", "unknown header line 'elemenuble y'"},
+        {"format binary_little_endian 1.0\nproperter\n", "unknown header line 'properter'"},
+        {"format ascii 1.0\nelement vertex 3 junk\n", "unexpected 'junk'"},
+    };
+    for (const auto& [header, problem] : cases) {
+        const std::string path = dir.file("bad-header.ply");
+        writeBytes(path, "ply\n" + std::string(header) + vertex + kPlyBody);
+        EXPECT_THAT(errorOf([&] { readMesh(path); }), HasSubstr(problem)) << header;
+    }
+}
+
+TEST(FuzzFindings, PlyWithoutAKnownFormatIsAnError) {
+    ScratchDir dir("fuzz-finding");
+    const std::string path = dir.file("no-format.ply");
+    writeBytes(path, std::string("ply\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n") +
+                         kPlyBody);
+    EXPECT_THAT(errorOf([&] { readMesh(path); }), HasSubstr("corrupt ply header (no format line)"));
+}
+
+// zip-fuzz: an archive with an empty directory made the check memcpy from a null pointer.
+TEST(FuzzFindings, ZipWithAnEmptyDirectoryPassesTheSizeCheck) {
+    std::string endRecord = "PK\x05\x06";
+    endRecord.append(18, '\0');
+    EXPECT_NO_THROW(checkZipRecordSizes("empty.zip", endRecord.data(), endRecord.size()));
+}
+
+// framepattern-fuzz: the N of %0Nd was accumulated in an int before its limit was checked.
+TEST(FuzzFindings, FramePatternWithAHugeWidthIsAnErrorNotAnOverflow) {
+    const std::string pattern = "frames/face_%0444444444444d.obj";
+    const std::string message = errorOf([&] { readObjSequence(pattern); });
+    EXPECT_THAT(message, HasSubstr(pattern));
+    EXPECT_THAT(message, HasSubstr("frame pattern must use %d or %0Nd"));
+}
+
+// weightscsv-fuzz: evenly spaced times far apart gave a rate that rounded to 0 fps.
+TEST(FuzzFindings, WeightsTableWhoseTimesRoundToZeroFpsIsAnError) {
+    ScratchDir dir("fuzz-finding");
+    const std::string path = dir.file("slow.csv");
+    writeBytes(path, "time,e0_lips\n0,0.5\n66666667,0.25\n");
+    const std::string message = errorOf([&] { readWeightsTable(path); });
+    EXPECT_THAT(message, HasSubstr(path));
+    EXPECT_THAT(message, HasSubstr("gives no usable frame rate"));
+}
+
+// Found reading the weights readers for the fuzz targets' finiteness invariant: a weight beyond
+// a float's range became inf (a double-to-float cast that C++ leaves undefined).
+TEST(FuzzFindings, WeightsBeyondAFloatsRangeAreErrors) {
+    ScratchDir dir("fuzz-finding");
+    const std::string csv = dir.file("huge.csv");
+    writeBytes(csv, "time,e0_lips\n0,1e300\n");
+    EXPECT_THAT(errorOf([&] { readWeightsTable(csv); }), HasSubstr("weight '1e300' is beyond a float's range"));
+    const std::string json = dir.file("huge.json");
+    writeBytes(json, R"({"fps": 30, "elements": [{"name": "e0_lips", "weights": [0, -1e300]}]})");
+    const std::string message = errorOf([&] { readWeightsTable(json); });
+    EXPECT_THAT(message, HasSubstr(json));
+    EXPECT_THAT(message, HasSubstr("element 'e0_lips' weight 1"));
+}
+
+}  // namespace
