@@ -1,5 +1,5 @@
 // The training monitor's feedback: a run folder holding an earlier run is not reused silently,
-// a single validation point is drawn, and no ETA is shown while idle.
+// a single validation point is drawn, no ETA is shown while idle, and one ETA while training.
 #include <QDir>
 #include <QFile>
 #include <QLabel>
@@ -10,6 +10,7 @@
 
 #include "QtTestEnvironment.h"
 #include "training/TrainingMonitor.h"
+#include "training/TrainingSession.h"
 
 using namespace parley::widgets;
 
@@ -39,4 +40,15 @@ TEST(TrainingMonitorFeedback, ValidationPointsAreDrawnAloneAndNoEtaWhileIdle) {
     for (auto* l : monitor.findChildren<QLabel*>())
         staleEta = staleEta || (l->text().startsWith(QStringLiteral("ETA ")) && l->text() != QStringLiteral("ETA —"));
     EXPECT_FALSE(staleEta);
+}
+
+// Two ETAs at once (the label's and the one in core's progress line) disagreed: only the
+// label's is shown, the rest of the progress line stays.
+TEST(TrainingMonitorFeedback, OneEtaOnScreen) {
+    TrainingMonitor monitor;
+    emit monitor.session()->progressChanged(0.35, QStringLiteral("epoch 1/3 step 80/288 loss 2.472 2.783 steps/s ETA 1m14s"), 147);
+    EXPECT_EQ(monitor.statusText(), QStringLiteral("epoch 1/3 step 80/288 loss 2.472 2.783 steps/s"));
+    int etas = 0;
+    for (auto* l : monitor.findChildren<QLabel*>()) etas += l->text().contains(QStringLiteral("ETA")) ? 1 : 0;
+    EXPECT_EQ(etas, 1);
 }

@@ -220,7 +220,9 @@ TrainingMonitor::TrainingMonitor(QWidget* parent) : QWidget(parent, Qt::Window),
     connect(session_, &TrainingSession::progressChanged, this, [this](double f, const QString& m, double eta) {
         progress_->setValue(int(f * 1000));
         eta_->setText(formatEta(eta));
-        if (!m.isEmpty()) status_->setText(m);
+        // One ETA on screen: the label's, from the whole run's pace (loading and validation
+        // included). Core's progress line carries its own, from the step rate alone.
+        if (!m.isEmpty()) status_->setText(QString(m).remove(QRegularExpression(QStringLiteral("\\s+ETA\\s+\\S+\\s*$"))));
     });
     connect(session_, &TrainingSession::failed, this, [this](const QString& m) { status_->setText(tr("Failed: %1").arg(m)); });
     connect(session_, &TrainingSession::hubertWeightsMissing, this, &TrainingMonitor::showHubertInstructions);

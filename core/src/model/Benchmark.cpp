@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <fstream>
+#include <tuple>
 
 #include <torch/torch.h>
 
@@ -59,7 +60,8 @@ BenchResult benchmark(const BenchOptions& o) {
     const auto frames = int64_t(std::lround(o.seconds * fps));
     auto audio = torch::randn({int64_t(o.seconds * 16000)}) * 0.1;
     auto templ = torch::randn({1, int64_t(3 * o.vertices)});
-    auto [sigma, mu] = model->identityStyle(1);
+    torch::Tensor sigma, mu;   // not a structured binding: lambdas below capture them (C++17)
+    std::tie(sigma, mu) = model->identityStyle(1);
 
     {
         torch::NoGradGuard guard;
