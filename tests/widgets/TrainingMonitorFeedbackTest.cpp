@@ -6,7 +6,10 @@
 #include <QTemporaryDir>
 #include <QtCharts/QChartView>
 #include <QtCharts/QLineSeries>
+#include <QtCharts/QValueAxis>
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "QtTestEnvironment.h"
 #include "training/TrainingMonitor.h"
@@ -51,4 +54,19 @@ TEST(TrainingMonitorFeedback, OneEtaOnScreen) {
     int etas = 0;
     for (auto* l : monitor.findChildren<QLabel*>()) etas += l->text().contains(QStringLiteral("ETA")) ? 1 : 0;
     EXPECT_EQ(etas, 1);
+}
+
+// The step axis is labelled with whole numbers ("%d"): its ticks must fall on whole steps before
+// the first loss point arrives too (five ticks over 0..10 read "0 2 5 7 10").
+TEST(TrainingMonitorFeedback, StepAxisTicksFallOnWholeSteps) {
+    TrainingMonitor monitor;
+    bool found = false;
+    for (auto* view : monitor.findChildren<QChartView*>())
+        for (QAbstractAxis* a : view->chart()->axes(Qt::Horizontal))
+            if (auto* axis = qobject_cast<QValueAxis*>(a); axis && axis->titleText() == QStringLiteral("step")) {
+                found = true;
+                const double spacing = (axis->max() - axis->min()) / (axis->tickCount() - 1);
+                EXPECT_DOUBLE_EQ(spacing, std::round(spacing)) << axis->tickCount() << " ticks over " << axis->max();
+            }
+    EXPECT_TRUE(found);
 }

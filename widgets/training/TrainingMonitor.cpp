@@ -352,6 +352,7 @@ void TrainingMonitor::resetCharts() {
     lossMax_ = 0;
     valMax_ = 0;
     lossX_->setRange(0, 10);
+    lossX_->setTickCount(6);   // whole steps (0, 2, ... 10); five ticks read "0 2 5 7 10" under %d
     lossY_->setRange(1e-3, 1);
     valX_->setRange(0, 1);
     valY_->setRange(0, 1);
