@@ -39,5 +39,7 @@ fi
 fuzz_seconds="${FUZZ_SECONDS:-10}"
 if [[ "$fuzz_seconds" != 0 ]]; then
   echo "== fuzz: every parser for ${fuzz_seconds} s"
-  FUZZ_JOBS="$jobs" tests/fuzz/run-fuzzers.sh "$fuzz_seconds"
+  # A fixed seed: CI replays the same mutations, so it fails on a regression, not on the luck of
+  # a new input; exploring is for longer runs by hand (they take a fresh seed).
+  FUZZ_SEED="${FUZZ_SEED:-1}" FUZZ_JOBS="$jobs" tests/fuzz/run-fuzzers.sh "$fuzz_seconds"
 fi

@@ -4,6 +4,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <string>
 
 #include "ErrorOf.h"
@@ -115,3 +116,21 @@ TEST(FuzzFindings, WeightsBeyondAFloatsRangeAreErrors) {
 }
 
 }  // namespace
+
+// An MDD whose first frame time is -inf read as a 0 fps cache (found by the CI fuzz step): frame
+// times must be finite and give a positive rate.
+TEST(FuzzFindings, MddWithAnInfiniteFrameTimeIsAnError) {
+    ScratchDir dir("fuzz-mdd");
+    const std::string path = dir.file("inf.mdd");
+    auto be32 = [](std::string& out, std::uint32_t v) {
+        for (int i = 3; i >= 0; --i) out.push_back(char((v >> (8 * i)) & 0xff));
+    };
+    std::string b;
+    be32(b, 2);             // frames
+    be32(b, 1);             // points
+    be32(b, 0xff800000u);   // time of frame 0: -inf
+    be32(b, 0x40a00000u);   // time of frame 1: 5.0
+    for (int i = 0; i < 6; ++i) be32(b, 0x3f800000u);   // 2 frames x 1 point x xyz = 1.0
+    writeBytes(path, b);
+    EXPECT_THAT(errorOf([&] { readMdd(path); }), HasSubstr(path + ": frame time 0 is not a finite number"));
+}

@@ -6,7 +6,8 @@
 #   tests/fuzz/run-fuzzers.sh 15                  every target, 15 s each (the CI step)
 #   FUZZ_TARGETS="npy-fuzz pc2-fuzz" tests/fuzz/run-fuzzers.sh 600
 #   FUZZ_JOBS=1 (build parallelism, default nproc), FUZZ_NICE=10 (nice level of builds and runs),
-#   FUZZ_SCRATCH=DIR (where corpora and inputs go; default /dev/shm when writable)
+#   FUZZ_SCRATCH=DIR (where corpora and inputs go; default /dev/shm when writable),
+#   FUZZ_SEED=N (libFuzzer's seed: the same mutations each run; default a fresh one per run)
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 
@@ -35,7 +36,7 @@ for target in $targets; do
   start=$(date +%s)
   status=0
   # TMPDIR: the target's per-process input files live in the scratch folder too.
-  TMPDIR="$work/tmp" "${nice_cmd[@]}" "$build/$target" -max_total_time="$seconds" -rss_limit_mb=2048 -timeout=10 \
+  TMPDIR="$work/tmp" "${nice_cmd[@]}" "$build/$target" -max_total_time="$seconds" -rss_limit_mb=2048 -timeout=10 ${FUZZ_SEED:+-seed="$FUZZ_SEED"} \
     -print_final_stats=1 -artifact_prefix="$artifacts/$target-" "$work/corpus" >"$work/log" 2>&1 || status=$?
   elapsed=$(( $(date +%s) - start ))
   executions=$(sed -n 's/^stat::number_of_executed_units: *//p' "$work/log" | tail -n 1)

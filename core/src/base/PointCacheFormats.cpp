@@ -137,13 +137,17 @@ VertexSequence readMdd(const std::string& path, double fallbackFps, std::size_t 
     if (frames >= 2) {
         double previous = bytes::getF32(timeBytes.data(), true);
         const double first = previous;
-        for (std::int32_t t = 1; t < frames; ++t) {
+        for (std::int32_t t = 0; t < frames; ++t) {
             const double now = bytes::getF32(timeBytes.data() + 4 * t, true);
-            if (!(now > previous)) throw Error(path, "frame times are not increasing at frame " + std::to_string(t));
+            // An infinite first time makes every span infinite and the rate 0 (found by fuzzing).
+            if (!std::isfinite(now)) throw Error(path, "frame time " + std::to_string(t) + " is not a finite number");
+            if (t > 0 && !(now > previous)) throw Error(path, "frame times are not increasing at frame " + std::to_string(t));
             previous = now;
         }
         // Times are float32: snap 29.99998 back to 30 but keep genuinely fractional rates.
         double rate = double(frames - 1) / (previous - first);
+        if (!std::isfinite(rate) || !(rate > 0))
+            throw Error(path, "frame times give no usable frame rate (" + std::to_string(rate) + " fps)");
         if (std::abs(rate - std::round(rate)) < 1e-4 * rate) rate = std::round(rate);
         s.fps = rate;
     }
