@@ -9,6 +9,7 @@
 #include <QWidget>
 #include <gtest/gtest.h>
 
+#include "MessageBoxes.h"
 #include "QtTestEnvironment.h"
 #include "document/InputGate.h"
 #include "document/ProjectDocument.h"
@@ -16,14 +17,10 @@
 #include "parley/base/MeshIO.h"
 
 using namespace parley::widgets;
+using parley::widgets::testing::closeMessageBoxes;
+using parley::widgets::testing::shownMessageBox;
 
 namespace {
-QMessageBox* shownMessageBox() {
-    for (QWidget* w : QApplication::topLevelWidgets())
-        if (auto* box = qobject_cast<QMessageBox*>(w); box && box->isVisible()) return box;
-    return nullptr;
-}
-
 void writeText(const QString& path, const QByteArray& text) {
     QFile f(path);
     ASSERT_TRUE(f.open(QIODevice::WriteOnly));
@@ -40,10 +37,6 @@ QString cube(const QTemporaryDir& dir) {
     return path;
 }
 
-void closeBoxes() {
-    while (QMessageBox* box = shownMessageBox()) box->close();
-    QCoreApplication::processEvents();
-}
 }  // namespace
 
 TEST(InputGate, TextFileAsAudioIsRefusedAndTheAudioStays) {
@@ -65,7 +58,7 @@ TEST(InputGate, TextFileAsAudioIsRefusedAndTheAudioStays) {
     ASSERT_NE(box, nullptr);
     EXPECT_TRUE(box->text().contains(QStringLiteral("notes.wav")));
     EXPECT_FALSE(box->informativeText().isEmpty());
-    closeBoxes();
+    closeMessageBoxes();
 }
 
 TEST(InputGate, TemplateOfAnotherVertexCountIsRefused) {
@@ -82,7 +75,7 @@ TEST(InputGate, TemplateOfAnotherVertexCountIsRefused) {
     ASSERT_NE(box, nullptr);
     EXPECT_TRUE(box->text().contains(QStringLiteral("cube.obj")));
     EXPECT_TRUE(box->informativeText().contains(QStringLiteral("8 vertices")));
-    closeBoxes();
+    closeMessageBoxes();
     // Without a model the cube is a valid template.
     gate.setVertexCounts([] { return std::size_t(0); }, 5336);
     EXPECT_TRUE(gate.setTemplate(cube(dir)));

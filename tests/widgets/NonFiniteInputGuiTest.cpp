@@ -13,6 +13,7 @@
 #include <cmath>
 #include <limits>
 
+#include "MessageBoxes.h"
 #include "QtTestEnvironment.h"
 #include "document/InputGate.h"
 #include "document/ProjectDocument.h"
@@ -22,19 +23,10 @@
 #include "parley/model/Animator.h"
 
 using namespace parley::widgets;
+using parley::widgets::testing::closeMessageBoxes;
+using parley::widgets::testing::shownMessageBox;
 
 namespace {
-QMessageBox* shownMessageBox() {
-    for (QWidget* w : QApplication::topLevelWidgets())
-        if (auto* box = qobject_cast<QMessageBox*>(w); box && box->isVisible()) return box;
-    return nullptr;
-}
-
-void closeBoxes() {
-    while (QMessageBox* box = shownMessageBox()) box->close();
-    QCoreApplication::processEvents();
-}
-
 void put32(QByteArray& out, std::uint32_t v) {
     for (int i = 0; i < 4; ++i) out.append(char((v >> (8 * i)) & 0xff));
 }
@@ -84,7 +76,7 @@ TEST(NonFiniteInputGui, FloatWavWithANanIsRefusedNamingTheSample) {
     EXPECT_TRUE(box->text().contains(QStringLiteral("nan.wav")));
     EXPECT_TRUE(box->informativeText().contains(QStringLiteral("not a finite number"))) << box->informativeText().toStdString();
     EXPECT_TRUE(box->informativeText().contains(QStringLiteral("4321"))) << box->informativeText().toStdString();
-    closeBoxes();
+    closeMessageBoxes();
 }
 
 TEST(NonFiniteInputGui, TemplateWithAnInfIsRefused) {
@@ -104,7 +96,7 @@ TEST(NonFiniteInputGui, TemplateWithAnInfIsRefused) {
     ASSERT_NE(box, nullptr);
     EXPECT_TRUE(box->text().contains(QStringLiteral("inf.obj")));
     EXPECT_TRUE(box->informativeText().contains(QStringLiteral("non-finite"))) << box->informativeText().toStdString();
-    closeBoxes();
+    closeMessageBoxes();
 }
 
 TEST(NonFiniteInputGui, StyleClipWithANanIsReportedAndLeftOutOfTheMix) {
