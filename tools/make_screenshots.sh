@@ -21,4 +21,6 @@ shoot main-side-by-side --dataset "$corpus" --reference Speaker25_sentence17 --v
 for panel in library mixer inspector timeline export preferences corpus-generator; do
     shoot "$panel" "${mix[@]}" --panel "$panel"
 done
+# Live from the committed LibriVox recording, about two seconds in.
+shoot live --live-file tests/data/speech/librivox-0930.wav
 shoot training --train "$corpus" --preset tiny --epochs 3 --panel training --screenshot-delay 75  # past clip loading

@@ -52,7 +52,10 @@ CommandLine parseCommandLine(const QStringList& arguments) {
     const QCommandLineOption delay(QStringLiteral("screenshot-delay"),
                                    QCoreApplication::translate("main", "Wait this many more seconds before the screenshot."), QStringLiteral("SECONDS"),
                                    QStringLiteral("0"));
-    p.addOptions({screenshot, panel, time, dataset, mix, reference, view, noRecovery, timeout, benchMixer, benchViewport, train, preset, epochs, delay});
+    const QCommandLineOption liveFile(QStringLiteral("live-file"),
+                                      QCoreApplication::translate("main", "Go live from this audio file (played at real time through the live path) once the model is loaded."),
+                                      QStringLiteral("AUDIO"));
+    p.addOptions({screenshot, panel, time, dataset, mix, reference, view, noRecovery, timeout, benchMixer, benchViewport, train, preset, epochs, delay, liveFile});
     p.process(arguments);
 
     CommandLine c;
@@ -74,6 +77,7 @@ CommandLine parseCommandLine(const QStringList& arguments) {
     c.trainPreset = p.value(preset);
     c.trainEpochs = p.value(epochs).toInt();
     c.screenshotDelay = p.value(delay).toInt();
+    c.liveFile = p.value(liveFile);
     if (c.benchMixer > 0) c.noRecovery = true;
     return c;
 }

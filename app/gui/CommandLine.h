@@ -23,6 +23,7 @@ struct CommandLine {
     QString trainPreset = QStringLiteral("tiny");
     int trainEpochs = -1;     // -1: the preset's
     int screenshotDelay = 0;  // extra seconds before capturing (e.g. to let training plot)
+    QString liveFile;         // go live from this audio file once the model is loaded
 };
 
 // Parses the application's arguments; exits with the usage text on --help / errors.

@@ -7,6 +7,7 @@
 #include <QDialog>
 #include <QDialogButtonBox>
 #include <QTextBrowser>
+#include <QDir>
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -34,6 +35,8 @@
 #include "document/RecentFiles.h"
 #include "document/UndoToolbarActions.h"
 #include "engine/AnimationEngine.h"
+#include "live/LivePanel.h"
+#include "live/LiveSession.h"
 #include "engine/StyleMixing.h"
 #include "export/ExportDialog.h"
 #include "inspector/InspectorPanel.h"
@@ -183,6 +186,32 @@ MainWindow::MainWindow()
     connect(inspector_, &InspectorPanel::failed, this, &MainWindow::showError);
     connect(character_, &CharacterPanel::failed, this, &MainWindow::showError);   // it shows its own dialog too
     connect(character_, &CharacterPanel::activeBindingChanged, this, &MainWindow::showTemplateOrCharacter);
+    // Live: its frames take the viewport over while it runs; the project's animation comes back
+    // after, and a recorded take becomes the project's audio (one undo step, animated offline).
+    connect(live_, &LivePanel::frame, this, [this](std::shared_ptr<const parley::VertexSequence> f) {
+        viewport_->setAnimation(std::move(f));
+        viewport_->setFrame(0);
+    });
+    connect(live_, &LivePanel::liveChanged, this, [this](bool on) {
+        liveAction_->setChecked(on);
+        if (on) {
+            player_->pause();
+            viewport_->setPrimaryLabel(tr("Live"));
+            viewport_->setFrameText(tr("live"));
+            return;
+        }
+        viewport_->setPrimaryLabel({});
+        viewport_->setFrameText({});
+        viewport_->setAnimation(engine_->animation());
+        viewport_->setTime(player_->position());
+    });
+    connect(live_, &LivePanel::latencyChanged, this, [this](double ms) {
+        viewport_->setFrameText(tr("live, %1 ms behind the voice").arg(ms, 0, 'f', 0));
+    });
+    connect(live_, &LivePanel::takeRecorded, this, [this](const QString& path) {
+        doc_.setAudioPath(path);
+        statusBar()->showMessage(tr("Take recorded: %1").arg(QDir::toNativeSeparators(path)), 10000);
+    });
     connect(recent_, &RecentFiles::changed, this, &MainWindow::updateRecentMenu);
     updateRecentMenu();
     updateTitle();
@@ -209,8 +238,11 @@ void MainWindow::buildDocks() {
     inspectorDock_ = dock(tr("W Inspector"), QStringLiteral("inspector"), inspector_, Qt::RightDockWidgetArea);
     characterDock_ = dock(tr("Character"), QStringLiteral("character"), character_, Qt::RightDockWidgetArea);
     timelineDock_ = dock(tr("Timeline"), QStringLiteral("timeline"), timeline_, Qt::BottomDockWidgetArea);
+    live_ = new LivePanel(engine_);
+    liveDock_ = dock(tr("Live"), QStringLiteral("live"), live_, Qt::RightDockWidgetArea);
     tabifyDockWidget(mixerDock_, inspectorDock_);
     tabifyDockWidget(inspectorDock_, characterDock_);
+    tabifyDockWidget(characterDock_, liveDock_);
     mixerDock_->raise();
     setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
     resizeDocks({libraryDock_, mixerDock_}, {300, 480}, Qt::Horizontal);
@@ -322,7 +354,8 @@ void MainWindow::buildActions() {
     view->addAction(tr("F&ront View"), QKeySequence(tr("1")), this, [this] { viewport_->setView(Camera::View::Front); });
     view->addAction(tr("Si&de View"), QKeySequence(tr("3")), this, [this] { viewport_->setView(Camera::View::Right); });
     view->addSeparator();
-    for (QDockWidget* d : {libraryDock_, mixerDock_, inspectorDock_, characterDock_, timelineDock_}) view->addAction(d->toggleViewAction());
+    for (QDockWidget* d : {libraryDock_, mixerDock_, inspectorDock_, characterDock_, liveDock_, timelineDock_})
+        view->addAction(d->toggleViewAction());
 
     QMenu* play = menuBar()->addMenu(tr("&Playback"));
     playAction_ = play->addAction(s->standardIcon(QStyle::SP_MediaPlay), tr("&Play / Pause"));
@@ -344,6 +377,25 @@ void MainWindow::buildActions() {
         const double fps = engine_->animation() ? engine_->animation()->fps : 30.0;
         player_->seek(player_->position() - 1.0 / fps);
     });
+    play->addSeparator();
+    liveAction_ = play->addAction(s->standardIcon(QStyle::SP_MediaSeekForward), tr("&Live"));
+    liveAction_->setIconText(tr("Live"));
+    liveAction_->setToolTip(tr("Animate the face from a microphone (or a file played live) as it arrives"));
+    liveAction_->setCheckable(true);
+    liveAction_->setShortcut(QKeySequence(tr("Ctrl+L")));
+    connect(liveAction_, &QAction::triggered, this, [this](bool on) {
+        if (on) {
+            panel(QStringLiteral("live"))->show();
+            live_->goLive();
+        } else {
+            live_->stopLive();
+        }
+        liveAction_->setChecked(live_->isLive());
+    });
+    QAction* recordAct = play->addAction(tr("&Record Take"), QKeySequence(tr("Ctrl+R")), this, [this] {
+        if (live_->isLive()) live_->setRecording(!live_->session()->isRecording());
+    });
+    recordAct->setToolTip(tr("While live: keep the audio as a new take"));
 
     QMenu* tools = menuBar()->addMenu(tr("&Tools"));
     QAction* trainAct = tools->addAction(tr("&Training Monitor…"), this, [this] {
@@ -399,6 +451,7 @@ void MainWindow::buildActions() {
     tb->addSeparator();
     trainAct->setIconText(tr("Training"));
     tb->addAction(trainAct);
+    tb->addAction(liveAction_);
 }
 
 QWidget* MainWindow::panel(const QString& name) {
@@ -416,6 +469,10 @@ QWidget* MainWindow::panel(const QString& name) {
         return characterDock_;
     }
     if (name == QLatin1String("timeline")) return timelineDock_;
+    if (name == QLatin1String("live")) {
+        liveDock_->raise();
+        return liveDock_;
+    }
     if (name == QLatin1String("viewport")) return viewport_;
     if (name == QLatin1String("training")) return trainingMonitor();
     return nullptr;
@@ -727,6 +784,8 @@ void MainWindow::showError(const QString& message) {
 }
 
 void MainWindow::closeEvent(QCloseEvent* e) {
+    // A take being recorded is saved and becomes the project's audio before the save question.
+    if (live_->isLive()) live_->stopLive();
     if (training_ && training_->session()->isActive()) {
         if (!training_->close()) {   // asks, then stops training cleanly
             e->ignore();

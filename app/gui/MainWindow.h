@@ -22,6 +22,7 @@ class CharacterPanel;
 class InputGate;
 class InspectorPanel;
 class LibraryPanel;
+class LivePanel;
 class MixerPanel;
 class PreferencesDialog;
 class RecentFiles;
@@ -43,6 +44,7 @@ public:
     widgets::Viewport* viewport() const { return viewport_; }
     widgets::AudioPlayer* player() const { return player_; }
     widgets::LibraryPanel* library() const { return library_; }
+    widgets::LivePanel* live() const { return live_; }
     widgets::InspectorPanel* inspector() const { return inspector_; }
     widgets::CharacterPanel* character() const { return character_; }
     widgets::TrainingMonitor* trainingMonitor();
@@ -91,13 +93,15 @@ private:
     widgets::MixerPanel* mixer_;
     widgets::InspectorPanel* inspector_;
     widgets::CharacterPanel* character_;
+    widgets::LivePanel* live_;
     widgets::TrainingMonitor* training_ = nullptr;
     widgets::InputGate* inputs_;
     widgets::RecentFiles* recent_;
     widgets::Autosave* autosave_;
-    QDockWidget *libraryDock_, *mixerDock_, *inspectorDock_, *characterDock_, *timelineDock_;
+    QDockWidget *libraryDock_, *mixerDock_, *inspectorDock_, *characterDock_, *liveDock_, *timelineDock_;
     bool showingCharacter_ = false;
     QMenu* recentMenu_;
+    QAction *liveAction_ = nullptr;
     QAction *playAction_, *loopAction_, *wireAction_, *sideAction_, *fixedScaleAction_;
     QActionGroup* modeGroup_;
     QAction *shadedAction_, *motionAction_;

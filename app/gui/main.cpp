@@ -11,6 +11,8 @@
 #include "MainWindow.h"
 #include "MixerBenchmark.h"
 #include "ScreenshotDriver.h"
+#include "engine/AnimationEngine.h"
+#include "live/LivePanel.h"
 #include "ViewportBenchmark.h"
 #include "common/AppIcon.h"
 #include "common/DarkTheme.h"
@@ -105,6 +107,18 @@ int main(int argc, char** argv) {
         monitor->setEpochs(cmd.trainEpochs);
         monitor->show();
         monitor->startTraining();
+    }
+    if (!cmd.liveFile.isEmpty()) {
+        // The model loads on the engine's thread: go live once it is there.
+        auto* wait = new QTimer(&window);
+        QObject::connect(wait, &QTimer::timeout, &window, [&window, wait, file = cmd.liveFile] {
+            if (!window.engine()->animator() || window.engine()->isBusy()) return;
+            wait->stop();
+            wait->deleteLater();
+            window.panel(QStringLiteral("live"))->show();
+            window.live()->goLiveFromFile(file);
+        });
+        wait->start(100);
     }
     if (cmd.benchMixer > 0) {
         window.player()->setForceSilent(true);

@@ -356,7 +356,8 @@ void Viewport::drawOverlay(int halfWidth, bool split) {
     }
     // Frames mean something only with an animation: a still (a W element) shows no "frame 1 / 1".
     QString info = tr("%1 vertices").arg(mesh_->vertexCount());
-    if (animation_) info += QStringLiteral(" · ") + frameLabel(frame_, int(animation_->frames));
+    if (!frameText_.isEmpty()) info += QStringLiteral(" · ") + frameText_;
+    else if (animation_) info += QStringLiteral(" · ") + frameLabel(frame_, int(animation_->frames));
     label({10, height() - 32}, info);
 
     const bool heat = (mode_ == DisplayMode::MotionHeat && !motion_.empty()) || (mode_ == DisplayMode::Scalars && !scalars_.empty());

@@ -64,6 +64,8 @@ public:
     void setOverlayVisible(bool on) { overlay_ = on; update(); }
     void setPrimaryLabel(const QString& label) { primaryLabel_ = label; update(); }
     void setPlaceholderText(const QString& text) { placeholder_ = text; update(); }   // shown without a mesh
+    // Replaces "frame i / n" in the overlay (a live stream has no frame count); empty = normal.
+    void setFrameText(const QString& text) { frameText_ = text; update(); }
 
     void setPaintMode(bool on);
     bool paintMode() const { return paintMode_; }
@@ -120,6 +122,7 @@ private:
     std::vector<float> primaryScratch_, secondaryScratch_;   // mapped frames
     bool motionStale_ = false;   // motion_ of a mapped animation, computed when first shown
     QString referenceLabel_, primaryLabel_, scalarLabel_, placeholder_;
+    QString frameText_;
     std::vector<float> motion_, scalars_, colors_;
     std::vector<char> painted_;
     int frame_ = 0;

@@ -9,6 +9,7 @@
 
 #include "CommandRegistry.h"
 #include "ResourcePaths.h"
+#include "StyleOptions.h"
 #include "parley/base/Audio.h"
 #include "parley/base/Error.h"
 #include "parley/base/FiniteCheck.h"
@@ -23,46 +24,6 @@
 #include "parley/model/Trainer.h"
 
 namespace {
-
-// CLIP or CLIP:WEIGHT (the weight is the part after the last ':' if it is a number).
-std::pair<std::string, float> parseStyle(const std::string& spec) {
-    const auto colon = spec.rfind(':');
-    if (colon != std::string::npos && colon + 1 < spec.size()) {
-        const std::string w = spec.substr(colon + 1);
-        char* end = nullptr;
-        const double v = std::strtod(w.c_str(), &end);
-        if (end && *end == '\0') {
-            if (v < 0) throw parley::Error("--style " + spec + ": the weight must be >= 0");
-            return {spec.substr(0, colon), float(v)};
-        }
-    }
-    return {spec, 1.f};
-}
-
-// One gain per element: whitespace/comma separated numbers, or a JSON array of them.
-std::vector<float> readGains(const std::string& path, std::size_t channels) {
-    std::ifstream in(path);
-    if (!in) throw parley::Error(path, "cannot open gains file");
-    std::stringstream text;
-    text << in.rdbuf();
-    std::string s = text.str();
-    for (char& c : s)
-        if (c == ',' || c == '[' || c == ']') c = ' ';
-    std::istringstream values(s);
-    std::vector<float> gains;
-    std::string token;
-    while (values >> token) {
-        char* end = nullptr;
-        const float v = std::strtof(token.c_str(), &end);
-        if (!end || *end != '\0') throw parley::Error(path, "not a number: '" + token + "'");
-        gains.push_back(v);
-    }
-    parley::requireFinite(path, gains.data(), gains.size(), "gains");
-    if (gains.size() != channels)
-        throw parley::Error(path, "has " + std::to_string(gains.size()) + " gains, the model has " +
-                                      std::to_string(channels) + " elements");
-    return gains;
-}
 
 int runAnimate(parley::cli::Arguments& args) {
     const std::string audioPath = args.required("audio");
@@ -105,17 +66,8 @@ int runAnimate(parley::cli::Arguments& args) {
     }
     animator.checkTopology(templ);
 
-    parley::model::StyleStats style = animator.neutralStyle();
-    if (!styles.empty()) {
-        std::vector<parley::model::WeightedStyle> mix;
-        for (const auto& spec : styles) {
-            auto [path, weight] = parseStyle(spec);
-            const auto clip = parley::readSequence(path, animator.info().fps, animator.info().vertexCount);
-            mix.push_back({animator.styleOf(clip, templ), weight});
-        }
-        style = parley::model::Animator::mix(mix);
-    }
-    const auto gains = gainsPath.empty() ? parley::model::ElementGains{} : readGains(gainsPath, animator.info().channels);
+    const parley::model::StyleStats style = parley::cli::styleMix(animator, styles, templ);
+    const auto gains = gainsPath.empty() ? parley::model::ElementGains{} : parley::cli::readGains(gainsPath, animator.info().channels);
 
     const parley::AudioClip audio = parley::loadAudio(audioPath);
     if (parley::blendshape::isBlendShapePath(outPath)) {

@@ -7,17 +7,11 @@
 #include <filesystem>
 #include <functional>
 
-#include "model/Checkpoint.h"
-#include "model/FaceModel.h"
+#include "model/AnimatorImpl.h"
 #include "model/Windowing.h"
 #include "parley/base/Error.h"
 
 namespace parley::model {
-
-struct AudioFeatures::Impl {
-    torch::Tensor z;  // (1, C, T) projected features at the mesh rate
-    double fps = 30.0;
-};
 
 AudioFeatures::AudioFeatures() = default;
 AudioFeatures::~AudioFeatures() = default;
@@ -25,31 +19,6 @@ AudioFeatures::AudioFeatures(AudioFeatures&&) noexcept = default;
 AudioFeatures& AudioFeatures::operator=(AudioFeatures&&) noexcept = default;
 std::size_t AudioFeatures::frames() const { return impl ? std::size_t(impl->z.size(2)) : 0; }
 double AudioFeatures::fps() const { return impl ? impl->fps : 0.0; }
-
-struct Animator::Impl {
-    std::string path;
-    CheckpointMeta meta;
-    FaceModel model{nullptr};
-    CheckpointInfo info;
-    int64_t windowFrames = 900;
-    bool restInSilence = true;
-
-    // What decode() and decodeWeights() share: the inputs checked, Z_audio modulated by the style
-    // with the whole clip's statistics (so every window is modulated alike), the normalised
-    // template, and the gains as a (1, C, 1) tensor (undefined when there are none).
-    struct Modulated {
-        torch::Tensor fused, templ, gain;
-        int64_t frames = 0;
-    };
-    Modulated modulate(const AudioFeatures& features, const StyleStats& style, const Mesh& templ, const ElementGains& gains,
-                       const char* what);
-    // Decodes Z_pred window by window (gains applied) and crossfades the windows, weighted by the
-    // window plan and normalised by the summed weights. Frames of Z_pred (C floats each) go to
-    // `emit` (frames, first, count) in order as soon as no later window overlaps them. The
-    // vertices are affine in Z_pred and the weights sum to one, so crossfading Z_pred is
-    // crossfading the vertices; only about one window of C-wide rows is held at a time.
-    void crossfade(const Modulated& m, const FrameSink& emit, const Progress& progress);
-};
 
 namespace {
 

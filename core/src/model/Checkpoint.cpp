@@ -262,6 +262,7 @@ FaceModel loadModel(const std::string& path, CheckpointMeta* metaOut, const std:
     CheckpointReader reader(path);
     FaceModel model(reader.meta().config, reader.meta().vertexCount, hubertWeights);
     reader.loadModel(*model);
+    model->setFps(reader.meta().fps);
     model->eval();
     if (metaOut) *metaOut = reader.meta();
     return model;

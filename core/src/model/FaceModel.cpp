@@ -2,7 +2,9 @@
 
 #include <cmath>
 
+#include "model/FrameResampling.h"
 #include "model/ResidualUnit.h"
+#include "model/distributed/SyncBatchNorm.h"
 
 namespace parley::model {
 
@@ -24,12 +26,12 @@ FaceModelImpl::FaceModelImpl(const ModelConfig& config, int64_t vertexCount, con
 }
 
 torch::Tensor FaceModelImpl::project(const torch::Tensor& features50, int64_t frames) {
-    auto z = projectionBn_(projection_(features50));
-    if (z.size(2) == frames) return z;
-    return F::interpolate(z, F::InterpolateFuncOptions()
-                                 .size(std::vector<int64_t>{frames})
-                                 .mode(torch::kLinear)
-                                 .align_corners(false));
+    auto z = projectEncoderFrames(features50);
+    return resampleFrames(z, 0, frames, encoderFramesPerMeshFrame(), 0, z.size(2));
+}
+
+torch::Tensor FaceModelImpl::projectEncoderFrames(const torch::Tensor& features50) {
+    return batchNorm(*projectionBn_, projection_(features50));
 }
 
 torch::Tensor FaceModelImpl::encodeAudio(const torch::Tensor& inputs, int64_t frames) {
@@ -44,7 +46,8 @@ std::pair<torch::Tensor, torch::Tensor> FaceModelImpl::style(const torch::Tensor
 }
 
 std::pair<torch::Tensor, torch::Tensor> FaceModelImpl::identityStyle(int64_t batch) const {
-    return {torch::ones({batch, config_.channels}), torch::zeros({batch, config_.channels})};
+    return {torch::ones({batch, config_.channels}, W_.options().requires_grad(false)),
+            torch::zeros({batch, config_.channels}, W_.options().requires_grad(false))};
 }
 
 torch::Tensor FaceModelImpl::fuse(const torch::Tensor& zAudio, const TimeStats& stats, const torch::Tensor& sigma,

@@ -23,6 +23,12 @@ public:
 
     // 50 Hz encoder output (B, F, T50) -> projected (B, C, frames), linearly resampled.
     torch::Tensor project(const torch::Tensor& features50, int64_t frames);
+    // Its two halves, for the live stream: the 1x1 projection + BatchNorm at 50 Hz, and the
+    // fixed rate ratio the resampling to mesh frames uses (FrameResampling.h).
+    torch::Tensor projectEncoderFrames(const torch::Tensor& features50);
+    double encoderFramesPerMeshFrame() const { return 50.0 / fps_; }
+    void setFps(double fps) { fps_ = fps; }
+    const torch::nn::BatchNorm1d& projectionNorm() const { return projectionBn_; }
     // Prepared input frames (B, D, F) -> (B, C, frames).
     torch::Tensor encodeAudio(const torch::Tensor& inputs, int64_t frames);
     // Reference clips (B, T', 3N) and templates (B, 3N) -> {sigma_pred, mu_pred} (B, C).
@@ -44,6 +50,7 @@ public:
 private:
     ModelConfig config_;
     int64_t vertexCount_;
+    double fps_ = 30.0;
     torch::Tensor W_;
     std::shared_ptr<AudioEncoderImpl> audio_;
     torch::nn::Conv1d projection_{nullptr};

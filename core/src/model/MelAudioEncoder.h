@@ -17,6 +17,11 @@ public:
     int featureChannels() const override { return channels_; }
     int contextFrames() const override { return 4 + 2 * blocks_; }
     torch::Tensor forward(const torch::Tensor& inputs) override;
+    // For the live stream: the spectrogram, and how many 50 Hz frames each side one output frame
+    // depends on (the stem's and every unit's two 3-tap convs; the input norm is per frame).
+    const MelSpectrogram& spectrogram() const { return mel_; }
+    bool normalisesUtterances() const { return utteranceNorm_; }
+    int receptiveFrames() const { return 1 + 2 * blocks_; }
 
 private:
     MelSpectrogram mel_;

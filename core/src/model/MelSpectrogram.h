@@ -25,6 +25,9 @@ public:
     // (S) or (B, S) samples -> (B, bins, 1 + S / hop) log-mel frames.
     torch::Tensor operator()(const torch::Tensor& samples) const;
     int bins() const { return bins_; }
+    // Log-mel frames of explicit windows (B, F, window) -> (B, bins, F), padding already done by
+    // the caller: the live stream frames its own samples exactly as operator() would.
+    torch::Tensor ofWindows(const torch::Tensor& windows) const { return logMel(windows); }
     // The VTLP frequency map itself: f Hz -> the frequency the filterbank reads it at.
     static double warpFrequency(double hz, double warp, int sampleRate);
     // The filterbank itself (fft bins x mel bins), for tests.

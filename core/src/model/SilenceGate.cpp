@@ -1,4 +1,5 @@
 #include "parley/model/SilenceGate.h"
+#include "model/SpeechPresence.h"
 
 #include <algorithm>
 #include <cmath>
@@ -14,35 +15,38 @@ double smoothstep(double a, double b, double x) {
     return t * t * (3 - 2 * t);
 }
 
-// RMS level (dBFS) of a window two frames long centred on each frame.
-std::vector<double> frameLevels(const std::vector<float>& mono, double fps, std::size_t frames) {
+}  // namespace
+
+std::vector<double> frameLevels(const float* mono, std::size_t size, double fps, std::size_t first, std::size_t count,
+                                long sampleOffset) {
     const double rate = kModelSampleRate;
     const long half = long(std::lround(rate / fps));
-    std::vector<double> level(frames, -120.0);
-    for (std::size_t f = 0; f < frames; ++f) {
-        const long centre = long(std::lround(double(f) / fps * rate));
-        const long a = std::max(0L, centre - half), b = std::min(long(mono.size()), centre + half);
+    std::vector<double> level(count, -120.0);
+    for (std::size_t k = 0; k < count; ++k) {
+        const long centre = long(std::lround(double(first + k) / fps * rate));
+        // The window in clip samples, clipped to the clip [0, sampleOffset + size).
+        const long a = std::max(0L, centre - half), b = std::min(sampleOffset + long(size), centre + half);
         double sum = 0;
-        for (long i = a; i < b; ++i) sum += double(mono[std::size_t(i)]) * mono[std::size_t(i)];
-        if (b > a && sum > 0) level[f] = 10 * std::log10(sum / double(b - a));
+        for (long i = a; i < b; ++i) sum += double(mono[i - sampleOffset]) * mono[i - sampleOffset];
+        if (b > a && sum > 0) level[k] = 10 * std::log10(sum / double(b - a));
     }
     return level;
 }
 
-}  // namespace
+double speechThreshold(std::vector<double> levels, const SilenceGateOptions& o) {
+    if (levels.empty()) return o.floorDb;
+    std::sort(levels.begin(), levels.end());
+    const double speech = levels[std::min(levels.size() - 1, std::size_t(0.95 * double(levels.size())))];
+    return std::max(o.floorDb, speech - o.relativeDb);
+}
 
-std::vector<float> speechPresence(const AudioClip& audio, double fps, std::size_t frames, const SilenceGateOptions& o) {
-    if (frames == 0) return {};
-    if (!(fps > 0)) throw Error(audio.path, "the frame rate must be positive");
-    const auto level = frameLevels(audio.mono16k, fps, frames);
-    std::vector<double> sorted = level;
-    std::sort(sorted.begin(), sorted.end());
-    const double speech = sorted[std::min(sorted.size() - 1, std::size_t(0.95 * double(sorted.size())))];
-    const double threshold = std::max(o.floorDb, speech - o.relativeDb);
+std::vector<float> presenceFromLevels(const std::vector<double>& level, double threshold, double fps,
+                                      const SilenceGateOptions& o) {
+    const std::size_t frames = level.size();
     std::vector<double> raw(frames);
     for (std::size_t f = 0; f < frames; ++f) raw[f] = smoothstep(threshold - 3, threshold + 3, level[f]);
     // Hold: a frame counts as speech if speech is within holdSeconds of it.
-    const long hold = long(std::lround(o.holdSeconds * fps));
+    const long hold = presenceHoldFrames(fps, o);
     std::vector<double> held(frames);
     for (long f = 0; f < long(frames); ++f) {
         double m = 0;
@@ -50,7 +54,7 @@ std::vector<float> speechPresence(const AudioClip& audio, double fps, std::size_
         held[std::size_t(f)] = m;
     }
     // Ramp: a centred moving average, so the mouth eases shut rather than snapping.
-    const long ramp = std::max(0L, long(std::lround(0.5 * o.rampSeconds * fps)));
+    const long ramp = presenceRampFrames(fps, o);
     std::vector<float> presence(frames);
     for (long f = 0; f < long(frames); ++f) {
         double sum = 0;
@@ -59,6 +63,18 @@ std::vector<float> speechPresence(const AudioClip& audio, double fps, std::size_
         presence[std::size_t(f)] = float(sum / double(count));
     }
     return presence;
+}
+
+long presenceHoldFrames(double fps, const SilenceGateOptions& o) { return long(std::lround(o.holdSeconds * fps)); }
+long presenceRampFrames(double fps, const SilenceGateOptions& o) {
+    return std::max(0L, long(std::lround(0.5 * o.rampSeconds * fps)));
+}
+
+std::vector<float> speechPresence(const AudioClip& audio, double fps, std::size_t frames, const SilenceGateOptions& o) {
+    if (frames == 0) return {};
+    if (!(fps > 0)) throw Error(audio.path, "the frame rate must be positive");
+    const auto level = frameLevels(audio.mono16k.data(), audio.mono16k.size(), fps, 0, frames, 0);
+    return presenceFromLevels(level, speechThreshold(level, o), fps, o);
 }
 
 std::vector<float> mouthRegionWeights(const Mesh& templ) {

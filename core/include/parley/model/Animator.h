@@ -124,6 +124,7 @@ public:
     std::size_t windowFrames() const;
 
 private:
+    friend class LiveAnimator;   // runs the same network piece by piece on a stream
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };

@@ -1,0 +1,30 @@
+#pragma once
+// Sample-rate conversion of a stream that arrives in chunks (a microphone at 44.1 or 48 kHz to
+// the model's 16 kHz), with libsamplerate's converter state carried from chunk to chunk so
+// chunk boundaries leave no clicks. Mono float in, mono float out.
+#include <memory>
+#include <vector>
+
+namespace parley {
+
+class StreamResampler {
+public:
+    // Throws parley::Error for rates that are not positive or too far apart for libsamplerate.
+    StreamResampler(double fromRate, double toRate);
+    ~StreamResampler();
+    StreamResampler(const StreamResampler&) = delete;
+    StreamResampler& operator=(const StreamResampler&) = delete;
+
+    // Converts `count` samples; appends what is ready to `out` (the converter holds back its
+    // filter's delay until more input or flush()).
+    void process(const float* in, std::size_t count, std::vector<float>& out);
+    void flush(std::vector<float>& out);
+    double ratio() const { return ratio_; }
+
+private:
+    struct State;
+    std::unique_ptr<State> state_;
+    double ratio_;
+};
+
+}  // namespace parley

@@ -1,0 +1,62 @@
+#include "parley/base/StreamResampler.h"
+
+#include <samplerate.h>
+
+#include <cmath>
+
+#include "parley/base/Error.h"
+
+namespace parley {
+
+struct StreamResampler::State {
+    SRC_STATE* src = nullptr;
+    ~State() {
+        if (src) src_delete(src);
+    }
+};
+
+StreamResampler::StreamResampler(double fromRate, double toRate) : state_(std::make_unique<State>()), ratio_(toRate / fromRate) {
+    if (!(fromRate > 0) || !(toRate > 0) || !src_is_valid_ratio(ratio_))
+        throw Error("cannot resample audio from " + std::to_string(fromRate) + " Hz to " + std::to_string(toRate) + " Hz");
+    int error = 0;
+    // The medium sinc: transparent for speech, a fraction of the best one's cost per chunk.
+    state_->src = src_new(SRC_SINC_MEDIUM_QUALITY, 1, &error);
+    if (!state_->src) throw Error(std::string("audio resampler: ") + src_strerror(error));
+}
+
+StreamResampler::~StreamResampler() = default;
+
+namespace {
+
+void run(SRC_STATE* src, double ratio, const float* in, std::size_t count, bool last, std::vector<float>& out) {
+    SRC_DATA data{};
+    data.src_ratio = ratio;
+    data.end_of_input = last ? 1 : 0;
+    std::vector<float> buffer(std::size_t(std::ceil(double(count) * ratio)) + 256);
+    const float none = 0.f;
+    for (;;) {
+        data.data_in = count ? in : &none;
+        data.input_frames = long(count);
+        data.data_out = buffer.data();
+        data.output_frames = long(buffer.size());
+        if (const int error = src_process(src, &data)) throw Error(std::string("audio resampler: ") + src_strerror(error));
+        out.insert(out.end(), buffer.begin(), buffer.begin() + data.output_frames_gen);
+        in += data.input_frames_used;
+        count -= std::size_t(data.input_frames_used);
+        // Mid-stream: done once the input is taken. At the end: once the filter has drained.
+        if (last ? count == 0 && data.output_frames_gen == 0
+                 : count == 0 || (data.input_frames_used == 0 && data.output_frames_gen == 0))
+            break;
+    }
+}
+
+}  // namespace
+
+void StreamResampler::process(const float* in, std::size_t count, std::vector<float>& out) {
+    if (count == 0) return;
+    run(state_->src, ratio_, in, count, false, out);
+}
+
+void StreamResampler::flush(std::vector<float>& out) { run(state_->src, ratio_, nullptr, 0, true, out); }
+
+}  // namespace parley
