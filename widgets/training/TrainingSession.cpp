@@ -1,5 +1,7 @@
 #include "training/TrainingSession.h"
 
+#include <algorithm>
+
 #include <QCoreApplication>
 #include <QMetaObject>
 
@@ -27,6 +29,10 @@ void TrainingSession::setState(State s) {
 void TrainingSession::start(const parley::model::TrainOptions& options) {
     if (isActive()) return;
     options_ = options;
+    {
+        QMutexLocker lock(&mutex_);
+        pendingFraction_ = -1;   // a new run starts at zero, whatever the last one reached
+    }
     launch();
 }
 
@@ -73,6 +79,9 @@ void TrainingSession::flush(bool force) {
         fraction = pendingFraction_;
         message = pendingMessage_;
     }
+    // A resumed run reads its clips again before its first step, and core reports that as the
+    // start of the run: the bar stays where the pause left it instead of falling back.
+    if (fraction >= 0) fraction = std::max(fraction, runStartFraction_);
     // ETA from this run's pace (a resumed run starts part-way).
     double eta = -1;
     const double done = fraction - runStartFraction_;
