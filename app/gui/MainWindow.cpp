@@ -787,10 +787,21 @@ void MainWindow::closeEvent(QCloseEvent* e) {
     // A take being recorded is saved and becomes the project's audio before the save question.
     if (live_->isLive()) live_->stopLive();
     if (training_ && training_->session()->isActive()) {
-        if (!training_->close()) {   // asks, then stops training cleanly
-            e->ignore();
-            return;
-        }
+        // The monitor asks, pauses the run and closes once its checkpoint is written; the main
+        // window follows then, without blocking on the worker meanwhile.
+        if (!training_->isVisible()) training_->show();
+        disconnect(closeAfterTraining_);
+        // Queued: the monitor may stop at once, inside this closeEvent.
+        closeAfterTraining_ = connect(training_, &TrainingMonitor::closedAfterStopping, this, [this] {
+            disconnect(closeAfterTraining_);
+            close();
+        }, Qt::QueuedConnection);
+        training_->close();
+        // "No, continue training": the main window stays, and a later close of the monitor alone
+        // must not take it along.
+        if (training_->isVisible() && !training_->isStopping()) disconnect(closeAfterTraining_);
+        e->ignore();
+        return;
     }
     if (!maybeSave()) {
         e->ignore();

@@ -108,6 +108,7 @@ private:
     QLabel *fpsLabel_, *latencyLabel_, *frameLabel_;
     QProgressBar* busy_;
     QString lastProgress_;
+    QMetaObject::Connection closeAfterTraining_;
     QString lastDataset_;   // the library's dataset folder, for the training monitor
 };
 

@@ -15,6 +15,7 @@
 #include <QLineSeries>
 #include <QLogValueAxis>
 #include <QMessageBox>
+#include <QTimer>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSpinBox>
@@ -390,6 +391,21 @@ void TrainingMonitor::addValidation(const parley::model::ValidationPoint& p) {
 
 void TrainingMonitor::onState(TrainingSession::State s) {
     using S = TrainingSession::State;
+    if (resumeWhenPaused_ && s == S::Paused) {
+        resumeWhenPaused_ = false;
+        session_->resume();
+        return;
+    }
+    if (closeWhenStopped_ && !session_->isActive()) {
+        closeWhenStopped_ = false;
+        if (s == S::Paused) session_->cancel();   // stopped for good: Idle, the checkpoint kept
+        // Later: this may run inside closeEvent, where a nested close() is ignored.
+        QTimer::singleShot(0, this, [this] {
+            close();
+            emit closedAfterStopping();
+        });
+        return;
+    }
     const bool active = s == S::Running || s == S::Pausing || s == S::Cancelling;
     start_->setEnabled(!active && s != S::Paused);
     pause_->setEnabled(s == S::Running || s == S::Paused);
@@ -403,7 +419,10 @@ void TrainingMonitor::onState(TrainingSession::State s) {
     switch (s) {
     case S::Idle: status_->setText(tr("Idle.")); break;
     case S::Running: status_->setText(tr("Training…")); break;
-    case S::Pausing: status_->setText(tr("Pausing: finishing the batch and saving a checkpoint…")); break;
+    case S::Pausing:
+        status_->setText(closeWhenStopped_ ? tr("Stopping: saving a checkpoint; the window closes when it is written…")
+                                           : tr("Pausing: finishing the batch and saving a checkpoint…"));
+        break;
     case S::Paused: status_->setText(tr("Paused. Resume continues from the last checkpoint.")); break;
     case S::Cancelling: status_->setText(tr("Stopping: finishing the batch and saving a checkpoint…")); break;
     case S::Finished: status_->setText(tr("Finished. Last checkpoint: %1").arg(session_->latestCheckpoint())); break;
@@ -412,19 +431,31 @@ void TrainingMonitor::onState(TrainingSession::State s) {
 }
 
 void TrainingMonitor::closeEvent(QCloseEvent* e) {
-    if (session_->isActive()) {
-        const auto answer = QMessageBox::question(this, tr("Stop Training?"),
-                                                  tr("Training is running. Stop it? A checkpoint of the progress so far is saved."),
-                                                  QMessageBox::Yes | QMessageBox::No, QMessageBox::No);
-        if (answer != QMessageBox::Yes) {
-            e->ignore();
-            return;
-        }
-        session_->cancel();
-        status_->setText(tr("Stopping…"));
-        session_->wait();
+    using S = TrainingSession::State;
+    if (!session_->isActive()) {
+        e->accept();
+        return;
     }
-    e->accept();
+    // Never block the window on the worker: the run pauses (finishing its batch, writing a
+    // checkpoint) while the question is open, and the window closes itself once that is done.
+    e->ignore();
+    if (closeWhenStopped_) return;
+    const bool wasRunning = session_->state() == S::Running;
+    if (wasRunning) session_->pause();
+    const auto answer = QMessageBox::question(this, tr("Stop Training?"),
+                                              tr("Training is paused while you decide. Stop it? A checkpoint of the "
+                                                 "progress so far is saved; No continues the run."),
+                                              QMessageBox::Yes | QMessageBox::No, QMessageBox::No);
+    if (answer != QMessageBox::Yes) {
+        if (wasRunning) {
+            resumeWhenPaused_ = true;
+            onState(session_->state());   // already paused: resume now
+        }
+        return;
+    }
+    closeWhenStopped_ = true;
+    status_->setText(tr("Stopping: saving a checkpoint; the window closes when it is written…"));
+    onState(session_->state());   // already stopped: close now
 }
 
 }  // namespace parley::widgets

@@ -41,12 +41,15 @@ public:
     void setPreset(const QString& preset);
     void setEpochs(int epochs);   // -1: the preset's
     void startTraining();
+    bool isStopping() const { return closeWhenStopped_; }   // closed while training, stopping now
     parley::model::TrainOptions options() const;
 
 signals:
     void loadCheckpointRequested(const QString& path);
     void preferencesRequested();   // the instructions box's "Preferences…" button
     void corpusGenerated(const QString& folder);   // its corpus generator finished a corpus
+    // Closing while training asked to stop; the run has now stopped and the window closed.
+    void closedAfterStopping();
 
 protected:
     void closeEvent(QCloseEvent* e) override;
@@ -60,6 +63,8 @@ private:
     void showHubertInstructions(const QString& problem);
 
     TrainingSession* session_;
+    bool closeWhenStopped_ = false;   // the window was closed while training: close once stopped
+    bool resumeWhenPaused_ = false;   // "No, continue": resume once the pause for the question is done
     QLineEdit *dataDir_, *runDir_;
     QComboBox* preset_;
     QSpinBox* epochs_;

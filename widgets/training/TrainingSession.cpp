@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include <QCoreApplication>
+#include <QFileInfo>
 #include <QMetaObject>
 
 #include "parley/base/Error.h"
@@ -45,7 +46,9 @@ void TrainingSession::pause() {
 
 void TrainingSession::resume() {
     if (state_ != State::Paused) return;
-    options_.resume = true;
+    // Paused before the first step (while the clips were loading) there is no checkpoint yet:
+    // the run starts again rather than failing to resume.
+    options_.resume = QFileInfo::exists(QString::fromStdString(parley::model::runCheckpointPath(options_.runDir)));
     launch();
 }
 
