@@ -65,6 +65,21 @@ target_precompile_headers(parley_hubert PRIVATE <torch/torch.h>)
 parley_area(parley_model model)
 target_link_libraries(parley_model PUBLIC parley_base PRIVATE parley_hubert parley_synth parley::torch nlohmann_json::nlohmann_json)
 target_precompile_headers(parley_model PRIVATE <torch/torch.h>)
+# Data-parallel training on c10d (TCPStore, ProcessGroupGloo, Reducer), all inside libtorch (whose
+# CMake config defines USE_C10D_GLOO); its Gloo headers come from libgloo-dev. Debian's libtorch-dev lacks one header reducer.hpp includes:
+# a stand-in (model/distributed/compat) fills in only when the real one is absent.
+find_path(GLOO_INCLUDE_DIR gloo/algorithm.h REQUIRED)
+target_include_directories(parley_model SYSTEM PRIVATE ${GLOO_INCLUDE_DIR})
+set(_dist_autograd torch/csrc/distributed/autograd/context/context.h)
+set(_have_dist_autograd OFF)
+foreach(_dir IN LISTS TORCH_INCLUDE_DIRS)
+  if(EXISTS "${_dir}/${_dist_autograd}")
+    set(_have_dist_autograd ON)
+  endif()
+endforeach()
+if(NOT _have_dist_autograd)
+  target_include_directories(parley_model SYSTEM PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/model/distributed/compat)
+endif()
 
 # Characters: fitting the model's template to a user's own head mesh and retargeting onto it.
 parley_area(parley_character character)

@@ -38,6 +38,13 @@ if(TARGET parley_tests_model)
   target_include_directories(parley_tests_model PRIVATE ${CMAKE_SOURCE_DIR}/core/src)
   target_link_libraries(parley_tests_model PRIVATE nlohmann_json::nlohmann_json)
 endif()
+# Data-parallel training: ranks are parley-cli processes on c10d; the tests read their
+# checkpoints through core/src/model and reuse the model suite's tiny corpus.
+parley_test_suite(parley_tests_distributed distributed distributed parley_model parley_synth parley::torch)
+if(TARGET parley_tests_distributed)
+  target_include_directories(parley_tests_distributed PRIVATE ${CMAKE_SOURCE_DIR}/core/src ${CMAKE_CURRENT_SOURCE_DIR}/model)
+  add_dependencies(parley_tests_distributed parley-cli)
+endif()
 parley_test_suite(parley_tests_hubert hubert hubert parley_hubert parley::torch)
 parley_test_suite(parley_tests_character character character parley_character parley_synth parley_render)
 if(TARGET parley_tests_character)

@@ -48,6 +48,16 @@ std::vector<std::string> Arguments::repeated(const std::string& name) {
     return values;
 }
 
+std::vector<std::string> Arguments::without(const std::string& name) const {
+    std::vector<std::string> out;
+    const std::string key = "--" + name, keyEq = key + "=";
+    for (std::size_t i = 0; i < args_.size(); ++i) {
+        if (args_[i] == key) ++i;
+        else if (args_[i].rfind(keyEq, 0) != 0) out.push_back(args_[i]);
+    }
+    return out;
+}
+
 std::optional<std::string> Arguments::option(const std::string& name) {
     auto values = repeated(name);
     if (values.empty()) return std::nullopt;

@@ -35,6 +35,9 @@ public:
     // The first argument when it is a word (not an option): a verb's sub-verb, e.g. "fit" in
     // `parley-cli character fit ...`; empty when there is none.
     std::string subcommand();
+    // Every argument as given, without --name VALUE / --name=VALUE (to start copies of the verb,
+    // e.g. the ranks of --nproc, without it).
+    std::vector<std::string> without(const std::string& name) const;
     // Call after taking everything: throws parley::Error naming any argument nobody asked for.
     void finish();
     bool helpRequested() const;

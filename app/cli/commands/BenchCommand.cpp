@@ -1,15 +1,93 @@
 // parley-cli bench: seconds of compute per second of 30 fps animation on this CPU, against the
 // paper's 0.007 s on an RTX 3090, plus training speed.
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <thread>
+#include <unistd.h>
 
 #include "CommandRegistry.h"
+#include "DeviceOption.h"
+#include "LocalRanks.h"
 #include "parley/base/Error.h"
 #include "parley/model/Benchmark.h"
+#include "parley/model/Device.h"
+#include "parley/model/Distributed.h"
 
 namespace {
 
 constexpr double kPaperSecondsPerSecond = 0.007;  // RTX 3090, the paper's figure
+
+using parley::model::DataParallelBenchResult;
+
+// A rank's result, as rank 0 hands it to the --nproc process: "name value" lines.
+void writeReport(const std::string& path, const DataParallelBenchResult& r) {
+    std::ofstream out(path);
+    out.precision(17);
+    out << "world " << r.worldSize << "\nthreads " << r.threads << "\nsteps_per_second " << r.stepsPerSecond
+        << "\nsamples_per_second " << r.samplesPerSecond << "\nstep " << r.stepSeconds << "\nbusy "
+        << r.allReduceBusySeconds << "\nexposed " << r.allReduceExposedSeconds << "\ncollectives "
+        << r.stepCollectiveSeconds << "\nbuckets " << r.buckets << "\nmegabytes " << r.gradientMegabytes << "\n";
+    if (!out) throw parley::Error(path, "cannot write the benchmark report");
+}
+
+DataParallelBenchResult readReport(const std::string& path) {
+    std::ifstream in(path);
+    if (!in) throw parley::Error(path, "rank 0 wrote no benchmark report");
+    DataParallelBenchResult r;
+    std::string key;
+    double value;
+    while (in >> key >> value) {
+        if (key == "world") r.worldSize = int(value);
+        else if (key == "threads") r.threads = int(value);
+        else if (key == "steps_per_second") r.stepsPerSecond = value;
+        else if (key == "samples_per_second") r.samplesPerSecond = value;
+        else if (key == "step") r.stepSeconds = value;
+        else if (key == "busy") r.allReduceBusySeconds = value;
+        else if (key == "exposed") r.allReduceExposedSeconds = value;
+        else if (key == "collectives") r.stepCollectiveSeconds = value;
+        else if (key == "buckets") r.buckets = long(value);
+        else if (key == "megabytes") r.gradientMegabytes = value;
+    }
+    return r;
+}
+
+// bench --nproc N: one process with every core, then N ranks sharing them, on the same preset.
+void benchDataParallel(const parley::model::BenchOptions& o, int nproc) {
+    const DataParallelBenchResult one = parley::model::benchmarkDataParallel(o, {});
+    const std::string report = (std::filesystem::temp_directory_path() /
+                                ("parley-bench-" + std::to_string(::getpid()) + ".txt")).string();
+    std::vector<std::string> rankArgs{"--preset", o.preset, "--train-steps", std::to_string(o.trainSteps),
+                                      "--vertices", std::to_string(o.vertices), "--device", o.device, "--report", report};
+    if (o.threads > 0) rankArgs.insert(rankArgs.end(), {"--threads", std::to_string(o.threads)});
+    parley::cli::runLocalRanks("bench", rankArgs, nproc);
+    const DataParallelBenchResult n = readReport(report);
+    std::filesystem::remove(report);
+    // On the CPU the ideal scales with the compute threads (N ranks of T/N threads: the single
+    // process's throughput; N ranks of T threads on N x T cores: N times it); with a device per
+    // rank it is N times the single process's.
+    const bool cpu = parley::model::resolveDevice(o.device) == "cpu";
+    const double ideal = one.samplesPerSecond * (cpu ? double(nproc * n.threads) / one.threads : double(nproc));
+    char buf[1400];
+    std::snprintf(buf, sizeof buf,
+                  "preset %s, data-parallel training (c10d: Gloo, Reducer buckets, synchronised BatchNorm):\n"
+                  "  1 process  x %d threads: %.2f steps/s, %.1f samples/s (batch %d)\n"
+                  "  %d processes x %d threads: %.2f steps/s, %.1f samples/s (batch %d per rank, %d global)\n"
+                  "  scaling efficiency: %.0f%% (%.1f of %.1f ideal samples/s; %s)\n"
+                  "  gradient all-reduce: %.2f ms per step (%.1f%% of a %.1f ms step; %ld buckets, %.2f MB),\n"
+                  "                       %.2f ms of it after backward ended (not hidden)\n"
+                  "  step collectives (BatchNorm statistics, loss, stop flag): %.2f ms per step (%.1f%%)\n",
+                  o.preset.c_str(), one.threads, one.stepsPerSecond, one.samplesPerSecond, one.batchPerRank, nproc,
+                  n.threads, n.stepsPerSecond, n.samplesPerSecond, one.batchPerRank, one.batchPerRank * nproc,
+                  100 * n.samplesPerSecond / ideal, n.samplesPerSecond, ideal,
+                  cpu ? "CPU: the ideal is 1 process's throughput per compute thread, times the ranks' threads"
+                      : "one device per rank: the ideal is N x 1 process's throughput",
+                  1e3 * n.allReduceBusySeconds, 100 * n.allReduceBusySeconds / n.stepSeconds, 1e3 * n.stepSeconds,
+                  n.buckets, n.gradientMegabytes, 1e3 * n.allReduceExposedSeconds, 1e3 * n.stepCollectiveSeconds,
+                  100 * n.stepCollectiveSeconds / n.stepSeconds);
+    std::cout << buf << std::flush;
+}
 
 int runBench(parley::cli::Arguments& args) {
     auto presets = args.repeated("preset");
@@ -18,9 +96,32 @@ int runBench(parley::cli::Arguments& args) {
     o.vertices = std::size_t(args.atLeast("vertices", 5023, 1));
     o.threads = args.threads();
     o.trainSteps = int(args.atLeast("train-steps", 4, 1));
+    o.device = parley::cli::deviceOption(args);
+    const long nproc = args.atLeast("nproc", 1, 1);
+    const auto report = args.option("report");  // a rank of --nproc: where rank 0 writes its result
+    const auto distributed = parley::model::distributedFromEnvironment();
     args.finish();
     if (presets.empty()) presets = {"default", "paper"};
     if (o.seconds <= 0.5) throw parley::Error("--seconds must be above 0.5");
+    if (distributed.active()) {
+        if (presets.size() != 1) throw parley::Error("a rank of bench runs one --preset");
+        o.preset = presets.front();
+        o.threads = parley::cli::threadsForRank(o.threads);
+        const auto r = parley::model::benchmarkDataParallel(o, distributed);
+        if (distributed.rank == 0 && report) writeReport(*report, r);
+        else if (distributed.rank == 0)
+            std::cout << "rank 0 of " << r.worldSize << ": " << r.stepsPerSecond << " steps/s, all-reduce "
+                      << 1e3 * r.allReduceBusySeconds << " ms per step\n";
+        return 0;
+    }
+    if (nproc > 1) {
+        std::cout << "CPU: " << parley::model::cpuModel() << "\n";
+        for (const auto& preset : presets) {
+            o.preset = preset;
+            benchDataParallel(o, int(nproc));
+        }
+        return 0;
+    }
 
     std::cout << "CPU: " << parley::model::cpuModel() << "\n";
     for (const auto& preset : presets) {
@@ -28,11 +129,11 @@ int runBench(parley::cli::Arguments& args) {
         const auto r = parley::model::benchmark(o);
         char buf[512];
         std::snprintf(buf, sizeof buf,
-                      "preset %s: %d threads, %zu vertices, %ld parameters, %.1f s clip\n"
+                      "preset %s: %s, %d threads, %zu vertices, %ld parameters, %.1f s clip\n"
                       "  decoder alone: %.5f s per second of 30 fps animation (%.2fx the paper's 0.007 s on an RTX 3090: %s)\n"
                       "  end to end:    %.5f s per second (audio encoder + decoder; %.2fx the paper's figure)\n"
                       "  training:      %.2f steps/s (batch %d x %ld frames)\n",
-                      preset.c_str(), r.threads, r.vertices, r.parameters, r.seconds, r.decoderPerSecond,
+                      preset.c_str(), r.device.c_str(), r.threads, r.vertices, r.parameters, r.seconds, r.decoderPerSecond,
                       r.decoderPerSecond / kPaperSecondsPerSecond,
                       r.decoderPerSecond < kPaperSecondsPerSecond ? "faster" : "slower", r.endToEndPerSecond,
                       r.endToEndPerSecond / kPaperSecondsPerSecond, r.trainStepsPerSecond, r.batch, r.cropFrames);
@@ -58,7 +159,10 @@ const parley::cli::RegisterCommand reg{{
     "  --seconds S        clip length (default 10)\n"
     "  --vertices N       mesh size (default 5023, FLAME/VOCASET)\n"
     "  --train-steps K    timed training steps (default 4)\n"
-    "  --threads N        compute threads (default: all cores)\n",
+    "  --threads N        compute threads (default: all cores)\n"
+    "  --device D         auto | cpu | cuda | cuda:N (default auto)\n"
+    "  --nproc N          data-parallel training speed: 1 process, then N ranks on this machine\n"
+    "                     (c10d Gloo): steps/s, scaling efficiency, the all-reduce's share of a step\n",
     runBench}};
 
 }  // namespace

@@ -6,6 +6,9 @@
 #include <iostream>
 
 #include "CommandRegistry.h"
+#include "DeviceOption.h"
+#include "LocalRanks.h"
+#include "parley/model/Distributed.h"
 #include "parley/model/Trainer.h"
 
 namespace {
@@ -24,7 +27,15 @@ int runTrain(parley::cli::Arguments& args) {
         std::cout << "shipped (fp16, inference only): " << to << "\n";
         return 0;
     }
+    const long nproc = args.atLeast("nproc", 1, 1);
+    if (nproc > 1) {
+        // The ranks check every other option themselves; this process only starts and watches them.
+        // Rank 0 prints where the checkpoint is.
+        return parley::cli::runLocalRanks("train", args.without("nproc"), int(nproc)).exitCode;
+    }
     parley::model::TrainOptions o;
+    o.distributed = parley::model::distributedFromEnvironment();
+    o.distributed.timeoutSeconds = args.positive("timeout", o.distributed.timeoutSeconds);
     o.dataDir = args.required("data");
     o.runDir = args.required("out");
     o.config = args.option("config", "default");
@@ -35,12 +46,19 @@ int runTrain(parley::cli::Arguments& args) {
     o.noRegional = args.flag("no-regional");
     o.styleReference = args.option("style-ref", "target");
     o.hubertWeights = args.option("hubert", "");
-    o.threads = args.threads();
+    o.threads = parley::cli::threadsForRank(args.threads());
+    o.batch = args.atLeast("batch", -1, 1);
+    o.device = parley::cli::deviceOption(args);
+    const std::string norm = args.option("batchnorm", "sync");
+    if (norm != "sync" && norm != "local") throw parley::Error("--batchnorm must be sync or local, not '" + norm + "'");
+    o.syncBatchNorm = norm == "sync";
     o.seed = unsigned(args.integer("seed", 0));
     o.shipPath = args.option("ship", "");
     o.keepEvery = args.atLeast("keep-every", 0, 0);
     o.augment = args.option("augment", "");
-    const bool quiet = args.flag("quiet");
+    const bool root = o.distributed.rank == 0;
+    // One progress line on the terminal: rank 0's.
+    const bool quiet = args.flag("quiet") || !root;
     args.finish();
 
     std::signal(SIGINT, onInterrupt);
@@ -65,8 +83,9 @@ int runTrain(parley::cli::Arguments& args) {
     // Always shown, --quiet or not: a skipped clip changes what the model learns.
     events.onWarning = [](const std::string& w) { std::cerr << "\rwarning: " << w << "\033[K\n"; };
     const std::string checkpoint = parley::model::train(o, events, progress);
-    std::cerr << "\n";
+    if (!quiet) std::cerr << "\n";
     std::signal(SIGINT, SIG_DFL);
+    if (!root) return g_cancel.load() ? 130 : 0;
     std::cout << (g_cancel.load() ? "stopped; checkpoint saved: " : "done; checkpoint: ") << checkpoint << "\n";
     if (!o.shipPath.empty() && !g_cancel.load()) std::cout << "shipped (fp16, inference only): " << o.shipPath << "\n";
     return g_cancel.load() ? 130 : 0;
@@ -100,7 +119,18 @@ const parley::cli::RegisterCommand reg{{
     "                       every training clip: level, noise, room, telephone line, speed, VTLP);\n"
     "                       default: the config's \"augment\" key (off in every preset)\n"
     "  --hubert FILE        HuBERT weights, for configs with \"encoder\": \"hubert\"\n"
-    "  --threads N          compute threads (default: all cores)\n"
+    "  --threads N          compute threads (default: all cores; with several ranks on this machine,\n"
+    "                       their share)\n"
+    "  --batch B            clips per step and rank (default: the config's; also with --resume)\n"
+    "  --device D           auto | cpu | cuda | cuda:N (default auto: CUDA when available)\n"
+    "\n"
+    "data-parallel training (PyTorch's c10d: TCPStore + Gloo; see README \"Training on several\n"
+    "processes or machines\"):\n"
+    "  --nproc N            start N ranks on this machine (each with its share of the cores)\n"
+    "                       and watch them; or start this command under torchrun, which sets\n"
+    "                       RANK, WORLD_SIZE, LOCAL_RANK, MASTER_ADDR, MASTER_PORT\n"
+    "  --timeout S          a rank that stops answering for S seconds ends the run (default 300)\n"
+    "  --batchnorm MODE     sync (statistics over the global batch, default) | local (per rank)\n"
     "  --seed S             random seed (default 0)\n"
     "  --ship FILE          when done, also write an fp16 inference-only copy to FILE\n"
     "  --keep-every N       also keep an inference-only snapshot every N steps\n"

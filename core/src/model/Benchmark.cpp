@@ -9,6 +9,7 @@
 #include "model/FaceModel.h"
 #include "model/Loss.h"
 #include "model/Modulation.h"
+#include "parley/model/Device.h"
 #include "parley/model/Trainer.h"
 
 namespace parley::model {
@@ -56,17 +57,20 @@ BenchResult benchmark(const BenchOptions& o) {
     torch::manual_seed(0);
     FaceModel model(config, int64_t(o.vertices));
     for (const auto& p : model->parameters()) r.parameters += long(p.numel());
+    r.device = resolveDevice(o.device);
+    const torch::Device device(r.device);
+    model->to(device);
     const double fps = 30.0;
     const auto frames = int64_t(std::lround(o.seconds * fps));
-    auto audio = torch::randn({int64_t(o.seconds * 16000)}) * 0.1;
-    auto templ = torch::randn({1, int64_t(3 * o.vertices)});
+    auto audio = torch::randn({int64_t(o.seconds * 16000)}) * 0.1;  // prepared on the CPU, as animate does
+    auto templ = torch::randn({1, int64_t(3 * o.vertices)}).to(device);
     torch::Tensor sigma, mu;   // not a structured binding: lambdas below capture them (C++17)
     std::tie(sigma, mu) = model->identityStyle(1);
 
     {
         torch::NoGradGuard guard;
         model->eval();
-        auto input = model->audioEncoder().prepare(audio).unsqueeze(0);
+        auto input = model->audioEncoder().prepare(audio).unsqueeze(0).to(device);
         auto z = model->encodeAudio(input, frames);
         const double dec = timeIt([&] {
             auto fused = model->fuse(z, timeStats(z, config.adainEps), sigma, mu, templ);
@@ -74,7 +78,7 @@ BenchResult benchmark(const BenchOptions& o) {
             (void)v;
         });
         const double all = timeIt([&] {
-            auto in = model->audioEncoder().prepare(audio).unsqueeze(0);
+            auto in = model->audioEncoder().prepare(audio).unsqueeze(0).to(device);
             auto za = model->encodeAudio(in, frames);
             auto fused = model->fuse(za, timeStats(za, config.adainEps), sigma, mu, templ);
             auto v = model->toVertices(model->decode(fused), templ);
@@ -91,8 +95,8 @@ BenchResult benchmark(const BenchOptions& o) {
     const double cropSeconds = r.cropFrames / fps;
     auto wave = torch::randn({int64_t(cropSeconds * 16000)}) * 0.1;
     auto one = model->audioEncoder().prepare(wave);
-    auto inputs = one.unsqueeze(0).repeat({config.batch, 1, 1});
-    auto target = torch::randn({config.batch, r.cropFrames, int64_t(3 * o.vertices)});
+    auto inputs = one.unsqueeze(0).repeat({config.batch, 1, 1}).to(device);
+    auto target = torch::randn({config.batch, r.cropFrames, int64_t(3 * o.vertices)}).to(device);
     auto templates = templ.repeat({config.batch, 1});
     torch::optim::Adam opt(model->parameters(), torch::optim::AdamOptions(config.lr));
     auto step = [&] {

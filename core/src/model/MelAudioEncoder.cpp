@@ -1,5 +1,7 @@
 #include "model/MelAudioEncoder.h"
 
+#include "model/distributed/SyncBatchNorm.h"
+
 namespace parley::model {
 
 namespace nn = torch::nn;
@@ -25,7 +27,7 @@ torch::Tensor MelAudioEncoderImpl::prepareWarped(const torch::Tensor& samples, d
 }
 
 torch::Tensor MelAudioEncoderImpl::forward(const torch::Tensor& inputs) {
-    auto x = stemAct_(stemBn_(stem_(inputNorm_(inputs))));
+    auto x = stemAct_(batchNorm(*stemBn_, stem_(batchNorm(*inputNorm_, inputs))));
     return blocks_ > 0 ? units_->forward(x) : x;
 }
 

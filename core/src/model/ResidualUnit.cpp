@@ -1,5 +1,7 @@
 #include "model/ResidualUnit.h"
 
+#include "model/distributed/SyncBatchNorm.h"
+
 namespace parley::model {
 
 namespace nn = torch::nn;
@@ -20,8 +22,8 @@ ResidualUnitImpl::ResidualUnitImpl(int inChannels, int outChannels, int stride) 
 }
 
 torch::Tensor ResidualUnitImpl::forward(const torch::Tensor& x) {
-    auto y = bn2_(conv2_(act_(bn1_(conv1_(x)))));
-    auto s = shortcutConv_ ? shortcutBn_(shortcutConv_(x)) : x;
+    auto y = batchNorm(*bn2_, conv2_(act_(batchNorm(*bn1_, conv1_(x)))));
+    auto s = shortcutConv_ ? batchNorm(*shortcutBn_, shortcutConv_(x)) : x;
     return y + s;
 }
 

@@ -8,7 +8,9 @@ std::pair<torch::Tensor, torch::Tensor> clipStyle(FaceModelImpl& model, const to
         auto [s, m] = model.identityStyle(1);
         return {s[0], m[0]};
     }
-    auto [s, m] = model.style(clip.unsqueeze(0), templ.unsqueeze(0));
+    // The clips live on the CPU; the model may be on a GPU.
+    const auto device = model.embedding().device();
+    auto [s, m] = model.style(clip.unsqueeze(0).to(device), templ.unsqueeze(0).to(device));
     return {s[0], m[0]};
 }
 
@@ -22,8 +24,8 @@ std::pair<std::vector<float>, std::vector<float>> neutralStyle(FaceModelImpl& mo
     for (const auto& clip : set.clips()) {
         if (clip.frames < StyleEncoderImpl::kMinFrames) continue;
         auto [s, m] = clipStyle(model, clip.vertices, set.templateOf(clip.ref.subject));
-        sumSigma += s;
-        sumMu += m;
+        sumSigma += s.to(torch::kCPU);
+        sumMu += m.to(torch::kCPU);
         ++count;
     }
     if (wasTraining) model.train();

@@ -1,6 +1,7 @@
 // parley::model::train: the paper's training loop (Adam, cropped batches, target-clip style
 // reference, L1 on W) with validation, a JSON-lines log and checkpoints that resume exactly.
 #include "parley/model/Trainer.h"
+#include "parley/model/BlasThreads.h"
 
 #include <chrono>
 #include <algorithm>
@@ -8,18 +9,22 @@
 #include <filesystem>
 #include <fstream>
 #include <numeric>
+#include <optional>
 #include <random>
 #include <sstream>
 #include <thread>
 
 #include <nlohmann/json.hpp>
 
+#include "model/BatchMaker.h"
 #include "model/Checkpoint.h"
 #include "model/FaceModel.h"
 #include "model/Loss.h"
 #include "model/Regions.h"
 #include "model/StyleStatistics.h"
 #include "model/TrainingSet.h"
+#include "model/distributed/DataParallel.h"
+#include "model/distributed/RankShare.h"
 #include "parley/base/AtomicFile.h"
 #include "parley/base/Dataset.h"
 #include "parley/base/Error.h"
@@ -27,6 +32,7 @@
 #include "parley/base/MeshIO.h"
 #include "parley/base/Metrics.h"
 #include "parley/hubert/WeightsLocation.h"
+#include "parley/model/Device.h"
 
 namespace parley::model {
 
@@ -40,6 +46,7 @@ int setComputeThreads(int threads) {
     // More threads than the hardware only adds contention (and 100000 hangs creating them).
     const int n = threads > 0 ? std::min(threads, hardware) : hardware;
     torch::set_num_threads(n);
+    setBlasThreads(n);
     return n;
 }
 
@@ -61,6 +68,18 @@ void exportCheckpoint(const std::string& from, const std::string& to, bool fp16,
 
 namespace {
 
+// Adam's moments to the parameters' device: a checkpoint's tensors are read onto the CPU (so one
+// written on a GPU opens anywhere) and the optimizer state comes back there.
+void moveOptimizerState(torch::optim::Adam& optimizer, const torch::Device& device) {
+    if (device.is_cpu()) return;
+    for (auto& entry : optimizer.state()) {
+        auto& s = static_cast<torch::optim::AdamParamState&>(*entry.second);
+        s.exp_avg(s.exp_avg().to(device));
+        s.exp_avg_sq(s.exp_avg_sq().to(device));
+        if (s.max_exp_avg_sq().defined()) s.max_exp_avg_sq(s.max_exp_avg_sq().to(device));
+    }
+}
+
 std::string formatDuration(double seconds) {
     const long s = long(std::max(0.0, seconds));
     std::ostringstream o;
@@ -76,6 +95,7 @@ public:
 
     std::string run() {
         threads_ = setComputeThreads(opt_.threads);
+        device_ = torch::Device(resolveDevice(opt_.device, opt_.distributed.localRank));
         const std::string ckpt = runCheckpointPath(opt_.runDir);
         std::unique_ptr<CheckpointReader> reader;
         if (opt_.resume && fs::exists(ckpt)) reader = std::make_unique<CheckpointReader>(ckpt);
@@ -91,16 +111,23 @@ public:
             if (config_.augment.enabled()) config_.augment.seed = opt_.seed;
         }
         if (opt_.epochs >= 0) config_.epochs = int(opt_.epochs);
+        // Per rank, as in PyTorch: N ranks train on global batches of N x batch.
+        if (opt_.batch > 0) config_.batch = int(opt_.batch);
         // Missing HuBERT weights fail here, with the download instructions, before any data is read
         // or a run folder is made; the model is then built from the folder found.
         const std::string hubertWeights =
             config_.encoder == "hubert"
                 ? hubert::resolveWeights(opt_.hubertWeights.empty() ? std::nullopt : std::optional(opt_.hubertWeights))
                 : opt_.hubertWeights;
-        fs::create_directories(opt_.runDir);
+        // The ranks meet before the data is read: a wrong address or port fails fast.
+        if (opt_.distributed.active()) {
+            dp_ = std::make_unique<DataParallel>(opt_.distributed, opt_.syncBatchNorm);
+            hosts_ = dp_->communicator().hosts();
+        }
+        if (isRoot()) fs::create_directories(opt_.runDir);
 
         data_ = std::make_unique<Dataset>(Dataset::open(opt_.dataDir));
-        if (events_.onWarning)
+        if (events_.onWarning && isRoot())
             for (const std::string& w : data_->warnings()) events_.onWarning(opt_.dataDir + ": " + w);
         torch::manual_seed(opt_.seed);
         rng_.seed(opt_.seed);
@@ -111,6 +138,8 @@ public:
                                           " vertices but the checkpoint to resume has " +
                                           std::to_string(reader->meta().vertexCount));
         model_ = FaceModel(config_, int64_t(data_->vertexCount()), hubertWeights);
+        model_->setFps(data_->fps());
+        model_->to(device_);
         optimizer_ = std::make_unique<torch::optim::Adam>(
             model_->parameters(), torch::optim::AdamOptions(config_.lr).weight_decay(0.0));
 
@@ -121,14 +150,22 @@ public:
         val_ = std::make_unique<TrainingSet>(*data_, Split::Val, model_->audioEncoder(), norm_,
                                              progress_.sub(0.08, 0.1), 24);
         regions_ = regionsOf(*data_, &regionWarning_);
+        batches_ = std::make_unique<BatchMaker>(*train_, model_->audioEncoder(), config_.maxCropFrames,
+                                                opt_.styleReference == "same-speaker", data_->fps());
 
         if (reader) restore(*reader);
-        else writeConfig();
+        else if (isRoot()) writeConfig();
         reader.reset();
+        // Rank 0's weights everywhere: one random initialisation, or the checkpoint as it read it.
+        if (dp_) dp_->broadcast(*model_);
         return loop(ckpt);
     }
 
 private:
+    bool isRoot() const { return !dp_ || dp_->rank() == 0; }
+    int worldSize() const { return dp_ ? dp_->size() : 1; }
+    std::size_t globalBatch() const { return std::size_t(config_.batch) * std::size_t(worldSize()); }
+
     void writeConfig() {
         writeFileAtomically((fs::path(opt_.runDir) / "config.json").string(), config_.toJson().dump(2) + "\n");
     }
@@ -137,6 +174,7 @@ private:
         reader.loadModel(*model_);
         TrainingState state;
         reader.loadTraining(*optimizer_, state);
+        moveOptimizerState(*optimizer_, device_);
         std::istringstream in(state.rng);
         in >> rng_;
         if (state.torchRng.defined()) {
@@ -149,7 +187,7 @@ private:
         step_ = reader.meta().step;
     }
 
-    long stepsPerEpoch() const { return long((train_->clips().size() + config_.batch - 1) / config_.batch); }
+    long stepsPerEpoch() const { return long((train_->clips().size() + globalBatch() - 1) / globalBatch()); }
     long totalSteps() const {
         long t = stepsPerEpoch() * config_.epochs;
         return opt_.maxSteps >= 0 ? std::min(t, opt_.maxSteps) : t;
@@ -172,7 +210,8 @@ private:
         const auto started = std::chrono::steady_clock::now();
         const long startStep = step_;
         while (!finished()) {
-            if (progress_.cancelled()) break;
+            // With several ranks every one stops after the same step, whichever was asked to.
+            if (dp_ ? dp_->anyStop(progress_.cancelled()) : progress_.cancelled()) break;
             if (permutation_.empty()) {
                 permutation_.resize(train_->clips().size());
                 for (std::size_t i = 0; i < permutation_.size(); ++i) permutation_[i] = int64_t(i);
@@ -202,89 +241,42 @@ private:
             if (opt_.keepEvery > 0 && step_ % opt_.keepEvery == 0) {
                 if (step_ % config_.validationInterval != 0) save(ckpt);
                 const auto snapshot = fs::path(opt_.runDir) / ("checkpoint-step" + std::to_string(step_) + ".parleymodel");
-                exportCheckpoint(ckpt, snapshot.string(), false);
+                if (isRoot()) exportCheckpoint(ckpt, snapshot.string(), false);
             }
         }
         if (!val_->clips().empty() && step_ % config_.validationInterval != 0) validate();
         save(ckpt);
-        if (!opt_.shipPath.empty()) exportCheckpoint(ckpt, opt_.shipPath, true);
+        if (!opt_.shipPath.empty() && isRoot()) exportCheckpoint(ckpt, opt_.shipPath, true);
         return ckpt;
     }
 
-    struct Batch {
-        torch::Tensor input, target, style, templ;
-        int64_t length = 0;
+    // This rank's share of a planned global batch, on the device. A rank whose share is empty
+    // (a last batch smaller than the world) still runs the step on a stand-in sample of weight 0:
+    // every rank must join every collective.
+    struct Share {
+        Batch batch;
+        double weight = 1;  // the share's fraction of the global batch
+        bool hasSamples = true;
     };
-
-    // A clip as one step sees it: the clip itself or, with augmentation, one of its copies (the
-    // clean clip is one of the copies + 1 choices). The RNG is only drawn from when there are
-    // copies, so a run without augmentation draws exactly what it drew before they existed.
-    struct ClipView {
-        const torch::Tensor* input;
-        const torch::Tensor* vertices;   // the clean clip's motion
-        const ClipVariant* variant;      // null for the clean clip
-        int64_t frames;
-        torch::Tensor motion(int64_t start, int64_t length) const {
-            return variant ? variant->motion(*vertices, start, length) : vertices->narrow(0, start, length);
-        }
-    };
-    ClipView viewOf(std::size_t i, std::mt19937_64& rng) const {
-        const PreparedClip& c = train_->clips()[i];
-        if (!c.variants.empty()) {
-            const auto k = std::uniform_int_distribution<std::size_t>(0, c.variants.size())(rng);
-            if (k > 0) return {&c.variants[k - 1].input, &c.vertices, &c.variants[k - 1], c.variants[k - 1].frames};
-        }
-        return {&c.input, &c.vertices, nullptr, c.frames};
+    Share shareOf(const BatchMaker::Plan& plan) const {
+        const std::size_t n = plan.samples.size();
+        auto [begin, end] = dp_ ? rankShare(n, dp_->size(), dp_->rank()) : std::pair<std::size_t, std::size_t>{0, n};
+        const bool hasSamples = end > begin;
+        if (!hasSamples) std::tie(begin, end) = std::pair<std::size_t, std::size_t>{0, 1};
+        return {batches_->build(plan, begin, end).to(device_), hasSamples ? double(end - begin) / double(n) : 0.0,
+                hasSamples};
     }
-
-    // Every sample is cropped to the shortest clip of the batch (random start from `rng`).
-    Batch makeBatch(const std::vector<std::size_t>& batch, std::mt19937_64& rng) {
-        const auto& clips = train_->clips();
-        std::vector<ClipView> views;
-        for (auto i : batch) views.push_back(viewOf(i, rng));
-        int64_t length = views[0].frames;
-        for (const auto& v : views) length = std::min(length, v.frames);
-        if (config_.maxCropFrames > 0) length = std::min<int64_t>(length, config_.maxCropFrames);
-        std::vector<std::size_t> styleClips(batch);
-        if (opt_.styleReference == "same-speaker") {
-            for (auto& s : styleClips) {
-                const auto& same = train_->clipsOf(clips[s].ref.subject);
-                std::vector<std::size_t> others;
-                for (auto j : same)
-                    if (j != s) others.push_back(j);
-                if (!others.empty()) s = others[std::uniform_int_distribution<std::size_t>(0, others.size() - 1)(rng)];
-            }
-        }
-        int64_t styleLength = length;
-        for (auto s : styleClips) styleLength = std::min(styleLength, clips[s].frames);
-
-        const double fps = data_->fps();
-        std::vector<torch::Tensor> inputs, targets, styles, templates;
-        for (std::size_t b = 0; b < batch.size(); ++b) {
-            const auto& c = clips[batch[b]];
-            const ClipView& view = views[b];
-            const int64_t start = std::uniform_int_distribution<int64_t>(0, view.frames - length)(rng);
-            targets.push_back(view.motion(start, length));
-            inputs.push_back(cropInput(model_->audioEncoder(), *view.input, start / fps, length / fps));
-            templates.push_back(train_->templateOf(c.ref.subject));
-            if (styleClips[b] == batch[b]) {
-                styles.push_back(targets.back());
-            } else {
-                const auto& sc = clips[styleClips[b]];
-                const int64_t s0 = std::uniform_int_distribution<int64_t>(0, sc.frames - styleLength)(rng);
-                styles.push_back(sc.vertices.narrow(0, s0, styleLength));
-            }
-        }
-        // With target-clip styles of equal length the stacks line up; other clips were cropped to styleLength.
-        for (auto& s : styles) s = s.narrow(0, 0, std::min<int64_t>(s.size(0), styleLength));
-        return {torch::stack(inputs), torch::stack(targets), torch::stack(styles), torch::stack(templates), length};
+    std::optional<SyncBatchNormScope> batchNormScope(bool hasSamples) {
+        return dp_ ? dp_->batchNormScope(hasSamples) : std::optional<SyncBatchNormScope>();
     }
 
     // BatchNorm's running statistics, left as they are, follow the last ten or so batches of 8
     // (momentum 0.1), so validation and every checkpoint would jump with whichever crops came
     // last. Before the model is used for evaluation they are re-estimated as a plain average
     // over a fixed set of training batches (no gradients, an own RNG: training is unchanged and
-    // a resumed run stays exact).
+    // a resumed run stays exact). With several ranks the batches are global ones, shared out and
+    // normalised over all ranks, so every rank (and a single process of the global batch size)
+    // ends with the same statistics.
     void recalibrateBatchNorm() {
         if (calibratedAt_ == step_) return;
         calibratedAt_ = step_;
@@ -296,7 +288,8 @@ private:
         std::vector<std::size_t> order(train_->clips().size());
         std::iota(order.begin(), order.end(), 0);
         std::shuffle(order.begin(), order.end(), rng);
-        const std::size_t batches = std::min<std::size_t>(32, (order.size() + config_.batch - 1) / config_.batch);
+        const std::size_t global = globalBatch();
+        const std::size_t batches = std::min<std::size_t>(32, (order.size() + global - 1) / global);
         std::vector<c10::optional<double>> momenta;
         for (auto* bn : norms) {
             momenta.push_back(bn->options.momentum());
@@ -306,27 +299,47 @@ private:
         torch::NoGradGuard guard;
         for (std::size_t b = 0; b < batches; ++b) {
             std::vector<std::size_t> batch;
-            for (std::size_t i = b * config_.batch; i < std::min(order.size(), (b + 1) * config_.batch); ++i)
-                batch.push_back(order[i]);
-            const Batch x = makeBatch(batch, rng);
-            model_->forward(x.input, x.length, x.style, x.templ);
+            for (std::size_t i = b * global; i < std::min(order.size(), (b + 1) * global); ++i) batch.push_back(order[i]);
+            const Share s = shareOf(batches_->plan(batch, rng));
+            const auto scope = batchNormScope(s.hasSamples);
+            model_->forward(s.batch.input, s.batch.length, s.batch.style, s.batch.templ);
         }
         for (std::size_t i = 0; i < norms.size(); ++i) norms[i]->options.momentum(momenta[i]);
     }
 
     void trainStep() {
         std::vector<std::size_t> indices;
-        while (int(indices.size()) < config_.batch && position_ < int64_t(permutation_.size()))
+        while (indices.size() < globalBatch() && position_ < int64_t(permutation_.size()))
             indices.push_back(std::size_t(permutation_[std::size_t(position_++)]));
-        const Batch batch = makeBatch(indices, rng_);
-        const int64_t length = batch.length;
-        const auto &input = batch.input, &target = batch.target, &style = batch.style, &templ = batch.templ;
+        const Share share = shareOf(batches_->plan(indices, rng_));
+        const Batch& batch = share.batch;
 
         setLearningRate();
         optimizer_->zero_grad();
-        auto pred = model_->forward(input, length, style, templ);
-        const Loss loss = trainingLoss(*model_, pred, target);
-        loss.total.backward();
+        Loss loss;
+        {
+            const auto scope = batchNormScope(share.hasSamples);
+            GradientReducer* reducer = dp_ ? &dp_->reducer(*model_, !config_.composite) : nullptr;
+            if (reducer) reducer->beforeForward();
+            auto pred = model_->forward(batch.input, batch.length, batch.style, batch.templ);
+            loss = trainingLoss(*model_, pred, batch.target);
+            if (reducer) {
+                // Each rank's loss weighted by its share, summed by the reducer: the global batch's
+                // mean loss and gradient, even for uneven shares.
+                const auto weighted = loss.total * share.weight;
+                reducer->beforeBackward(weighted);
+                try {
+                    weighted.backward();
+                } catch (const DistributedError&) {
+                    throw;
+                } catch (const std::exception& e) {
+                    throw dp_->communicator().failure("all-reducing the gradients", e);
+                }
+                reducer->afterBackward();
+            } else {
+                loss.total.backward();
+            }
+        }
         optimizer_->step();
         if (config_.l1Proximal > 0 && config_.beta > 0) {
             torch::NoGradGuard guard;
@@ -340,7 +353,12 @@ private:
         last_.reconstruction = loss.reconstruction.item<double>();
         last_.l1 = loss.l1.item<double>();
         last_.total = loss.total.item<double>();
-        if (events_.onLoss) events_.onLoss(last_);
+        if (dp_) {
+            const auto w = share.weight;
+            const auto global = dp_->sum({last_.reconstruction * w, last_.l1 * w, last_.total * w});
+            std::tie(last_.reconstruction, last_.l1, last_.total) = std::tie(global[0], global[1], global[2]);
+        }
+        if (events_.onLoss && isRoot()) events_.onLoss(last_);
         appendLog({{"type", "loss"}, {"step", step_}, {"epoch", last_.epoch}, {"total", last_.total},
                    {"rec", last_.reconstruction}, {"l1", last_.l1}, {"lr", last_.lr}});
     }
@@ -348,13 +366,16 @@ private:
     void validate() {
         if (val_->clips().empty()) return;
         recalibrateBatchNorm();
+        // Eval mode has no collectives: rank 0 validates alone, the others wait at the next step.
+        if (!isRoot()) return;
         torch::NoGradGuard guard;
         model_->eval();
         MetricAccumulator metrics(regions_);
         double loss = 0;
         for (const auto& c : val_->clips()) {
             const auto& templ = val_->templateOf(c.ref.subject);
-            auto pred = model_->forward(c.input.unsqueeze(0), c.frames, c.vertices.unsqueeze(0), templ.unsqueeze(0))[0];
+            auto pred = model_->forward(c.input.unsqueeze(0).to(device_), c.frames, c.vertices.unsqueeze(0).to(device_),
+                                        templ.unsqueeze(0).to(device_))[0].to(torch::kCPU);
             loss += (pred - c.vertices).pow(2).sum(1).mean().item<double>();
             metrics.add(toSequence(norm_.invert(pred)), toSequence(norm_.invert(c.vertices)),
                         data_->templateOf(c.ref.subject).positions);
@@ -383,7 +404,8 @@ private:
     }
 
     void save(const std::string& path) {
-        recalibrateBatchNorm();
+        recalibrateBatchNorm();  // on every rank: it is a collective
+        if (!isRoot()) return;
         CheckpointMeta meta;
         meta.config = config_;
         meta.epoch = epoch_;
@@ -408,13 +430,17 @@ private:
     }
 
     void appendLog(const nlohmann::json& line) {
+        if (!isRoot()) return;
         if (!log_.is_open()) {
             const auto path = (fs::path(opt_.runDir) / "log.jsonl").string();
             log_.open(path, std::ios::app);
             if (!log_) throw Error(path, "cannot append to the training log");
             if (!regionWarning_.empty()) log_ << nlohmann::json{{"type", "note"}, {"message", regionWarning_}}.dump() << "\n";
-            log_ << nlohmann::json{{"type", "start"}, {"step", step_}, {"threads", threads_},
-                                   {"config", config_.toJson()}}.dump() << "\n";
+            nlohmann::json start{{"type", "start"}, {"step", step_}, {"threads", threads_}, {"device", device_.str()},
+                                 {"world_size", worldSize()}, {"batch_per_rank", config_.batch},
+                                 {"global_batch", globalBatch()}, {"config", config_.toJson()}};
+            if (dp_) start["hosts"] = hosts_;
+            log_ << start.dump() << "\n";
         }
         log_ << line.dump() << "\n";
         log_.flush();
@@ -438,6 +464,10 @@ private:
     int threads_ = 1;
     LossPoint last_;
     std::ofstream log_;
+    torch::Device device_{torch::kCPU};
+    std::unique_ptr<DataParallel> dp_;
+    std::vector<std::string> hosts_;  // every rank's, for the log's start record
+    std::unique_ptr<BatchMaker> batches_;
 };
 
 }  // namespace

@@ -4,6 +4,8 @@
 // end (raw 16 kHz audio to vertices), and training steps per second, for a preset.
 #include <string>
 
+#include "parley/model/Distributed.h"
+
 namespace parley::model {
 
 struct BenchOptions {
@@ -12,10 +14,12 @@ struct BenchOptions {
     std::size_t vertices = 5023;    // FLAME / VOCASET topology size
     int threads = 0;                // 0 = all cores
     int trainSteps = 4;             // timed training steps (after one warm-up)
+    std::string device = "auto";    // Device.h
 };
 
 struct BenchResult {
     std::string preset;
+    std::string device;
     int threads = 1;
     std::size_t vertices = 0;
     double seconds = 0;
@@ -28,6 +32,23 @@ struct BenchResult {
 };
 
 BenchResult benchmark(const BenchOptions& options);
+
+// Data-parallel training speed of one rank (or of a single process, when `distributed` is not
+// active): the preset's batch per rank on synthetic clips, gradients through c10d's Reducer and
+// BatchNorm synchronised, as the trainer does.
+struct DataParallelBenchResult {
+    int worldSize = 1, threads = 1, batchPerRank = 0;
+    long cropFrames = 0;
+    double stepsPerSecond = 0;
+    double samplesPerSecond = 0;        // over all ranks
+    double stepSeconds = 0;             // mean wall time of a step
+    double allReduceBusySeconds = 0;    // per step: gradient buckets, launch to completion (overlaps backward)
+    double allReduceExposedSeconds = 0; // per step: of those, after backward's end
+    double stepCollectiveSeconds = 0;   // per step: BatchNorm statistics, loss sum, stop flag (blocking)
+    long buckets = 0;                   // gradient buckets per step
+    double gradientMegabytes = 0;
+};
+DataParallelBenchResult benchmarkDataParallel(const BenchOptions& options, const DistributedOptions& distributed);
 std::string cpuModel();  // "model name" from /proc/cpuinfo
 
 }  // namespace parley::model

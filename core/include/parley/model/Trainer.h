@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "parley/base/Progress.h"
+#include "parley/model/Distributed.h"
 
 namespace parley::model {
 
@@ -28,6 +29,12 @@ struct TrainOptions {
     // Training-time augmentation preset ("off", "real-voices"); empty = the config's "augment".
     // Like the ablation switches, only for a new run: a resumed run keeps its checkpoint's.
     std::string augment;
+    long batch = -1;                 // clips per step and rank (-1 = the config's); also on --resume
+    std::string device = "auto";     // auto | cpu | cuda | cuda:N (Device.h)
+    // This process's place among data-parallel ranks (distributedFromEnvironment() under
+    // torchrun); one process by default. Only rank 0 writes the log and checkpoints.
+    DistributedOptions distributed;
+    bool syncBatchNorm = true;       // BatchNorm statistics over the global batch (SyncBatchNorm)
 };
 
 struct LossPoint {
