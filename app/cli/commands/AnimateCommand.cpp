@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "CommandRegistry.h"
+#include "DeviceOption.h"
 #include "ResourcePaths.h"
 #include "StyleOptions.h"
 #include "parley/base/Audio.h"
@@ -35,6 +36,7 @@ int runAnimate(parley::cli::Arguments& args) {
     const std::string gainsPath = args.option("gains", "");
     const std::string hubert = args.option("hubert", "");
     const int threads = args.threads();
+    const std::string device = parley::cli::deviceOption(args);
     const bool dense = args.flag("dense");
     const bool keepSilenceMotion = args.flag("keep-silence-motion");
     const double sparseThreshold = args.number("sparse-threshold", 0.0);
@@ -45,7 +47,7 @@ int runAnimate(parley::cli::Arguments& args) {
 
     parley::model::setComputeThreads(threads);
     const std::string checkpoint = modelPath.empty() ? parley::cli::defaultModelPath() : modelPath;
-    parley::model::Animator animator(checkpoint, hubert);
+    parley::model::Animator animator(checkpoint, hubert, device);
     animator.setRestInSilence(!keepSilenceMotion);
     std::optional<parley::character::CharacterBinding> character;
     parley::Mesh templ = templatePath.empty() ? animator.defaultTemplate() : parley::readMesh(templatePath);
@@ -141,6 +143,7 @@ const parley::cli::RegisterCommand reg{{
     "  --keep-silence-motion leave the mouth as the model has it where the audio is silent (by\n"
     "                        default it returns to the template's rest pose there)\n"
     "  --threads N           compute threads (default: all cores)\n"
+    "  --device D            auto | cpu | cuda | cuda:N (default auto: CUDA when libtorch has it)\n"
     "  --dense               glTF: store every morph target densely (default: sparse where smaller)\n"
     "  --sparse-threshold F  glTF: leave out of sparse targets the vertices that move less than F x\n"
     "                        the element's largest displacement (default 0: only exact zeros)\n",

@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "CommandRegistry.h"
+#include "DeviceOption.h"
 #include "parley/base/Error.h"
 #include "parley/model/Evaluation.h"
 
@@ -17,6 +18,7 @@ int runEval(parley::cli::Arguments& args) {
     o.baselines = !args.flag("no-baselines");
     o.threads = args.threads();
     o.hubertWeights = args.option("hubert", "");
+    o.device = parley::cli::deviceOption(args);
     const bool markdown = args.flag("markdown");
     for (const auto& p : args.positionals()) o.models.push_back(p);  // after every option is taken
     args.finish();
@@ -61,6 +63,7 @@ const parley::cli::RegisterCommand reg{{
     "  --no-baselines       only the models\n"
     "  --markdown           print the table as Markdown\n"
     "  --threads N          compute threads (default: all cores)\n"
+    "  --device D           auto | cpu | cuda | cuda:N (default auto: CUDA when libtorch has it)\n"
     "  --hubert DIR|FILE    HuBERT weights, for checkpoints with the hubert audio encoder\n",
     runEval}};
 

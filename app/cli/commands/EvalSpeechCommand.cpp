@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "CommandRegistry.h"
+#include "DeviceOption.h"
 #include "ResourcePaths.h"
 #include "parley/base/Audio.h"
 #include "parley/base/Dataset.h"
@@ -208,6 +209,7 @@ int runEvalSpeech(cli::Arguments& args) {
     const std::string jsonPath = args.option("json", "");
     const std::string lipVertices = args.option("lip-vertices", "");
     const std::string hubert = args.option("hubert", "");
+    const std::string device = parley::cli::deviceOption(args);
     const std::string phonesDir = args.option("phones", "");
     const bool align = args.flag("align");
     const bool noModel = args.flag("no-model");
@@ -229,7 +231,7 @@ int runEvalSpeech(cli::Arguments& args) {
     std::string checkpoint;
     if (!noModel) {
         checkpoint = modelPath.empty() ? cli::defaultModelPath() : modelPath;
-        animator = std::make_unique<model::Animator>(checkpoint, hubert);
+        animator = std::make_unique<model::Animator>(checkpoint, hubert, device);
         animator->setRestInSilence(!keepSilenceMotion);
     }
     Output out = dataDir.empty() ? evalRecordings(audio, transcripts, *animator, language, lipVertices, phonesDir)
@@ -277,7 +279,8 @@ const cli::RegisterCommand reg{{
     "  --keep-silence-motion the network's own motion in silence, without the rest-in-silence gate that\n"
     "                        `animate` applies by default (to measure the model itself)\n"
     "  --hubert DIR|FILE     HuBERT weights, for checkpoints with the hubert audio encoder\n"
-    "  --threads N           compute threads (default: all cores)\n",
+    "  --threads N           compute threads (default: all cores)\n"
+    "  --device D            auto | cpu | cuda | cuda:N (default auto: CUDA when libtorch has it)\n",
     runEvalSpeech}};
 
 }  // namespace

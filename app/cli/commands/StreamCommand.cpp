@@ -55,7 +55,8 @@ int runStream(parley::cli::Arguments& args) {
     // too small to share, and the rest of the machine (the GUI, the audio device) needs cores.
     parley::model::setComputeThreads(threads == 0 ? 1 : threads);
     const std::string checkpoint = modelPath.empty() ? parley::cli::defaultModelPath() : modelPath;
-    const parley::model::Animator animator(checkpoint);
+    // The CPU: a live stream's per-frame work is far too small to pay for a GPU round trip.
+    const parley::model::Animator animator(checkpoint, {}, "cpu");
     const parley::Mesh templ = animator.defaultTemplate();
     const auto style = parley::cli::styleMix(animator, styles, templ);
     const auto gains = gainsPath.empty() ? parley::model::ElementGains{} : parley::cli::readGains(gainsPath, animator.info().channels);

@@ -10,6 +10,7 @@
 #include "model/AnimatorImpl.h"
 #include "model/Windowing.h"
 #include "parley/base/Error.h"
+#include "parley/model/Device.h"
 
 namespace parley::model {
 
@@ -28,9 +29,12 @@ torch::Tensor vectorTensor(const std::vector<float>& v) {
 
 }  // namespace
 
-Animator::Animator(const std::string& checkpointPath, const std::string& hubertWeights) : impl_(std::make_unique<Impl>()) {
+Animator::Animator(const std::string& checkpointPath, const std::string& hubertWeights, const std::string& device)
+    : impl_(std::make_unique<Impl>()) {
     impl_->path = checkpointPath;
+    impl_->device = torch::Device(resolveDevice(device));
     impl_->model = loadModel(checkpointPath, &impl_->meta, hubertWeights);
+    impl_->model->to(impl_->device);
     const auto& m = impl_->meta;
     auto& i = impl_->info;
     i.path = checkpointPath;
@@ -76,7 +80,7 @@ AudioFeatures Animator::encodeAudio(const AudioClip& audio, const Progress& prog
         progress.checkCancelled();
         const Window win = plan.windows()[w];
         const int64_t b = win.begin * per, n = std::min(input.size(1) - b, (win.end - win.begin) * per + extra);
-        auto y = enc.forward(input.narrow(1, b, n).unsqueeze(0))[0];  // (Cf, ~len)
+        auto y = enc.forward(input.narrow(1, b, n).unsqueeze(0).to(impl_->device))[0].to(torch::kCPU);  // (Cf, ~len)
         const int64_t len = std::min<int64_t>(y.size(1), win.end - win.begin);
         if (!out.defined()) out = torch::zeros({y.size(0), total50});
         auto weights = torch::empty({len});
@@ -88,7 +92,7 @@ AudioFeatures Animator::encodeAudio(const AudioClip& audio, const Progress& prog
     out = out / weightSum.clamp_min(1e-6);
     AudioFeatures f;
     f.impl = std::make_unique<AudioFeatures::Impl>();
-    f.impl->z = impl_->model->project(out.unsqueeze(0), frames);
+    f.impl->z = impl_->model->project(out.unsqueeze(0).to(impl_->device), frames);
     f.impl->fps = impl_->meta.fps;
     return f;
 }
@@ -113,9 +117,9 @@ StyleStats Animator::styleOf(const VertexSequence& clip, const Mesh& templ) cons
     }
     auto frames = m.normalisation.fromData(clip.data.data(), {1, int64_t(clip.frames), int64_t(clip.vertices * 3)});
     auto t = m.normalisation.fromData(templ.positions.data(), {1, int64_t(templ.positions.size())});
-    auto [sigma, mu] = impl_->model->style(frames, t);
-    sigma = sigma.contiguous();
-    mu = mu.contiguous();
+    auto [sigma, mu] = impl_->model->style(frames.to(impl_->device), t.to(impl_->device));
+    sigma = sigma.to(torch::kCPU).contiguous();
+    mu = mu.to(torch::kCPU).contiguous();
     s.sigma.assign(sigma.data_ptr<float>(), sigma.data_ptr<float>() + sigma.numel());
     s.mu.assign(mu.data_ptr<float>(), mu.data_ptr<float>() + mu.numel());
     return s;
@@ -160,16 +164,16 @@ Animator::Impl::Modulated Animator::Impl::modulate(const AudioFeatures& features
     const torch::Tensor& z = features.impl->z;
     Modulated out;
     out.frames = z.size(2);
-    out.templ = meta.normalisation.fromData(templ.positions.data(), {1, int64_t(templ.positions.size())});
+    out.templ = meta.normalisation.fromData(templ.positions.data(), {1, int64_t(templ.positions.size())}).to(device);
     torch::Tensor sigma, mu;
     if (meta.config.composite) {
-        sigma = vectorTensor(style.sigma);
-        mu = vectorTensor(style.mu);
+        sigma = vectorTensor(style.sigma).to(device);
+        mu = vectorTensor(style.mu).to(device);
     } else {
         std::tie(sigma, mu) = model->identityStyle(1);
     }
     out.fused = model->fuse(z, timeStats(z, meta.config.adainEps), sigma, mu, out.templ);
-    if (!gains.empty()) out.gain = vectorTensor(gains).unsqueeze(2);
+    if (!gains.empty()) out.gain = vectorTensor(gains).unsqueeze(2).to(device);
     return out;
 }
 
@@ -184,7 +188,7 @@ void Animator::Impl::crossfade(const Modulated& m, const FrameSink& emit, const 
         const Window win = windows[w];
         auto zPred = model->decode(m.fused.narrow(2, win.begin, win.end - win.begin));
         if (m.gain.defined()) zPred = zPred * m.gain;
-        const torch::Tensor values = zPred[0].t().contiguous();  // (len, C)
+        const torch::Tensor values = zPred[0].t().to(torch::kCPU).contiguous();  // (len, C)
         const float* src = values.data_ptr<float>();
         const auto open = std::size_t(win.end - base);
         if (weightSum.size() < open) {
@@ -245,8 +249,9 @@ std::size_t Animator::decodeStreaming(const AudioFeatures& features, const Style
     impl_->crossfade(mod, [&](const float* z, std::size_t first, std::size_t count) {
         for (int64_t at = 0; at < int64_t(count); at += kVertexChunk) {
             const int64_t n = std::min(kVertexChunk, int64_t(count) - at);
-            const auto zChunk = torch::from_blob(const_cast<float*>(z) + at * C, {n, C}, torch::kFloat32).t().unsqueeze(0);
-            const torch::Tensor v = m.normalisation.invert(model.toVertices(zChunk, mod.templ))[0].contiguous();  // (n, 3N)
+            const auto zChunk =
+                torch::from_blob(const_cast<float*>(z) + at * C, {n, C}, torch::kFloat32).t().unsqueeze(0).to(impl_->device);
+            const torch::Tensor v = m.normalisation.invert(model.toVertices(zChunk, mod.templ))[0].to(torch::kCPU).contiguous();  // (n, 3N)
             sink(v.data_ptr<float>(), first + std::size_t(at), std::size_t(n));
         }
     }, progress);
@@ -286,7 +291,7 @@ bool Animator::restsInSilence() const { return impl_->restInSilence; }
 std::vector<float> Animator::elementMagnitudes() const {
     torch::NoGradGuard guard;
     const auto& W = impl_->model->embedding();
-    auto mag = W.view({W.size(0), -1, 3}).pow(2).sum(2).sqrt().contiguous();
+    auto mag = W.view({W.size(0), -1, 3}).pow(2).sum(2).sqrt().to(torch::kCPU).contiguous();
     return std::vector<float>(mag.data_ptr<float>(), mag.data_ptr<float>() + mag.numel());
 }
 
@@ -294,7 +299,7 @@ std::vector<float> Animator::morphTargets() const {
     torch::NoGradGuard guard;
     // invert(t + alpha W^T z) = invert(t) + std * alpha * W^T z: the mean cancels, std scales.
     const float scale = float(impl_->model->config().alpha) * impl_->meta.normalisation.std;
-    auto targets = (impl_->model->embedding() * scale).contiguous();
+    auto targets = (impl_->model->embedding() * scale).to(torch::kCPU).contiguous();
     return std::vector<float>(targets.data_ptr<float>(), targets.data_ptr<float>() + targets.numel());
 }
 

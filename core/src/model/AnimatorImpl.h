@@ -19,6 +19,7 @@ struct Animator::Impl {
     CheckpointMeta meta;
     FaceModel model{nullptr};
     CheckpointInfo info;
+    torch::Device device{torch::kCPU};   // where the network runs; results come back to the CPU
     int64_t windowFrames = 900;
     bool restInSilence = true;
 

@@ -45,7 +45,7 @@ EvalReport evaluate(const EvalOptions& o, const Progress& progress) {
 
     std::vector<std::unique_ptr<Animator>> animators;
     for (const auto& m : o.models) {
-        animators.push_back(std::make_unique<Animator>(m, o.hubertWeights));
+        animators.push_back(std::make_unique<Animator>(m, o.hubertWeights, o.device));
         animators.back()->checkTopology(data.templateOf(clips.front().subject));
         if (std::abs(animators.back()->info().fps - data.fps()) > 1e-6)
             throw Error(m, "model runs at " + std::to_string(animators.back()->info().fps) + " fps, the dataset at " +

@@ -28,8 +28,8 @@ torch::Tensor resampleFrames(const torch::Tensor& z, int64_t first, int64_t coun
         if (a[std::size_t(k)] < 0 || b[std::size_t(k)] >= z.size(2))
             throw Error("frame resampling: mesh frame " + std::to_string(first + k) + " reads encoder frames outside the given ones");
     }
-    const auto ia = torch::tensor(a, torch::kInt64), ib = torch::tensor(b, torch::kInt64);
-    const auto wb = torch::tensor(w, torch::kFloat32).to(z.dtype());
+    const auto ia = torch::tensor(a, torch::kInt64).to(z.device()), ib = torch::tensor(b, torch::kInt64).to(z.device());
+    const auto wb = torch::tensor(w, torch::kFloat32).to(z.device(), z.scalar_type());
     // lerp as (1 - w) x_a + w x_b, the same sum for every caller whatever slice it holds.
     return z.index_select(2, ia) * (1 - wb) + z.index_select(2, ib) * wb;
 }

@@ -109,7 +109,7 @@ struct LiveAnimator::Impl {
         std::vector<float> buffer(static_cast<std::size_t>(span));
         for (long k = 0; k < span; ++k) buffer[std::size_t(k)] = sample(first + k, S);
         auto x = torch::from_blob(buffer.data(), {1, span}, torch::kFloat32);
-        return enc->spectrogram().ofWindows(x.unfold(1, MelSpectrogram::kWindow, kHop))[0].clone();
+        return enc->spectrogram().ofWindows(x.unfold(1, MelSpectrogram::kWindow, kHop))[0].to(a.device);
     }
 
     // Brings every stage up to the clip cut at S samples (its end if `finishing`) and emits up to
@@ -132,7 +132,7 @@ void LiveAnimator::Impl::step(long S, bool finishing, long target, const FrameSi
         mel = appendColumns(mel, melFrames(melDone, melFinal, S));
         melDone = melFinal;
     }
-    const torch::Tensor melTail = melFinal < F ? melFrames(melFinal, F, S) : torch::empty({bins, 0});
+    const torch::Tensor melTail = melFinal < F ? melFrames(melFinal, F, S) : torch::empty({bins, 0}, mel.options());
 
     // 2. Encoder + projection over the frames from E before the first non-final one.
     const long encFinal = finishing ? F : std::max(encDone, melDone - E);
@@ -181,11 +181,15 @@ void LiveAnimator::Impl::emit(long S, const torch::Tensor& all50, long F, long f
     // The decoder over its receptive field before the first new frame, up to the end heard.
     const long d0 = std::max(0L, emitted - D);
     const auto zWindow = resampleFrames(all50, d0, framesNow - d0, ratio, z50Base, F);
-    const TimeStats stats = fixedStats.mean.defined() ? fixedStats : running->current(a.meta.config.adainEps);
+    TimeStats stats = fixedStats;
+    if (!stats.mean.defined()) {
+        stats = running->current(a.meta.config.adainEps);
+        stats = {stats.mean.to(a.device), stats.invStd.to(a.device)};
+    }
     const auto fused = applyModulation(zWindow, stats, sigma, mu, a.meta.config.modulation) + templEmbedding;
     auto zPred = model.decode(fused).narrow(2, emitted - d0, n - emitted);
     if (gain.defined()) zPred = zPred * gain;
-    const torch::Tensor vertices = a.meta.normalisation.invert(model.toVertices(zPred, templN))[0].contiguous();
+    const torch::Tensor vertices = a.meta.normalisation.invert(model.toVertices(zPred, templN))[0].to(torch::kCPU).contiguous();
     float* out = vertices.data_ptr<float>();
 
     if (!mouth.empty()) {
@@ -248,18 +252,19 @@ LiveAnimator::LiveAnimator(const Animator& animator, const Mesh& templ, const St
     if (m.options.exact) m.options.lookaheadSeconds = fullLookaheadSeconds(animator);
 
     torch::NoGradGuard guard;
-    m.templN = meta.normalisation.fromData(templ.positions.data(), {1, int64_t(templ.positions.size())});
+    m.templN = meta.normalisation.fromData(templ.positions.data(), {1, int64_t(templ.positions.size())}).to(m.a.device);
     m.templEmbedding = torch::matmul(m.templN, m.model.embedding().t()).unsqueeze(2);
     if (options.restInSilence) m.mouth = mouthRegionWeights(templ);
     // The prior of the running statistics: what the projection's BatchNorm was trained to give,
     // its bias as the mean and its scale as the spread of every channel.
     const auto& bn = m.model.projectionNorm();
-    const auto beta = bn->bias.to(torch::kFloat64).contiguous(), gamma = bn->weight.to(torch::kFloat64).contiguous();
+    const auto beta = bn->bias.to(torch::kCPU, torch::kFloat64).contiguous();
+    const auto gamma = bn->weight.to(torch::kCPU, torch::kFloat64).contiguous();
     std::vector<double> mean(beta.data_ptr<double>(), beta.data_ptr<double>() + beta.numel()), var;
     for (int64_t c = 0; c < gamma.numel(); ++c) var.push_back(gamma.data_ptr<double>()[c] * gamma.data_ptr<double>()[c]);
     m.running = std::make_unique<RunningTimeStats>(mean, var, m.fps, std::exp(-1.0 / (options.statisticsSeconds * m.fps)));
-    m.mel = torch::empty({int64_t(m.enc->spectrogram().bins()), 0});
-    m.z50 = torch::empty({int64_t(meta.config.channels), 0});
+    m.mel = torch::empty({int64_t(m.enc->spectrogram().bins()), 0}, torch::TensorOptions().device(m.a.device));
+    m.z50 = torch::empty({int64_t(meta.config.channels), 0}, torch::TensorOptions().device(m.a.device));
     setStyle(style);
 }
 
@@ -271,8 +276,8 @@ void LiveAnimator::setStyle(const StyleStats& style) {
     if (style.sigma.size() != C || style.mu.size() != C)
         throw Error(m.a.path, "style has " + std::to_string(style.sigma.size()) + " channels, the model " + std::to_string(C));
     if (m.a.meta.config.composite) {
-        m.sigma = rowTensor(style.sigma);
-        m.mu = rowTensor(style.mu);
+        m.sigma = rowTensor(style.sigma).to(m.a.device);
+        m.mu = rowTensor(style.mu).to(m.a.device);
     } else {
         std::tie(m.sigma, m.mu) = m.model.identityStyle(1);
     }
@@ -284,7 +289,7 @@ void LiveAnimator::setGains(const ElementGains& gains) {
     if (!gains.empty() && gains.size() != C)
         throw Error(m.a.path, "element gains have " + std::to_string(gains.size()) + " entries, the model has " +
                                   std::to_string(C) + " elements");
-    m.gain = gains.empty() ? torch::Tensor() : rowTensor(gains).unsqueeze(2);
+    m.gain = gains.empty() ? torch::Tensor() : rowTensor(gains).unsqueeze(2).to(m.a.device);
 }
 
 void LiveAnimator::useClipStatistics(const AudioClip& audio, const AudioFeatures& features) {

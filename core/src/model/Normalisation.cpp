@@ -7,18 +7,19 @@
 namespace parley::model {
 
 namespace {
-torch::Tensor axisTensor(const std::array<float, 3>& m, int64_t lastDim) {
-    auto t = torch::tensor({m[0], m[1], m[2]});
+// On x's device: the network may run on a GPU.
+torch::Tensor axisTensor(const std::array<float, 3>& m, int64_t lastDim, const torch::Tensor& like) {
+    auto t = torch::tensor({m[0], m[1], m[2]}).to(like.device());
     return t.repeat({lastDim / 3});
 }
 }  // namespace
 
 torch::Tensor Normalisation::apply(const torch::Tensor& x) const {
-    return (x - axisTensor(mean, x.size(-1))) / std;
+    return (x - axisTensor(mean, x.size(-1), x)) / std;
 }
 
 torch::Tensor Normalisation::invert(const torch::Tensor& x) const {
-    return x * std + axisTensor(mean, x.size(-1));
+    return x * std + axisTensor(mean, x.size(-1), x);
 }
 
 torch::Tensor Normalisation::fromData(const float* data, std::vector<int64_t> shape) const {

@@ -10,7 +10,7 @@ RunningTimeStats::RunningTimeStats(std::vector<double> priorMean, std::vector<do
       sumSq_(priorMean_.size(), 0.0), priorFrames_(priorFrames), decay_(decay) {}
 
 void RunningTimeStats::add(const torch::Tensor& frames) {
-    const auto z = frames.reshape({int64_t(sum_.size()), -1}).to(torch::kFloat64).contiguous();
+    const auto z = frames.reshape({int64_t(sum_.size()), -1}).to(torch::kCPU, torch::kFloat64).contiguous();
     const auto a = z.accessor<double, 2>();
     for (int64_t t = 0; t < z.size(1); ++t) {
         weight_ = weight_ * decay_ + 1.0;

@@ -61,8 +61,10 @@ class Animator {
 public:
     // Loads a checkpoint; throws parley::Error naming the file on any problem. `hubertWeights`:
     // the HuBERT folder or file a hubert-encoder checkpoint builds its encoder from (empty: the
-    // default place, see parley/hubert/WeightsLocation.h); mel checkpoints ignore it.
-    explicit Animator(const std::string& checkpointPath, const std::string& hubertWeights = {});
+    // default place, see parley/hubert/WeightsLocation.h); mel checkpoints ignore it. `device`:
+    // auto | cpu | cuda[:N] (parley/model/Device.h); inputs and results stay on the CPU.
+    explicit Animator(const std::string& checkpointPath, const std::string& hubertWeights = {},
+                      const std::string& device = "auto");
     ~Animator();
     Animator(const Animator&) = delete;
     Animator& operator=(const Animator&) = delete;

@@ -21,6 +21,7 @@ struct EvalOptions {
     bool baselines = true;
     int threads = 0;
     std::string hubertWeights;  // for hubert-encoder checkpoints (empty: the default place)
+    std::string device = "auto";   // auto | cpu | cuda[:N]
 };
 
 struct EvalRow {
