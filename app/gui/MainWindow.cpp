@@ -143,6 +143,7 @@ MainWindow::MainWindow()
             qInfo("parley: new animation (%zu frames) %.1f ms after the request", anim->frames, ms);
         }
         viewport_->setTime(player_->position());
+        updateFrameLabel();   // "frame i / n" of the new animation, not the last one's count
     });
     connect(engine_, &AnimationEngine::busyChanged, this, [this](bool b) {
         busy_->setVisible(b);
@@ -160,9 +161,7 @@ MainWindow::MainWindow()
     connect(player_, &AudioPlayer::positionChanged, this, [this](double t) {
         timeline_->setPosition(t);
         viewport_->setTime(t);
-        const auto anim = engine_->animation();
-        frameLabel_->setText(anim ? tr("%1 s · %2").arg(t, 0, 'f', 2).arg(frameLabel(viewport_->frame(), int(anim->frames)))
-                                  : tr("%1 s").arg(t, 0, 'f', 2));
+        updateFrameLabel();
     });
     connect(player_, &AudioPlayer::playingChanged, this, [this](bool on) {
         playAction_->setChecked(on);
@@ -218,6 +217,13 @@ MainWindow::MainWindow()
 }
 
 MainWindow::~MainWindow() = default;
+
+void MainWindow::updateFrameLabel() {
+    const double t = player_->position();
+    const auto anim = engine_->animation();
+    frameLabel_->setText(anim ? tr("%1 s · %2").arg(t, 0, 'f', 2).arg(frameLabel(viewport_->frame(), int(anim->frames)))
+                              : tr("%1 s").arg(t, 0, 'f', 2));
+}
 
 void MainWindow::buildDocks() {
     auto dock = [this](const QString& title, const QString& name, QWidget* w, Qt::DockWidgetArea area) {

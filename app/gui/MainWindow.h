@@ -83,6 +83,7 @@ private:
     // The viewport shows the model's template, or the character in use (its own topology, the
     // engine's frames carried onto it).
     void showTemplateOrCharacter();
+    void updateFrameLabel();   // the status bar's time and frame
 
     widgets::ProjectDocument doc_;
     widgets::AnimationEngine* engine_;
