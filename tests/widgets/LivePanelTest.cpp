@@ -117,45 +117,52 @@ TEST(LivePanel, ADeviceLostMidStreamEndsTheSessionAndKeepsTheTake) {
     EXPECT_TRUE(processUntil([&] { return !panel.isLive(); }, 10000));
 }
 
-TEST(LiveSession, AStalledViewerDropsFramesInsteadOfQueueingThem) {
-    // Nobody takes frames for 3 s of speech (90 frames): at most the queue's eight are held,
-    // the rest are counted as dropped, and the newest frame is what the viewer gets.
+// A live session on the default model, and 3 s of speech (90 frames) to push in 20 ms chunks.
+class LiveSessionTest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        loadModel(engine);
+        const auto animator = engine.animator();
+        ASSERT_TRUE(animator);
+        session = std::make_unique<LiveSession>(animator, *engine.templateMesh(), animator->neutralStyle(),
+                                                parley::model::ElementGains{});
+        speech = parley::loadAudio(kHello.toStdString()).mono16k;
+        speech.resize(3 * 16000);
+    }
+    void push(std::size_t from, std::size_t to) {
+        for (std::size_t at = from; at < to; at += 320)
+            session->push(std::vector<float>(speech.begin() + std::ptrdiff_t(at), speech.begin() + std::ptrdiff_t(at + 320)));
+    }
     AnimationEngine engine;
-    loadModel(engine);
-    const auto animator = engine.animator();
-    LiveSession session(animator, *engine.templateMesh(), animator->neutralStyle(), {});
-    auto speech = parley::loadAudio(kHello.toStdString()).mono16k;
-    speech.resize(3 * 16000);
+    std::unique_ptr<LiveSession> session;
+    std::vector<float> speech;
+};
+
+TEST_F(LiveSessionTest, AStalledViewerDropsFramesInsteadOfQueueingThem) {
+    // Nobody takes frames for the 90: at most the queue's eight are held, the rest are counted
+    // as dropped, and the newest frame is what the viewer gets.
     // A second at a time, each taken by the worker before the next: faster than that would
     // drop audio instead (the other counter), which is not what this test is about.
     for (std::size_t second = 0; second < 3; ++second) {
-        for (std::size_t at = second * 16000; at < (second + 1) * 16000; at += 320)
-            session.push(std::vector<float>(speech.begin() + std::ptrdiff_t(at), speech.begin() + std::ptrdiff_t(at + 320)));
-        ASSERT_TRUE(processUntil([&] { return session.status().frames + 4 >= 30 * (second + 1); }, 30000));
+        push(second * 16000, (second + 1) * 16000);
+        ASSERT_TRUE(processUntil([&] { return session->status().frames + 4 >= 30 * (second + 1); }, 30000));
     }
-    session.finish();
-    ASSERT_TRUE(processUntil([&] { return session.status().frames == 90; }, 30000)) << session.status().frames;
-    const LiveStatus status = session.status();
+    session->finish();
+    ASSERT_TRUE(processUntil([&] { return session->status().frames == 90; }, 30000)) << session->status().frames;
+    const LiveStatus status = session->status();
     EXPECT_EQ(status.droppedFrames, 90u - 8u);
     EXPECT_EQ(status.droppedAudioMs, 0u);
-    EXPECT_TRUE(session.takeLatestFrame());
-    EXPECT_FALSE(session.takeLatestFrame());   // that was all that was held
+    EXPECT_TRUE(session->takeLatestFrame());
+    EXPECT_FALSE(session->takeLatestFrame());   // that was all that was held
 }
 
-TEST(LiveSession, AudioTheWorkerCannotKeepUpWithIsDroppedAndCounted) {
+TEST_F(LiveSessionTest, AudioTheWorkerCannotKeepUpWithIsDroppedAndCounted) {
     // 3 s of audio pushed at once, faster than any worker: at most 2 s wait, the oldest goes.
-    AnimationEngine engine;
-    loadModel(engine);
-    const auto animator = engine.animator();
-    LiveSession session(animator, *engine.templateMesh(), animator->neutralStyle(), {});
-    auto speech = parley::loadAudio(kHello.toStdString()).mono16k;
-    speech.resize(3 * 16000);
-    for (std::size_t at = 0; at < speech.size(); at += 320)
-        session.push(std::vector<float>(speech.begin() + std::ptrdiff_t(at), speech.begin() + std::ptrdiff_t(at + 320)));
-    session.finish();
-    processUntil([&] { return session.status().frames >= 60; }, 30000);
-    EXPECT_GT(session.status().droppedAudioMs, 0u);
-    EXPECT_LE(session.status().droppedAudioMs, 1000u);
+    push(0, speech.size());
+    session->finish();
+    processUntil([&] { return session->status().frames >= 60; }, 30000);
+    EXPECT_GT(session->status().droppedAudioMs, 0u);
+    EXPECT_LE(session->status().droppedAudioMs, 1000u);
 }
 
 TEST(LivePanel, WithoutAModelOrAFileItSaysWhy) {

@@ -6,6 +6,7 @@
 
 #include "parley/base/Audio.h"
 #include "parley/base/Error.h"
+#include "parley/base/RankPercentile.h"
 #include "parley/model/BlasThreads.h"
 
 namespace parley::widgets {
@@ -102,11 +103,7 @@ LiveStatus LiveSession::status() const {
     s.lookaheadMs = 1000 * live_->lookaheadSeconds();
     std::lock_guard<std::mutex> lock(mutex_);
     s.chunkMs = 1000 * chunkSeconds_;
-    if (!compute_.empty()) {
-        std::vector<double> sorted = compute_;
-        std::sort(sorted.begin(), sorted.end());
-        s.computeMs = 1000 * sorted[std::min(sorted.size() - 1, std::size_t(0.99 * double(sorted.size())))];
-    }
+    s.computeMs = 1000 * parley::rankPercentile(compute_, 0.99);
     s.levelDb = levelDb_;
     s.frames = made_;
     s.droppedFrames = frames_.dropped();

@@ -13,6 +13,7 @@
 #include "StyleOptions.h"
 #include "parley/base/Audio.h"
 #include "parley/base/Error.h"
+#include "parley/base/RankPercentile.h"
 #include "parley/base/SequenceStream.h"
 #include "parley/model/Animator.h"
 #include "parley/model/LiveAnimator.h"
@@ -21,12 +22,6 @@
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-double percentile(std::vector<double> v, double p) {
-    if (v.empty()) return 0;
-    std::sort(v.begin(), v.end());
-    return v[std::min(v.size() - 1, std::size_t(p * double(v.size())))];
-}
 
 double cpuSeconds() {
     timespec t{};
@@ -121,12 +116,12 @@ int runStream(parley::cli::Arguments& args) {
     std::cout << "streamed " << audioPath << ": " << live.framesOut() << " frames at " << fps << " fps from " << seconds
               << " s of audio in chunks of " << chunkMs << " ms (" << chunk << " samples), "
               << (realtime ? "at real time" : "as fast as possible") << "\n";
-    std::cout << "latency " << std::lround(1000 * percentile(latency, 0.5)) << " ms (median; 99th percentile "
-              << 1000 * percentile(latency, 0.99) << " ms, max " << 1000 * percentile(latency, 1.0) << " ms): look-ahead "
+    std::cout << "latency " << std::lround(1000 * parley::rankPercentile(latency, 0.5)) << " ms (median; 99th percentile "
+              << 1000 * parley::rankPercentile(latency, 0.99) << " ms, max " << 1000 * parley::rankPercentile(latency, 1.0) << " ms): look-ahead "
               << 1000 * live.lookaheadSeconds() << " ms" << (exact ? " (the network's whole look-ahead)" : "") << " + up to one chunk "
               << chunkMs << " ms + compute\n";
-    std::cout << std::setprecision(2) << "chunk compute: median " << 1000 * percentile(compute, 0.5) << " ms, 99th percentile "
-              << 1000 * percentile(compute, 0.99) << " ms, max " << 1000 * percentile(compute, 1.0) << " ms\n";
+    std::cout << std::setprecision(2) << "chunk compute: median " << 1000 * parley::rankPercentile(compute, 0.5) << " ms, 99th percentile "
+              << 1000 * parley::rankPercentile(compute, 0.99) << " ms, max " << 1000 * parley::rankPercentile(compute, 1.0) << " ms\n";
     std::cout << std::setprecision(1) << "cpu: " << cpu << " s for " << seconds << " s of audio = " << 100 * cpu / seconds
               << "% of one core (" << (threads == 0 ? 1 : threads) << " compute thread" << (threads > 1 ? "s" : "")
               << "); wall " << wall << " s\n";

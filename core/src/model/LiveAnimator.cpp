@@ -17,6 +17,7 @@
 #include "model/RunningTimeStats.h"
 #include "model/SpeechPresence.h"
 #include "parley/base/Error.h"
+#include "parley/base/FiniteCheck.h"
 
 namespace parley::model {
 
@@ -89,8 +90,6 @@ struct LiveAnimator::Impl {
 
     long framesFor(long sampleCount) const { return long(std::lround(double(sampleCount) / kRate * fps)); }
     long melFramesFor(long sampleCount) const { return 1 + sampleCount / kHop; }
-    long levelCentre(long frame) const { return long(std::lround(double(frame) / fps * kRate)); }
-    long levelHalf() const { return long(std::lround(kRate / fps)); }
     // Samples frame j needs heard before it is made (time rule).
     long samplesNeeded(long j) const {
         return long(std::ceil(double(j) * kRate / fps + options.lookaheadSeconds * kRate - 1e-9));
@@ -156,7 +155,7 @@ void LiveAnimator::Impl::step(long S, bool finishing, long target, const FrameSi
     // 4. Frame levels for the silence gate: final once their window has been heard.
     if (!mouth.empty()) {
         long done = levelDone;
-        while (done < framesNow && (finishing || levelCentre(done) + levelHalf() <= S)) ++done;
+        while (done < framesNow && (finishing || levelWindow(done, fps).end() <= S)) ++done;
         if (done > levelDone) {
             const auto more = frameLevels(samples.data(), std::size_t(S - sampleBase), fps, std::size_t(levelDone),
                                           std::size_t(done - levelDone), sampleBase);
@@ -212,7 +211,7 @@ void LiveAnimator::Impl::emit(long S, const torch::Tensor& all50, long F, long f
 void LiveAnimator::Impl::trim() {
     // Samples: the next final log-mel frame's window, the next final level's window, and the end
     // a later step reflects.
-    long keep = std::min(melDone * kHop - kHalfWindow, levelCentre(levelDone) - levelHalf());
+    long keep = std::min(melDone * kHop - kHalfWindow, levelWindow(levelDone, fps).begin());
     keep = std::max(0L, std::min(keep, total - 2 * kHalfWindow - 2));
     if (keep - sampleBase >= kRate) {
         samples.erase(samples.begin(), samples.begin() + (keep - sampleBase));
@@ -304,9 +303,8 @@ void LiveAnimator::useClipStatistics(const AudioClip& audio, const AudioFeatures
 void LiveAnimator::push(const float* data, std::size_t count, const FrameSink& sink) {
     auto& m = *impl_;
     if (m.finished) throw Error("live: audio pushed after the end of the stream");
-    for (std::size_t i = 0; i < count; ++i)
-        if (!std::isfinite(data[i]))
-            throw Error("live: audio sample " + std::to_string(m.total + long(i)) + " is not a finite number");
+    if (const std::size_t bad = firstNonFinite(data, count); bad < count)
+        throw Error("live: audio sample " + std::to_string(m.total + long(bad)) + " is not a finite number");
     m.samples.insert(m.samples.end(), data, data + count);
     m.total += long(count);
     torch::NoGradGuard guard;
@@ -343,7 +341,6 @@ double LiveAnimator::fullLookaheadSeconds(const Animator& animator) {
     const long E = enc->receptiveFrames(), D = 2 * long(a.meta.config.decoderBlocks);
     const SilenceGateOptions gate;
     const long context = presenceHoldFrames(fps, gate) + presenceRampFrames(fps, gate);
-    const long half = long(std::lround(kRate / fps));
     double worst = 0;
     for (long j = 0; j < 4 * long(fps); ++j) {
         // Frame j is final once mesh frame j + D is: its second tap's encoder frame, E more
@@ -351,7 +348,7 @@ double LiveAnimator::fullLookaheadSeconds(const Animator& animator) {
         // window of frame j + hold + ramp is heard.
         const long tap = frameTap(j + D, ratio, 1L << 40).first + 1;
         const long network = (tap + E) * kHop + kHalfWindow;
-        const long level = long(std::lround(double(j + context) / fps * kRate)) + half;
+        const long level = levelWindow(j + context, fps).end();
         worst = std::max(worst, double(std::max(network, level)) / kRate - double(j) / fps);
     }
     return worst;

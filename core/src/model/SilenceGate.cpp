@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "parley/base/Error.h"
+#include "parley/base/RankPercentile.h"
 #include "parley/synth/ProceduralHead.h"
 
 namespace parley::model {
@@ -17,15 +18,18 @@ double smoothstep(double a, double b, double x) {
 
 }  // namespace
 
+LevelWindow levelWindow(long frame, double fps) {
+    const double rate = kModelSampleRate;
+    return {long(std::lround(double(frame) / fps * rate)), long(std::lround(rate / fps))};
+}
+
 std::vector<double> frameLevels(const float* mono, std::size_t size, double fps, std::size_t first, std::size_t count,
                                 long sampleOffset) {
-    const double rate = kModelSampleRate;
-    const long half = long(std::lround(rate / fps));
     std::vector<double> level(count, -120.0);
     for (std::size_t k = 0; k < count; ++k) {
-        const long centre = long(std::lround(double(first + k) / fps * rate));
+        const LevelWindow w = levelWindow(long(first + k), fps);
         // The window in clip samples, clipped to the clip [0, sampleOffset + size).
-        const long a = std::max(0L, centre - half), b = std::min(sampleOffset + long(size), centre + half);
+        const long a = std::max(0L, w.begin()), b = std::min(sampleOffset + long(size), w.end());
         double sum = 0;
         for (long i = a; i < b; ++i) sum += double(mono[i - sampleOffset]) * mono[i - sampleOffset];
         if (b > a && sum > 0) level[k] = 10 * std::log10(sum / double(b - a));
@@ -35,9 +39,7 @@ std::vector<double> frameLevels(const float* mono, std::size_t size, double fps,
 
 double speechThreshold(std::vector<double> levels, const SilenceGateOptions& o) {
     if (levels.empty()) return o.floorDb;
-    std::sort(levels.begin(), levels.end());
-    const double speech = levels[std::min(levels.size() - 1, std::size_t(0.95 * double(levels.size())))];
-    return std::max(o.floorDb, speech - o.relativeDb);
+    return std::max(o.floorDb, rankPercentile(std::move(levels), 0.95) - o.relativeDb);
 }
 
 std::vector<float> presenceFromLevels(const std::vector<double>& level, double threshold, double fps,

@@ -7,6 +7,14 @@
 
 namespace parley::model {
 
+// The samples frame `frame`'s level is read from: [centre - half, centre + half), two frames long.
+struct LevelWindow {
+    long centre = 0, half = 0;
+    long end() const { return centre + half; }
+    long begin() const { return centre - half; }
+};
+LevelWindow levelWindow(long frame, double fps);
+
 // RMS level (dBFS) of a window two frames long centred on each of frames [first, first + count),
 // for a clip whose samples [sampleOffset, sampleOffset + size) are `mono` and which ends there.
 std::vector<double> frameLevels(const float* mono, std::size_t size, double fps, std::size_t first, std::size_t count,
