@@ -65,4 +65,10 @@ TEST(StreamCommand, BadOptionsAndFilesAreRefusedByName) {
     r = runCli(dir, {"stream", "--audio", kAudio, "--lookahead-ms", "-5"});
     EXPECT_NE(r.status, 0);
     EXPECT_THAT(r.err, HasSubstr("lookahead"));
+    r = runCli(dir, {"stream", "--audio", kAudio, "--lookahead-ms", "1e300"});
+    EXPECT_NE(r.status, 0);
+    EXPECT_THAT(r.err, HasSubstr("lookahead"));
+    r = runCli(dir, {"stream", "--audio", kAudio, "--chunk-ms", "1e300"});
+    EXPECT_NE(r.status, 0);
+    EXPECT_THAT(r.err, HasSubstr("chunk-ms"));
 }

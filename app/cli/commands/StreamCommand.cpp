@@ -44,7 +44,8 @@ int runStream(parley::cli::Arguments& args) {
     const bool keepSilenceMotion = args.flag("keep-silence-motion");
     const int threads = args.threads();
     args.finish();
-    if (!(lookaheadMs >= 0)) throw parley::Error("--lookahead-ms must be >= 0");
+    if (!(lookaheadMs >= 0 && lookaheadMs <= 60000)) throw parley::Error("--lookahead-ms must be 0 to 60000");
+    if (chunkMs > 60000) throw parley::Error("--chunk-ms must be at most 60000 (a minute per push)");
 
     // One compute thread by default: a live stream's convolutions are a few dozen frames wide,
     // too small to share, and the rest of the machine (the GUI, the audio device) needs cores.

@@ -239,8 +239,10 @@ LiveAnimator::LiveAnimator(const Animator& animator, const Mesh& templ, const St
     if (m.enc->normalisesUtterances())
         throw Error(m.a.path, "live mode cannot run a model with per-utterance mel normalisation (it needs the whole clip)");
     animator.checkTopology(templ);
-    if (!(options.lookaheadSeconds >= 0) || !(options.statisticsSeconds > 0))
-        throw Error("live: the look-ahead must be non-negative and the statistics time positive");
+    // Bounded too: a look-ahead of a minute is no longer live, and sample counts are longs.
+    if (!(options.lookaheadSeconds >= 0 && options.lookaheadSeconds <= 60) ||
+        !(options.statisticsSeconds > 0 && options.statisticsSeconds <= 3600))
+        throw Error("live: the look-ahead must be 0 to 60 s and the statistics time 0 to 3600 s");
     m.fps = meta.fps;
     m.options.lookaheadSeconds = std::max(options.lookaheadSeconds, 1.0 / m.fps);
     m.ratio = m.model.encoderFramesPerMeshFrame();
