@@ -35,5 +35,7 @@ endif()
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "${_parley_depends}")
 # eval-speech aligns phones with PocketSphinx's English acoustic model; everything else runs without it.
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "pocketsphinx-en-us")
+# synth --engines festival runs festival with these voices; nothing else needs them.
+set(CPACK_DEBIAN_PACKAGE_SUGGESTS "festival, festvox-kdlpc16k, festvox-us-slt-hts")
 set(CPACK_DEBIAN_PACKAGE_DESCRIPTION "Parley turns speech into animated 3D face meshes.\n It implements Wu et al. (ACM MM 2023): speech features modulated by the style\n statistics of a reference clip, decoded by a non-autoregressive residual conv\n network, and mapped to vertex offsets through one sparse embedding matrix.\n Animates your own character (fitted from landmarks), and exports OBJ\n sequences, PC2 and MDD point caches, NPY and glTF blend shapes.")
 include(CPack)

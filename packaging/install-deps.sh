@@ -11,6 +11,7 @@ core_pkgs=(
   libeigen3-dev libsndfile1-dev libsamplerate0-dev libopenmesh-dev libassimp-dev libglm-dev
   nlohmann-json3-dev libtinygltf-dev libespeak-ng-dev espeak-ng-data zlib1g-dev
   libpocketsphinx-dev pocketsphinx-en-us pocketsphinx-testdata flite1-dev
+  festival festvox-kdlpc16k festvox-us-slt-hts
   libtorch-dev libgloo-dev libopenblas0-pthread
   libgtest-dev libgmock-dev libbenchmark-dev
   clang-14 libclang-rt-14-dev

@@ -130,7 +130,7 @@ TEST(FliteCorpus, RecordsEngineAndVoiceAndClosesTheLipsOnBilabials) {
         EXPECT_EQ(slurp(fs::path(o.outDir) / "wav" / (std::string(stem) + ".wav")),
                   slurp(fs::path(again.outDir) / "wav" / (std::string(stem) + ".wav")))
             << stem;
-    o.engines = {"festival"};
+    o.engines = {"mbrola"};
     EXPECT_THROW(generateCorpus(o), Error);
     fs::remove_all(tempRoot());
 }

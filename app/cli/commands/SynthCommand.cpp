@@ -15,7 +15,7 @@ namespace {
 using namespace parley;
 
 const char* kUsage = R"(usage: parley-cli synth --out DIR [--speakers K] [--sentences M] [--seed S]
-                        [--languages en,de,...] [--engines espeak,flite] [--text bank|composed]
+                        [--languages en,de,...] [--engines espeak,flite,festival] [--text bank|composed]
                         [--fps 30] [--silence-pad LO,HI] [--jobs N]
                         [--quiet]
 
@@ -34,8 +34,11 @@ the jaw. The same options always give byte-identical files.
                       (default en; available: %LANGS%)
   --engines LIST      comma-separated speech engines, taken by speakers in turn: espeak
                       (espeak-ng, default) and flite (voices built from recordings of real
-                      speakers: cmu_us_slt, cmu_us_rms, cmu_us_awb, cmu_us_kal16; English
-                      only, a non-English speaker's flite turn stays with espeak-ng)
+                      speakers: cmu_us_slt, cmu_us_rms, cmu_us_awb, cmu_us_kal16) and
+                      festival (its installed voices of ked_diphone, cmu_us_slt_arctic_hts,
+                      kal_diphone; Debian festvox-kdlpc16k, festvox-us-slt-hts). flite and
+                      festival speak English only: a non-English speaker's turn stays with
+                      espeak-ng
   --text SOURCE       bank: all speakers say the same sentence list (default);
                       composed: every clip its own sentence from an English grammar, so
                       held-out sentences are new (English only; what the default model

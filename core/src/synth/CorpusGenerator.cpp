@@ -8,6 +8,7 @@
 #include <deque>
 #include <exception>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <set>
@@ -23,6 +24,7 @@
 #include "parley/base/RegionMask.h"
 #include "parley/synth/FaceAnimator.h"
 #include "parley/synth/FaceRig.h"
+#include "parley/synth/Festival.h"
 #include "parley/synth/Flite.h"
 #include "parley/synth/ProceduralHead.h"
 #include "parley/synth/Random.h"
@@ -65,8 +67,10 @@ void validate(const CorpusOptions& o) {
     if (o.languages.empty()) throw Error("synth: no languages given");
     if (o.engines.empty()) throw Error("synth: no speech engines given");
     for (const std::string& engine : o.engines)
-        if (engine != "espeak-ng" && engine != "espeak" && engine != "flite")
-            throw Error("synth: unknown speech engine '" + engine + "' (expected espeak or flite)");
+        if (engine != "espeak-ng" && engine != "espeak" && engine != "flite" && engine != "festival")
+            throw Error("synth: unknown speech engine '" + engine + "' (expected espeak, flite or festival)");
+        else if (engine == "festival" && FestivalEngine::voiceNames().empty())
+            throw Error("synth: --engines festival: " + FestivalEngine::missingReason());
     for (const std::string& language : o.languages) {
         const auto& list = sentencesFor(language);  // throws for unknown languages
         if (o.text == CorpusOptions::Text::Composed && language != "en")
@@ -142,7 +146,7 @@ ClipRecord renderClip(const ClipJob& job, const SyntheticSpeaker& speaker, const
     r.text = text;
     r.language = speaker.voice.language;
     r.engine = speaker.engine;
-    r.voice = speaker.engine == "flite" ? speaker.fliteVoice : speaker.voice.espeakName();
+    r.voice = speaker.engine == "espeak-ng" ? speaker.voice.espeakName() : speaker.engineVoice;
     // Its own stream, so padding leaves every other draw of the clip as it was.
     Rng padRng(mixSeed(o.seed, hashTag("silence-pad"), std::uint64_t(job.speaker), std::uint64_t(job.sentence)));
     auto padSamples = [&] {
@@ -170,13 +174,14 @@ ClipRecord renderClip(const ClipJob& job, const SyntheticSpeaker& speaker, const
     return r;
 }
 
-// Speakers take the engines in turn; flite speakers take its voices in turn. flite speaks
-// English only, so a speaker of another language whose turn is flite's stays with espeak-ng.
-void assignEngine(SyntheticSpeaker& speaker, const std::string& engine, int& fliteSpeakers) {
-    if (engine != "flite" || speaker.voice.language != "en") return;
-    const auto& voices = FliteEngine::voiceNames();
-    speaker.engine = "flite";
-    speaker.fliteVoice = voices[std::size_t(fliteSpeakers++) % voices.size()];
+// Speakers take the engines in turn; a flite or festival speaker takes that engine's voices in
+// turn. Both speak English only, so a speaker of another language whose turn is theirs stays
+// with espeak-ng.
+void assignEngine(SyntheticSpeaker& speaker, const std::string& engine, std::map<std::string, int>& turns) {
+    if ((engine != "flite" && engine != "festival") || speaker.voice.language != "en") return;
+    const auto& voices = engine == "flite" ? FliteEngine::voiceNames() : FestivalEngine::voiceNames();
+    speaker.engine = engine;
+    speaker.engineVoice = voices[std::size_t(turns[engine]++) % voices.size()];
 }
 
 Json fieldsJson(const std::vector<std::pair<std::string, double>>& fields) {
@@ -200,11 +205,11 @@ CorpusSummary generateCorpus(const CorpusOptions& o, const Progress& progress) {
     std::vector<SyntheticSpeaker> speakers;
     std::vector<std::unique_ptr<HeadModel>> heads;
     std::vector<std::unique_ptr<FaceRig>> rigs;
-    int fliteSpeakers = 0;
+    std::map<std::string, int> engineTurns;
     for (int s = 0; s < o.speakers; ++s) {
         progress.checkCancelled();
         speakers.push_back(makeSpeaker(o.seed, s, o.languages[s % o.languages.size()]));
-        assignEngine(speakers.back(), o.engines[s % o.engines.size()], fliteSpeakers);
+        assignEngine(speakers.back(), o.engines[s % o.engines.size()], engineTurns);
         heads.push_back(std::make_unique<HeadModel>(buildHead(speakers.back().identity)));
         rigs.push_back(std::make_unique<FaceRig>(*heads.back()));
         writeMesh((root / "templates" / (speakers.back().name + ".obj")).string(),
@@ -275,10 +280,14 @@ CorpusSummary generateCorpus(const CorpusOptions& o, const Progress& progress) {
             job.speaker = int(i / o.sentences);
             job.sentence = int(i % o.sentences);
             const SyntheticSpeaker& sp = speakers[job.speaker];
-            job.utterance = sp.engine == "flite"
-                                ? FliteEngine::instance().speak(texts[i], sp.fliteVoice, sp.fliteStretch(),
-                                                                espeak.sampleRate())
-                                : espeak.speak(texts[i], sp.voice);
+            if (sp.engine == "flite")
+                job.utterance = FliteEngine::instance().speak(texts[i], sp.engineVoice, sp.durationStretch(),
+                                                              espeak.sampleRate());
+            else if (sp.engine == "festival")
+                job.utterance = FestivalEngine::speak(texts[i], sp.engineVoice, sp.durationStretch(),
+                                                      espeak.sampleRate());
+            else
+                job.utterance = espeak.speak(texts[i], sp.voice);
             if (threads == 0) {
                 process(job);
             } else {
@@ -341,8 +350,8 @@ CorpusSummary generateCorpus(const CorpusOptions& o, const Progress& progress) {
         speakerList.push_back({{"name", s.name},
                                {"language", s.voice.language},
                                {"engine", s.engine},
-                               {"voice", s.engine == "flite"
-                                             ? Json{{"name", s.fliteVoice}, {"durationStretch", s.fliteStretch()}}
+                               {"voice", s.engine != "espeak-ng"
+                                             ? Json{{"name", s.engineVoice}, {"durationStretch", s.durationStretch()}}
                                              : Json{{"name", s.voice.espeakName()}, {"variant", s.voice.variant},
                                                     {"pitch", s.voice.pitch}, {"range", s.voice.range},
                                                     {"rate", s.voice.rate}}},

@@ -20,10 +20,11 @@
 //       "sentenceNN". With fewer than 5 sentences every split uses all of them.
 //   "heldOutSentences": [names of the sentences only val/test use]
 //   "masks": {"lips": "masks/lips.txt", ...}
-//   "engines":     ["espeak-ng", "flite"]: the speech engines speakers take in turn
+//   "engines":     ["espeak-ng", "flite", "festival"]: the speech engines speakers take in turn
 //   "speakers": [{"name", "language", "engine",
 //                 "voice": {"name", "variant", "pitch", "range", "rate"} (espeak-ng) or
-//                          {"name", "durationStretch"} (flite: cmu_us_slt, cmu_us_rms, ...),
+//                          {"name", "durationStretch"} (flite: cmu_us_slt, cmu_us_rms, ...;
+//                          festival: ked_diphone, cmu_us_slt_arctic_hts, kal_diphone),
 //                 "identity": {...HeadIdentity fields}, "style": {...TalkingStyle fields}}]
 //   "clips": [{"subject", "sentence", "text", "language", "engine", "voice", "frames", "samples",
 //              "phonemes": [{"phoneme" (IPA), "startSample", "endSample", "startTime" (s)}]}]
@@ -45,8 +46,8 @@ struct CorpusOptions {
     int sentences = 40;
     std::uint64_t seed = 1;
     std::vector<std::string> languages{"en"};  // speakers take them in turn
-    // Speech engines, which speakers also take in turn: "espeak-ng" (or "espeak") and "flite"
-    // (English only: a flite turn of a speaker of another language goes to espeak-ng).
+    // Speech engines, which speakers also take in turn: "espeak-ng" (or "espeak"), "flite" and
+    // "festival" (English only: their turn for a speaker of another language goes to espeak-ng).
     std::vector<std::string> engines{"espeak-ng"};
     // Bank: every speaker says the same sentence list (like VOCASET). Composed (English only):
     // every clip gets its own sentence from SentenceComposer, so held-out sentences are new

@@ -15,11 +15,11 @@ struct SyntheticSpeaker {
     HeadIdentity identity;
     TalkingStyle style;
     VoiceSettings voice;
-    // Which engine speaks: "espeak-ng" with `voice`, or "flite" with `fliteVoice` at the pace of
-    // `voice.rate` (the corpus generator sets these; makeSpeaker leaves espeak-ng).
+    // Which engine speaks: "espeak-ng" with `voice`, or "flite"/"festival" with `engineVoice` at
+    // the pace of `voice.rate` (the corpus generator sets these; makeSpeaker leaves espeak-ng).
     std::string engine = "espeak-ng";
-    std::string fliteVoice;
-    double fliteStretch() const { return 165.0 / double(voice.rate > 0 ? voice.rate : 165); }
+    std::string engineVoice;
+    double durationStretch() const { return 165.0 / double(voice.rate > 0 ? voice.rate : 165); }
 };
 
 SyntheticSpeaker makeSpeaker(std::uint64_t seed, int index, const std::string& language);
