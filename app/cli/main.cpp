@@ -5,6 +5,7 @@
 
 #include "CommandRegistry.h"
 #include "parley/base/Error.h"
+#include "parley/base/ThreadWaitPolicy.h"
 
 namespace {
 
@@ -22,6 +23,7 @@ void printOverview() {
 }  // namespace
 
 int main(int argc, char** argv) {
+    parley::relaunchWithPassiveThreadWaits(argv);
     if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h" ||
         std::string(argv[1]) == "help") {
         printOverview();

@@ -18,6 +18,7 @@
 #include "common/DarkTheme.h"
 #include "library/LibraryPanel.h"
 #include "library/StyleLibraryModel.h"
+#include "parley/base/ThreadWaitPolicy.h"
 #include "parley/model/Trainer.h"
 #include "timeline/AudioPlayer.h"
 #include "training/TrainingMonitor.h"
@@ -46,6 +47,7 @@ void chooseMultisampling() {
 }  // namespace
 
 int main(int argc, char** argv) {
+    parley::relaunchWithPassiveThreadWaits(argv);  // no spinning threads beside the GUI thread
     // Core profile 3.3 for every GL context, set before the application creates any.
     QSurfaceFormat format;
     format.setVersion(3, 3);

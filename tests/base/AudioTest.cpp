@@ -92,6 +92,37 @@ TEST(Audio, WavStereo24BitAt44100IsMixedAndResampledTo16k) {
     EXPECT_NEAR(peak, 0.5f, 0.02f);
 }
 
+TEST(Audio, ModelInputOnlyGivesTheSameSamplesWithoutTheOriginal) {
+    ScratchDir dir("audio");
+    // Longer than one read chunk (65536 frames) so the streamed resampling crosses chunk seams.
+    const std::string path = dir.file("long.wav");
+    ASSERT_TRUE(writeWithSndfile(path, SF_FORMAT_WAV | SF_FORMAT_PCM_24, sine(440, 48000, 3.5, 2), 48000, 2));
+    const AudioClip full = loadAudio(path);
+    const AudioClip lean = loadAudio(path, 0.1, AudioKeep::ModelInputOnly);
+    EXPECT_TRUE(lean.original.empty());
+    EXPECT_EQ(lean.originalRate, 48000);
+    EXPECT_EQ(lean.channels, 2);
+    ASSERT_EQ(lean.mono16k.size(), full.mono16k.size());
+    double largest = 0;
+    for (std::size_t i = 0; i < full.mono16k.size(); ++i)
+        largest = std::max(largest, double(std::abs(lean.mono16k[i] - full.mono16k[i])));
+    EXPECT_LT(largest, 1e-6);
+    EXPECT_DOUBLE_EQ(lean.duration(), 3.5);
+    // The same checks as the full read: too short, and not finite.
+    EXPECT_THROW(loadAudio(path, 10.0, AudioKeep::ModelInputOnly), Error);
+    const std::string bad = dir.file("nan.wav");
+    auto samples = sine(440, 16000, 6.0, 1);
+    samples[70000] = std::nanf("");
+    ASSERT_TRUE(writeWithSndfile(bad, SF_FORMAT_WAV | SF_FORMAT_FLOAT, samples, 16000, 1));
+    try {
+        loadAudio(bad, 0.1, AudioKeep::ModelInputOnly);
+        FAIL() << "NaN accepted";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("sample 70000"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find(bad), std::string::npos) << e.what();
+    }
+}
+
 TEST(Audio, EveryWavWidthReadsTheSameTone) {
     ScratchDir dir("audio");
     const auto tone = sine(440, 22050, 0.5, 1);

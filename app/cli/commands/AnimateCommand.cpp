@@ -21,6 +21,7 @@
 #include "parley/blendshape/SilentWeights.h"
 #include "parley/character/CharacterFile.h"
 #include "parley/character/MorphTransfer.h"
+#include "parley/hubert/Precision.h"
 #include "parley/model/Animator.h"
 #include "parley/model/Trainer.h"
 
@@ -39,6 +40,7 @@ int runAnimate(parley::cli::Arguments& args) {
     const std::string device = parley::cli::deviceOption(args);
     const bool dense = args.flag("dense");
     const bool keepSilenceMotion = args.flag("keep-silence-motion");
+    const auto precision = parley::hubert::parsePrecision(args.option("precision", "fp32"));
     const double sparseThreshold = args.number("sparse-threshold", 0.0);
     args.finish();
     if (!(sparseThreshold >= 0) || sparseThreshold >= 1) throw parley::Error("--sparse-threshold must be in [0, 1)");
@@ -49,6 +51,7 @@ int runAnimate(parley::cli::Arguments& args) {
     const std::string checkpoint = modelPath.empty() ? parley::cli::defaultModelPath() : modelPath;
     parley::model::Animator animator(checkpoint, hubert, device);
     animator.setRestInSilence(!keepSilenceMotion);
+    animator.setPrecision(precision);
     std::optional<parley::character::CharacterBinding> character;
     parley::Mesh templ = templatePath.empty() ? animator.defaultTemplate() : parley::readMesh(templatePath);
     // A point cloud has the right vertices but exports faceless OBJ frames and renders blank.
@@ -71,7 +74,7 @@ int runAnimate(parley::cli::Arguments& args) {
     const parley::model::StyleStats style = parley::cli::styleMix(animator, styles, templ);
     const auto gains = gainsPath.empty() ? parley::model::ElementGains{} : parley::cli::readGains(gainsPath, animator.info().channels);
 
-    const parley::AudioClip audio = parley::loadAudio(audioPath);
+    const parley::AudioClip audio = parley::loadAudio(audioPath, 0.1, parley::AudioKeep::ModelInputOnly);
     if (parley::blendshape::isBlendShapePath(outPath)) {
         // Blend shapes: W's elements as targets and their decoded weights, gains and style baked in.
         const auto features = animator.encodeAudio(audio);
@@ -144,6 +147,9 @@ const parley::cli::RegisterCommand reg{{
     "                        default it returns to the template's rest pose there)\n"
     "  --threads N           compute threads (default: all cores)\n"
     "  --device D            auto | cpu | cuda | cuda:N (default auto: CUDA when libtorch has it)\n"
+    "  --precision P         fp32 (default) | bf16: the audio encoder's and decoder's convolutions in\n"
+    "                        bf16 (faster on CPUs with AVX-512 BF16; vertices within about 1% of\n"
+    "                        the largest fp32 motion, see parley-cli bench)\n"
     "  --dense               glTF: store every morph target densely (default: sparse where smaller)\n"
     "  --sparse-threshold F  glTF: leave out of sparse targets the vertices that move less than F x\n"
     "                        the element's largest displacement (default 0: only exact zeros)\n",

@@ -60,26 +60,108 @@ void appendLittleEndian(std::string& out, std::uint32_t value, int bytes) {
 
 }  // namespace
 
-AudioClip loadAudio(const std::string& path, double minSeconds) {
+namespace {
+
+// libsamplerate's best sinc over a stream of mono chunks; resample() feeds it one whole signal,
+// loadAudio(ModelInputOnly) a file's chunks as they are decoded, so no full-rate copy is kept.
+class BestResampler {
+public:
+    BestResampler(int fromRate, int toRate) : ratio_(double(toRate) / double(fromRate)) {
+        if (fromRate <= 0 || toRate <= 0) throw Error("resample: sample rates must be positive");
+        if (!src_is_valid_ratio(ratio_))
+            throw Error("resample: unsupported rate conversion " + std::to_string(fromRate) + " Hz -> " +
+                        std::to_string(toRate) + " Hz");
+        int err = 0;
+        state_.reset(src_new(SRC_SINC_BEST_QUALITY, 1, &err));
+        if (!state_) throw Error(std::string("resample: ") + src_strerror(err));
+        buffer_.resize(static_cast<std::size_t>(std::ceil(kChunk * ratio_)) + 256);
+    }
+    // Converts `count` samples (any number; fed in bounded pieces), appending to `out`.
+    void feed(const float* in, std::size_t count, bool last, std::vector<float>& out) {
+        for (;;) {
+            const std::size_t take = std::min(kChunk, count);
+            SRC_DATA data{};
+            data.data_in = in;
+            data.input_frames = static_cast<long>(take);
+            data.data_out = buffer_.data();
+            data.output_frames = static_cast<long>(buffer_.size());
+            data.end_of_input = last && take == count ? 1 : 0;
+            data.src_ratio = ratio_;
+            if (const int err = src_process(state_.get(), &data)) throw Error(std::string("resample: ") + src_strerror(err));
+            in += data.input_frames_used;
+            count -= static_cast<std::size_t>(data.input_frames_used);
+            out.insert(out.end(), buffer_.begin(), buffer_.begin() + data.output_frames_gen);
+            if (last ? count == 0 && data.output_frames_gen == 0 : count == 0) break;
+        }
+    }
+    double ratio() const { return ratio_; }
+
+private:
+    static constexpr std::size_t kChunk = 1 << 15;
+    double ratio_;
+    std::unique_ptr<SRC_STATE, SRC_STATE* (*)(SRC_STATE*)> state_{nullptr, src_delete};
+    std::vector<float> buffer_;
+};
+
+// The converter's flush may differ from round(n * ratio) by a sample; fix the length so
+// audio-to-frame alignment downstream is exact and reproducible.
+void fixLength(std::vector<float>& out, std::size_t inputSamples, double ratio) {
+    out.resize(static_cast<std::size_t>(std::llround(double(inputSamples) * ratio)), 0.f);
+}
+
+}  // namespace
+
+AudioClip loadAudio(const std::string& path, double minSeconds, AudioKeep keep) {
     SF_INFO info;
     SndfilePtr file = openForReading(path, info);
     AudioClip clip;
     clip.path = path;
     clip.originalRate = info.samplerate;
     clip.channels = info.channels;
+    const auto channels = static_cast<std::size_t>(info.channels);
+    const bool keepOriginal = keep == AudioKeep::Original;
+    std::unique_ptr<BestResampler> converter;
+    if (!keepOriginal && info.samplerate != kModelSampleRate) {
+        try {
+            converter = std::make_unique<BestResampler>(info.samplerate, kModelSampleRate);
+        } catch (const Error& e) {
+            throw Error(path, e.what());
+        }
+    }
     // Read in chunks until the decoder runs dry: some formats (MP3, Ogg) report estimated lengths.
     constexpr sf_count_t kChunkFrames = 1 << 16;
-    std::vector<float> chunk(static_cast<std::size_t>(kChunkFrames) * info.channels);
-    if (info.frames > 0 && info.frames < (sf_count_t(1) << 31))
-        clip.original.reserve(static_cast<std::size_t>(info.frames) * info.channels);
+    std::vector<float> chunk(static_cast<std::size_t>(kChunkFrames) * channels), mono;
+    if (keepOriginal && info.frames > 0 && info.frames < (sf_count_t(1) << 31))
+        clip.original.reserve(static_cast<std::size_t>(info.frames) * channels);
+    std::size_t frames = 0;
     for (;;) {
         const sf_count_t got = sf_readf_float(file.get(), chunk.data(), kChunkFrames);
         if (got <= 0) break;
-        clip.original.insert(clip.original.end(), chunk.begin(), chunk.begin() + got * info.channels);
+        const std::size_t n = static_cast<std::size_t>(got) * channels;
+        // Float WAVs can hold NaN/Inf, which the clamp below keeps and the model spreads to every frame.
+        const std::size_t bad = firstNonFinite(chunk.data(), n);
+        if (bad < n) {
+            const std::size_t at = frames * channels + bad;
+            char buf[200];
+            std::snprintf(buf, sizeof buf, "audio sample %zu (channel %zu, at %.3f s) is not a finite number",
+                          at / channels, at % channels, double(at / channels) / clip.originalRate);
+            throw Error(path, buf);
+        }
+        frames += static_cast<std::size_t>(got);
+        if (keepOriginal) {
+            clip.original.insert(clip.original.end(), chunk.begin(), chunk.begin() + std::ptrdiff_t(n));
+            continue;
+        }
+        // Model input only: mixed, clamped and resampled as it is decoded (memory: the 16 kHz mono).
+        mono.assign(chunk.begin(), chunk.begin() + std::ptrdiff_t(n));
+        mono = toMono(mono, info.channels);
+        for (float& s : mono) s = std::clamp(s, -1.f, 1.f);
+        if (converter) converter->feed(mono.data(), mono.size(), false, clip.mono16k);
+        else clip.mono16k.insert(clip.mono16k.end(), mono.begin(), mono.end());
     }
     // A decoder error after some audio (a damaged MP3 tail) keeps what was decoded; with no audio
     // at all the file is unusable and the decoder's reason is the most useful message.
-    if (clip.original.empty()) {
+    if (frames == 0) {
         if (sf_error(file.get()) != SF_ERR_NO_ERROR)
             throw Error(path, std::string("audio data is corrupt (") + sf_strerror(file.get()) + ")");
         throw Error(path, "audio file is empty (no samples)");
@@ -87,23 +169,22 @@ AudioClip loadAudio(const std::string& path, double minSeconds) {
     // libsndfile shortens a cut-off WAV without a word; say so rather than animate half of it.
     if ((info.format & SF_FORMAT_TYPEMASK) == SF_FORMAT_WAV)
         if (auto problem = wavTruncation(path)) throw Error(path, *problem);
-    // Float WAVs can hold NaN/Inf, which the clamp below keeps and the model spreads to every frame.
-    const std::size_t bad = firstNonFinite(clip.original.data(), clip.original.size());
-    if (bad < clip.original.size()) {
-        char buf[200];
-        std::snprintf(buf, sizeof buf, "audio sample %zu (channel %zu, at %.3f s) is not a finite number",
-                      bad / std::size_t(clip.channels), bad % std::size_t(clip.channels),
-                      double(bad / std::size_t(clip.channels)) / clip.originalRate);
+    const double seconds = double(frames) / clip.originalRate;
+    if (seconds < minSeconds) {
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "audio is too short (%.3f s; at least %.3f s needed)", seconds, minSeconds);
         throw Error(path, buf);
     }
-    if (clip.duration() < minSeconds) {
-        char buf[160];
-        std::snprintf(buf, sizeof buf, "audio is too short (%.3f s; at least %.3f s needed)", clip.duration(),
-                      minSeconds);
-        throw Error(path, buf);
+    if (!keepOriginal) {
+        if (converter) {
+            const float none = 0.f;
+            converter->feed(&none, 0, true, clip.mono16k);
+            fixLength(clip.mono16k, frames, converter->ratio());
+        }
+        return clip;
     }
     // Decoders may overshoot [-1, 1] slightly (lossy codecs, float WAVs); the model expects the range.
-    std::vector<float> mono = toMono(clip.original, clip.channels);
+    mono = toMono(clip.original, clip.channels);
     for (float& s : mono) s = std::clamp(s, -1.f, 1.f);
     try {
         clip.mono16k = resample(mono, clip.originalRate, kModelSampleRate);
@@ -142,38 +223,11 @@ std::vector<float> toMono(const std::vector<float>& interleaved, int channels) {
 std::vector<float> resample(const std::vector<float>& mono, int fromRate, int toRate) {
     if (fromRate <= 0 || toRate <= 0) throw Error("resample: sample rates must be positive");
     if (fromRate == toRate || mono.empty()) return mono;
-    const double ratio = double(toRate) / double(fromRate);
-    if (!src_is_valid_ratio(ratio)) throw Error("resample: unsupported rate conversion " + std::to_string(fromRate) +
-                                                " Hz -> " + std::to_string(toRate) + " Hz");
-    int err = 0;
-    std::unique_ptr<SRC_STATE, SRC_STATE* (*)(SRC_STATE*)> state(src_new(SRC_SINC_BEST_QUALITY, 1, &err), src_delete);
-    if (!state) throw Error(std::string("resample: ") + src_strerror(err));
-
-    const std::size_t expected = static_cast<std::size_t>(std::llround(double(mono.size()) * ratio));
+    BestResampler converter(fromRate, toRate);
     std::vector<float> out;
-    out.reserve(expected + 16);
-    // Chunked so memory stays bounded and a long file never needs one huge output buffer.
-    constexpr std::size_t kChunk = 1 << 15;
-    std::vector<float> buffer(static_cast<std::size_t>(std::ceil(kChunk * ratio)) + 256);
-    std::size_t position = 0;
-    for (;;) {
-        const std::size_t remaining = mono.size() - position;
-        const std::size_t take = std::min(kChunk, remaining);
-        SRC_DATA data{};
-        data.data_in = mono.data() + position;
-        data.input_frames = static_cast<long>(take);
-        data.data_out = buffer.data();
-        data.output_frames = static_cast<long>(buffer.size());
-        data.end_of_input = (position + take == mono.size()) ? 1 : 0;
-        data.src_ratio = ratio;
-        if ((err = src_process(state.get(), &data)) != 0) throw Error(std::string("resample: ") + src_strerror(err));
-        position += static_cast<std::size_t>(data.input_frames_used);
-        out.insert(out.end(), buffer.begin(), buffer.begin() + data.output_frames_gen);
-        if (data.end_of_input && data.input_frames_used == data.input_frames && data.output_frames_gen == 0) break;
-    }
-    // The converter's flush may differ from round(n * ratio) by a sample; fix the length so
-    // audio-to-frame alignment downstream is exact and reproducible.
-    out.resize(expected, 0.f);
+    out.reserve(static_cast<std::size_t>(std::llround(double(mono.size()) * converter.ratio())) + 16);
+    converter.feed(mono.data(), mono.size(), true, out);
+    fixLength(out, mono.size(), converter.ratio());
     return out;
 }
 

@@ -1,6 +1,7 @@
 // Stream writers of the single-file caches (.npy, .pc2, .mdd): the header first (every count is
 // known up front), then the frames as they arrive, through one AtomicFile.
 #include <limits>
+#include <vector>
 
 #include "ByteOrder.h"
 #include "NpyHeader.h"
@@ -25,10 +26,10 @@ public:
     }
     void append(const float* frames, std::size_t count) override {
         const std::size_t n = count * vertices_ * 3;
-        buffer_.clear();
-        buffer_.reserve(n * 4);
-        for (std::size_t i = 0; i < n; ++i) bytes::putF32(buffer_, frames[i], bigEndian_);
-        file_.write(buffer_);
+        if (bytes::hostIsBigEndian() == bigEndian_) return file_.write(frames, n * 4);  // the bulk of a cache: no copy
+        buffer_.resize(n * 4);
+        bytes::encodeF32(frames, n, bigEndian_, buffer_.data());
+        file_.write(buffer_.data(), buffer_.size());
     }
     void commit() override { file_.commit(); }
 
@@ -36,7 +37,7 @@ private:
     AtomicFile file_;
     std::size_t vertices_;
     bool bigEndian_;
-    std::string buffer_;
+    std::vector<char> buffer_;
 };
 
 std::string pc2Header(const std::string& path, std::size_t frames, std::size_t vertices, float startFrame) {

@@ -7,7 +7,9 @@
 #include <filesystem>
 #include <functional>
 
+#include "hubert/AutocastScope.h"
 #include "model/AnimatorImpl.h"
+#include "model/VertexMap.h"
 #include "model/Windowing.h"
 #include "parley/base/Error.h"
 #include "parley/model/Device.h"
@@ -80,11 +82,17 @@ AudioFeatures Animator::encodeAudio(const AudioClip& audio, const Progress& prog
         progress.checkCancelled();
         const Window win = plan.windows()[w];
         const int64_t b = win.begin * per, n = std::min(input.size(1) - b, (win.end - win.begin) * per + extra);
-        auto y = enc.forward(input.narrow(1, b, n).unsqueeze(0).to(impl_->device))[0].to(torch::kCPU);  // (Cf, ~len)
+        torch::Tensor y;
+        {
+            hubert::AutocastScope reduced(impl_->precision == hubert::Precision::BFloat16);
+            y = enc.forward(input.narrow(1, b, n).unsqueeze(0).to(impl_->device))[0];
+        }
+        y = y.to(torch::kCPU, torch::kFloat32);  // (Cf, ~len)
         const int64_t len = std::min<int64_t>(y.size(1), win.end - win.begin);
         if (!out.defined()) out = torch::zeros({y.size(0), total50});
-        auto weights = torch::empty({len});
-        for (int64_t i = 0; i < len; ++i) weights[i] = plan.weight(w, i);
+        std::vector<float> weightValues(static_cast<std::size_t>(len));
+        for (int64_t i = 0; i < len; ++i) weightValues[std::size_t(i)] = plan.weight(w, i);
+        const auto weights = torch::from_blob(weightValues.data(), {len}, torch::kFloat32);
         out.narrow(1, win.begin, len).add_(y.narrow(1, 0, len) * weights);
         weightSum.narrow(0, win.begin, len).add_(weights);
         progress.report(double(w + 1) / plan.windows().size(), "audio features");
@@ -186,7 +194,12 @@ void Animator::Impl::crossfade(const Modulated& m, const FrameSink& emit, const 
     for (std::size_t w = 0; w < windows.size(); ++w) {
         progress.checkCancelled();
         const Window win = windows[w];
-        auto zPred = model->decode(m.fused.narrow(2, win.begin, win.end - win.begin));
+        torch::Tensor zPred;
+        {
+            hubert::AutocastScope reduced(precision == hubert::Precision::BFloat16);
+            zPred = model->decode(m.fused.narrow(2, win.begin, win.end - win.begin));
+        }
+        zPred = zPred.to(torch::kFloat32);
         if (m.gain.defined()) zPred = zPred * m.gain;
         const torch::Tensor values = zPred[0].t().to(torch::kCPU).contiguous();  // (len, C)
         const float* src = values.data_ptr<float>();
@@ -235,27 +248,32 @@ VertexSequence Animator::decode(const AudioFeatures& features, const StyleStats&
     return out;
 }
 
-std::size_t Animator::decodeStreaming(const AudioFeatures& features, const StyleStats& style, const Mesh& templ,
-                                      const ElementGains& gains, const FrameSink& sink, const Progress& progress) const {
+std::size_t Animator::Impl::decodeRows(const AudioFeatures& features, const StyleStats& style, const Mesh& templ,
+                                       const ElementGains& gains, const MutableFrameSink& sink, const Progress& progress) {
     torch::NoGradGuard guard;
-    checkTopology(templ);
-    const auto& m = impl_->meta;
-    auto& model = *impl_->model;
-    const Impl::Modulated mod = impl_->modulate(features, style, templ, gains, "decode");
-    const int64_t C = m.config.channels;
+    const Modulated mod = modulate(features, style, templ, gains, "decode");
+    const int64_t C = meta.config.channels;
+    const VertexMap toVertices(*model, meta.normalisation, mod.templ);
     // Finished Z_pred rows become vertices a few dozen frames at a time: a window of 900 frames
     // of vertices would be 58 MB per intermediate on the procedural head.
     constexpr int64_t kVertexChunk = 64;
-    impl_->crossfade(mod, [&](const float* z, std::size_t first, std::size_t count) {
+    crossfade(mod, [&](const float* z, std::size_t first, std::size_t count) {
         for (int64_t at = 0; at < int64_t(count); at += kVertexChunk) {
             const int64_t n = std::min(kVertexChunk, int64_t(count) - at);
-            const auto zChunk =
-                torch::from_blob(const_cast<float*>(z) + at * C, {n, C}, torch::kFloat32).t().unsqueeze(0).to(impl_->device);
-            const torch::Tensor v = m.normalisation.invert(model.toVertices(zChunk, mod.templ))[0].to(torch::kCPU).contiguous();  // (n, 3N)
+            const auto zChunk = torch::from_blob(const_cast<float*>(z) + at * C, {n, C}, torch::kFloat32).to(device);
+            torch::Tensor v = toVertices.rows(zChunk);  // (n, 3N)
             sink(v.data_ptr<float>(), first + std::size_t(at), std::size_t(n));
         }
     }, progress);
     return std::size_t(mod.frames);
+}
+
+std::size_t Animator::decodeStreaming(const AudioFeatures& features, const StyleStats& style, const Mesh& templ,
+                                      const ElementGains& gains, const FrameSink& sink, const Progress& progress) const {
+    checkTopology(templ);
+    return impl_->decodeRows(features, style, templ, gains, [&](float* rows, std::size_t first, std::size_t count) {
+        sink(rows, first, count);
+    }, progress);
 }
 
 VertexSequence Animator::animate(const AudioClip& audio, const StyleStats& style, const Mesh& templ,
@@ -277,15 +295,15 @@ std::size_t Animator::animateStreaming(const AudioClip& audio, const AudioFeatur
     const std::vector<float> mouth = impl_->restInSilence ? mouthRegionWeights(templ) : std::vector<float>{};
     if (mouth.empty()) return decodeStreaming(features, style, templ, gains, sink, progress);
     const std::vector<float> presence = speechPresence(audio, impl_->meta.fps, features.frames());
-    std::vector<float> gated;
-    return decodeStreaming(features, style, templ, gains, [&](const float* rows, std::size_t first, std::size_t count) {
-        gated.assign(rows, rows + count * templ.positions.size());
-        restInSilence(gated.data(), first, count, templ, presence, mouth);
-        sink(gated.data(), first, count);
+    return impl_->decodeRows(features, style, templ, gains, [&](float* rows, std::size_t first, std::size_t count) {
+        restInSilence(rows, first, count, templ, presence, mouth);
+        sink(rows, first, count);
     }, progress);
 }
 
 void Animator::setRestInSilence(bool enabled) { impl_->restInSilence = enabled; }
+void Animator::setPrecision(hubert::Precision precision) { impl_->precision = precision; }
+hubert::Precision Animator::precision() const { return impl_->precision; }
 bool Animator::restsInSilence() const { return impl_->restInSilence; }
 
 std::vector<float> Animator::elementMagnitudes() const {

@@ -1,10 +1,12 @@
 #pragma once
 // Animator's and AudioFeatures' insides, shared with the live stream (LiveAnimator), which runs
 // the same network piece by piece.
+#include <functional>
 #include <string>
 
 #include "model/Checkpoint.h"
 #include "model/FaceModel.h"
+#include "parley/hubert/Precision.h"
 #include "parley/model/Animator.h"
 
 namespace parley::model {
@@ -22,6 +24,7 @@ struct Animator::Impl {
     torch::Device device{torch::kCPU};   // where the network runs; results come back to the CPU
     int64_t windowFrames = 900;
     bool restInSilence = true;
+    hubert::Precision precision = hubert::Precision::Float32;  // of the audio encoder and the decoder
 
     // What decode() and decodeWeights() share: the inputs checked, Z_audio modulated by the style
     // with the whole clip's statistics (so every window is modulated alike), the normalised
@@ -38,6 +41,12 @@ struct Animator::Impl {
     // vertices are affine in Z_pred and the weights sum to one, so crossfading Z_pred is
     // crossfading the vertices; only about one window of C-wide rows is held at a time.
     void crossfade(const Modulated& m, const FrameSink& emit, const Progress& progress);
+
+    // Frames as writable rows, so the silence gate can work in place on a long clip's output.
+    using MutableFrameSink = std::function<void(float* rows, std::size_t first, std::size_t count)>;
+    // decode(): modulated, crossfaded and turned into vertices (data units), a chunk at a time.
+    std::size_t decodeRows(const AudioFeatures& features, const StyleStats& style, const Mesh& templ,
+                           const ElementGains& gains, const MutableFrameSink& sink, const Progress& progress);
 };
 
 }  // namespace parley::model

@@ -6,6 +6,7 @@
 
 #include <torch/torch.h>
 
+#include "hubert/AutocastScope.h"
 #include "model/FaceModel.h"
 #include "model/Loss.h"
 #include "model/Modulation.h"
@@ -84,6 +85,23 @@ BenchResult benchmark(const BenchOptions& o) {
             auto v = model->toVertices(model->decode(fused), templ);
             (void)v;
         });
+        auto decodeOnce = [&] {
+            auto fused = model->fuse(z, timeStats(z, config.adainEps), sigma, mu, templ);
+            return model->toVertices(model->decode(fused), templ).to(torch::kFloat32);
+        };
+        const double dec16 = timeIt([&] {
+            hubert::AutocastScope bf16(true);
+            (void)decodeOnce();
+        });
+        const auto reference = decodeOnce() - templ.unsqueeze(1);
+        torch::Tensor reduced;
+        {
+            hubert::AutocastScope bf16(true);
+            reduced = decodeOnce() - templ.unsqueeze(1);
+        }
+        r.decoderBf16PerSecond = dec16 / o.seconds;
+        r.bf16RelativeError = (reduced - reference).abs().max().item<double>() /
+                              std::max(1e-30, reference.abs().max().item<double>());
         r.decoderPerSecond = dec / o.seconds;
         r.endToEndPerSecond = all / o.seconds;
     }

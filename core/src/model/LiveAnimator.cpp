@@ -16,6 +16,7 @@
 #include "model/RunningSpeechLevel.h"
 #include "model/RunningTimeStats.h"
 #include "model/SpeechPresence.h"
+#include "model/VertexMap.h"
 #include "parley/base/Error.h"
 #include "parley/base/FiniteCheck.h"
 
@@ -60,6 +61,7 @@ struct LiveAnimator::Impl {
     double fps = 30, ratio = 50.0 / 30;
     long E = 0, D = 0, hold = 0, ramp = 0;
     torch::Tensor templN, templEmbedding, sigma, mu, gain;
+    std::unique_ptr<VertexMap> toVertices;
     std::vector<float> mouth;
 
     // Audio: samples [sampleBase, sampleBase + samples.size()) of the stream.
@@ -188,7 +190,7 @@ void LiveAnimator::Impl::emit(long S, const torch::Tensor& all50, long F, long f
     const auto fused = applyModulation(zWindow, stats, sigma, mu, a.meta.config.modulation) + templEmbedding;
     auto zPred = model.decode(fused).narrow(2, emitted - d0, n - emitted);
     if (gain.defined()) zPred = zPred * gain;
-    const torch::Tensor vertices = a.meta.normalisation.invert(model.toVertices(zPred, templN))[0].to(torch::kCPU).contiguous();
+    const torch::Tensor vertices = toVertices->frames(zPred);
     float* out = vertices.data_ptr<float>();
 
     if (!mouth.empty()) {
@@ -255,6 +257,7 @@ LiveAnimator::LiveAnimator(const Animator& animator, const Mesh& templ, const St
     torch::NoGradGuard guard;
     m.templN = meta.normalisation.fromData(templ.positions.data(), {1, int64_t(templ.positions.size())}).to(m.a.device);
     m.templEmbedding = torch::matmul(m.templN, m.model.embedding().t()).unsqueeze(2);
+    m.toVertices = std::make_unique<VertexMap>(m.model, meta.normalisation, m.templN);
     if (options.restInSilence) m.mouth = mouthRegionWeights(templ);
     // The prior of the running statistics: what the projection's BatchNorm was trained to give,
     // its bias as the mean and its scale as the spread of every channel.

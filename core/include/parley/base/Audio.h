@@ -15,7 +15,10 @@ struct AudioClip {
     std::vector<float> original;    // interleaved, original rate and channels, for playback
     int originalRate = 0;
     int channels = 0;
-    double duration() const { return originalRate > 0 && channels > 0 ? double(original.size()) / channels / originalRate : 0.0; }
+    double duration() const {
+        if (original.empty()) return double(mono16k.size()) / kModelSampleRate;  // loaded for the model only
+        return originalRate > 0 && channels > 0 ? double(original.size()) / channels / originalRate : 0.0;
+    }
 };
 
 struct AudioInfo {
@@ -26,9 +29,14 @@ struct AudioInfo {
     double duration() const { return sampleRate > 0 ? double(frames) / sampleRate : 0.0; }
 };
 
+// What loadAudio keeps: the original samples too (for playback), or only the 16 kHz mono model
+// input, mixed and resampled while the file is decoded, so an hour of 48 kHz stereo needs the
+// 230 MB of its model input and not 1.4 GB more for the original and its mono copy.
+enum class AudioKeep { Original, ModelInputOnly };
+
 // Reads and converts. Throws parley::Error naming the file for unreadable, empty, or shorter
 // than minSeconds files.
-AudioClip loadAudio(const std::string& path, double minSeconds = 0.1);
+AudioClip loadAudio(const std::string& path, double minSeconds = 0.1, AudioKeep keep = AudioKeep::Original);
 AudioInfo probeAudio(const std::string& path);
 
 // Mixes interleaved audio to mono and resamples it (libsamplerate, best sinc quality).

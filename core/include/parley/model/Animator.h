@@ -11,6 +11,7 @@
 #include "parley/base/Mesh.h"
 #include "parley/base/Progress.h"
 #include "parley/base/VertexSequence.h"
+#include "parley/hubert/Precision.h"
 
 namespace parley::model {
 
@@ -123,6 +124,12 @@ public:
     // Rest in silence in animate() (default on).
     void setRestInSilence(bool enabled);
     bool restsInSilence() const;
+    // BFloat16 runs the audio encoder's and the decoder's convolutions in bf16 (CPU autocast,
+    // oneDNN; fp32 weights, norms and the vertex map stay fp32): 1.6-1.9x faster decoding on
+    // CPUs with AVX-512 BF16, vertices within about 1% of the largest fp32 motion (bench prints
+    // both). Default Float32. A HuBERT encoder keeps its own precision (FeatureExtractor).
+    void setPrecision(hubert::Precision precision);
+    hubert::Precision precision() const;
     std::size_t windowFrames() const;
 
 private:

@@ -25,6 +25,10 @@ struct BenchResult {
     double seconds = 0;
     double decoderPerSecond = 0;     // compute s per s of animation
     double endToEndPerSecond = 0;
+    // The same decoder pass under bf16 autocast (oneDNN; fp32 weights), and its largest vertex
+    // difference from the fp32 pass relative to the largest fp32 motion (W^T z, template removed).
+    double decoderBf16PerSecond = 0;
+    double bf16RelativeError = 0;
     double trainStepsPerSecond = 0;
     int batch = 0;
     long cropFrames = 0;
