@@ -1,9 +1,14 @@
 #pragma once
 // parley --bench-viewport N: what the viewport costs per frame on this machine's OpenGL (on a
-// machine without a GPU, Mesa's llvmpipe). For the procedural head (5k vertices) and its
-// midpoint subdivision (21k), N frames each with new vertex positions and recomputed normals,
-// as during playback, at the main window's viewport size; with and without 4x MSAA, and
-// against the same frames without back-face culling (the baseline, printed as a ratio).
+// machine without a GPU, Mesa's llvmpipe). For the procedural head (5k vertices), its midpoint
+// subdivisions (21k, 85k) and the 85k head with a denser face (~100k, a user character's size),
+// N frames each with new vertex positions, as during playback, at the main window's viewport
+// size: every vertex moving, and for the big meshes only the front 30% (the face; the rest stays
+// put, as a character's skull, hair and shoulders do). Each case runs the current renderer and
+// the one before issue 17 (MeshRenderer::setLegacyPath) in alternating rounds in the same run, so a
+// busy machine slows both alike, and prints their ratio; wall-clock fps and the process's CPU
+// time per frame (less sensitive to other jobs on a shared machine). Each frame is waited for, as
+// a window's buffer swap does.
 namespace parley::gui {
 
 int runViewportBenchmark(int frames);

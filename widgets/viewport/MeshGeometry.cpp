@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <unordered_map>
+#include <unordered_set>
 
 namespace parley::widgets {
 
@@ -129,11 +130,34 @@ std::vector<float> motionMagnitude(const parley::VertexSequence& s) {
 }
 
 parley::Mesh subdivideMidpoint(const parley::Mesh& mesh) {
+    return subdivideMidpoint(mesh, std::vector<char>(buildRenderTopology(mesh).triangles.size() / 3, 1));
+}
+
+parley::Mesh subdivideMidpoint(const parley::Mesh& mesh, std::vector<char> refine) {
+    const RenderTopology topo = buildRenderTopology(mesh);
+    const std::vector<std::uint32_t>& tri = topo.triangles;
+    const std::size_t faces = tri.size() / 3;
+    refine.resize(faces, 0);
+    auto edgeKey = [](std::uint32_t a, std::uint32_t b) { return (std::uint64_t(std::min(a, b)) << 32) | std::max(a, b); };
+    // Close the refined set: a triangle with two or three split edges is refined too.
+    std::unordered_set<std::uint64_t> split;
+    for (bool grew = true; grew;) {
+        grew = false;
+        for (std::size_t f = 0; f < faces; ++f)
+            if (refine[f])
+                for (int k = 0; k < 3; ++k) split.insert(edgeKey(tri[f * 3 + k], tri[f * 3 + (k + 1) % 3]));
+        for (std::size_t f = 0; f < faces; ++f) {
+            if (refine[f]) continue;
+            int count = 0;
+            for (int k = 0; k < 3; ++k) count += int(split.count(edgeKey(tri[f * 3 + k], tri[f * 3 + (k + 1) % 3])));
+            if (count >= 2) refine[f] = grew = true;
+        }
+    }
     parley::Mesh out;
     out.positions = mesh.positions;
     std::unordered_map<std::uint64_t, std::uint32_t> midpoints;
     auto mid = [&](std::uint32_t a, std::uint32_t b) {
-        const std::uint64_t key = (std::uint64_t(std::min(a, b)) << 32) | std::max(a, b);
+        const std::uint64_t key = edgeKey(a, b);
         auto it = midpoints.find(key);
         if (it != midpoints.end()) return it->second;
         const std::uint32_t index = std::uint32_t(out.positions.size() / 3);
@@ -141,14 +165,27 @@ parley::Mesh subdivideMidpoint(const parley::Mesh& mesh) {
         midpoints.emplace(key, index);
         return index;
     };
-    const RenderTopology topo = buildRenderTopology(mesh);
-    for (std::size_t i = 0; i + 2 < topo.triangles.size(); i += 3) {
-        const std::uint32_t a = topo.triangles[i], b = topo.triangles[i + 1], c = topo.triangles[i + 2];
-        const std::uint32_t ab = mid(a, b), bc = mid(b, c), ca = mid(c, a);
-        out.addFace({a, ab, ca});
-        out.addFace({ab, b, bc});
-        out.addFace({ca, bc, c});
-        out.addFace({ab, bc, ca});
+    for (std::size_t f = 0; f < faces; ++f) {
+        const std::uint32_t a = tri[f * 3], b = tri[f * 3 + 1], c = tri[f * 3 + 2];
+        if (refine[f]) {
+            const std::uint32_t ab = mid(a, b), bc = mid(b, c), ca = mid(c, a);
+            out.addFace({a, ab, ca});
+            out.addFace({ab, b, bc});
+            out.addFace({ca, bc, c});
+            out.addFace({ab, bc, ca});
+            continue;
+        }
+        const std::uint32_t v[3] = {a, b, c};
+        int k = 0;
+        while (k < 3 && !split.count(edgeKey(v[k], v[(k + 1) % 3]))) ++k;
+        if (k == 3) {
+            out.addFace({a, b, c});
+            continue;
+        }
+        // Halve across the split edge (v[k], v[k+1]), keeping the winding.
+        const std::uint32_t p = v[k], q = v[(k + 1) % 3], r = v[(k + 2) % 3], m = mid(p, q);
+        out.addFace({p, m, r});
+        out.addFace({m, q, r});
     }
     return out;
 }

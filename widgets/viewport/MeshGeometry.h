@@ -39,5 +39,9 @@ std::vector<float> motionMagnitude(const parley::VertexSequence& sequence);
 // Splits every polygon edge at its midpoint (each triangle into 4) — used to make dense test and
 // benchmark meshes of realistic structure from a real template.
 parley::Mesh subdivideMidpoint(const parley::Mesh& mesh);
+// The same for the triangles (of buildRenderTopology) marked in `refine`, plus those with two
+// split edges; a neighbour with one split edge is halved, so the mesh stays closed and
+// consistently wound (a character's denser face on the template's head).
+parley::Mesh subdivideMidpoint(const parley::Mesh& mesh, std::vector<char> refine);
 
 }  // namespace parley::widgets

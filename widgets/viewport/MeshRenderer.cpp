@@ -8,90 +8,9 @@
 namespace parley::widgets {
 namespace {
 
-const char* kSurfaceVertex = R"(#version 330 core
-layout(location = 0) in vec3 aPosition;
-layout(location = 1) in vec3 aNormal;
-layout(location = 2) in float aScalar;
-layout(location = 3) in vec3 aColor;
-uniform mat4 uView;
-uniform mat4 uProjection;
-out vec3 vNormal;
-out vec3 vViewPosition;
-out float vScalar;
-out vec3 vColor;
-void main() {
-    vColor = aColor;
-    vec4 p = uView * vec4(aPosition, 1.0);
-    vViewPosition = p.xyz;
-    vNormal = mat3(uView) * aNormal;   // the view matrix is rigid
-    vScalar = aScalar;
-    gl_Position = uProjection * p;
-}
-)";
-
-// Lights live in view space so the face is always lit from the viewer's upper left.
-const char* kSurfaceFragment = R"(#version 330 core
-in vec3 vNormal;
-in vec3 vViewPosition;
-in float vScalar;
-in vec3 vColor;
-uniform int uMode;
-uniform int uUseColors;          // 0 lit, 1 heat, 2 highlight, 3 flat colour (wireframe)
-uniform vec3 uBase;
-uniform vec3 uAccent;
-uniform float uScalarScale;
-uniform sampler2D uRamp;
-out vec4 fragColor;
-void main() {
-    if (uMode == 3) { fragColor = vec4(uBase, 1.0); return; }
-    vec3 n = normalize(vNormal);
-    if (!gl_FrontFacing) n = -n;
-    vec3 v = normalize(-vViewPosition);
-    vec3 key = normalize(vec3(-0.45, 0.55, 0.75));
-    vec3 fill = normalize(vec3(0.70, 0.05, 0.55));
-    float diffuse = max(dot(n, key), 0.0);
-    float fillTerm = max(dot(n, fill), 0.0);
-    float hemi = 0.5 + 0.5 * n.y;
-    vec3 ambient = mix(vec3(0.10, 0.10, 0.12), vec3(0.24, 0.24, 0.27), hemi);
-    float rim = pow(1.0 - max(dot(n, v), 0.0), 3.0);
-    if (uMode == 1) {
-        vec3 albedo = texture(uRamp, vec2(clamp(vScalar * uScalarScale, 0.0, 1.0), 0.5)).rgb;
-        fragColor = vec4(albedo * (0.45 + 0.45 * diffuse + 0.15 * fillTerm) + 0.05 * rim, 1.0);
-        return;
-    }
-    vec3 albedo = uUseColors == 1 ? vColor : uBase;
-    if (uMode == 2) albedo = mix(uBase, uAccent, clamp(vScalar, 0.0, 1.0) * 0.75);
-    vec3 h = normalize(key + v);
-    float spec = pow(max(dot(n, h), 0.0), 48.0) * 0.22;
-    vec3 c = albedo * (ambient + 0.80 * diffuse + 0.30 * fillTerm) + vec3(spec) + rim * vec3(0.16, 0.20, 0.28);
-    fragColor = vec4(pow(c, vec3(0.95)), 1.0);
-}
-)";
-
-const char* kBackgroundVertex = R"(#version 330 core
-out vec2 vUv;
-void main() {
-    vec2 p = vec2((gl_VertexID << 1) & 2, gl_VertexID & 2);
-    vUv = p;
-    gl_Position = vec4(p * 2.0 - 1.0, 0.999, 1.0);
-}
-)";
-
-const char* kBackgroundFragment = R"(#version 330 core
-in vec2 vUv;
-uniform vec3 uTop;
-uniform vec3 uBottom;
-out vec4 fragColor;
-void main() {
-    vec3 c = mix(uBottom, uTop, clamp(vUv.y, 0.0, 1.0));
-    float vignette = 1.0 - 0.25 * dot(vUv - 0.5, vUv - 0.5);
-    fragColor = vec4(c * vignette, 1.0);
-}
-)";
-
 glm::vec3 rgb(const QColor& c) { return {float(c.redF()), float(c.greenF()), float(c.blueF())}; }
 
-std::unique_ptr<QOpenGLShaderProgram> buildProgram(const char* vs, const char* fs) {
+std::unique_ptr<QOpenGLShaderProgram> buildProgram(const QByteArray& vs, const QByteArray& fs) {
     auto p = std::make_unique<QOpenGLShaderProgram>();
     if (!p->addShaderFromSourceCode(QOpenGLShader::Vertex, vs) || !p->addShaderFromSourceCode(QOpenGLShader::Fragment, fs) ||
         !p->link())
@@ -102,8 +21,7 @@ std::unique_ptr<QOpenGLShaderProgram> buildProgram(const char* vs, const char* f
 }  // namespace
 
 MeshRenderer::MeshRenderer(QOpenGLFunctions_3_3_Core* gl) : gl_(gl) {
-    surface_ = buildProgram(kSurfaceVertex, kSurfaceFragment);
-    background_ = buildProgram(kBackgroundVertex, kBackgroundFragment);
+    background_ = buildProgram(shaders::kBackgroundVertex, shaders::kBackgroundFragment);
     gl_->glGenVertexArrays(1, &vao_);
     gl_->glGenVertexArrays(1, &emptyVao_);
     unsigned buffers[6];
@@ -144,10 +62,26 @@ MeshRenderer::~MeshRenderer() {
     gl_->glDeleteTextures(1, &rampTexture_);
 }
 
+void MeshRenderer::setLegacyPath(bool legacy) {
+    useLegacy_ = legacy;
+    surface_.setIncremental(!legacy);
+}
+
+// Built on first use: most renderers (thumbnails) only ever need the lit one.
+QOpenGLShaderProgram& MeshRenderer::program(shaders::Surface variant) {
+    if (useLegacy_) {
+        if (!legacy_) legacy_ = buildProgram(shaders::kLegacySurfaceVertex, shaders::kLegacySurfaceFragment);
+        return *legacy_;
+    }
+    auto& p = programs_[int(variant)];
+    if (!p) p = buildProgram(shaders::surfaceVertex(variant), shaders::surfaceFragment(variant));
+    return *p;
+}
+
 void MeshRenderer::setTopology(const RenderTopology& t) {
     vertexCount_ = t.vertices;
     cull_ = t.cull;
-    triangles_ = t.triangles;
+    surface_.setTopology(t.vertices, t.triangles);
     triangleIndexCount_ = t.triangles.size();
     edgeIndexCount_ = t.edges.size();
     // Element buffers bind to the VAO in core profile, so upload both with it bound.
@@ -177,13 +111,17 @@ void MeshRenderer::setColors(const std::vector<float>& colors) {
 
 void MeshRenderer::setPositions(const float* positions) {
     if (vertexCount_ == 0) return;
-    positions_.assign(positions, positions + vertexCount_ * 3);
-    computeVertexNormals(positions, vertexCount_, triangles_, normals_);
-    const GLsizeiptr bytes = GLsizeiptr(vertexCount_ * 3 * sizeof(float));
-    gl_->glBindBuffer(GL_ARRAY_BUFFER, positionVbo_);
-    gl_->glBufferSubData(GL_ARRAY_BUFFER, 0, bytes, positions_.data());
-    gl_->glBindBuffer(GL_ARRAY_BUFFER, normalVbo_);
-    gl_->glBufferSubData(GL_ARRAY_BUFFER, 0, bytes, normals_.data());
+    const std::vector<VertexRange>& changed = surface_.update(positions);
+    const unsigned vbos[2] = {positionVbo_, normalVbo_};
+    const float* data[2] = {surface_.positions().data(), surface_.normals().data()};
+    for (int b = 0; b < 2; ++b) {
+        gl_->glBindBuffer(GL_ARRAY_BUFFER, vbos[b]);
+        for (const VertexRange& r : changed) {
+            const std::size_t first = std::size_t(r.begin) * 3, count = std::size_t(r.end - r.begin) * 3;
+            gl_->glBufferSubData(GL_ARRAY_BUFFER, GLintptr(first * sizeof(float)), GLsizeiptr(count * sizeof(float)),
+                                 data[b] + first);
+        }
+    }
 }
 
 void MeshRenderer::setScalars(const std::vector<float>& scalars) {
@@ -206,23 +144,35 @@ void MeshRenderer::drawBackground(const QColor& top, const QColor& bottom) {
     gl_->glEnable(GL_DEPTH_TEST);
 }
 
+void MeshRenderer::setCamera(QOpenGLShaderProgram& p, const glm::mat4& view, const glm::mat4& projection) {
+    p.bind();
+    gl_->glUniformMatrix4fv(p.uniformLocation("uView"), 1, GL_FALSE, glm::value_ptr(view));
+    gl_->glUniformMatrix4fv(p.uniformLocation("uProjection"), 1, GL_FALSE, glm::value_ptr(projection));
+}
+
 void MeshRenderer::draw(const glm::mat4& view, const glm::mat4& projection, const RenderStyle& style) {
     if (!hasGeometry()) return;
+    using shaders::Surface;
     gl_->glEnable(GL_DEPTH_TEST);
     gl_->glDepthFunc(GL_LEQUAL);
-    surface_->bind();
-    gl_->glUniformMatrix4fv(surface_->uniformLocation("uView"), 1, GL_FALSE, glm::value_ptr(view));
-    gl_->glUniformMatrix4fv(surface_->uniformLocation("uProjection"), 1, GL_FALSE, glm::value_ptr(projection));
-    const int mode = style.shading == RenderStyle::Shading::Heat ? 1 : style.shading == RenderStyle::Shading::Highlight ? 2 : 0;
-    gl_->glUniform1i(surface_->uniformLocation("uMode"), mode);
-    gl_->glUniform1i(surface_->uniformLocation("uUseColors"), hasColors_ && style.vertexColors ? 1 : 0);
+    const bool colors = hasColors_ && style.vertexColors;
+    const Surface variant = style.shading == RenderStyle::Shading::Heat        ? Surface::Heat
+                            : style.shading == RenderStyle::Shading::Highlight ? Surface::Highlight
+                            : colors                                           ? Surface::LitColors
+                                                                               : Surface::Lit;
+    QOpenGLShaderProgram& surface = program(variant);
+    setCamera(surface, view, projection);
+    // uMode and uUseColors exist only in the legacy program (-1 elsewhere: GL ignores them).
+    const int mode = variant == Surface::Heat ? 1 : variant == Surface::Highlight ? 2 : 0;
+    gl_->glUniform1i(surface.uniformLocation("uMode"), mode);
+    gl_->glUniform1i(surface.uniformLocation("uUseColors"), colors ? 1 : 0);
     const glm::vec3 base = rgb(style.base), accent = rgb(style.highlight);
-    gl_->glUniform3fv(surface_->uniformLocation("uBase"), 1, glm::value_ptr(base));
-    gl_->glUniform3fv(surface_->uniformLocation("uAccent"), 1, glm::value_ptr(accent));
-    gl_->glUniform1f(surface_->uniformLocation("uScalarScale"), style.scalarMax > 0 ? 1.f / style.scalarMax : 0.f);
+    gl_->glUniform3fv(surface.uniformLocation("uBase"), 1, glm::value_ptr(base));
+    gl_->glUniform3fv(surface.uniformLocation("uAccent"), 1, glm::value_ptr(accent));
+    gl_->glUniform1f(surface.uniformLocation("uScalarScale"), style.scalarMax > 0 ? 1.f / style.scalarMax : 0.f);
     gl_->glActiveTexture(GL_TEXTURE0);
     gl_->glBindTexture(GL_TEXTURE_2D, rampTexture_);
-    gl_->glUniform1i(surface_->uniformLocation("uRamp"), 0);
+    gl_->glUniform1i(surface.uniformLocation("uRamp"), 0);
 
     gl_->glBindVertexArray(vao_);
     if (style.wireframe) {   // push the surface back so the edges drawn on it win the depth test
@@ -240,8 +190,10 @@ void MeshRenderer::draw(const glm::mat4& view, const glm::mat4& projection, cons
         gl_->glDisable(GL_POLYGON_OFFSET_FILL);
         const glm::vec3 wire = style.shading == RenderStyle::Shading::Heat ? glm::vec3(0.05f, 0.05f, 0.07f)
                                                                           : glm::vec3(0.16f, 0.18f, 0.22f);
-        gl_->glUniform1i(surface_->uniformLocation("uMode"), 3);
-        gl_->glUniform3fv(surface_->uniformLocation("uBase"), 1, glm::value_ptr(wire));
+        QOpenGLShaderProgram& flat = program(Surface::Flat);
+        if (&flat != &surface) setCamera(flat, view, projection);
+        gl_->glUniform1i(flat.uniformLocation("uMode"), 3);
+        gl_->glUniform3fv(flat.uniformLocation("uBase"), 1, glm::value_ptr(wire));
         gl_->glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, edgeEbo_);
         gl_->glDrawElements(GL_LINES, GLsizei(edgeIndexCount_), GL_UNSIGNED_INT, nullptr);
     }
@@ -249,7 +201,7 @@ void MeshRenderer::draw(const glm::mat4& view, const glm::mat4& projection, cons
     gl_->glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, triangleEbo_);
     gl_->glBindVertexArray(0);
     gl_->glBindTexture(GL_TEXTURE_2D, 0);
-    surface_->release();
+    gl_->glUseProgram(0);
 }
 
 }  // namespace parley::widgets

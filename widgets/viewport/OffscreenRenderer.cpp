@@ -54,6 +54,10 @@ void OffscreenRenderer::setMesh(const parley::Mesh& mesh) {
     renderer_->setPositions(mesh_.positions.data());
 }
 
+void OffscreenRenderer::setLegacyPath(bool legacy) {
+    if (isValid() && makeCurrent()) renderer_->setLegacyPath(legacy);
+}
+
 QImage OffscreenRenderer::render(const float* positions, const std::vector<float>& scalars, const Camera& camera,
                                  QSize size, const RenderStyle& style, bool background) {
     draw(positions, scalars, camera, size, style, background);

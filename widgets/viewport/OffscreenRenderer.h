@@ -26,6 +26,7 @@ public:
     QString rendererName();   // GL_RENDERER, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"
 
     void setMesh(const parley::Mesh& mesh);
+    void setLegacyPath(bool legacy);   // MeshRenderer::setLegacyPath (the viewport benchmark's baseline)
     // One frame. `positions` null = the mesh's rest pose; scalars only used by heat shading.
     QImage render(const float* positions, const std::vector<float>& scalars, const Camera& camera, QSize size,
                   const RenderStyle& style, bool background = true);
