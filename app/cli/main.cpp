@@ -2,6 +2,8 @@
 // errors go to stderr naming the file and the problem, with exit status 1 (2 for usage errors).
 #include <algorithm>
 #include <iostream>
+#include <set>
+#include <string>
 
 #include "CommandRegistry.h"
 #include "parley/base/Error.h"
@@ -23,7 +25,12 @@ void printOverview() {
 }  // namespace
 
 int main(int argc, char** argv) {
-    parley::relaunchWithPassiveThreadWaits(argv);
+    // Verbs that run for minutes start again with passive OpenMP waits: two threads then train
+    // 1.7x faster than with spinning ones. One-shot verbs (animate a line) skip the second
+    // start-up, which costs them more (0.6 s) than spinning does (docs/model-evaluation.md#speed).
+    static const std::set<std::string> kLongRunning = {"train", "eval", "eval-speech", "bench", "bench-hubert",
+                                                       "bench-character", "features"};
+    if (argc >= 2 && kLongRunning.count(argv[1])) parley::relaunchWithPassiveThreadWaits(argv);
     if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h" ||
         std::string(argv[1]) == "help") {
         printOverview();

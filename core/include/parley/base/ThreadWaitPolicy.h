@@ -2,8 +2,9 @@
 // libgomp (the OpenMP runtime libtorch uses here) spins idle worker threads for a while at the
 // end of every parallel region, and reads its wait policy once, when it is loaded, before main.
 // On these 2-core machines the spinning threads compete with the thread that still has work:
-// the main thread writing a cache, OpenBLAS's own threads, a second process. 600 s of audio to
-// a PC2 file took 19 s of wall time with spinning and 7.9 s without (docs/model-evaluation.md#speed).
+// the main thread writing a cache, OpenBLAS's own threads, the data loader. The default preset
+// trains at 4.3 steps/s on two spinning threads and 7.2 on two passive ones (5.7 on one);
+// docs/model-evaluation.md#speed has the table.
 namespace parley {
 
 // Starts this program again with OMP_WAIT_POLICY=PASSIVE unless the variable is already set
