@@ -79,14 +79,7 @@ void DeformingSurface::gatherNormals(const std::vector<std::uint32_t>& vertices)
         q[0] = sx;
         q[1] = sy;
         q[2] = sz;
-        const float len = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2]);
-        if (len > 0) {
-            q[0] /= len;
-            q[1] /= len;
-            q[2] /= len;
-        } else {
-            q[2] = 1.f;
-        }
+        normaliseOrUp(q);
     }
 }
 

@@ -84,14 +84,7 @@ void computeVertexNormals(const float* p, std::size_t n, const std::vector<std::
     }
     for (std::size_t v = 0; v < n; ++v) {
         float* q = normals.data() + v * 3;
-        const float len = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2]);
-        if (len > 0) {
-            q[0] /= len;
-            q[1] /= len;
-            q[2] /= len;
-        } else {
-            q[2] = 1.f;
-        }
+        normaliseOrUp(q);
     }
 }
 

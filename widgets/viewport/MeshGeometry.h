@@ -2,6 +2,7 @@
 // CPU-side geometry for drawing: polygons triangulated (fans), the unique polygon edges for the
 // wireframe (quads stay quads), area-weighted vertex normals recomputed per frame, bounds, and
 // the per-vertex motion magnitude of a sequence (std of position over time, paper Fig. 4).
+#include <cmath>
 #include <cstdint>
 #include <glm/glm.hpp>
 #include <vector>
@@ -22,6 +23,18 @@ struct RenderTopology {
 };
 
 RenderTopology buildRenderTopology(const parley::Mesh& mesh);
+
+// Scales a summed normal to unit length; a zero sum (no area around the vertex) points along +z.
+inline void normaliseOrUp(float* q) {
+    const float len = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2]);
+    if (len > 0) {
+        q[0] /= len;
+        q[1] /= len;
+        q[2] /= len;
+    } else {
+        q[2] = 1.f;
+    }
+}
 
 // normals (3N) = normalised sum of the incident triangles' area-weighted normals.
 void computeVertexNormals(const float* positions, std::size_t vertexCount, const std::vector<std::uint32_t>& triangles,
