@@ -133,13 +133,13 @@ int runBench(parley::cli::Arguments& args) {
                       "preset %s: %s, %d threads, %zu vertices, %ld parameters, %.1f s clip\n"
                       "  decoder alone: %.5f s per second of 30 fps animation (%.2fx the paper's 0.007 s on an RTX 3090: %s)\n"
                       "  decoder bf16:  %.5f s per second (%.2fx fp32's speed; largest difference %.2g of the largest motion)\n"
-                      "  end to end:    %.5f s per second (audio encoder + decoder; %.2fx the paper's figure)\n"
+                      "  end to end:    %.5f s per second (audio encoder + decoder; %.2fx the paper's figure; bf16 %.5f)\n"
                       "  training:      %.2f steps/s (batch %d x %ld frames)\n",
                       preset.c_str(), r.device.c_str(), r.threads, r.vertices, r.parameters, r.seconds, r.decoderPerSecond,
                       r.decoderPerSecond / kPaperSecondsPerSecond,
                       r.decoderPerSecond < kPaperSecondsPerSecond ? "faster" : "slower", r.decoderBf16PerSecond,
                       r.decoderPerSecond / std::max(1e-12, r.decoderBf16PerSecond), r.bf16RelativeError, r.endToEndPerSecond,
-                      r.endToEndPerSecond / kPaperSecondsPerSecond, r.trainStepsPerSecond, r.batch, r.cropFrames);
+                      r.endToEndPerSecond / kPaperSecondsPerSecond, r.endToEndBf16PerSecond, r.trainStepsPerSecond, r.batch, r.cropFrames);
         std::cout << buf << std::flush;
     }
     return 0;

@@ -99,6 +99,14 @@ BenchResult benchmark(const BenchOptions& o) {
             hubert::AutocastScope bf16(true);
             reduced = decodeOnce() - templ.unsqueeze(1);
         }
+        const double all16 = timeIt([&] {
+            hubert::AutocastScope bf16(true);
+            auto in = model->audioEncoder().prepare(audio).unsqueeze(0).to(device);
+            auto za = model->encodeAudio(in, frames).to(torch::kFloat32);
+            auto fused = model->fuse(za, timeStats(za, config.adainEps), sigma, mu, templ);
+            (void)model->toVertices(model->decode(fused), templ);
+        });
+        r.endToEndBf16PerSecond = all16 / o.seconds;
         r.decoderBf16PerSecond = dec16 / o.seconds;
         r.bf16RelativeError = (reduced - reference).abs().max().item<double>() /
                               std::max(1e-30, reference.abs().max().item<double>());

@@ -28,6 +28,7 @@ struct BenchResult {
     // The same decoder pass under bf16 autocast (oneDNN; fp32 weights), and its largest vertex
     // difference from the fp32 pass relative to the largest fp32 motion (W^T z, template removed).
     double decoderBf16PerSecond = 0;
+    double endToEndBf16PerSecond = 0;   // encoder and decoder under autocast, as animate --precision bf16
     double bf16RelativeError = 0;
     double trainStepsPerSecond = 0;
     int batch = 0;
