@@ -1,6 +1,7 @@
 // parley-cli bench: seconds of compute per second of 30 fps animation on this CPU, against the
 // paper's 0.007 s on an RTX 3090, plus training speed.
 #include <algorithm>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -11,6 +12,8 @@
 #include "CommandRegistry.h"
 #include "DeviceOption.h"
 #include "LocalRanks.h"
+#include <nlohmann/json.hpp>
+
 #include "parley/base/Error.h"
 #include "parley/model/Benchmark.h"
 #include "parley/model/Device.h"
@@ -31,6 +34,36 @@ void writeReport(const std::string& path, const DataParallelBenchResult& r) {
         << r.allReduceBusySeconds << "\nexposed " << r.allReduceExposedSeconds << "\ncollectives "
         << r.stepCollectiveSeconds << "\nbuckets " << r.buckets << "\nmegabytes " << r.gradientMegabytes << "\n";
     if (!out) throw parley::Error(path, "cannot write the benchmark report");
+}
+
+// The Python twin (../shared/bench/pytorch_twin.py) with the same preset, clip, mesh, threads
+// and training steps, in this process's environment (so the same OpenMP wait policy); its
+// one JSON line parsed. Throws naming the script when it cannot run or says nothing usable.
+nlohmann::json runTwin(const std::string& python, const std::string& script, const parley::model::BenchOptions& o) {
+    if (!std::filesystem::is_regular_file(script)) throw parley::Error(script, "no such twin script");
+    auto quote = [](const std::string& text) {
+        std::string q = "'";
+        for (char c : text) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+        return q + "'";
+    };
+    const std::string command = quote(python) + " " + quote(script) + " --json --preset " + quote(o.preset) +
+                                " --seconds " + std::to_string(o.seconds) + " --vertices " + std::to_string(o.vertices) +
+                                " --train-steps " + std::to_string(o.trainSteps) +
+                                (o.threads > 0 ? " --threads " + std::to_string(o.threads) : std::string()) + " 2>&1";
+    FILE* pipe = ::popen(command.c_str(), "r");
+    if (!pipe) throw parley::Error(script, "cannot start " + python);
+    std::string output;
+    char chunk[4096];
+    while (std::size_t n = std::fread(chunk, 1, sizeof chunk, pipe)) output.append(chunk, n);
+    const int status = ::pclose(pipe);
+    std::size_t start = output.rfind("\n{");
+    start = start == std::string::npos ? (output.rfind('{', 0) == 0 ? 0 : std::string::npos) : start + 1;
+    nlohmann::json j;
+    if (status == 0 && start != std::string::npos) j = nlohmann::json::parse(output.substr(start), nullptr, false);
+    if (status != 0 || j.is_discarded() || !j.contains("decoder_per_second") || !j.contains("train_steps_per_second"))
+        throw parley::Error(script, "the twin failed (exit " + std::to_string(status) + "): " +
+                                        output.substr(output.size() > 400 ? output.size() - 400 : 0));
+    return j;
 }
 
 DataParallelBenchResult readReport(const std::string& path) {
@@ -100,6 +133,8 @@ int runBench(parley::cli::Arguments& args) {
     o.device = parley::cli::deviceOption(args);
     const long nproc = args.atLeast("nproc", 1, 1);
     const auto report = args.option("report");  // a rank of --nproc: where rank 0 writes its result
+    const auto twin = args.option("twin");
+    const std::string python = args.option("python", "/usr/bin/python3");
     const auto distributed = parley::model::distributedFromEnvironment();
     args.finish();
     if (presets.empty()) presets = {"default", "paper"};
@@ -141,6 +176,18 @@ int runBench(parley::cli::Arguments& args) {
                       r.decoderPerSecond / std::max(1e-12, r.decoderBf16PerSecond), r.bf16RelativeError, r.endToEndPerSecond,
                       r.endToEndPerSecond / kPaperSecondsPerSecond, r.endToEndBf16PerSecond, r.trainStepsPerSecond, r.batch, r.cropFrames);
         std::cout << buf << std::flush;
+        if (!twin) continue;
+        const auto t = runTwin(python, *twin, o);
+        const double dec = t["decoder_per_second"].get<double>(), all = t["end_to_end_per_second"].get<double>(),
+                     train = t["train_steps_per_second"].get<double>();
+        const char* policy = std::getenv("OMP_WAIT_POLICY");
+        std::snprintf(buf, sizeof buf,
+                      "  python twin:   decoder %.5f, end to end %.5f s per second, training %.2f steps/s "
+                      "(same threads, OMP_WAIT_POLICY=%s)\n"
+                      "  parley/twin:   decoder %.2fx, end to end %.2fx, training %.2fx faster\n",
+                      dec, all, train, policy ? policy : "unset", dec / std::max(1e-12, r.decoderPerSecond),
+                      all / std::max(1e-12, r.endToEndPerSecond), r.trainStepsPerSecond / std::max(1e-12, train));
+        std::cout << buf << std::flush;
     }
     return 0;
 }
@@ -164,6 +211,9 @@ const parley::cli::RegisterCommand reg{{
     "  --train-steps K    timed training steps (default 4)\n"
     "  --threads N        compute threads (default: all cores)\n"
     "  --device D         auto | cpu | cuda | cuda:N (default auto)\n"
+    "  --twin FILE        also run Python's twin of the network (../shared/bench/pytorch_twin.py)\n"
+    "                     with the same settings after each preset and print Parley's speed-ups\n"
+    "  --python EXE       the Python that runs it (default /usr/bin/python3, Debian's python3-torch)\n"
     "  --nproc N          data-parallel training speed: 1 process, then N ranks on this machine\n"
     "                     (c10d Gloo): steps/s, scaling efficiency, the all-reduce's share of a step\n",
     runBench}};
