@@ -73,39 +73,32 @@ BenchResult benchmark(const BenchOptions& o) {
         model->eval();
         auto input = model->audioEncoder().prepare(audio).unsqueeze(0).to(device);
         auto z = model->encodeAudio(input, frames);
-        const double dec = timeIt([&] {
-            auto fused = model->fuse(z, timeStats(z, config.adainEps), sigma, mu, templ);
-            auto v = model->toVertices(model->decode(fused), templ);
-            (void)v;
-        });
-        const double all = timeIt([&] {
-            auto in = model->audioEncoder().prepare(audio).unsqueeze(0).to(device);
-            auto za = model->encodeAudio(in, frames);
+        // The decoder alone (from Z_audio) and end to end (from raw audio), each timed in fp32 and
+        // under bf16 autocast, as animate --precision bf16 runs them.
+        auto decodeFrom = [&](const torch::Tensor& za) {
             auto fused = model->fuse(za, timeStats(za, config.adainEps), sigma, mu, templ);
-            auto v = model->toVertices(model->decode(fused), templ);
-            (void)v;
-        });
-        auto decodeOnce = [&] {
-            auto fused = model->fuse(z, timeStats(z, config.adainEps), sigma, mu, templ);
             return model->toVertices(model->decode(fused), templ).to(torch::kFloat32);
         };
+        auto endToEnd = [&] {
+            auto in = model->audioEncoder().prepare(audio).unsqueeze(0).to(device);
+            return decodeFrom(model->encodeAudio(in, frames).to(torch::kFloat32));
+        };
+        const double dec = timeIt([&] { (void)decodeFrom(z); });
+        const double all = timeIt([&] { (void)endToEnd(); });
         const double dec16 = timeIt([&] {
             hubert::AutocastScope bf16(true);
-            (void)decodeOnce();
+            (void)decodeFrom(z);
         });
-        const auto reference = decodeOnce() - templ.unsqueeze(1);
+        const double all16 = timeIt([&] {
+            hubert::AutocastScope bf16(true);
+            (void)endToEnd();
+        });
+        const auto reference = decodeFrom(z) - templ.unsqueeze(1);
         torch::Tensor reduced;
         {
             hubert::AutocastScope bf16(true);
-            reduced = decodeOnce() - templ.unsqueeze(1);
+            reduced = decodeFrom(z) - templ.unsqueeze(1);
         }
-        const double all16 = timeIt([&] {
-            hubert::AutocastScope bf16(true);
-            auto in = model->audioEncoder().prepare(audio).unsqueeze(0).to(device);
-            auto za = model->encodeAudio(in, frames).to(torch::kFloat32);
-            auto fused = model->fuse(za, timeStats(za, config.adainEps), sigma, mu, templ);
-            (void)model->toVertices(model->decode(fused), templ);
-        });
         r.endToEndBf16PerSecond = all16 / o.seconds;
         r.decoderBf16PerSecond = dec16 / o.seconds;
         r.bf16RelativeError = (reduced - reference).abs().max().item<double>() /
