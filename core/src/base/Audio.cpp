@@ -18,6 +18,7 @@
 #include "parley/base/AtomicFile.h"
 #include "parley/base/Error.h"
 #include "parley/base/FiniteCheck.h"
+#include "parley/base/StreamResampler.h"
 
 namespace parley {
 namespace {
@@ -62,47 +63,6 @@ void appendLittleEndian(std::string& out, std::uint32_t value, int bytes) {
 
 namespace {
 
-// libsamplerate's best sinc over a stream of mono chunks; resample() feeds it one whole signal,
-// loadAudio(ModelInputOnly) a file's chunks as they are decoded, so no full-rate copy is kept.
-class BestResampler {
-public:
-    BestResampler(int fromRate, int toRate) : ratio_(double(toRate) / double(fromRate)) {
-        if (fromRate <= 0 || toRate <= 0) throw Error("resample: sample rates must be positive");
-        if (!src_is_valid_ratio(ratio_))
-            throw Error("resample: unsupported rate conversion " + std::to_string(fromRate) + " Hz -> " +
-                        std::to_string(toRate) + " Hz");
-        int err = 0;
-        state_.reset(src_new(SRC_SINC_BEST_QUALITY, 1, &err));
-        if (!state_) throw Error(std::string("resample: ") + src_strerror(err));
-        buffer_.resize(static_cast<std::size_t>(std::ceil(kChunk * ratio_)) + 256);
-    }
-    // Converts `count` samples (any number; fed in bounded pieces), appending to `out`.
-    void feed(const float* in, std::size_t count, bool last, std::vector<float>& out) {
-        for (;;) {
-            const std::size_t take = std::min(kChunk, count);
-            SRC_DATA data{};
-            data.data_in = in;
-            data.input_frames = static_cast<long>(take);
-            data.data_out = buffer_.data();
-            data.output_frames = static_cast<long>(buffer_.size());
-            data.end_of_input = last && take == count ? 1 : 0;
-            data.src_ratio = ratio_;
-            if (const int err = src_process(state_.get(), &data)) throw Error(std::string("resample: ") + src_strerror(err));
-            in += data.input_frames_used;
-            count -= static_cast<std::size_t>(data.input_frames_used);
-            out.insert(out.end(), buffer_.begin(), buffer_.begin() + data.output_frames_gen);
-            if (last ? count == 0 && data.output_frames_gen == 0 : count == 0) break;
-        }
-    }
-    double ratio() const { return ratio_; }
-
-private:
-    static constexpr std::size_t kChunk = 1 << 15;
-    double ratio_;
-    std::unique_ptr<SRC_STATE, SRC_STATE* (*)(SRC_STATE*)> state_{nullptr, src_delete};
-    std::vector<float> buffer_;
-};
-
 // The converter's flush may differ from round(n * ratio) by a sample; fix the length so
 // audio-to-frame alignment downstream is exact and reproducible.
 void fixLength(std::vector<float>& out, std::size_t inputSamples, double ratio) {
@@ -120,10 +80,10 @@ AudioClip loadAudio(const std::string& path, double minSeconds, AudioKeep keep) 
     clip.channels = info.channels;
     const auto channels = static_cast<std::size_t>(info.channels);
     const bool keepOriginal = keep == AudioKeep::Original;
-    std::unique_ptr<BestResampler> converter;
+    std::unique_ptr<StreamResampler> converter;
     if (!keepOriginal && info.samplerate != kModelSampleRate) {
         try {
-            converter = std::make_unique<BestResampler>(info.samplerate, kModelSampleRate);
+            converter = std::make_unique<StreamResampler>(info.samplerate, kModelSampleRate, StreamResampler::Quality::Best);
         } catch (const Error& e) {
             throw Error(path, e.what());
         }
@@ -156,7 +116,7 @@ AudioClip loadAudio(const std::string& path, double minSeconds, AudioKeep keep) 
         mono.assign(chunk.begin(), chunk.begin() + std::ptrdiff_t(n));
         mono = toMono(mono, info.channels);
         for (float& s : mono) s = std::clamp(s, -1.f, 1.f);
-        if (converter) converter->feed(mono.data(), mono.size(), false, clip.mono16k);
+        if (converter) converter->process(mono.data(), mono.size(), clip.mono16k);
         else clip.mono16k.insert(clip.mono16k.end(), mono.begin(), mono.end());
     }
     // A decoder error after some audio (a damaged MP3 tail) keeps what was decoded; with no audio
@@ -177,8 +137,7 @@ AudioClip loadAudio(const std::string& path, double minSeconds, AudioKeep keep) 
     }
     if (!keepOriginal) {
         if (converter) {
-            const float none = 0.f;
-            converter->feed(&none, 0, true, clip.mono16k);
+            converter->flush(clip.mono16k);
             fixLength(clip.mono16k, frames, converter->ratio());
         }
         return clip;
@@ -223,11 +182,15 @@ std::vector<float> toMono(const std::vector<float>& interleaved, int channels) {
 std::vector<float> resample(const std::vector<float>& mono, int fromRate, int toRate) {
     if (fromRate <= 0 || toRate <= 0) throw Error("resample: sample rates must be positive");
     if (fromRate == toRate || mono.empty()) return mono;
-    BestResampler converter(fromRate, toRate);
+    const double ratio = double(toRate) / double(fromRate);
+    if (!src_is_valid_ratio(ratio)) throw Error("resample: unsupported rate conversion " + std::to_string(fromRate) +
+                                                " Hz -> " + std::to_string(toRate) + " Hz");
+    StreamResampler converter(fromRate, toRate, StreamResampler::Quality::Best);
     std::vector<float> out;
-    out.reserve(static_cast<std::size_t>(std::llround(double(mono.size()) * converter.ratio())) + 16);
-    converter.feed(mono.data(), mono.size(), true, out);
-    fixLength(out, mono.size(), converter.ratio());
+    out.reserve(static_cast<std::size_t>(std::llround(double(mono.size()) * ratio)) + 16);
+    converter.process(mono.data(), mono.size(), out);
+    converter.flush(out);
+    fixLength(out, mono.size(), ratio);
     return out;
 }
 

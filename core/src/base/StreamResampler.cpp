@@ -2,6 +2,7 @@
 
 #include <samplerate.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "parley/base/Error.h"
@@ -15,12 +16,12 @@ struct StreamResampler::State {
     }
 };
 
-StreamResampler::StreamResampler(double fromRate, double toRate) : state_(std::make_unique<State>()), ratio_(toRate / fromRate) {
+StreamResampler::StreamResampler(double fromRate, double toRate, Quality quality)
+    : state_(std::make_unique<State>()), ratio_(toRate / fromRate) {
     if (!(fromRate > 0) || !(toRate > 0) || !src_is_valid_ratio(ratio_))
         throw Error("cannot resample audio from " + std::to_string(fromRate) + " Hz to " + std::to_string(toRate) + " Hz");
     int error = 0;
-    // The medium sinc: transparent for speech, a fraction of the best one's cost per chunk.
-    state_->src = src_new(SRC_SINC_MEDIUM_QUALITY, 1, &error);
+    state_->src = src_new(quality == Quality::Best ? SRC_SINC_BEST_QUALITY : SRC_SINC_MEDIUM_QUALITY, 1, &error);
     if (!state_->src) throw Error(std::string("audio resampler: ") + src_strerror(error));
 }
 
@@ -28,15 +29,20 @@ StreamResampler::~StreamResampler() = default;
 
 namespace {
 
+// Input goes in pieces of at most kPiece samples, so the output buffer stays small even when a
+// whole file is converted in one call.
+constexpr std::size_t kPiece = 1 << 15;
+
 void run(SRC_STATE* src, double ratio, const float* in, std::size_t count, bool last, std::vector<float>& out) {
-    SRC_DATA data{};
-    data.src_ratio = ratio;
-    data.end_of_input = last ? 1 : 0;
-    std::vector<float> buffer(std::size_t(std::ceil(double(count) * ratio)) + 256);
+    std::vector<float> buffer(std::size_t(std::ceil(double(std::min(count, kPiece)) * ratio)) + 256);
     const float none = 0.f;
     for (;;) {
-        data.data_in = count ? in : &none;
-        data.input_frames = long(count);
+        const std::size_t take = std::min(count, kPiece);
+        SRC_DATA data{};
+        data.src_ratio = ratio;
+        data.end_of_input = last && take == count ? 1 : 0;
+        data.data_in = take ? in : &none;
+        data.input_frames = long(take);
         data.data_out = buffer.data();
         data.output_frames = long(buffer.size());
         if (const int error = src_process(src, &data)) throw Error(std::string("audio resampler: ") + src_strerror(error));

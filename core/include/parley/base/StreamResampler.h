@@ -9,14 +9,17 @@ namespace parley {
 
 class StreamResampler {
 public:
+    // Medium: libsamplerate's medium sinc, transparent for speech at a fraction of the cost per
+    // chunk (the live input). Best: its best sinc, what files are read with (loadAudio, resample).
+    enum class Quality { Medium, Best };
     // Throws parley::Error for rates that are not positive or too far apart for libsamplerate.
-    StreamResampler(double fromRate, double toRate);
+    StreamResampler(double fromRate, double toRate, Quality quality = Quality::Medium);
     ~StreamResampler();
     StreamResampler(const StreamResampler&) = delete;
     StreamResampler& operator=(const StreamResampler&) = delete;
 
-    // Converts `count` samples; appends what is ready to `out` (the converter holds back its
-    // filter's delay until more input or flush()).
+    // Converts `count` samples, in bounded pieces whatever `count` is; appends what is ready to
+    // `out` (the converter holds back its filter's delay until more input or flush()).
     void process(const float* in, std::size_t count, std::vector<float>& out);
     void flush(std::vector<float>& out);
     double ratio() const { return ratio_; }
