@@ -1,6 +1,8 @@
 // Drag and drop from the style library to the mixer, through the models' MIME data (no real
 // drag needed): the dropped clips land in the document as one undoable edit.
+#include <QListView>
 #include <QMimeData>
+#include <QSignalSpy>
 #include <memory>
 #include <gtest/gtest.h>
 
@@ -105,4 +107,55 @@ TEST(StyleMixModel, WeightsAndShares) {
     EXPECT_DOUBLE_EQ(doc.state().styleMix[0].weight, 3.0);
     EXPECT_DOUBLE_EQ(mix.index(0).data(StyleMixModel::NormalizedWeightRole).toDouble(), 0.75);
     EXPECT_FALSE(mix.setData(mix.index(0), -1.0, StyleMixModel::WeightRole));
+}
+
+namespace {
+StyleEntry mixEntry(const QString& name) { return makeClip(name, 30).toStyleEntry(); }
+// (first, last) of each rowsInserted / rowsRemoved the spy saw.
+QVector<QPair<int, int>> rowsOf(const QSignalSpy& spy) {
+    QVector<QPair<int, int>> rows;
+    for (const auto& args : spy) rows.append({args.at(1).toInt(), args.at(2).toInt()});
+    return rows;
+}
+}  // namespace
+
+// Adding, removing and undoing are row inserts and removes of exactly the rows concerned, never a
+// reset, so a view's selection stays on the clip it was on.
+TEST(StyleMixModel, EditsAreRowInsertsAndRemovesThatKeepTheSelection) {
+    ProjectDocument doc;
+    StyleMixModel mix(&doc);
+    QListView view;
+    view.setModel(&mix);
+    QSignalSpy inserted(&mix, &QAbstractItemModel::rowsInserted);
+    QSignalSpy removed(&mix, &QAbstractItemModel::rowsRemoved);
+    QSignalSpy resets(&mix, &QAbstractItemModel::modelReset);
+    doc.addStyleClips({mixEntry(QStringLiteral("a")), mixEntry(QStringLiteral("b"))});
+    EXPECT_EQ(rowsOf(inserted), (QVector<QPair<int, int>>{{0, 1}}));
+    view.setCurrentIndex(mix.index(1));   // "b"
+    view.selectionModel()->select(mix.index(1), QItemSelectionModel::ClearAndSelect);
+
+    doc.addStyleClips({mixEntry(QStringLiteral("x")), mixEntry(QStringLiteral("y"))}, 1);   // before "b"
+    EXPECT_EQ(rowsOf(inserted).last(), (QPair<int, int>{1, 2}));
+    ASSERT_EQ(view.selectionModel()->selectedIndexes().size(), 1);
+    EXPECT_EQ(view.selectionModel()->selectedIndexes().first().data().toString(), QStringLiteral("b"));
+    EXPECT_EQ(view.currentIndex().row(), 3);
+
+    doc.removeStyleClip(0);   // "a"
+    EXPECT_EQ(rowsOf(removed), (QVector<QPair<int, int>>{{0, 0}}));
+    EXPECT_EQ(view.selectionModel()->selectedIndexes().first().data().toString(), QStringLiteral("b"));
+
+    doc.undoStack()->undo();   // "a" is back at row 0
+    EXPECT_EQ(rowsOf(inserted).last(), (QPair<int, int>{0, 0}));
+    doc.undoStack()->undo();   // "x" and "y" go
+    EXPECT_EQ(rowsOf(removed).last(), (QPair<int, int>{1, 2}));
+    EXPECT_EQ(view.selectionModel()->selectedIndexes().first().data().toString(), QStringLiteral("b"));
+    EXPECT_EQ(view.currentIndex().row(), 1);
+    EXPECT_EQ(resets.count(), 0);
+    ASSERT_EQ(mix.rowCount(), 2);
+    EXPECT_EQ(mix.index(0).data().toString(), QStringLiteral("a"));
+
+    ProjectState fresh;   // a new document is a reset
+    doc.reset(fresh);
+    EXPECT_EQ(resets.count(), 1);
+    EXPECT_EQ(mix.rowCount(), 0);
 }

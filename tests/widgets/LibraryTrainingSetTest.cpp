@@ -53,11 +53,18 @@ TEST(LibraryTrainingSet, ListsTheTrainSplitAsItsOwnGroup) {
     }
     EXPECT_TRUE(panel.statusText().contains(corpus));
 
-    // Opening the whole dataset replaces the other clips but keeps the training set.
+    // Opening the whole dataset replaces the other clips but keeps the training set. A folder
+    // asked for while another is read supersedes it: only the newer one is opened (or fails).
     QSignalSpy opened(&panel, &LibraryPanel::datasetOpened);
+    QSignalSpy failures(&panel, &LibraryPanel::failed);
+    panel.openDataset(dir.filePath(QStringLiteral("nowhere")));
     panel.openDataset(corpus);
     ASSERT_TRUE(processUntil([&] { return opened.count() == 1; }, 60000));
+    EXPECT_EQ(opened.at(0).at(0).toString(), corpus);
     EXPECT_EQ(model->rowCount(), 6 + 2);
+    processUntil([] { return false; }, 300);   // nothing more arrives from the first folder
+    EXPECT_EQ(opened.count(), 1);
+    EXPECT_EQ(failures.count(), 0);
 
     // Another model without a dataset removes the group.
     panel.showTrainingSet(QStringLiteral("other"), QString());

@@ -20,20 +20,21 @@ DocumentChange::Kind kindOf(PathField f) {
     }
     return DocumentChange::Audio;
 }
+// Translated by SetPathCommand::tr(); marked here for lupdate.
 const char* labelOf(PathField f) {
     switch (f) {
-    case PathField::Checkpoint: return "Set Model";
-    case PathField::Template: return "Set Template Mesh";
+    case PathField::Checkpoint: return QT_TRANSLATE_NOOP("SetPathCommand", "Set Model");
+    case PathField::Template: return QT_TRANSLATE_NOOP("SetPathCommand", "Set Template Mesh");
     case PathField::Audio: break;
     }
-    return "Set Audio";
+    return QT_TRANSLATE_NOOP("SetPathCommand", "Set Audio");
 }
 }  // namespace
 
 SetPathCommand::SetPathCommand(ProjectDocument* doc, PathField field, QString path)
     : doc_(doc), field_(field), before_(pathOf(doc->mutableState(), field)), after_(std::move(path)) {
     const QString name = QFileInfo(after_).fileName();
-    setText(QString::fromLatin1(labelOf(field)) + (name.isEmpty() ? QString() : QStringLiteral(" ") + name));
+    setText(name.isEmpty() ? tr(labelOf(field)) : tr("%1 %2", "an undo step: the edit, then the file").arg(tr(labelOf(field)), name));
 }
 
 void SetPathCommand::apply(const QString& value) {
@@ -45,8 +46,7 @@ AddStyleClipsCommand::AddStyleClipsCommand(ProjectDocument* doc, QVector<StyleEn
     : doc_(doc), clips_(std::move(clips)), row_(row) {
     const int size = doc->state().styleMix.size();
     if (row_ < 0 || row_ > size) row_ = size;
-    setText(clips_.size() == 1 ? QStringLiteral("Add Style Clip %1").arg(clips_.front().name)
-                               : QStringLiteral("Add %1 Style Clips").arg(clips_.size()));
+    setText(clips_.size() == 1 ? tr("Add Style Clip %1").arg(clips_.front().name) : tr("Add %n Style Clips", nullptr, int(clips_.size())));
 }
 
 void AddStyleClipsCommand::redo() {
@@ -62,7 +62,7 @@ void AddStyleClipsCommand::undo() {
 
 RemoveStyleClipCommand::RemoveStyleClipCommand(ProjectDocument* doc, int row)
     : doc_(doc), row_(row), removed_(doc->state().styleMix.at(row)) {
-    setText(QStringLiteral("Remove Style Clip %1").arg(removed_.name));
+    setText(tr("Remove Style Clip %1").arg(removed_.name));
 }
 
 void RemoveStyleClipCommand::redo() {
@@ -77,7 +77,7 @@ void RemoveStyleClipCommand::undo() {
 
 SetStyleWeightCommand::SetStyleWeightCommand(ProjectDocument* doc, int row, double weight)
     : doc_(doc), row_(row), before_(doc->state().styleMix.at(row).weight), after_(weight) {
-    setText(QStringLiteral("Set Weight of %1").arg(doc->state().styleMix.at(row).name));
+    setText(tr("Set Weight of %1").arg(doc->state().styleMix.at(row).name));
 }
 
 bool SetStyleWeightCommand::mergeWith(const QUndoCommand* other) {
@@ -105,7 +105,7 @@ void SetStyleWeightsCommand::apply(const QVector<double>& w) {
 }
 
 AddRegionCommand::AddRegionCommand(ProjectDocument* doc, RegionAdjustment region) : doc_(doc), region_(std::move(region)) {
-    setText(QStringLiteral("Add Region %1").arg(region_.name));
+    setText(tr("Add Region %1").arg(region_.name));
 }
 
 void AddRegionCommand::redo() {
@@ -120,7 +120,7 @@ void AddRegionCommand::undo() {
 
 RemoveRegionCommand::RemoveRegionCommand(ProjectDocument* doc, int row)
     : doc_(doc), row_(row), removed_(doc->state().regions.at(row)) {
-    setText(QStringLiteral("Remove Region %1").arg(removed_.name));
+    setText(tr("Remove Region %1").arg(removed_.name));
 }
 
 void RemoveRegionCommand::redo() {
@@ -135,7 +135,7 @@ void RemoveRegionCommand::undo() {
 
 SetRegionGainCommand::SetRegionGainCommand(ProjectDocument* doc, int row, double gain)
     : doc_(doc), row_(row), before_(doc->state().regions.at(row).gain), after_(gain) {
-    setText(QStringLiteral("Set Intensity of %1").arg(doc->state().regions.at(row).name));
+    setText(tr("Set Intensity of %1").arg(doc->state().regions.at(row).name));
 }
 
 bool SetRegionGainCommand::mergeWith(const QUndoCommand* other) {
@@ -152,7 +152,7 @@ void SetRegionGainCommand::apply(double g) {
 
 SetExportSettingsCommand::SetExportSettingsCommand(ProjectDocument* doc, ExportSettings settings, quintptr session)
     : doc_(doc), before_(doc->state().exportSettings), after_(std::move(settings)), session_(session) {
-    setText(QStringLiteral("Change Export Settings"));
+    setText(tr("Change Export Settings"));
 }
 
 bool SetExportSettingsCommand::mergeWith(const QUndoCommand* other) {

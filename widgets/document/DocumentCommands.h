@@ -1,5 +1,7 @@
 #pragma once
-// The undoable edits of a ProjectDocument. Each holds only the values it changes.
+// The undoable edits of a ProjectDocument. Each holds only the values it changes. Their texts
+// (the Edit menu's "Undo Add Style Clip …", the history) are translatable: each class has tr().
+#include <QCoreApplication>
 #include <QUndoCommand>
 
 #include "document/ProjectDocument.h"
@@ -9,6 +11,8 @@ namespace parley::widgets {
 enum class PathField { Checkpoint, Template, Audio };
 
 class SetPathCommand : public QUndoCommand {
+    Q_DECLARE_TR_FUNCTIONS(SetPathCommand)
+
 public:
     SetPathCommand(ProjectDocument* doc, PathField field, QString path);
     void undo() override { apply(before_); }
@@ -22,6 +26,8 @@ private:
 };
 
 class AddStyleClipsCommand : public QUndoCommand {
+    Q_DECLARE_TR_FUNCTIONS(AddStyleClipsCommand)
+
 public:
     AddStyleClipsCommand(ProjectDocument* doc, QVector<StyleEntry> clips, int row);
     void undo() override;
@@ -34,6 +40,8 @@ private:
 };
 
 class RemoveStyleClipCommand : public QUndoCommand {
+    Q_DECLARE_TR_FUNCTIONS(RemoveStyleClipCommand)
+
 public:
     RemoveStyleClipCommand(ProjectDocument* doc, int row);
     void undo() override;
@@ -46,6 +54,8 @@ private:
 };
 
 class SetStyleWeightCommand : public QUndoCommand {
+    Q_DECLARE_TR_FUNCTIONS(SetStyleWeightCommand)
+
 public:
     enum { Id = 0x5057 };
     SetStyleWeightCommand(ProjectDocument* doc, int row, double weight);
@@ -63,6 +73,8 @@ private:
 
 // Solo and reset: all weights at once.
 class SetStyleWeightsCommand : public QUndoCommand {
+    Q_DECLARE_TR_FUNCTIONS(SetStyleWeightsCommand)
+
 public:
     SetStyleWeightsCommand(ProjectDocument* doc, QVector<double> weights, const QString& text);
     void undo() override { apply(before_); }
@@ -75,6 +87,8 @@ private:
 };
 
 class AddRegionCommand : public QUndoCommand {
+    Q_DECLARE_TR_FUNCTIONS(AddRegionCommand)
+
 public:
     AddRegionCommand(ProjectDocument* doc, RegionAdjustment region);
     void undo() override;
@@ -86,6 +100,8 @@ private:
 };
 
 class RemoveRegionCommand : public QUndoCommand {
+    Q_DECLARE_TR_FUNCTIONS(RemoveRegionCommand)
+
 public:
     RemoveRegionCommand(ProjectDocument* doc, int row);
     void undo() override;
@@ -98,6 +114,8 @@ private:
 };
 
 class SetRegionGainCommand : public QUndoCommand {
+    Q_DECLARE_TR_FUNCTIONS(SetRegionGainCommand)
+
 public:
     enum { Id = 0x5047 };
     SetRegionGainCommand(ProjectDocument* doc, int row, double gain);
@@ -115,6 +133,8 @@ private:
 
 // `session` (non-zero: one export dialog) merges every change made in that dialog into one step.
 class SetExportSettingsCommand : public QUndoCommand {
+    Q_DECLARE_TR_FUNCTIONS(SetExportSettingsCommand)
+
 public:
     enum { Id = 0x5045 };
     SetExportSettingsCommand(ProjectDocument* doc, ExportSettings settings, quintptr session = 0);
@@ -132,6 +152,8 @@ private:
 
 // Load a character mesh or binding, use it or not: the whole character state at once.
 class SetCharacterCommand : public QUndoCommand {
+    Q_DECLARE_TR_FUNCTIONS(SetCharacterCommand)
+
 public:
     SetCharacterCommand(ProjectDocument* doc, CharacterState character, const QString& text);
     void undo() override { apply(before_); }
@@ -146,6 +168,8 @@ private:
 // Place, move, clear or guess landmarks: the list is small (the catalogue has ~20), so each step
 // holds the list before and after, and a guess of many landmarks is one step.
 class SetCharacterLandmarksCommand : public QUndoCommand {
+    Q_DECLARE_TR_FUNCTIONS(SetCharacterLandmarksCommand)
+
 public:
     SetCharacterLandmarksCommand(ProjectDocument* doc, QVector<CharacterLandmark> landmarks, const QString& text);
     void undo() override { apply(before_); }

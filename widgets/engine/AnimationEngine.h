@@ -1,13 +1,14 @@
 #pragma once
 // The Qt adapter around core inference. The GUI states what it wants (checkpoint, template,
-// audio, style mix, regional adjustments); one worker thread reconciles: it reloads only what
-// changed (model, template, audio features) and re-decodes from cached features, so a weight
-// slider costs a decode, not an audio encode. Requests made while it works coalesce; results
-// come back by queued calls and are published as immutable shared snapshots.
+// audio, style mix, regional adjustments); one pass on the GUI's job runner (CoreJob)
+// reconciles: it reloads only what changed (model, template, audio features) and re-decodes from
+// cached features, so a weight slider costs a decode, not an audio encode. Requests made while it
+// works coalesce into the running pass; new audio, a new model or new HuBERT weights supersede it
+// (its encode is cancelled and a pass starts over). Results come back as the job's deliveries and
+// are published as immutable shared snapshots.
 #include <QElapsedTimer>
 #include <QMutex>
 #include <QObject>
-#include <QThreadPool>
 #include <atomic>
 #include <functional>
 #include <memory>
@@ -23,6 +24,8 @@ class Animator;
 }
 
 namespace parley::widgets {
+
+class CoreJob;
 
 struct EngineInputs {
     QString checkpoint, templ, audio;
@@ -62,7 +65,6 @@ public:
     bool isBusy() const { return busy_; }
     double lastLatencyMs() const { return lastLatencyMs_; }
 
-    void cancel();                       // stops a running audio encode
     bool waitForIdle(int timeoutMs = -1); // for tests and --screenshot
 
 signals:
@@ -80,22 +82,28 @@ signals:
 
 private:
     struct Worker;
-    void schedule();
-    void run();   // worker thread
-    void post(std::function<void()> fn);
+    // Starts a pass unless the running one will still see the request; `supersede` replaces it.
+    void schedule(bool supersede);
+    void goIdle();
+    // The pass, on the job's thread: reconciles until what it has is what is wanted.
+    void run(const parley::Progress& progress);
+    void loadModel(const EngineInputs& in, const QString& hubertWeights, const parley::Progress& progress);
+    void loadTemplate(const EngineInputs& in);
+    bool loadAudio(const EngineInputs& in, const parley::Progress& progress);   // false: encode cancelled
+    void decode(const EngineInputs& in, qint64 requestedAt);
+    void reportFailure(const QString& message);   // job thread: failed() on the GUI thread
 
     MeshProvider fallback_;
-    QThreadPool pool_;
+    CoreJob* job_;
     mutable QMutex mutex_;
     EngineInputs wanted_;      // guarded by mutex_
     QString hubertWeights_;    // guarded
     int hubertGeneration_ = 0; // guarded: bumped by setHubertWeights
     qint64 requestedAtNs_ = -1; // guarded: the oldest unserved request
-    bool scheduled_ = false;    // guarded
+    bool scheduled_ = false;    // guarded: a pass runs or waits that will still read wanted_
     QElapsedTimer clock_;
-    std::atomic<bool> cancel_{false};
     std::atomic<bool> stopping_{false};
-    std::unique_ptr<Worker> worker_;   // touched only by the worker thread
+    std::unique_ptr<Worker> worker_;   // touched only by the passes, one at a time
 
     std::shared_ptr<const parley::model::Animator> animator_;
     std::shared_ptr<const parley::Mesh> template_;

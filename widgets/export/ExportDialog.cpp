@@ -10,15 +10,14 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
-#include <QPointer>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSpinBox>
-#include <QThreadPool>
 #include <QVBoxLayout>
 
 #include <filesystem>
 
+#include "common/CoreJob.h"
 #include "parley/base/Error.h"
 #include "parley/blendshape/ModelBlendShapes.h"
 #include "parley/blendshape/SilentWeights.h"
@@ -33,14 +32,18 @@ struct FormatInfo {
     const char* label;
     const char* suffix;
 };
-constexpr FormatInfo kFormats[] = {{"obj", "OBJ sequence (folder of name_0001.obj …)", ""},
-                                   {"pc2", "PC2 point cache (Blender Mesh Cache, 3ds Max, Houdini)", ".pc2"},
-                                   {"mdd", "MDD point cache (LightWave, Blender)", ".mdd"},
-                                   {"npy", "NumPy .npy (T, 3N) float32", ".npy"},
-                                   {"glb", "glTF 2.0 .glb blend shapes: a shape key per element, weights animated", ".glb"},
-                                   {"gltf", "glTF 2.0 .gltf blend shapes, text with the buffer embedded", ".gltf"},
-                                   {"csv", "Blend-shape weights table .csv: time, a column per element", ".csv"},
-                                   {"json", "Blend-shape weights table .json", ".json"}};
+// Labels are translated where they are shown (ExportDialog's tr()); marked here for lupdate.
+#define PARLEY_EXPORT_LABEL(text) QT_TRANSLATE_NOOP("parley::widgets::ExportDialog", text)
+constexpr FormatInfo kFormats[] = {
+    {"obj", PARLEY_EXPORT_LABEL("OBJ sequence (folder of name_0001.obj …)"), ""},
+    {"pc2", PARLEY_EXPORT_LABEL("PC2 point cache (Blender Mesh Cache, 3ds Max, Houdini)"), ".pc2"},
+    {"mdd", PARLEY_EXPORT_LABEL("MDD point cache (LightWave, Blender)"), ".mdd"},
+    {"npy", PARLEY_EXPORT_LABEL("NumPy .npy (T, 3N) float32"), ".npy"},
+    {"glb", PARLEY_EXPORT_LABEL("glTF 2.0 .glb blend shapes: a shape key per element, weights animated"), ".glb"},
+    {"gltf", PARLEY_EXPORT_LABEL("glTF 2.0 .gltf blend shapes, text with the buffer embedded"), ".gltf"},
+    {"csv", PARLEY_EXPORT_LABEL("Blend-shape weights table .csv: time, a column per element"), ".csv"},
+    {"json", PARLEY_EXPORT_LABEL("Blend-shape weights table .json"), ".json"}};
+#undef PARLEY_EXPORT_LABEL
 
 bool isBlendShapeFormat(const QString& key) {
     return key == QLatin1String("glb") || key == QLatin1String("gltf") || key == QLatin1String("csv") || key == QLatin1String("json");
@@ -85,7 +88,7 @@ void writeVertices(const parley::VertexSequence& animation, const parley::Mesh* 
 
 ExportDialog::ExportDialog(ProjectDocument* document, std::shared_ptr<const parley::VertexSequence> animation,
                            std::shared_ptr<const parley::Mesh> topology, QWidget* parent)
-    : QDialog(parent), doc_(document), animation_(std::move(animation)), topology_(std::move(topology)) {
+    : QDialog(parent), doc_(document), animation_(std::move(animation)), topology_(std::move(topology)), job_(new CoreJob(this)) {
     setWindowTitle(tr("Export Animation"));
     setMinimumWidth(560);
     auto* layout = new QVBoxLayout(this);
@@ -151,6 +154,7 @@ ExportDialog::ExportDialog(ProjectDocument* document, std::shared_ptr<const parl
     connect(path_, &QLineEdit::textChanged, this, &ExportDialog::updateUi);
     for (QSpinBox* box : {first_, last_}) connect(box, &QSpinBox::valueChanged, this, &ExportDialog::updateUi);
     connect(fps_, &QDoubleSpinBox::valueChanged, this, &ExportDialog::updateUi);
+    connectJob();
     setSettings(doc_->state().exportSettings);
     if (path_->text().isEmpty()) {
         const QString base = doc_->filePath().isEmpty() ? QDir::homePath() + QStringLiteral("/parley_animation")
@@ -161,8 +165,20 @@ ExportDialog::ExportDialog(ProjectDocument* document, std::shared_ptr<const parl
     updateUi();
 }
 
-ExportDialog::~ExportDialog() {
-    if (cancelFlag_) *cancelFlag_ = true;
+bool ExportDialog::isExporting() const { return job_->isRunning(); }
+
+// Success is the work's delivery; here progress and the other outcomes.
+void ExportDialog::connectJob() {
+    connect(job_, &CoreJob::progressChanged, this, [this](double f) { progress_->setValue(int(f * 1000)); });
+    connect(job_, &CoreJob::cancelled, this, [this] {
+        status_->setText(tr("Export cancelled; nothing was written."));
+        progress_->setValue(0);
+    });
+    connect(job_, &CoreJob::failed, this, [this](const QString& error) {
+        status_->setText(tr("Export failed: %1").arg(error));
+        emit failed(error);
+    });
+    connect(job_, &CoreJob::runningChanged, this, &ExportDialog::updateUi);
 }
 
 ExportSettings ExportDialog::settings() const {
@@ -209,7 +225,8 @@ void ExportDialog::updateUi() {
     const QString key = format_->currentData().toString();
     const bool blendShapes = isBlendShapeFormat(key);
     const bool haveInputs = decodeInputs_ && decodeInputs_->animator && decodeInputs_->features && decodeInputs_->templ;
-    const bool can = !running_ && animation_ && animation_->frames > 0 && !path_->text().isEmpty() &&
+    const bool running = job_->isRunning();
+    const bool can = !running && animation_ && animation_->frames > 0 && !path_->text().isEmpty() &&
                      (key != QLatin1String("obj") || topology_ || character_) && (!blendShapes || haveInputs);
     if (character_)
         topologyLabel_->setText(tr("the character (%L1 vertices)").arg(character_->targetVertexCount()));
@@ -227,11 +244,11 @@ void ExportDialog::updateUi() {
         outputLabel_->setText(tr("nothing to export"));
     }
     export_->setEnabled(can);
-    cancel_->setText(running_ ? tr("Cancel") : tr("Close"));
-    for (QWidget* w : std::initializer_list<QWidget*>{format_, path_, first_, last_, fps_}) w->setEnabled(!running_);
+    cancel_->setText(running ? tr("Cancel") : tr("Close"));
+    for (QWidget* w : std::initializer_list<QWidget*>{format_, path_, first_, last_, fps_}) w->setEnabled(!running);
     if (!animation_) {
         status_->setText(tr("There is no animation to export yet."));
-    } else if (!running_ && blendShapes) {
+    } else if (!running && blendShapes) {
         const std::size_t elements = haveInputs ? decodeInputs_->animator->info().channels : 0;
         status_->setText(haveInputs ? tr("%1 blend shapes (one per element of W); the style mix, gains and rest in silence are "
                                          "baked into their weights.").arg(elements)
@@ -240,70 +257,37 @@ void ExportDialog::updateUi() {
 }
 
 void ExportDialog::startExport() {
-    if (running_ || !animation_) return;
+    if (job_->isRunning() || !animation_) return;
     const ExportSettings s = settings();
     if (s.firstFrame >= (s.lastFrame > 0 ? s.lastFrame : int(animation_->frames))) {
         status_->setText(tr("The first frame must come before the last."));
         return;
     }
     doc_->setExportSettings(s, quintptr(this));   // every export of this dialog is one undo step
-    running_ = true;
     progress_->setValue(0);
     status_->setText(tr("Exporting…"));
-    updateUi();
-    auto flag = std::make_shared<std::atomic<bool>>(false);
-    cancelFlag_ = flag;
-    QPointer<ExportDialog> self(this);
-    auto animation = animation_;
-    auto topology = topology_;
-    auto character = character_;
-    auto inputs = decodeInputs_;
-    QThreadPool::globalInstance()->start([self, flag, s, animation, topology, character, inputs] {
-        QString error;
-        bool cancelled = false;
-        try {
-            const std::size_t first = std::size_t(s.firstFrame);
-            const std::size_t last = s.lastFrame > 0 ? std::size_t(s.lastFrame) : animation->frames;
-            const parley::Progress progress(
-                [self](double f, const std::string&) {
-                    QMetaObject::invokeMethod(self, [self, f] { if (self) self->progress_->setValue(int(f * 1000)); }, Qt::QueuedConnection);
-                },
-                flag.get());
-            const std::string path = s.path.toStdString();
-            if (isBlendShapeFormat(s.format)) {
-                if (!inputs) throw parley::Error(path, "blend shapes need the model the animation was made with");
-                writeBlendShapes(*inputs, character.get(), path, first, last, s.fps, progress);
-            } else {
-                writeVertices(*animation, topology.get(), character.get(), path, first, last, s.fps, progress);
-            }
-        } catch (const parley::Cancelled&) {
-            cancelled = true;
-        } catch (const std::exception& e) {
-            error = QString::fromUtf8(e.what());
+    job_->start([s, animation = animation_, topology = topology_, character = character_, inputs = decodeInputs_,
+                 this](const parley::Progress& progress) -> CoreJob::Delivery {
+        const std::size_t first = std::size_t(s.firstFrame);
+        const std::size_t last = s.lastFrame > 0 ? std::size_t(s.lastFrame) : animation->frames;
+        const std::string path = s.path.toStdString();
+        if (isBlendShapeFormat(s.format)) {
+            if (!inputs) throw parley::Error(path, "blend shapes need the model the animation was made with");
+            writeBlendShapes(*inputs, character.get(), path, first, last, s.fps, progress);
+        } else {
+            writeVertices(*animation, topology.get(), character.get(), path, first, last, s.fps, progress);
         }
-        QMetaObject::invokeMethod(self, [self, error, cancelled, s] {
-            if (!self) return;
-            self->running_ = false;
-            self->cancelFlag_.reset();
-            if (cancelled) {
-                self->status_->setText(tr("Export cancelled; nothing was written."));
-                self->progress_->setValue(0);
-            } else if (!error.isEmpty()) {
-                self->status_->setText(tr("Export failed: %1").arg(error));
-                emit self->failed(error);
-            } else {
-                self->progress_->setValue(1000);
-                self->status_->setText(tr("Exported to %1").arg(s.path));
-                emit self->exported(s.path);
-            }
-            self->updateUi();
-        }, Qt::QueuedConnection);
+        return [this, path = s.path] {
+            progress_->setValue(1000);
+            status_->setText(tr("Exported to %1").arg(path));
+            emit exported(path);
+        };
     });
 }
 
 void ExportDialog::reject() {
-    if (running_) {
-        if (cancelFlag_) *cancelFlag_ = true;
+    if (job_->isRunning()) {
+        job_->cancel();
         status_->setText(tr("Cancelling…"));
         return;
     }

@@ -4,12 +4,11 @@
 // or as blend shapes: glTF 2.0 with one morph target per element of W and the animation of their
 // weights, or a weights table (.csv/.json), decoded again from the engine's inputs so the style
 // mix, gains and rest in silence the user saw are baked into the weights,
-// through core's writers on a worker thread, with progress and cancel. The settings used are
+// through core's writers on the GUI's job runner, with progress and cancel. The settings used are
 // stored in the document (one undoable edit) so a project re-exports the same way. With a
 // character in use, the frames are carried onto it first and written in its topology (its vertex
 // count and order, and in OBJ its faces, UVs and groups).
 #include <QDialog>
-#include <atomic>
 #include <memory>
 
 #include "document/ProjectDocument.h"
@@ -29,19 +28,20 @@ class QSpinBox;
 
 namespace parley::widgets {
 
+class CoreJob;
+
 class ExportDialog : public QDialog {
     Q_OBJECT
 public:
     ExportDialog(ProjectDocument* document, std::shared_ptr<const parley::VertexSequence> animation,
                  std::shared_ptr<const parley::Mesh> topology, QWidget* parent = nullptr);
-    ~ExportDialog() override;
     ExportSettings settings() const;
     void setSettings(const ExportSettings& s);
     // Null: the model's topology (the template given to the constructor).
     void setCharacter(std::shared_ptr<const parley::character::CharacterBinding> binding);
     // What the animation was decoded from; without it the blend-shape formats are unavailable.
     void setDecodeInputs(std::shared_ptr<const DecodeInputs> inputs);
-    bool isExporting() const { return running_; }
+    bool isExporting() const;
 
 public slots:
     void startExport();
@@ -55,6 +55,7 @@ protected:
 
 private:
     void updateUi();
+    void connectJob();
     void browse();
     ProjectDocument* doc_;
     std::shared_ptr<const parley::VertexSequence> animation_;
@@ -69,8 +70,7 @@ private:
     QProgressBar* progress_;
     QLabel* status_;
     QPushButton *export_, *cancel_;
-    std::shared_ptr<std::atomic<bool>> cancelFlag_;
-    bool running_ = false;
+    CoreJob* job_;
 };
 
 }  // namespace parley::widgets

@@ -10,15 +10,14 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QListView>
-#include <QPointer>
 #include <QPushButton>
 #include <QSplitter>
 #include <QTableWidget>
-#include <QThreadPool>
 #include <QTimer>
 #include <QToolButton>
 #include <QVBoxLayout>
 
+#include "common/CoreJob.h"
 #include "inspector/ElementGridModel.h"
 #include "parley/character/TemplateRegions.h"
 #include "parley/model/Animator.h"
@@ -48,7 +47,7 @@ QListView* makeGrid(ElementGridModel* model) {
 }  // namespace
 
 InspectorPanel::InspectorPanel(ProjectDocument* document, QWidget* parent)
-    : QWidget(parent), doc_(document), gridA_(new ElementGridModel(this)), gridB_(new ElementGridModel(this)) {
+    : QWidget(parent), doc_(document), gridA_(new ElementGridModel(this)), gridB_(new ElementGridModel(this)), compareJob_(new CoreJob(this)) {
     auto* outer = new QHBoxLayout(this);
     outer->setContentsMargins(4, 4, 4, 4);
     auto* split = new QSplitter(Qt::Horizontal);
@@ -208,6 +207,10 @@ InspectorPanel::InspectorPanel(ProjectDocument* document, QWidget* parent)
             }
         }
     });
+    connect(compareJob_, &CoreJob::failed, this, [this](const QString& error) {
+        emit failed(error);
+        updateSummary();
+    });
     rebuildRegions();
 }
 
@@ -248,41 +251,30 @@ void InspectorPanel::setRegionPresets(const QMap<QString, QVector<int>>& presets
 
 void InspectorPanel::compareWith(const QString& path) {
     summary_->setText(tr("Loading %1…").arg(QFileInfo(path).fileName()));
-    QPointer<InspectorPanel> self(this);
-    QThreadPool::globalInstance()->start([self, path] {
-        std::shared_ptr<std::vector<float>> mags;
-        std::size_t channels = 0;
-        QString error;
-        try {
-            parley::model::Animator other(path.toStdString());
-            mags = std::make_shared<std::vector<float>>(other.elementMagnitudes());
-            channels = other.info().channels;
-        } catch (const std::exception& e) {
-            error = QString::fromUtf8(e.what());
-        }
-        QMetaObject::invokeMethod(self, [self, mags, channels, error, path] {
-            if (!self) return;
-            if (!error.isEmpty()) {
-                emit self->failed(error);
-                self->updateSummary();
-                return;
-            }
-            const std::size_t n = self->templ_ ? self->templ_->vertexCount() : 0;
-            if (!mags || n == 0 || mags->size() != channels * n) {
-                emit self->failed(tr("%1: its topology differs from the current template").arg(path));
-                self->updateSummary();
-                return;
-            }
-            self->magB_ = mags;
-            self->channelsB_ = channels;
-            self->nameB_ = QFileInfo(path).fileName();
-            self->gridB_->setStatistics(elementStatistics(*mags, channels, n, self->templ_->positions.data()));
-            self->viewB_->show();
-            self->bakeCursorB_ = 0;
-            self->baker_->start();
-            self->updateSummary();
-        }, Qt::QueuedConnection);
+    // The checkpoint asked for last is the one shown.
+    compareJob_->supersede([this, path](const parley::Progress&) -> CoreJob::Delivery {
+        const parley::model::Animator other(path.toStdString());
+        auto mags = std::make_shared<const std::vector<float>>(other.elementMagnitudes());
+        const std::size_t channels = other.info().channels;
+        return [this, path, mags, channels] { showComparison(path, mags, channels); };
     });
+}
+
+void InspectorPanel::showComparison(const QString& path, std::shared_ptr<const std::vector<float>> mags, std::size_t channels) {
+    const std::size_t n = templ_ ? templ_->vertexCount() : 0;
+    if (!mags || n == 0 || mags->size() != channels * n) {
+        emit failed(tr("%1: its topology differs from the current template").arg(path));
+        updateSummary();
+        return;
+    }
+    magB_ = mags;
+    channelsB_ = channels;
+    nameB_ = QFileInfo(path).fileName();
+    gridB_->setStatistics(elementStatistics(*mags, channels, n, templ_->positions.data()));
+    viewB_->show();
+    bakeCursorB_ = 0;
+    baker_->start();
+    updateSummary();
 }
 
 void InspectorPanel::updateSummary() {

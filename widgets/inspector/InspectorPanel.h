@@ -23,6 +23,7 @@ class QTimer;
 
 namespace parley::widgets {
 
+class CoreJob;
 class ElementGridModel;
 class OffscreenRenderer;
 class Viewport;
@@ -36,11 +37,14 @@ public:
     // The current checkpoint's magnitudes (C x N) and the template they are shown on.
     void setModel(std::shared_ptr<const std::vector<float>> magnitudes, std::size_t channels,
                   std::shared_ptr<const parley::Mesh> templ);
+    // Loads a second checkpoint on the job runner and shows its elements beside the current ones.
     void compareWith(const QString& checkpointPath);
     void showElement(int element, bool compared = false);
     // Named vertex regions of the template (lips, upper face, ...) offered as one-click adjustments.
     void setRegionPresets(const QMap<QString, QVector<int>>& presets);
     ElementGridModel* gridModel() const { return gridA_; }
+    ElementGridModel* comparedGridModel() const { return gridB_; }   // empty until a comparison
+    CoreJob* compareJob() const { return compareJob_; }
     Viewport* largeView() const { return large_; }
 
 signals:
@@ -50,6 +54,7 @@ protected:
     void resizeEvent(QResizeEvent* e) override;
 
 private:
+    void showComparison(const QString& path, std::shared_ptr<const std::vector<float>> magnitudes, std::size_t channels);
     void rebuildRegions();
     void bakeSomeThumbnails();
     void updateSummary();
@@ -76,6 +81,7 @@ private:
     std::unique_ptr<OffscreenRenderer> offscreen_;
     bool offscreenTried_ = false;
     int bakeCursorA_ = 0, bakeCursorB_ = 0;
+    CoreJob* compareJob_;
 };
 
 }  // namespace parley::widgets

@@ -9,15 +9,14 @@
 #include <QLineEdit>
 #include <QListView>
 #include <QPainter>
-#include <QPointer>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSortFilterProxyModel>
 #include <QStyledItemDelegate>
-#include <QThreadPool>
 #include <QToolButton>
 #include <QVBoxLayout>
 
+#include "common/CoreJob.h"
 #include "parley/base/Error.h"
 
 namespace parley::widgets {
@@ -61,7 +60,8 @@ public:
 }  // namespace
 
 LibraryPanel::LibraryPanel(QWidget* parent)
-    : QWidget(parent), model_(new StyleLibraryModel(this)), proxy_(new QSortFilterProxyModel(this)) {
+    : QWidget(parent), model_(new StyleLibraryModel(this)), proxy_(new QSortFilterProxyModel(this)), datasetJob_(new CoreJob(this)),
+      trainingJob_(new CoreJob(this)) {
     proxy_->setSourceModel(model_);
     proxy_->setFilterCaseSensitivity(Qt::CaseInsensitive);
     auto* layout = new QVBoxLayout(this);
@@ -116,9 +116,10 @@ LibraryPanel::LibraryPanel(QWidget* parent)
     connect(generate, &QPushButton::clicked, this, &LibraryPanel::generateCorpusRequested);
     connect(filter_, &QLineEdit::textChanged, proxy_, &QSortFilterProxyModel::setFilterFixedString);
     connect(cancel_, &QToolButton::clicked, this, [this] {
-        if (cancelFlag_) *cancelFlag_ = true;
-        if (trainingFlag_) *trainingFlag_ = true;
+        datasetJob_->cancel();
+        trainingJob_->cancel();
     });
+    connectJobs();
     connect(view_, &QListView::doubleClicked, this, [this](const QModelIndex& i) {
         emit previewRequested(model_->clip(proxy_->mapToSource(i).row()));
     });
@@ -130,9 +131,30 @@ LibraryPanel::LibraryPanel(QWidget* parent)
     });
 }
 
-LibraryPanel::~LibraryPanel() {
-    if (cancelFlag_) *cancelFlag_ = true;
-    if (trainingFlag_) *trainingFlag_ = true;
+// Both scans share the progress bar; it goes when neither runs. Successes are the works'
+// deliveries; here the other outcomes.
+void LibraryPanel::connectJobs() {
+    for (CoreJob* job : {datasetJob_, trainingJob_}) {
+        connect(job, &CoreJob::progressChanged, this, [this](double f) { progress_->setValue(int(f * 1000)); });
+        connect(job, &CoreJob::runningChanged, this, [this](bool running) {
+            if (!running && !datasetJob_->isRunning() && !trainingJob_->isRunning()) setBusy(false);
+        });
+    }
+    connect(datasetJob_, &CoreJob::cancelled, this, [this] { status_->setText(tr("Loading cancelled.")); });
+    connect(datasetJob_, &CoreJob::failed, this, [this](const QString& error) {
+        status_->setText(error);
+        emit failed(error);
+    });
+    connect(trainingJob_, &CoreJob::cancelled, this, [this] {
+        const QString error = tr("Stopped reading the training set of %1.").arg(trainingModel_);
+        status_->setText(error);
+        status_->setToolTip(error);
+    });
+    connect(trainingJob_, &CoreJob::failed, this, [this](const QString& message) {
+        const QString error = tr("Could not read the training set of %1: %2").arg(trainingModel_, message);
+        status_->setText(error);
+        status_->setToolTip(error);
+    });
 }
 
 QString elidedClipName(const QFontMetrics& metrics, const QString& name, int width) {
@@ -161,54 +183,29 @@ void LibraryPanel::chooseSequences() {
 }
 
 void LibraryPanel::openDataset(const QString& folder) {
-    if (cancelFlag_) *cancelFlag_ = true;
-    auto flag = std::make_shared<std::atomic<bool>>(false);
-    cancelFlag_ = flag;
     setBusy(true, tr("Reading %1…").arg(folder));
-    QPointer<LibraryPanel> self(this);
-    QThreadPool::globalInstance()->start([self, flag, folder] {
-        QVector<LibraryClip> clips;
-        QString error;
-        try {
-            const parley::Progress progress(
-                [self, flag](double f, const std::string&) {
-                    QMetaObject::invokeMethod(self, [self, f] { if (self) self->progress_->setValue(int(f * 1000)); }, Qt::QueuedConnection);
-                },
-                flag.get());
-            clips = scanDataset(folder, progress);
-        } catch (const parley::Cancelled&) {
-            error = tr("Loading cancelled.");
-        } catch (const std::exception& e) {
-            error = QString::fromUtf8(e.what());
-        }
-        QMetaObject::invokeMethod(self, [self, clips, error, folder, flag] {
-            if (!self || self->cancelFlag_ != flag) return;
-            self->cancelFlag_.reset();
-            if (!self->trainingFlag_) self->setBusy(false);
-            if (!error.isEmpty()) {
-                self->status_->setText(error);
-                if (!*flag) emit self->failed(error);
-                return;
-            }
-            self->model_->setClips(clips);
-            self->model_->addClips(self->trainingClips_);
-            self->status_->setText(tr("%1 clips from %2").arg(clips.size()).arg(folder));
-            emit self->datasetOpened(folder);
-        }, Qt::QueuedConnection);
+    datasetJob_->supersede([this, folder](const parley::Progress& progress) -> CoreJob::Delivery {
+        const QVector<LibraryClip> clips = scanDataset(folder, progress);
+        return [this, folder, clips] {
+            model_->setClips(clips);
+            model_->addClips(trainingClips_);
+            status_->setText(tr("%1 clips from %2").arg(clips.size()).arg(folder));
+            emit datasetOpened(folder);
+        };
     });
 }
 
 void LibraryPanel::showTrainingSet(const QString& modelName, const QString& datasetDir) {
     const QString source = modelName + QLatin1Char('\n') + datasetDir;
-    if (source == trainingSource_ && (trainingFlag_ || !trainingGroup_.isEmpty())) return;   // listed or being read
+    if (source == trainingSource_ && (trainingJob_->isRunning() || !trainingGroup_.isEmpty())) return;   // listed or being read
     trainingSource_ = source;
-    if (trainingFlag_) *trainingFlag_ = true;
-    trainingFlag_.reset();
+    trainingJob_->abandon();   // another model's: nobody wants it any more
     if (!trainingGroup_.isEmpty()) model_->removeGroup(trainingGroup_);
     trainingGroup_.clear();
     trainingClips_.clear();
+    trainingModel_ = modelName;
     status_->setToolTip({});
-    if (!cancelFlag_) setBusy(false);
+    if (!datasetJob_->isRunning()) setBusy(false);
     if (modelName.isEmpty() || datasetDir.isEmpty()) return;
     if (!QFileInfo(datasetDir).isDir()) {
         // Usual for a model trained elsewhere (the bundled one): list nothing, and say what the
@@ -222,40 +219,16 @@ void LibraryPanel::showTrainingSet(const QString& modelName, const QString& data
         return;
     }
     const QString group = tr("Training set of %1").arg(modelName);
-    auto flag = std::make_shared<std::atomic<bool>>(false);
-    trainingFlag_ = flag;
     setBusy(true, tr("Reading the training set of %1 from %2…").arg(modelName, datasetDir));
-    QPointer<LibraryPanel> self(this);
-    QThreadPool::globalInstance()->start([self, flag, group, modelName, datasetDir] {
-        QVector<LibraryClip> clips;
-        QString error;
-        try {
-            const parley::Progress progress(
-                [self](double f, const std::string&) {
-                    QMetaObject::invokeMethod(self, [self, f] { if (self) self->progress_->setValue(int(f * 1000)); }, Qt::QueuedConnection);
-                },
-                flag.get());
-            clips = scanTrainingSplit(datasetDir, group, progress);
-        } catch (const parley::Cancelled&) {
-            error = tr("Stopped reading the training set of %1.").arg(modelName);
-        } catch (const std::exception& e) {
-            error = tr("Could not read the training set of %1: %2").arg(modelName, QString::fromUtf8(e.what()));
-        }
-        QMetaObject::invokeMethod(self, [self, clips, error, group, modelName, datasetDir, flag] {
-            if (!self || self->trainingFlag_ != flag) return;
-            self->trainingFlag_.reset();
-            if (!self->cancelFlag_) self->setBusy(false);
-            if (!error.isEmpty()) {
-                self->status_->setText(error);
-                self->status_->setToolTip(error);
-                return;
-            }
-            self->trainingGroup_ = group;
-            self->trainingClips_ = clips;
-            self->model_->addClips(clips);
-            self->status_->setText(tr("%1 training clips of %2 from %3").arg(clips.size()).arg(modelName, datasetDir));
-            emit self->trainingSetShown(group, clips.size());
-        }, Qt::QueuedConnection);
+    trainingJob_->start([this, group, modelName, datasetDir](const parley::Progress& progress) -> CoreJob::Delivery {
+        const QVector<LibraryClip> clips = scanTrainingSplit(datasetDir, group, progress);
+        return [this, group, modelName, datasetDir, clips] {
+            trainingGroup_ = group;
+            trainingClips_ = clips;
+            model_->addClips(clips);
+            status_->setText(tr("%1 training clips of %2 from %3").arg(clips.size()).arg(modelName, datasetDir));
+            emit trainingSetShown(group, clips.size());
+        };
     });
 }
 

@@ -6,8 +6,6 @@
 // listed as its own group, "Training set of <model>", when that folder still exists.
 #include <QFontMetrics>
 #include <QWidget>
-#include <atomic>
-#include <memory>
 
 #include "library/StyleLibraryModel.h"
 
@@ -20,6 +18,8 @@ class QToolButton;
 
 namespace parley::widgets {
 
+class CoreJob;
+
 // How a clip's name is fitted into `width` pixels on the library's first line: whole if it fits,
 // else cut at the end ("Speaker01_Sent…"), so the speaker and the start of the clip stay readable.
 QString elidedClipName(const QFontMetrics& metrics, const QString& name, int width);
@@ -28,7 +28,6 @@ class LibraryPanel : public QWidget {
     Q_OBJECT
 public:
     explicit LibraryPanel(QWidget* parent = nullptr);
-    ~LibraryPanel() override;
     StyleLibraryModel* model() const { return model_; }
     QListView* view() const { return view_; }
     QString statusText() const;
@@ -55,6 +54,7 @@ signals:
 
 private:
     void setBusy(bool busy, const QString& message = {});
+    void connectJobs();
     StyleLibraryModel* model_;
     QSortFilterProxyModel* proxy_;
     QListView* view_;
@@ -62,9 +62,10 @@ private:
     QLabel* status_;
     QProgressBar* progress_;
     QToolButton* cancel_;
-    std::shared_ptr<std::atomic<bool>> cancelFlag_;
-    std::shared_ptr<std::atomic<bool>> trainingFlag_;   // the training-set scan's
+    CoreJob* datasetJob_;    // reads a dataset folder
+    CoreJob* trainingJob_;   // reads the loaded model's training split
     QString trainingGroup_;
+    QString trainingModel_;    // whose training set is read or listed
     QString trainingSource_;   // model name and folder last asked for
     QVector<LibraryClip> trainingClips_;   // kept across openDataset(), which replaces the rest
 };

@@ -1,6 +1,8 @@
 #pragma once
 // The document's style mix as an item model: the mixer's list and the drop target for clips
-// dragged from the library (kStyleClipsMimeType). A drop becomes one undoable edit.
+// dragged from the library (kStyleClipsMimeType). A drop becomes one undoable edit. Clips added
+// or removed (and undone) arrive as row inserts and removes, not resets, so a view keeps its
+// selection and scroll position; only a whole new document resets the model.
 #include <QAbstractListModel>
 
 #include "document/ProjectDocument.h"
@@ -26,7 +28,11 @@ public:
 
 private:
     void onChanged(const DocumentChange& change);
+    void followMix();   // from mix_ to the document's, as removed and inserted rows
     ProjectDocument* doc_;
+    // What the rows show. The document changes before it says so; the rows change only between
+    // the begin/end calls that tell views.
+    QVector<StyleEntry> mix_;
 };
 
 }  // namespace parley::widgets

@@ -1,17 +1,14 @@
 #pragma once
-// Runs parley::synth::generateCorpus on its own QThread, as TrainingSession does for training:
-// progress comes back by queued calls at most ~10 times a second, cancel sets the atomic flag
-// core polls between clips. One job at a time; start() while running is ignored.
-#include <QElapsedTimer>
-#include <QMutex>
+// parley::synth::generateCorpus on the GUI's job runner (CoreJob): its progress, and outcomes that
+// name the corpus folder, with a one-line summary of what was made. Cancel stops after the clip in
+// progress. One job at a time; start() while running is ignored.
 #include <QObject>
-#include <QThread>
-#include <atomic>
-#include <memory>
 
 #include "parley/synth/CorpusGenerator.h"
 
 namespace parley::widgets {
+
+class CoreJob;
 
 class CorpusJob : public QObject {
     Q_OBJECT
@@ -19,7 +16,7 @@ public:
     explicit CorpusJob(QObject* parent = nullptr);
     ~CorpusJob() override;   // cancels and waits
 
-    bool isRunning() const { return running_; }
+    bool isRunning() const;
     const parley::synth::CorpusOptions& options() const { return options_; }
 
     void start(const parley::synth::CorpusOptions& options);
@@ -34,14 +31,11 @@ signals:
     void runningChanged(bool running);
 
 private:
-    void report(double fraction, const std::string& message);   // worker thread
+    QString folder() const { return QString::fromStdString(options_.outDir); }
 
     parley::synth::CorpusOptions options_;
-    std::unique_ptr<QThread> thread_;
-    std::atomic<bool> cancel_{false};
-    bool running_ = false;
-    QMutex mutex_;   // guards sinceReport_
-    QElapsedTimer sinceReport_;
+    CoreJob* job_;
+    QString summary_;   // of the last corpus made
 };
 
 }  // namespace parley::widgets
