@@ -5,7 +5,6 @@ project(Parley VERSION 0.1.0 LANGUAGES CXX
 
 option(PARLEY_WITH_GUI "Build the Qt 6 widgets library and the parley GUI" ON)
 option(PARLEY_WITH_TESTS "Build the test suites" ON)
-option(PARLEY_WITH_BENCH "Build Google Benchmark targets" ON)
 option(PARLEY_FUZZ "Build only the libFuzzer targets of the parsers (tests/fuzz; clang, see the fuzz preset)" OFF)
 
 set(CMAKE_CXX_STANDARD 17)

@@ -1,6 +1,6 @@
 # parley_widgets: the Qt layer (document + undo, viewport, timeline, library, mixer, inspector,
 # training monitor, export). It links core but never sees torch: core's public headers are pimpl.
-find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets OpenGL OpenGLWidgets Multimedia Charts Concurrent)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets OpenGL OpenGLWidgets Multimedia Charts)
 find_package(glm CONFIG QUIET)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)   # core's character headers (Similarity) use Eigen types
 
@@ -14,7 +14,7 @@ add_library(parley_widgets_objects OBJECT ${widget_sources})
 set_target_properties(parley_widgets_objects PROPERTIES AUTOMOC ON)
 target_include_directories(parley_widgets_objects PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/core/include)
 target_link_libraries(parley_widgets_objects PUBLIC
-  Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets Qt6::Multimedia Qt6::Charts Qt6::Concurrent Eigen3::Eigen)
+  Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets Qt6::Multimedia Qt6::Charts Eigen3::Eigen)
 if(TARGET glm::glm)
   target_link_libraries(parley_widgets_objects PUBLIC glm::glm)
 endif()

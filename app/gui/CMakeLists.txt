@@ -13,7 +13,4 @@ parley_warnings(parley_gui_objects)
 add_executable(parley $<TARGET_OBJECTS:parley_gui_objects>)
 target_link_libraries(parley PRIVATE parley_widgets parley_synth)
 install(TARGETS parley RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-# The embedded default (model, sample line, icons) travels with the app.
-install(DIRECTORY ${PARLEY_RESOURCE_DIR}/samples ${PARLEY_RESOURCE_DIR}/icons
-        DESTINATION ${CMAKE_INSTALL_DATADIR}/parley OPTIONAL)
-install(DIRECTORY ${PARLEY_RESOURCE_DIR}/models DESTINATION ${CMAKE_INSTALL_DATADIR}/parley OPTIONAL)
+# The embedded default (model, samples, icons) is installed once, for the CLI too, by packaging/.

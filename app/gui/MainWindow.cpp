@@ -29,6 +29,7 @@
 #include "character/CharacterFrameMapper.h"
 #include "character/CharacterOrientation.h"
 #include "character/CharacterPanel.h"
+#include "common/AudioFileFilter.h"
 #include "common/Resources.h"
 #include "document/Autosave.h"
 #include "document/InputGate.h"
@@ -39,6 +40,7 @@
 #include "live/LiveSession.h"
 #include "engine/StyleMixing.h"
 #include "export/ExportDialog.h"
+#include "inspector/HeadRegionPresets.h"
 #include "inspector/InspectorPanel.h"
 #include "library/LibraryPanel.h"
 #include "mixer/MixerPanel.h"
@@ -57,14 +59,16 @@ namespace parley::gui {
 using namespace parley::widgets;
 
 namespace {
-const QStringList kAudioSuffixes = {QStringLiteral("wav"), QStringLiteral("flac"), QStringLiteral("mp3"), QStringLiteral("ogg"),
-                                    QStringLiteral("opus"), QStringLiteral("aiff"), QStringLiteral("aif")};
 
 // The procedural head, built once: the template when there is no model, and the source of the
 // per-vertex colours (skin, lips, brows, eyes) for any mesh of its topology.
 const parley::synth::HeadModel& proceduralHead() {
     static const parley::synth::HeadModel head = parley::synth::buildHead();
     return head;
+}
+const HeadRegionPresets& headRegionPresets() {
+    static const HeadRegionPresets presets(proceduralHead());
+    return presets;
 }
 }  // namespace
 
@@ -106,19 +110,7 @@ MainWindow::MainWindow()
     connect(&doc_, &ProjectDocument::modifiedChanged, this, &MainWindow::updateTitle);
     connect(&doc_, &ProjectDocument::filePathChanged, this, &MainWindow::updateTitle);
 
-    connect(engine_, &AnimationEngine::templateChanged, this, [this] {
-        auto t = engine_->templateMesh();
-        character_->setTemplate(t);
-        showTemplateOrCharacter();
-        const auto& head = proceduralHead();
-        auto a = engine_->animator();
-        inspector_->setModel(engine_->elementMagnitudes(), a ? a->info().channels : 0, t);
-        QMap<QString, QVector<int>> presets;
-        if (t && t->vertexCount() == head.mesh.vertexCount())
-            for (const auto& [name, indices] : parley::synth::headRegionMasks(head))
-                if (name != "face") presets.insert(QString::fromStdString(name), QVector<int>(indices.begin(), indices.end()));
-        inspector_->setRegionPresets(presets);
-    });
+    connect(engine_, &AnimationEngine::templateChanged, this, &MainWindow::onTemplateChanged);
     connect(engine_, &AnimationEngine::modelChanged, this, [this] {
         auto a = engine_->animator();
         inspector_->setModel(engine_->elementMagnitudes(), a ? a->info().channels : 0, engine_->templateMesh());
@@ -217,6 +209,17 @@ MainWindow::MainWindow()
 }
 
 MainWindow::~MainWindow() = default;
+
+// The template reaches the character panel, the viewport and the inspector (with the preset
+// regions that fit it).
+void MainWindow::onTemplateChanged() {
+    const auto t = engine_->templateMesh();
+    character_->setTemplate(t);
+    showTemplateOrCharacter();
+    const auto a = engine_->animator();
+    inspector_->setModel(engine_->elementMagnitudes(), a ? a->info().channels : 0, t);
+    inspector_->setRegionPresets(headRegionPresets().forTemplate(t.get()));
+}
 
 void MainWindow::updateFrameLabel() {
     const double t = player_->position();
@@ -635,7 +638,7 @@ void MainWindow::openDialog() {
 }
 
 void MainWindow::importAudioDialog() {
-    const QString f = QFileDialog::getOpenFileName(this, tr("Import Audio"), {}, tr("Audio (*.wav *.flac *.mp3 *.ogg *.opus);;All files (*)"));
+    const QString f = QFileDialog::getOpenFileName(this, tr("Import Audio"), {}, audioFileDialogFilter());
     if (!f.isEmpty()) inputs_->setAudio(f);   // a file that is not audio is refused, the audio stays
 }
 
@@ -819,7 +822,7 @@ void MainWindow::closeEvent(QCloseEvent* e) {
 
 void MainWindow::dragEnterEvent(QDragEnterEvent* e) {
     for (const QUrl& u : e->mimeData()->urls())
-        if (u.isLocalFile() && (kAudioSuffixes.contains(QFileInfo(u.toLocalFile()).suffix().toLower()) ||
+        if (u.isLocalFile() && (isAudioFileName(u.toLocalFile()) ||
                                 QFileInfo(u.toLocalFile()).suffix() == QLatin1String("parley"))) {
             e->acceptProposedAction();
             return;
@@ -832,7 +835,7 @@ void MainWindow::dropEvent(QDropEvent* e) {
         const QString suffix = QFileInfo(f).suffix().toLower();
         if (suffix == QLatin1String("parley")) {
             if (maybeSave()) openProject(f);
-        } else if (kAudioSuffixes.contains(suffix)) {
+        } else if (isAudioFileName(f)) {
             // Undoable; the engine re-encodes in the background. A bad file is refused with a dialog.
             if (inputs_->setAudio(f)) statusBar()->showMessage(tr("Animating %1…").arg(QFileInfo(f).fileName()));
         } else {

@@ -67,6 +67,7 @@ private:
     void buildActions();
     void buildDocks();
     void onDocumentChanged(const widgets::DocumentChange& change);
+    void onTemplateChanged();
     void updateTitle();
     void updateRecentMenu();
     bool maybeSave();

@@ -59,4 +59,13 @@ TEST(BenchCommand, AFailingOrMissingTwinIsAnErrorNamingIt) {
     EXPECT_THAT(run.output, HasSubstr("no such twin script"));
 }
 
+TEST(BenchCommand, ATwinThatHangsIsStoppedAfterTheTimeout) {
+    ScratchDir dir("bench-twin-hang");
+    const auto twin = writeScript(dir, "hang.sh", "echo 'loading'\nsleep 300\n");
+    const auto run = parley::test::runCliCombined(kTiny + "--twin-timeout 1 --twin " + shellQuote(twin));
+    EXPECT_EQ(run.status, 1) << run.output;
+    EXPECT_THAT(run.output, HasSubstr(twin));
+    EXPECT_THAT(run.output, HasSubstr("did not finish within 1.000 s"));
+}
+
 }  // namespace

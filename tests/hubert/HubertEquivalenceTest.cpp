@@ -5,7 +5,7 @@
 
 #include "HubertFixtures.h"
 #include "parley/hubert/FeatureExtractor.h"
-#include "parley/hubert/HubertModel.h"
+#include "hubert/HubertModel.h"
 
 using namespace parley::hubert;
 using parley::test::fixtureInput;

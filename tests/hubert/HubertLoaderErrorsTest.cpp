@@ -9,7 +9,7 @@
 #include "ScratchDir.h"
 #include "parley/hubert/WeightNames.h"
 #include "parley/base/Error.h"
-#include "parley/hubert/HubertModel.h"
+#include "hubert/HubertModel.h"
 #include "parley/hubert/SafeTensors.h"
 #include "parley/hubert/WeightsLocation.h"
 

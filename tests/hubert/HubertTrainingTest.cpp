@@ -2,7 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "HubertFixtures.h"
-#include "parley/hubert/HubertModel.h"
+#include "hubert/HubertModel.h"
 
 using namespace parley::hubert;
 using parley::test::fixtureInput;

@@ -6,7 +6,7 @@
 #include <atomic>
 
 #include "HubertFixtures.h"
-#include "parley/hubert/HubertModel.h"
+#include "hubert/HubertModel.h"
 
 using namespace parley::hubert;
 using parley::test::fixtureInput;

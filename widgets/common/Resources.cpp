@@ -4,6 +4,8 @@
 #include <QDir>
 #include <QFileInfo>
 
+#include "common/AudioFileFilter.h"
+
 namespace parley::widgets {
 
 QString resourceDir() {
@@ -24,7 +26,7 @@ QString defaultCheckpointPath() {
 QString defaultSampleAudioPath() {
     const QDir samples(resourceDir() + QStringLiteral("/samples"));
     if (samples.exists(QStringLiteral("hello.wav"))) return samples.absoluteFilePath(QStringLiteral("hello.wav"));
-    const QStringList any = samples.entryList({QStringLiteral("*.wav"), QStringLiteral("*.flac"), QStringLiteral("*.mp3")}, QDir::Files, QDir::Name);
+    const QStringList any = samples.entryList(audioNamePatterns(), QDir::Files, QDir::Name);
     return any.isEmpty() ? QString() : samples.absoluteFilePath(any.front());
 }
 

@@ -13,6 +13,7 @@
 #include <QStandardPaths>
 #include <QVBoxLayout>
 
+#include "common/AudioFileFilter.h"
 #include "engine/AnimationEngine.h"
 #include "live/FileInput.h"
 #include "live/LiveSession.h"
@@ -90,8 +91,8 @@ void LivePanel::refreshSources() {
 void LivePanel::goLive() {
     if (session_) return;
     if (source_->currentData().toString() == kFileSource) {
-        const QString path = QFileDialog::getOpenFileName(this, tr("Play an Audio File Live"), {},
-                                                          tr("Audio (*.wav *.flac *.ogg *.mp3 *.aiff);;All files (*)"));
+        const QString path =
+            QFileDialog::getOpenFileName(this, tr("Play an Audio File Live"), {}, audioFileDialogFilter());
         if (path.isEmpty()) {
             liveButton_->setChecked(false);
             return;

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <iostream>
 #include <thread>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include "CommandRegistry.h"
@@ -38,15 +39,19 @@ void writeReport(const std::string& path, const DataParallelBenchResult& r) {
 
 // The Python twin (../shared/bench/pytorch_twin.py) with the same preset, clip, mesh, threads
 // and training steps, in this process's environment (so the same OpenMP wait policy); its
-// one JSON line parsed. Throws naming the script when it cannot run or says nothing usable.
-nlohmann::json runTwin(const std::string& python, const std::string& script, const parley::model::BenchOptions& o) {
+// one JSON line parsed. Throws naming the script when it cannot run, says nothing usable or
+// runs past `timeoutSeconds` (coreutils' timeout ends it: TERM, then KILL 10 s later).
+nlohmann::json runTwin(const std::string& python, const std::string& script, const parley::model::BenchOptions& o,
+                       double timeoutSeconds) {
     if (!std::filesystem::is_regular_file(script)) throw parley::Error(script, "no such twin script");
     auto quote = [](const std::string& text) {
         std::string q = "'";
         for (char c : text) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
         return q + "'";
     };
-    const std::string command = quote(python) + " " + quote(script) + " --json --preset " + quote(o.preset) +
+    char limit[32];
+    std::snprintf(limit, sizeof limit, "%.3f", timeoutSeconds);
+    const std::string command = "timeout -k 10 " + std::string(limit) + " " + quote(python) + " " + quote(script) + " --json --preset " + quote(o.preset) +
                                 " --seconds " + std::to_string(o.seconds) + " --vertices " + std::to_string(o.vertices) +
                                 " --train-steps " + std::to_string(o.trainSteps) +
                                 (o.threads > 0 ? " --threads " + std::to_string(o.threads) : std::string()) + " 2>&1";
@@ -56,6 +61,9 @@ nlohmann::json runTwin(const std::string& python, const std::string& script, con
     char chunk[4096];
     while (std::size_t n = std::fread(chunk, 1, sizeof chunk, pipe)) output.append(chunk, n);
     const int status = ::pclose(pipe);
+    if (WIFEXITED(status) && (WEXITSTATUS(status) == 124 || WEXITSTATUS(status) == 137))
+        throw parley::Error(script, "the twin did not finish within " + std::string(limit) +
+                                        " s (--twin-timeout) and was stopped");
     std::size_t start = output.rfind("\n{");
     start = start == std::string::npos ? (output.rfind('{', 0) == 0 ? 0 : std::string::npos) : start + 1;
     nlohmann::json j;
@@ -135,6 +143,7 @@ int runBench(parley::cli::Arguments& args) {
     const auto report = args.option("report");  // a rank of --nproc: where rank 0 writes its result
     const auto twin = args.option("twin");
     const std::string python = args.option("python", "/usr/bin/python3");
+    const double twinTimeout = args.positive("twin-timeout", 1800.0);
     const auto distributed = parley::model::distributedFromEnvironment();
     args.finish();
     if (presets.empty()) presets = {"default", "paper"};
@@ -177,7 +186,7 @@ int runBench(parley::cli::Arguments& args) {
                       r.endToEndPerSecond / kPaperSecondsPerSecond, r.endToEndBf16PerSecond, r.trainStepsPerSecond, r.batch, r.cropFrames);
         std::cout << buf << std::flush;
         if (!twin) continue;
-        const auto t = runTwin(python, *twin, o);
+        const auto t = runTwin(python, *twin, o, twinTimeout);
         const double dec = t["decoder_per_second"].get<double>(), all = t["end_to_end_per_second"].get<double>(),
                      train = t["train_steps_per_second"].get<double>();
         const char* policy = std::getenv("OMP_WAIT_POLICY");
@@ -214,6 +223,7 @@ const parley::cli::RegisterCommand reg{{
     "  --twin FILE        also run Python's twin of the network (../shared/bench/pytorch_twin.py)\n"
     "                     with the same settings after each preset and print Parley's speed-ups\n"
     "  --python EXE       the Python that runs it (default /usr/bin/python3, Debian's python3-torch)\n"
+    "  --twin-timeout S   stop a twin that runs longer than S seconds, as an error (default 1800)\n"
     "  --nproc N          data-parallel training speed: 1 process, then N ranks on this machine\n"
     "                     (c10d Gloo): steps/s, scaling efficiency, the all-reduce's share of a step\n",
     runBench}};

@@ -3,10 +3,10 @@
 #include <limits>
 #include <vector>
 
-#include "ByteOrder.h"
 #include "NpyHeader.h"
 #include "PointCacheLayout.h"
 #include "SequenceSink.h"
+#include "parley/base/ByteOrder.h"
 #include "parley/base/AtomicFile.h"
 #include "parley/base/Error.h"
 

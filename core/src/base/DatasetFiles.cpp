@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cctype>
 
+#include "parley/base/AudioFileTypes.h"
+
 namespace parley::datasets {
 namespace {
 
@@ -14,11 +16,7 @@ std::string lowerExtension(const std::filesystem::path& p) {
 
 }  // namespace
 
-bool isAudioFile(const std::filesystem::path& p) {
-    static const char* kAudio[] = {".wav", ".flac", ".ogg", ".oga", ".opus", ".mp3", ".aif", ".aiff", ".au", ".caf"};
-    const std::string ext = lowerExtension(p);
-    return std::any_of(std::begin(kAudio), std::end(kAudio), [&](const char* e) { return ext == e; });
-}
+bool isAudioFile(const std::filesystem::path& p) { return hasAudioFileSuffix(p); }
 
 bool isMeshFile(const std::filesystem::path& p) {
     const std::string ext = lowerExtension(p);

@@ -11,6 +11,7 @@
 
 #include "NpyHeader.h"
 #include "parley/base/AtomicFile.h"
+#include "parley/base/ByteOrder.h"
 #include "parley/base/Error.h"
 #include "parley/base/FiniteCheck.h"
 
@@ -21,31 +22,10 @@ constexpr char kMagic[] = "\x93NUMPY";
 constexpr std::size_t kMagicSize = 6;
 constexpr std::size_t kMaxHeader = 1u << 20;  // real headers are ~100 bytes; refuse absurd ones
 constexpr std::size_t kAlign = 64;             // numpy aligns the data start to 64 bytes
-constexpr bool kHostLittle = __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__;
-
-std::uint32_t littleU32(const unsigned char* p) {
-    return std::uint32_t(p[0]) | std::uint32_t(p[1]) << 8 | std::uint32_t(p[2]) << 16 | std::uint32_t(p[3]) << 24;
-}
-
-template <typename U>
-U byteSwap(U v) {
-    U out = 0;
-    for (std::size_t i = 0; i < sizeof(U); ++i) out = U(out << 8) | U((v >> (8 * i)) & 0xff);
-    return out;
-}
-
-// Converts raw elements of one float width and byte order to host float32.
-template <typename F, typename U>
-void convert(const char* raw, std::size_t count, bool swap, float* out) {
-    static_assert(sizeof(F) == sizeof(U));
-    for (std::size_t i = 0; i < count; ++i) {
-        U bits;
-        std::memcpy(&bits, raw + i * sizeof(U), sizeof(U));
-        if (swap) bits = byteSwap(bits);
-        F value;
-        std::memcpy(&value, &bits, sizeof(F));
-        out[i] = static_cast<float>(value);
-    }
+// Converts raw elements of one float width and the file's byte order to host float32.
+template <typename F>
+void convert(const char* raw, std::size_t count, bool bigEndian, float* out) {
+    for (std::size_t i = 0; i < count; ++i) out[i] = static_cast<float>(bytes::load<F>(raw + i * sizeof(F), bigEndian));
 }
 
 std::string shapeText(const std::vector<std::size_t>& shape) {
@@ -65,12 +45,12 @@ npy::Header readHeader(std::ifstream& in, const std::string& path, std::size_t f
     if ((version < 1 || version > 3) || prefix[7] != 0)
         throw Error(path, "unsupported npy format version " + std::to_string(prefix[6]) + "." +
                               std::to_string(prefix[7]) + " (Parley reads 1.0, 2.0 and 3.0)");
-    std::size_t headerLength = std::size_t(prefix[8]) | std::size_t(prefix[9]) << 8;
+    std::size_t headerLength = bytes::getU16(prefix + 8, false);
     std::size_t dataOffset = 10;
     if (version >= 2) {
         in.read(reinterpret_cast<char*>(prefix + 10), 2);
         if (in.gcount() < 2) throw Error(path, "truncated npy header");
-        headerLength = littleU32(prefix + 8);
+        headerLength = bytes::getU32(prefix + 8, false);
         dataOffset = 12;
     }
     if (headerLength > kMaxHeader) throw Error(path, "npy header too large (" + std::to_string(headerLength) + " bytes)");
@@ -136,19 +116,20 @@ NpyArray readNpy(const std::string& path) {
         throw Error(path, "file has " + std::to_string(available - expected) + " bytes beyond the data of shape " +
                               shapeText(header.shape) + " (corrupt or not a plain array)");
 
-    const bool swap = order == '=' ? false : (order == '<') != kHostLittle;
+    const bool bigEndian = order == '=' ? bytes::hostIsBigEndian() : order == '>';
+    const bool swap = bigEndian != bytes::hostIsBigEndian();
     array.data.resize(count);
     if (itemSize == 4) {
         // float32 is read straight into place (sequences can be hundreds of MB) and swapped there.
         char* raw = reinterpret_cast<char*>(array.data.data());
         in.read(raw, static_cast<std::streamsize>(expected));
         if (static_cast<std::size_t>(in.gcount()) != expected) throw Error(path, "read error in array data");
-        if (swap) convert<float, std::uint32_t>(raw, count, true, array.data.data());
+        if (swap) convert<float>(raw, count, bigEndian, array.data.data());
     } else {
         std::vector<char> raw(expected);
         in.read(raw.data(), static_cast<std::streamsize>(expected));
         if (static_cast<std::size_t>(in.gcount()) != expected) throw Error(path, "read error in array data");
-        convert<double, std::uint64_t>(raw.data(), count, swap, array.data.data());
+        convert<double>(raw.data(), count, bigEndian, array.data.data());
     }
     return array;
 }
@@ -181,13 +162,12 @@ void writeNpy(const std::string& path, const float* data, const std::vector<std:
     for (std::size_t d : shape) count *= d;
     AtomicFile file(path);
     file.write(npy::fileHeader(shape));
-    if (kHostLittle) {
+    if (!bytes::hostIsBigEndian()) {
         file.write(data, count * sizeof(float));
     } else {
-        std::vector<std::uint32_t> swapped(count);
-        std::memcpy(swapped.data(), data, count * sizeof(float));
-        for (auto& v : swapped) v = byteSwap(v);
-        file.write(swapped.data(), count * sizeof(float));
+        std::vector<char> encoded(count * sizeof(float));
+        bytes::encodeF32(data, count, false, encoded.data());
+        file.write(encoded.data(), encoded.size());
     }
     file.commit();
 }

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "base/PickleReader.h"
+#include "parley/base/ByteOrder.h"
 #include "parley/base/Error.h"
 
 namespace parley::pickle {
@@ -70,16 +71,6 @@ void checkSize(const Context& ctx, const NdArray& array) {
                  " of " + array.dtypeName() + " needs " + std::to_string(count * std::size_t(array.itemSize)));
 }
 
-template <typename T>
-T loadElement(const char* p, bool swap) {
-    char b[sizeof(T)];
-    std::memcpy(b, p, sizeof(T));
-    if (swap)
-        for (std::size_t i = 0; i < sizeof(T) / 2; ++i) std::swap(b[i], b[sizeof(T) - 1 - i]);
-    T v;
-    std::memcpy(&v, b, sizeof(T));
-    return v;
-}
 
 // Storage offset (in elements) of C-order element `index`.
 std::size_t storageIndex(const NdArray& a, std::size_t index) {
@@ -101,26 +92,25 @@ template <typename Out>
 std::vector<Out> convert(const NdArray& a) {
     const std::size_t n = a.count();
     std::vector<Out> out(n);
-    const bool swap = a.bigEndian;  // hosts are little-endian
     for (std::size_t i = 0; i < n; ++i) {
         const char* p = a.bytes.data() + storageIndex(a, i) * std::size_t(a.itemSize);
         switch (a.kind) {
-            case 'f': out[i] = a.itemSize == 4 ? Out(loadElement<float>(p, swap)) : Out(loadElement<double>(p, swap)); break;
+            case 'f': out[i] = a.itemSize == 4 ? Out(bytes::load<float>(p, a.bigEndian)) : Out(bytes::load<double>(p, a.bigEndian)); break;
             case 'b': out[i] = Out(p[0] != 0); break;
             case 'i':
                 switch (a.itemSize) {
-                    case 1: out[i] = Out(loadElement<std::int8_t>(p, swap)); break;
-                    case 2: out[i] = Out(loadElement<std::int16_t>(p, swap)); break;
-                    case 4: out[i] = Out(loadElement<std::int32_t>(p, swap)); break;
-                    default: out[i] = Out(loadElement<std::int64_t>(p, swap)); break;
+                    case 1: out[i] = Out(bytes::load<std::int8_t>(p, a.bigEndian)); break;
+                    case 2: out[i] = Out(bytes::load<std::int16_t>(p, a.bigEndian)); break;
+                    case 4: out[i] = Out(bytes::load<std::int32_t>(p, a.bigEndian)); break;
+                    default: out[i] = Out(bytes::load<std::int64_t>(p, a.bigEndian)); break;
                 }
                 break;
             default:
                 switch (a.itemSize) {
-                    case 1: out[i] = Out(loadElement<std::uint8_t>(p, swap)); break;
-                    case 2: out[i] = Out(loadElement<std::uint16_t>(p, swap)); break;
-                    case 4: out[i] = Out(loadElement<std::uint32_t>(p, swap)); break;
-                    default: out[i] = Out(loadElement<std::uint64_t>(p, swap)); break;
+                    case 1: out[i] = Out(bytes::load<std::uint8_t>(p, a.bigEndian)); break;
+                    case 2: out[i] = Out(bytes::load<std::uint16_t>(p, a.bigEndian)); break;
+                    case 4: out[i] = Out(bytes::load<std::uint32_t>(p, a.bigEndian)); break;
+                    default: out[i] = Out(bytes::load<std::uint64_t>(p, a.bigEndian)); break;
                 }
         }
     }

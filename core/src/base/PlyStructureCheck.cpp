@@ -10,6 +10,7 @@
 
 #include "base/MeshFormats.h"
 #include "base/TextScanner.h"
+#include "parley/base/ByteOrder.h"
 #include "parley/base/Error.h"
 
 namespace parley::meshio {
@@ -53,11 +54,8 @@ bool equalsIgnoringCase(std::string_view s, std::string_view lower) {
 }
 
 long long readCount(std::string_view bytes, std::size_t at, const Property& p, bool bigEndian) {
-    std::uint64_t v = 0;
-    for (int i = 0; i < p.countSize; ++i) {
-        const auto byte = static_cast<unsigned char>(bytes[at + (bigEndian ? i : p.countSize - 1 - i)]);
-        v = (v << 8) | byte;
-    }
+    const std::uint64_t v =
+        bytes::getUnsigned(reinterpret_cast<const unsigned char*>(bytes.data() + at), p.countSize, bigEndian);
     if (p.countSigned && (v >> (8 * p.countSize - 1)) & 1) return -1;  // negative
     return static_cast<long long>(v);
 }

@@ -6,10 +6,10 @@
 #include <fstream>
 #include <limits>
 
-#include "ByteOrder.h"
 #include "FrameSpan.h"
 #include "PointCacheLayout.h"
 #include "SequenceSink.h"
+#include "parley/base/ByteOrder.h"
 #include "parley/base/Error.h"
 #include "parley/base/FiniteCheck.h"
 #include "parley/base/SequenceIO.h"

@@ -5,14 +5,9 @@
 #include <cstring>
 #include <fstream>
 
+#include "parley/base/ByteOrder.h"
+
 namespace parley {
-namespace {
-
-std::uint32_t little32(const unsigned char* p) {
-    return std::uint32_t(p[0]) | std::uint32_t(p[1]) << 8 | std::uint32_t(p[2]) << 16 | std::uint32_t(p[3]) << 24;
-}
-
-}  // namespace
 
 std::optional<std::string> wavTruncation(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
@@ -31,10 +26,10 @@ std::optional<std::string> wavTruncation(const std::string& path) {
         unsigned char chunk[8];
         in.seekg(std::streamoff(offset));
         if (!in.read(reinterpret_cast<char*>(chunk), 8)) return std::nullopt;
-        const std::uint32_t size = little32(chunk + 4);
+        const std::uint32_t size = bytes::getU32(chunk + 4, false);
         unsigned char fmt[12];  // format tag (2), channels (2), sample rate (4), byte rate (4)
         if (std::memcmp(chunk, "fmt ", 4) == 0 && size >= 12 && in.read(reinterpret_cast<char*>(fmt), 12))
-            byteRate = little32(fmt + 8);
+            byteRate = bytes::getU32(fmt + 8, false);
         if (std::memcmp(chunk, "data", 4) == 0) {
             const std::uint64_t present = fileSize - (offset + 8);
             if (size == 0 || size == 0xFFFFFFFFu || size <= present) return std::nullopt;

@@ -6,7 +6,7 @@
 #include <chrono>
 
 #include "parley/base/Error.h"
-#include "parley/hubert/HubertModel.h"
+#include "hubert/HubertModel.h"
 
 namespace parley::hubert {
 namespace {

@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "parley/base/Error.h"
-#include "parley/hubert/HubertLayers.h"
+#include "hubert/HubertLayers.h"
 
 namespace parley::hubert {
 

@@ -11,7 +11,7 @@
 #include "TorchCheckpoint.h"
 #include "parley/hubert/WeightNames.h"
 #include "parley/base/Error.h"
-#include "parley/hubert/HubertModel.h"
+#include "hubert/HubertModel.h"
 #include "parley/hubert/SafeTensors.h"
 
 namespace fs = std::filesystem;

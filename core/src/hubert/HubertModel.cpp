@@ -1,4 +1,4 @@
-#include "parley/hubert/HubertModel.h"
+#include "hubert/HubertModel.h"
 
 #include <algorithm>
 #include <cstdlib>

@@ -16,7 +16,7 @@
 
 #include "parley/base/Progress.h"
 #include "parley/hubert/HubertConfig.h"
-#include "parley/hubert/HubertLayers.h"
+#include "hubert/HubertLayers.h"
 #include "parley/hubert/Precision.h"
 
 namespace parley::hubert {

@@ -11,6 +11,7 @@
 #include <limits>
 
 #include "parley/base/AtomicFile.h"
+#include "parley/base/ByteOrder.h"
 #include "parley/base/Error.h"
 
 namespace parley::hubert {
@@ -64,10 +65,7 @@ float bfloat16ToFloat(std::uint16_t b) {
 
 template <typename T>
 T loadLittleEndian(const std::uint8_t* p) {
-    // The build targets little-endian hosts (x86-64, arm64); memcpy keeps it alignment-safe.
-    T value;
-    std::memcpy(&value, p, sizeof value);
-    return value;
+    return bytes::load<T>(p, false);
 }
 
 std::uint64_t checkedProduct(const std::vector<std::int64_t>& shape, std::uint64_t elementSize, bool& overflow) {
@@ -114,8 +112,7 @@ SafeTensorsFile::SafeTensorsFile(std::string path) : path_(std::move(path)) {
 
     std::uint8_t lengthBytes[8];
     in.read(reinterpret_cast<char*>(lengthBytes), 8);
-    std::uint64_t headerLength = 0;
-    for (int i = 7; i >= 0; --i) headerLength = (headerLength << 8) | lengthBytes[i];
+    const std::uint64_t headerLength = bytes::getU64(lengthBytes, false);
     if (headerLength == 0 || headerLength > kMaxHeaderBytes)
         throw Error(path_, "corrupt safetensors header (declared header length " + std::to_string(headerLength) +
                                " bytes)");

@@ -2,7 +2,7 @@
 // Wav2Vec2EncoderStableLayerNorm; torchaudio: Transformer). Names are HF's.
 #include <cmath>
 
-#include "parley/hubert/HubertLayers.h"
+#include "hubert/HubertLayers.h"
 
 namespace parley::hubert {
 

@@ -3,7 +3,7 @@
 #include <optional>
 
 #include "parley/base/Error.h"
-#include "parley/hubert/HubertModel.h"
+#include "hubert/HubertModel.h"
 #include "parley/hubert/WeightsLocation.h"
 
 namespace parley::model {

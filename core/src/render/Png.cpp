@@ -6,18 +6,14 @@
 #include <cstdlib>
 
 #include "parley/base/AtomicFile.h"
+#include "parley/base/ByteOrder.h"
 #include "parley/base/Error.h"
 
 namespace parley::render {
 
 namespace {
 
-void put32(std::string& out, std::uint32_t v) {
-    out.push_back(char(v >> 24));
-    out.push_back(char(v >> 16));
-    out.push_back(char(v >> 8));
-    out.push_back(char(v));
-}
+void put32(std::string& out, std::uint32_t v) { bytes::putU32(out, v, true); }  // PNG is big-endian
 
 void chunk(std::string& out, const char* type, const std::string& data) {
     put32(out, std::uint32_t(data.size()));

@@ -46,7 +46,7 @@ using ElementGains = std::vector<float>;
 
 struct CheckpointInfo {
     std::string path;
-    std::string preset;            // "default", "paper", "tiny" or a config file name
+    std::string preset;            // "default", "paper", "paper-hubert", "tiny" or a config file name
     std::string audioEncoder;      // "mel" | "hubert"
     std::size_t vertexCount = 0;
     std::size_t channels = 0;      // C (256 in the paper)
