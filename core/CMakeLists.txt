@@ -57,7 +57,9 @@ target_link_libraries(parley_synth PRIVATE ${_flite_libs} m)
 
 # HuBERT / wav2vec 2.0 in libtorch and the safetensors reader.
 parley_area(parley_hubert hubert)
-target_link_libraries(parley_hubert PUBLIC parley_base parley::torch PRIVATE nlohmann_json::nlohmann_json)
+# torch stays PRIVATE: its public headers are torch-free, so every user that needs torch says so
+# itself and the boundary is checked by the build (the layer and model headers live in src/).
+target_link_libraries(parley_hubert PUBLIC parley_base PRIVATE parley::torch nlohmann_json::nlohmann_json)
 target_precompile_headers(parley_hubert PRIVATE <torch/torch.h>)
 
 # The paper's network, training, inference, checkpoints. Public headers never include
@@ -80,6 +82,18 @@ endforeach()
 if(NOT _have_dist_autograd)
   target_include_directories(parley_model SYSTEM PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/model/distributed/compat)
 endif()
+# NCCL for ranks on CUDA: only with a CUDA libtorch (TorchConfig fills TORCH_CUDA_LIBRARIES) that
+# ships ProcessGroupNCCL.hpp; Debian's CPU-only one has the header but no CUDA.
+set(PARLEY_WITH_NCCL OFF)
+foreach(_dir IN LISTS TORCH_INCLUDE_DIRS)
+  if(TORCH_CUDA_LIBRARIES AND EXISTS "${_dir}/torch/csrc/distributed/c10d/ProcessGroupNCCL.hpp")
+    set(PARLEY_WITH_NCCL ON)
+  endif()
+endforeach()
+if(PARLEY_WITH_NCCL)
+  target_compile_definitions(parley_model PRIVATE PARLEY_WITH_NCCL)
+endif()
+message(STATUS "Parley: NCCL for data-parallel CUDA ranks: ${PARLEY_WITH_NCCL}")
 
 # Characters: fitting the model's template to a user's own head mesh and retargeting onto it.
 parley_area(parley_character character)

@@ -1,6 +1,6 @@
 # One GoogleTest executable per area (tests/<area>/*.cpp). Fixtures are made inside the tests;
 # data paths come from CMake (PARLEY_TEST_DATA_DIR, PARLEY_RESOURCE_DIR), never from the cwd.
-# Each suite is labelled with its area (base, synth, model, hubert, speech, cli, widgets); GL tests are
+# Each suite is labelled with its area (base, synth, model, hubert, speech, render, cli, widgets); GL tests are
 # labelled gl and need a display (run under xvfb-run).
 find_package(GTest REQUIRED)
 find_package(nlohmann_json 3 QUIET)  # imported targets are directory-scoped: core's find is not visible here
@@ -46,6 +46,10 @@ if(TARGET parley_tests_distributed)
   add_dependencies(parley_tests_distributed parley-cli)
 endif()
 parley_test_suite(parley_tests_hubert hubert hubert parley_hubert parley::torch)
+if(TARGET parley_tests_hubert)
+  # The layer-level tests reach the model through core/src/hubert, which only core and they see.
+  target_include_directories(parley_tests_hubert PRIVATE ${CMAKE_SOURCE_DIR}/core/src)
+endif()
 parley_test_suite(parley_tests_character character character parley_character parley_synth parley_render)
 if(TARGET parley_tests_character)
   # Character tests snap landmarks with the BVH from core/src/character.
@@ -53,6 +57,15 @@ if(TARGET parley_tests_character)
   target_compile_definitions(parley_tests_character PRIVATE _USE_MATH_DEFINES)
 endif()
 parley_test_suite(parley_tests_speech speech speech parley_speech parley_synth)
+# The software renderer against PNG baselines (tests/render/baselines; PARLEY_UPDATE_BASELINES=1
+# rewrites them), no display needed. Baselines are read back with zlib; one test runs parley-cli render.
+find_package(ZLIB REQUIRED)
+parley_test_suite(parley_tests_render render render parley_synth parley_character parley_render ZLIB::ZLIB)
+if(TARGET parley_tests_render)
+  target_compile_definitions(parley_tests_render PRIVATE PARLEY_RENDER_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/render/baselines")
+  target_include_directories(parley_tests_render PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli)
+  add_dependencies(parley_tests_render parley-cli)
+endif()
 # Blend-shape exports (glTF, weights tables, projection onto W); read back with tinygltf's loader.
 find_package(TinyGLTF QUIET)
 if(TinyGLTF_FOUND)
@@ -84,5 +97,10 @@ if(PARLEY_WITH_GUI AND TARGET parley_widgets)
     gtest_discover_tests(${name} PROPERTIES LABELS ${label} ENVIRONMENT "${environment}" DISCOVERY_TIMEOUT 60)
   endfunction()
   parley_gui_test_suite(parley_tests_widgets widgets widgets "QT_QPA_PLATFORM=offscreen")
+  if(TARGET parley_tests_widgets)
+    # The training monitor's multi-process runs start the real parley-cli.
+    target_compile_definitions(parley_tests_widgets PRIVATE PARLEY_CLI_PATH="$<TARGET_FILE:parley-cli>")
+    add_dependencies(parley_tests_widgets parley-cli)
+  endif()
   parley_gui_test_suite(parley_tests_gl gl gl "QT_QPA_PLATFORM=xcb" parley_synth)
 endif()

@@ -27,7 +27,8 @@ int threadsForRank(int threadsOption) {
     return local > 1 ? std::max(1, hardware / local) : 0;
 }
 
-LocalRanksRun runLocalRanks(const std::string& verb, const std::vector<std::string>& arguments, int processes) {
+LocalRanksRun runLocalRanks(const std::string& verb, const std::vector<std::string>& arguments, int processes,
+                            const std::function<void(int rank, int pid)>& onStarted) {
     if (parley::model::distributedFromEnvironment().active())
         throw Error("--nproc inside a distributed job (WORLD_SIZE is set): start the ranks with one or the other");
     parley::model::LocalLaunch launch;
@@ -35,7 +36,10 @@ LocalRanksRun runLocalRanks(const std::string& verb, const std::vector<std::stri
     launch.command = {std::filesystem::read_symlink("/proc/self/exe").string(), verb};
     for (const auto& a : arguments) launch.command.push_back(a);
     launch.stop = &g_stop;
-    launch.onStarted = [](int rank, int pid) { std::cerr << "started rank " << rank << " (pid " << pid << ")\n"; };
+    launch.onStarted = [&onStarted](int rank, int pid) {
+        std::cerr << "started rank " << rank << " (pid " << pid << ")\n";
+        if (onStarted) onStarted(rank, pid);
+    };
     // The ranks handle Ctrl-C themselves (they share the terminal's process group); this process
     // only passes SIGTERM on, and must not die of SIGINT before they have saved.
     auto previousInt = std::signal(SIGINT, SIG_IGN);

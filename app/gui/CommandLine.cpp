@@ -49,13 +49,16 @@ CommandLine parseCommandLine(const QStringList& arguments) {
                                     QStringLiteral("NAME"), QStringLiteral("tiny"));
     const QCommandLineOption epochs(QStringLiteral("epochs"), QCoreApplication::translate("main", "Epochs for --train (default: the preset's)."),
                                     QStringLiteral("N"), QStringLiteral("-1"));
+    const QCommandLineOption processes(QStringLiteral("processes"),
+                                       QCoreApplication::translate("main", "Processes for --train (1: in the application; more: a local data-parallel run)."),
+                                       QStringLiteral("N"), QStringLiteral("1"));
     const QCommandLineOption delay(QStringLiteral("screenshot-delay"),
                                    QCoreApplication::translate("main", "Wait this many more seconds before the screenshot."), QStringLiteral("SECONDS"),
                                    QStringLiteral("0"));
     const QCommandLineOption liveFile(QStringLiteral("live-file"),
                                       QCoreApplication::translate("main", "Go live from this audio file (played at real time through the live path) once the model is loaded."),
                                       QStringLiteral("AUDIO"));
-    p.addOptions({screenshot, panel, time, dataset, mix, reference, view, noRecovery, timeout, benchMixer, benchViewport, train, preset, epochs, delay, liveFile});
+    p.addOptions({screenshot, panel, time, dataset, mix, reference, view, noRecovery, timeout, benchMixer, benchViewport, train, preset, epochs, processes, delay, liveFile});
     p.process(arguments);
 
     CommandLine c;
@@ -76,6 +79,7 @@ CommandLine parseCommandLine(const QStringList& arguments) {
     c.train = p.value(train);
     c.trainPreset = p.value(preset);
     c.trainEpochs = p.value(epochs).toInt();
+    c.trainProcesses = p.value(processes).toInt();
     c.screenshotDelay = p.value(delay).toInt();
     c.liveFile = p.value(liveFile);
     if (c.benchMixer > 0) c.noRecovery = true;

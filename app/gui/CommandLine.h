@@ -22,6 +22,7 @@ struct CommandLine {
     QString train;            // start a training run on this dataset folder in the monitor
     QString trainPreset = QStringLiteral("tiny");
     int trainEpochs = -1;     // -1: the preset's
+    int trainProcesses = 1;   // above 1: a local data-parallel run
     int screenshotDelay = 0;  // extra seconds before capturing (e.g. to let training plot)
     QString liveFile;         // go live from this audio file once the model is loaded
 };

@@ -107,6 +107,7 @@ int main(int argc, char** argv) {
         monitor->setDatasetFolder(QFileInfo(cmd.train).absoluteFilePath());
         monitor->setPreset(cmd.trainPreset);
         monitor->setEpochs(cmd.trainEpochs);
+        monitor->setProcesses(cmd.trainProcesses);
         monitor->show();
         monitor->startTraining();
     }

@@ -89,4 +89,28 @@ TEST(FeaturesCommand, Bfloat16RunsAndHelpDescribesTheOptions) {
         EXPECT_THAT(help.output, HasSubstr(option));
 }
 
+// --device as train and animate parse it, the device used printed. Without CUDA (this libtorch,
+// or no GPU) an explicit cuda is refused by name before any work; with it, it runs there.
+TEST(FeaturesCommand, DeviceOptionPicksTheDeviceAndRefusesMissingCuda) {
+    ScratchDir dir("features");
+    const auto wav = writeFixtureWav(dir);
+    const auto out = dir.file("f.npy");
+    const std::string base = "--weights '" + data("base_like") + "' --audio '" + wav + "' --out '" + out + "'";
+    auto run = features(base + " --device cuda");
+    if (run.status != 0) {
+        EXPECT_EQ(run.status, 1);
+        EXPECT_THAT(run.output, HasSubstr("--device cuda: CUDA is not available"));
+        EXPECT_FALSE(std::filesystem::exists(out));
+    } else {
+        EXPECT_THAT(run.output, HasSubstr("input, cuda:0)"));
+    }
+    run = features(base + " --device cpu");
+    ASSERT_EQ(run.status, 0) << run.output;
+    EXPECT_THAT(run.output, HasSubstr("input, cpu)"));
+    run = features(base + " --device gpu");
+    EXPECT_EQ(run.status, 1);
+    EXPECT_THAT(run.output, HasSubstr("--device gpu: expected auto, cpu, cuda or cuda:N"));
+    EXPECT_THAT(features("--help").output, HasSubstr("--device D"));
+}
+
 }  // namespace

@@ -15,6 +15,7 @@
 #include <QLineSeries>
 #include <QLogValueAxis>
 #include <QMessageBox>
+#include <QThread>
 #include <QTimer>
 #include <QProgressBar>
 #include <QPushButton>
@@ -29,6 +30,7 @@
 #include "settings/HubertWeightsSetting.h"
 #include "training/CorpusGeneratorDialog.h"
 #include "training/CorpusJob.h"
+#include "training/RankThroughputTable.h"
 
 namespace parley::widgets {
 namespace {
@@ -115,6 +117,14 @@ TrainingMonitor::TrainingMonitor(QWidget* parent) : QWidget(parent, Qt::Window),
     opts->addWidget(epochs_);
     opts->addWidget(noComposite_);
     opts->addWidget(noRegional_);
+    processes_ = new QSpinBox;
+    processes_->setObjectName(QStringLiteral("processes"));
+    processes_->setKeyboardTracking(false);
+    processes_->setRange(1, std::max(1, QThread::idealThreadCount()));
+    processes_->setToolTip(tr("1: train in this process. More: a data-parallel run of that many parley-cli processes on "
+                              "this machine, each with its share of the cores and of the batch"));
+    opts->addWidget(new QLabel(tr("Processes")));
+    opts->addWidget(processes_);
     opts->addStretch(1);
     form->addRow(tr("Preset"), opts);
     layout->addLayout(form);
@@ -187,6 +197,10 @@ TrainingMonitor::TrainingMonitor(QWidget* parent) : QWidget(parent, Qt::Window),
         v->setRenderHint(QPainter::Antialiasing);
         charts->addWidget(v);
     }
+    ranks_ = new RankThroughputTable;
+    ranks_->setObjectName(QStringLiteral("rankThroughput"));
+    ranks_->setFixedWidth(340);
+    charts->addWidget(ranks_);
     layout->addLayout(charts, 1);
     resetCharts();
 
@@ -226,11 +240,15 @@ TrainingMonitor::TrainingMonitor(QWidget* parent) : QWidget(parent, Qt::Window),
         if (!m.isEmpty()) status_->setText(QString(m).remove(QRegularExpression(QStringLiteral("\\s+ETA\\s+\\S+\\s*$"))));
     });
     connect(session_, &TrainingSession::failed, this, [this](const QString& m) { status_->setText(tr("Failed: %1").arg(m)); });
+    connect(session_, &TrainingSession::rankStarted, ranks_, &RankThroughputTable::setRankStarted);
+    connect(session_, &TrainingSession::rankThroughput, ranks_, &RankThroughputTable::setThroughput);
     connect(session_, &TrainingSession::hubertWeightsMissing, this, &TrainingMonitor::showHubertInstructions);
     onState(TrainingSession::State::Idle);
 }
 
 void TrainingMonitor::setDatasetFolder(const QString& folder) { dataDir_->setText(folder); }
+
+void TrainingMonitor::setRunFolder(const QString& folder) { runDir_->setText(folder); }
 
 QString TrainingMonitor::datasetFolder() const { return dataDir_->text(); }
 
@@ -289,6 +307,8 @@ void TrainingMonitor::setPreset(const QString& preset) {
 
 void TrainingMonitor::setEpochs(int epochs) { epochs_->setValue(epochs); }
 
+void TrainingMonitor::setProcesses(int processes) { processes_->setValue(processes); }
+
 void TrainingMonitor::startTraining() {
     if (session_->isActive()) return;
     if (dataDir_->text().isEmpty()) {
@@ -313,6 +333,8 @@ void TrainingMonitor::startTraining() {
     if (fresh != asked) runDir_->setText(fresh);
     QDir().mkpath(runDir_->text());
     resetCharts();
+    ranks_->clearRanks();
+    session_->setProcesses(processes_->value());
     session_->start(options());
     if (fresh != asked)
         status_->setText(tr("%1 holds an earlier run; this run goes to %2.").arg(QDir::toNativeSeparators(asked), QDir::toNativeSeparators(fresh)));
@@ -412,7 +434,7 @@ void TrainingMonitor::onState(TrainingSession::State s) {
     pause_->setText(s == S::Paused ? tr("Resume") : tr("Pause"));
     cancel_->setEnabled(s == S::Running || s == S::Paused);
     load_->setEnabled(!session_->latestCheckpoint().isEmpty());
-    for (QWidget* w : std::initializer_list<QWidget*>{dataDir_, runDir_, preset_, epochs_, noComposite_, noRegional_, generate_})
+    for (QWidget* w : std::initializer_list<QWidget*>{dataDir_, runDir_, preset_, epochs_, noComposite_, noRegional_, generate_, processes_})
         w->setEnabled(!active && s != S::Paused);
     // An ETA means something only while training runs; idle, paused or stopping it was stale.
     if (s != S::Running) eta_->setText(formatEta(-1));

@@ -6,6 +6,8 @@
 // "Generate…" beside the dataset folder makes a synthetic corpus (CorpusGeneratorDialog) and
 // fills the folder in. HuBERT weights come from Preferences (HubertWeightsSetting); the paper
 // preset without them shows the download instructions instead of failing minutes later.
+// "Processes" above 1 trains as a local data-parallel job of that many parley-cli ranks; the
+// per-rank table shows each process's throughput (for one process too).
 #include <QWidget>
 
 #include "training/TrainingSession.h"
@@ -26,6 +28,7 @@ class QLogValueAxis;
 namespace parley::widgets {
 
 class CorpusGeneratorDialog;
+class RankThroughputTable;
 
 class TrainingMonitor : public QWidget {
     Q_OBJECT
@@ -35,11 +38,14 @@ public:
     static QString freshRunFolder(const QString& folder);
     TrainingSession* session() const { return session_; }
     void setDatasetFolder(const QString& folder);
+    void setRunFolder(const QString& folder);   // where the next run goes (or the next free one beside it)
     QString datasetFolder() const;
     CorpusGeneratorDialog* openCorpusGenerator();   // shows the dialog (non-modal) and returns it
     QString statusText() const;
     void setPreset(const QString& preset);
     void setEpochs(int epochs);   // -1: the preset's
+    void setProcesses(int processes);   // 1 .. the hardware's threads
+    RankThroughputTable* rankTable() const { return ranks_; }
     void startTraining();
     bool isStopping() const { return closeWhenStopped_; }   // closed while training, stopping now
     parley::model::TrainOptions options() const;
@@ -67,7 +73,8 @@ private:
     bool resumeWhenPaused_ = false;   // "No, continue": resume once the pause for the question is done
     QLineEdit *dataDir_, *runDir_;
     QComboBox* preset_;
-    QSpinBox* epochs_;
+    QSpinBox *epochs_, *processes_;
+    RankThroughputTable* ranks_;
     QCheckBox *noComposite_, *noRegional_;
     QPushButton *start_, *pause_, *cancel_, *load_, *generate_;
     CorpusGeneratorDialog* generator_ = nullptr;

@@ -4,22 +4,23 @@
 
 #include <QCoreApplication>
 #include <QFileInfo>
-#include <QMetaObject>
 
+#include "common/CliProgram.h"
+#include "common/CoreJob.h"
 #include "parley/base/Error.h"
 #include "parley/hubert/WeightsLocation.h"
+#include "training/TrainingProcesses.h"
 
 namespace parley::widgets {
-namespace {
-constexpr qint64 kFlushIntervalMs = 100;
+
+TrainingSession::TrainingSession(QObject* parent) : QObject(parent), job_(std::make_unique<CoreJob>()) {
+    connect(job_.get(), &CoreJob::progressChanged, this, &TrainingSession::onProgress);
+    connect(job_.get(), &CoreJob::finished, this, [this] { onStopped(false, {}); });
+    connect(job_.get(), &CoreJob::cancelled, this, [this] { onStopped(false, {}); });
+    connect(job_.get(), &CoreJob::failed, this, [this](const QString& m) { onStopped(true, m); });
 }
 
-TrainingSession::TrainingSession(QObject* parent) : QObject(parent) {}
-
-TrainingSession::~TrainingSession() {
-    cancel_ = true;
-    if (thread_) thread_->wait();
-}
+TrainingSession::~TrainingSession() = default;   // job_ goes first: it cancels and waits
 
 void TrainingSession::setState(State s) {
     if (s == state_) return;
@@ -27,20 +28,19 @@ void TrainingSession::setState(State s) {
     emit stateChanged(s);
 }
 
+void TrainingSession::setProcesses(int processes) { processes_ = std::max(1, processes); }
+
 void TrainingSession::start(const parley::model::TrainOptions& options) {
     if (isActive()) return;
     options_ = options;
-    {
-        QMutexLocker lock(&mutex_);
-        pendingFraction_ = -1;   // a new run starts at zero, whatever the last one reached
-    }
+    lastFraction_ = -1;   // a new run starts at zero, whatever the last one reached
     launch();
 }
 
 void TrainingSession::pause() {
     if (state_ != State::Running) return;
     pauseRequested_ = true;
-    cancel_ = true;
+    job_->cancel();
     setState(State::Pausing);
 }
 
@@ -59,113 +59,123 @@ void TrainingSession::cancel() {
     }
     if (!isActive()) return;
     pauseRequested_ = false;
-    cancel_ = true;
+    cancelRequested_ = true;
+    job_->cancel();
     setState(State::Cancelling);
 }
 
 bool TrainingSession::wait(int timeoutMs) {
-    if (!thread_) return true;
-    const bool done = timeoutMs < 0 ? thread_->wait() : thread_->wait(QDeadlineTimer(timeoutMs));
-    QCoreApplication::sendPostedEvents(this);
-    return done;
+    // Everything the worker sent is queued on the job, in order: its waiting delivers it all.
+    return job_->wait(timeoutMs);
 }
 
-void TrainingSession::flush(bool force) {
+void TrainingSession::emitPendingLoss() {
     QVector<parley::model::LossPoint> loss;
-    double fraction;
-    QString message;
     {
         QMutexLocker lock(&mutex_);
-        if (!force && sinceFlush_.isValid() && sinceFlush_.elapsed() < kFlushIntervalMs) return;
-        sinceFlush_.restart();
         loss.swap(pendingLoss_);
-        fraction = pendingFraction_;
-        message = pendingMessage_;
     }
+    if (!loss.isEmpty()) emit lossPoints(loss);
+}
+
+void TrainingSession::onProgress(double fraction, const QString& message) {
+    emitPendingLoss();
     // A resumed run reads its clips again before its first step, and core reports that as the
     // start of the run: the bar stays where the pause left it instead of falling back.
-    if (fraction >= 0) fraction = std::max(fraction, runStartFraction_);
+    fraction = std::max(fraction, runStartFraction_);
+    lastFraction_ = fraction;
     // ETA from this run's pace (a resumed run starts part-way).
     double eta = -1;
     const double done = fraction - runStartFraction_;
-    if (fraction >= 0 && done > 1e-4) eta = runClock_.elapsed() / 1000.0 * (1.0 - fraction) / done;
-    QMetaObject::invokeMethod(this, [this, loss, fraction, message, eta] {
-        if (!loss.isEmpty()) emit lossPoints(loss);
-        if (fraction >= 0) emit progressChanged(fraction, message, eta);
-    }, Qt::QueuedConnection);
+    if (done > 1e-4) eta = runClock_.elapsed() / 1000.0 * (1.0 - fraction) / done;
+    emit progressChanged(fraction, message, eta);
+}
+
+void TrainingSession::onStopped(bool failedRun, const QString& error) {
+    emitPendingLoss();
+    if (failedRun) {
+        setState(State::Failed);
+        emit failed(error);
+        if (weightsMissing_) emit hubertWeightsMissing(error);
+    } else if (pauseRequested_) {
+        setState(State::Paused);
+    } else if (cancelRequested_) {
+        setState(State::Idle);
+    } else {
+        setState(State::Finished);
+    }
 }
 
 void TrainingSession::launch() {
-    if (thread_) thread_->wait();
-    cancel_ = false;
-    pauseRequested_ = false;
+    job_->wait();   // the last run's worker has delivered everything (it ended before this)
+    pauseRequested_ = cancelRequested_ = false;
+    weightsMissing_ = false;
     {
         QMutexLocker lock(&mutex_);
         pendingLoss_.clear();
-        runStartFraction_ = std::max(0.0, pendingFraction_);
-        sinceFlush_.invalidate();
     }
+    runStartFraction_ = std::max(0.0, lastFraction_);
     runClock_.start();
-    setState(State::Running);
-    const parley::model::TrainOptions options = options_;
-    thread_.reset(QThread::create([this, options] {
-        parley::model::TrainEvents events;
-        events.onLoss = [this](const parley::model::LossPoint& p) {
-            {
-                QMutexLocker lock(&mutex_);
-                pendingLoss_.append(p);
-            }
-            flush(false);
-        };
-        events.onValidation = [this](const parley::model::ValidationPoint& p) {
-            flush(true);   // keep the loss curve ahead of the validation marker
-            QMetaObject::invokeMethod(this, [this, p] { emit validationPoint(p); }, Qt::QueuedConnection);
-        };
-        events.onCheckpoint = [this](const std::string& path) {
-            const QString q = QString::fromStdString(path);
-            QMetaObject::invokeMethod(this, [this, q] {
-                latestCheckpoint_ = q;
-                emit checkpointWritten(q);
-            }, Qt::QueuedConnection);
-        };
-        const parley::Progress progress(
-            [this](double f, const std::string& m) {
-                {
-                    QMutexLocker lock(&mutex_);
-                    pendingFraction_ = f;
-                    pendingMessage_ = QString::fromStdString(m);
-                }
-                flush(false);
-            },
-            &cancel_);
-        QString error, last;
-        bool noWeights = false;
-        try {
-            last = QString::fromStdString(parley::model::train(options, events, progress));
-        } catch (const parley::Cancelled&) {
-        } catch (const parley::hubert::WeightsNotFound& e) {
-            error = QString::fromUtf8(e.what());
-            noWeights = true;
-        } catch (const std::exception& e) {
-            error = QString::fromUtf8(e.what());
-        }
-        flush(true);
-        QMetaObject::invokeMethod(this, [this, error, last, noWeights] {
-            if (!last.isEmpty()) latestCheckpoint_ = last;
-            if (!error.isEmpty()) {
+
+    TrainingProcesses processes;
+    if (processes_ > 1) {
+        processes.cli = cli_;
+        if (processes.cli.isEmpty()) {
+            const CliProgram found = findCliProgram();
+            if (found.path.isEmpty()) {
                 setState(State::Failed);
-                emit failed(error);
-                if (noWeights) emit hubertWeightsMissing(error);
-            } else if (pauseRequested_) {
-                setState(State::Paused);
-            } else if (cancel_) {
-                setState(State::Idle);
-            } else {
-                setState(State::Finished);
+                emit failed(found.error);
+                return;
             }
-        }, Qt::QueuedConnection);
-    }));
-    thread_->start();
+            processes.cli = found.path;
+        }
+        processes.options = options_;
+        processes.processes = processes_;
+    }
+    // The worker's events reach the GUI through the job, in order with its progress and before
+    // its outcome (and are dropped with it).
+    CoreJob* job = job_.get();
+    auto post = [job](CoreJob::Delivery f) { job->deliver(std::move(f)); };
+    processes.onRankStarted = [this, post](int rank, qint64 pid) { post([this, rank, pid] { emit rankStarted(rank, pid); }); };
+    parley::model::TrainEvents events;
+    events.onLoss = [this](const parley::model::LossPoint& p) {
+        QMutexLocker lock(&mutex_);
+        pendingLoss_.append(p);
+    };
+    events.onValidation = [this, post](const parley::model::ValidationPoint& p) {
+        post([this, p] {
+            emitPendingLoss();   // keep the loss curve ahead of the validation marker
+            emit validationPoint(p);
+        });
+    };
+    events.onCheckpoint = [this, post](const std::string& path) {
+        const QString q = QString::fromStdString(path);
+        post([this, q] {
+            latestCheckpoint_ = q;
+            emit checkpointWritten(q);
+        });
+    };
+    events.onRankThroughput = [this, post](const parley::model::RankThroughput& t) {
+        post([this, t] { emit rankThroughput(t); });
+    };
+    const parley::model::TrainOptions options = options_;
+    const bool inProcess = processes_ <= 1;
+    const bool started = job_->start([this, options, events, processes, inProcess](const parley::Progress& progress) {
+        std::string last;
+        try {
+            last = inProcess ? parley::model::train(options, events, progress)
+                             : trainInProcesses(processes, events, progress);
+        } catch (const parley::hubert::WeightsNotFound&) {
+            weightsMissing_ = true;
+            throw;
+        }
+        return CoreJob::Delivery([this, last] {
+            if (!last.empty()) latestCheckpoint_ = QString::fromStdString(last);
+        });
+    });
+    if (!started) return;
+    setState(State::Running);
+    if (inProcess) emit rankStarted(0, QCoreApplication::applicationPid());
 }
 
 }  // namespace parley::widgets

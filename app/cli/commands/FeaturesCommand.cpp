@@ -5,11 +5,13 @@
 #include <iostream>
 
 #include "CommandRegistry.h"
+#include "DeviceOption.h"
 #include "parley/base/Audio.h"
 #include "parley/base/Error.h"
 #include "parley/base/Npy.h"
 #include "parley/hubert/FeatureExtractor.h"
 #include "parley/hubert/WeightsLocation.h"
+#include "parley/model/Device.h"
 
 namespace parley::cli {
 namespace {
@@ -28,7 +30,11 @@ int runFeatures(Arguments& args) {
     const double window = args.positive("window", 20.0);
     const double overlap = args.number("overlap", 2.0);
     const bool quiet = args.flag("quiet");
+    const std::string device = parley::model::resolveDevice(deviceOption(args));
     args.finish();
+    // bf16 is CPU autocast (AutocastScope); on a GPU it would silently run in fp32.
+    if (precision == hubert::Precision::BFloat16 && device != "cpu")
+        throw Error("--dtype bf16 runs on the CPU only (libtorch's CPU autocast); use --dtype fp32 with --device " + device);
     if (encoder != "hubert" && encoder != "wav2vec2")
         throw Error("unknown --encoder '" + encoder + "' (supported: hubert, which also runs wav2vec2 checkpoints)");
     if (window < 1.0) throw Error("--window must be at least 1 second");
@@ -37,7 +43,7 @@ int runFeatures(Arguments& args) {
     const auto path = hubert::resolveWeights(weights);
     const auto clip = loadAudio(audioPath);
     const auto start = std::chrono::steady_clock::now();
-    auto extractor = hubert::FeatureExtractor::load(path);
+    auto extractor = hubert::FeatureExtractor::load(path, device);
     const auto loaded = std::chrono::steady_clock::now();
     const auto features = extractor.extract(clip.mono16k, layer, precision, {}, window, overlap);
     const auto done = std::chrono::steady_clock::now();
@@ -50,11 +56,11 @@ int runFeatures(Arguments& args) {
         const double compute = std::chrono::duration<double>(done - loaded).count();
         char buf[512];
         std::snprintf(buf, sizeof buf,
-                      "%s: %zu frames x %zu channels at %.0f Hz (layer %d of %d, %s, %s-norm, %s input)\n"
+                      "%s: %zu frames x %zu channels at %.0f Hz (layer %d of %d, %s, %s-norm, %s input, %s)\n"
                       "weights %s; load %.2f s, extract %.2f s for %.2f s of audio (%.3f s per second)\n",
                       outPath.c_str(), features.frames, features.channels, features.frameRate, shown,
                       c.numHiddenLayers, hubert::precisionName(precision), c.doStableLayerNorm ? "pre" : "post",
-                      extractor.doNormalize() ? "normalised" : "raw", extractor.weightsFile().c_str(),
+                      extractor.doNormalize() ? "normalised" : "raw", device.c_str(), extractor.weightsFile().c_str(),
                       std::chrono::duration<double>(loaded - start).count(), compute, seconds,
                       seconds > 0 ? compute / seconds : 0.0);
         std::cout << buf;
@@ -66,7 +72,7 @@ const RegisterCommand reg{{
     "features",
     "write one HuBERT / wav2vec 2.0 layer's features of an audio file as .npy",
     "usage: parley-cli features --encoder hubert [--weights FILE|DIR] --audio AUDIO --out FEATS.npy\n"
-    "                           [--layer K] [--dtype fp32|bf16] [--window S] [--overlap S]\n"
+    "                           [--layer K] [--dtype fp32|bf16] [--device D] [--window S] [--overlap S]\n"
     "\n"
     "Runs a pretrained HuBERT or wav2vec 2.0 encoder on the audio (any format and rate libsndfile\n"
     "reads; mixed to mono and resampled to 16 kHz) and writes the output of transformer layer K as a\n"
@@ -88,7 +94,8 @@ const RegisterCommand reg{{
     "  --audio AUDIO    input audio file\n"
     "  --out FILE       output .npy, shape (frames, channels)\n"
     "  --layer K        1-based transformer layer; negative counts from the end (default -1, the last)\n"
-    "  --dtype D        fp32 (default) or bf16 (matmuls and convolutions in bfloat16)\n"
+    "  --dtype D        fp32 (default) or bf16 (matmuls and convolutions in bfloat16; CPU only)\n"
+    "  --device D       auto | cpu | cuda | cuda:N (default auto: CUDA when available)\n"
     "  --window S       long audio runs in overlapping windows of S seconds (default 20)\n"
     "  --overlap S      cross-faded overlap between windows in seconds (default 2)\n"
     "  --quiet          print nothing on success\n"

@@ -1,13 +1,19 @@
 // parley-cli train: trains the paper's network on a dataset folder (Trainer.h). Ctrl-C stops
-// cleanly: the handler only sets the cancel flag; the trainer saves a checkpoint and returns.
+// cleanly: the handler only sets the cancel flag; the trainer saves a checkpoint and throws
+// parley::Cancelled, and the command says where the checkpoint is (exit 130).
 #include <atomic>
 #include <chrono>
 #include <csignal>
+#include <filesystem>
 #include <iostream>
+
+#include <unistd.h>
 
 #include "CommandRegistry.h"
 #include "DeviceOption.h"
 #include "LocalRanks.h"
+#include "ProgressJson.h"
+#include "parley/hubert/WeightsLocation.h"
 #include "parley/model/Distributed.h"
 #include "parley/model/Trainer.h"
 
@@ -16,6 +22,57 @@ namespace {
 std::atomic<bool> g_cancel{false};
 
 extern "C" void onInterrupt(int) { g_cancel.store(true); }
+
+// --progress-json: a failure as a record too, then as usual on stderr. `rank` -1: the launcher.
+[[noreturn]] void reportFailure(int rank, const std::exception& e) {
+    nlohmann::json record{{"type", "error"}, {"message", e.what()}};
+    if (rank >= 0) record["rank"] = rank;
+    if (dynamic_cast<const parley::hubert::WeightsNotFound*>(&e)) record["kind"] = "hubert-weights-missing";
+    parley::cli::writeJsonLine(record);
+    throw;
+}
+
+// The records of --progress-json for one rank's events (rank 0's; the others report only errors).
+parley::model::TrainEvents jsonEvents() {
+    using nlohmann::json;
+    parley::model::TrainEvents events;
+    events.onLoss = [](const parley::model::LossPoint& p) {
+        parley::cli::writeJsonLine({{"type", "loss"}, {"step", p.step}, {"epoch", p.epoch}, {"total", p.total},
+                                    {"rec", p.reconstruction}, {"l1", p.l1}, {"lr", p.lr}});
+    };
+    events.onValidation = [](const parley::model::ValidationPoint& v) {
+        parley::cli::writeJsonLine({{"type", "val"}, {"step", v.step}, {"epoch", v.epoch}, {"rec", v.loss},
+                                    {"lip_max", v.lipMax}, {"lip_mean", v.lipMean}, {"upper_mean", v.upperMean},
+                                    {"face_mean", v.faceMean}});
+    };
+    events.onCheckpoint = [](const std::string& path) {
+        parley::cli::writeJsonLine({{"type", "checkpoint"}, {"path", path}});
+    };
+    events.onWarning = [](const std::string& w) { parley::cli::writeJsonLine({{"type", "warning"}, {"message", w}}); };
+    // As in the training log: one array per measure, in rank order.
+    events.onRankThroughput = [](const parley::model::RankThroughput& t) {
+        json steps = json::array(), samples = json::array(), waiting = json::array();
+        for (const auto& r : t.ranks) {
+            steps.push_back(r.stepsPerSecond);
+            samples.push_back(r.samplesPerSecond);
+            waiting.push_back(r.waitingFraction);
+        }
+        parley::cli::writeJsonLine({{"type", "ranks"}, {"step", t.step}, {"steps_per_s", steps},
+                                    {"samples_per_s", samples}, {"waiting", waiting}});
+    };
+    return events;
+}
+
+// This process's rank; -1 when the environment is malformed (the error names the variable).
+int rankOrLauncher() {
+    try {
+        return parley::model::distributedFromEnvironment().rank;
+    } catch (const std::exception&) {
+        return -1;
+    }
+}
+
+int train(parley::cli::Arguments& args, bool json);
 
 int runTrain(parley::cli::Arguments& args) {
     // Shipping an existing checkpoint (e.g. the snapshot with the best validation) needs no data.
@@ -28,11 +85,30 @@ int runTrain(parley::cli::Arguments& args) {
         return 0;
     }
     const long nproc = args.atLeast("nproc", 1, 1);
+    const bool json = args.flag("progress-json");
     if (nproc > 1) {
         // The ranks check every other option themselves; this process only starts and watches them.
         // Rank 0 prints where the checkpoint is.
-        return parley::cli::runLocalRanks("train", args.without("nproc"), int(nproc)).exitCode;
+        if (!json) return parley::cli::runLocalRanks("train", args.without("nproc"), int(nproc)).exitCode;
+        try {
+            return parley::cli::runLocalRanks("train", args.without("nproc"), int(nproc), [](int rank, int pid) {
+                       parley::cli::writeJsonLine({{"type", "rank_started"}, {"rank", rank}, {"pid", pid}});
+                   }).exitCode;
+        } catch (const std::exception& e) {
+            reportFailure(-1, e);
+        }
     }
+    try {
+        return train(args, json);
+    } catch (const parley::Cancelled&) {
+        throw;
+    } catch (const std::exception& e) {
+        if (json) reportFailure(rankOrLauncher(), e);
+        throw;
+    }
+}
+
+int train(parley::cli::Arguments& args, bool json) {
     parley::model::TrainOptions o;
     o.distributed = parley::model::distributedFromEnvironment();
     o.distributed.timeoutSeconds = args.positive("timeout", o.distributed.timeoutSeconds);
@@ -57,35 +133,56 @@ int runTrain(parley::cli::Arguments& args) {
     o.keepEvery = args.atLeast("keep-every", 0, 0);
     o.augment = args.option("augment", "");
     const bool root = o.distributed.rank == 0;
-    // One progress line on the terminal: rank 0's.
-    const bool quiet = args.flag("quiet") || !root;
+    // One progress line on the terminal: rank 0's; none with --progress-json.
+    const bool quiet = args.flag("quiet") || !root || json;
     args.finish();
 
     std::signal(SIGINT, onInterrupt);
     std::signal(SIGTERM, onInterrupt);
+    // A single process is its own rank 0 (the launcher of --nproc reports its ranks).
+    if (json && !o.distributed.active())
+        parley::cli::writeJsonLine({{"type", "rank_started"}, {"rank", 0}, {"pid", int(getpid())}});
     // At most a few progress lines a second; the trainer reports every step.
     auto lastPrint = std::chrono::steady_clock::now() - std::chrono::seconds(1);
+    const bool jsonProgress = json && root;
     parley::Progress progress(
-        [quiet, &lastPrint](double, const std::string& message) {
+        [quiet, jsonProgress, &lastPrint](double fraction, const std::string& message) {
             const auto now = std::chrono::steady_clock::now();
+            // Up to ten records a second, and always the last.
+            if (jsonProgress && (fraction >= 1.0 || now - lastPrint >= std::chrono::milliseconds(100))) {
+                lastPrint = now;
+                parley::cli::writeJsonLine({{"type", "progress"}, {"fraction", fraction}, {"message", message}});
+            }
             if (quiet || message.empty() || now - lastPrint < std::chrono::milliseconds(250)) return;
             lastPrint = now;
             std::cerr << "\r" << message << "\033[K" << std::flush;
         },
         &g_cancel);
-    parley::model::TrainEvents events;
-    events.onValidation = [quiet](const parley::model::ValidationPoint& v) {
+    parley::model::TrainEvents events = jsonProgress ? jsonEvents() : parley::model::TrainEvents{};
+    if (!jsonProgress) events.onValidation = [quiet](const parley::model::ValidationPoint& v) {
         if (quiet) return;
         std::cerr << "\rvalidation at step " << v.step << ": loss " << v.loss << ", lip max " << v.lipMax
                   << ", lip mean " << v.lipMean << ", upper " << v.upperMean << ", face " << v.faceMean
                   << "\033[K\n";
     };
     // Always shown, --quiet or not: a skipped clip changes what the model learns.
-    events.onWarning = [](const std::string& w) { std::cerr << "\rwarning: " << w << "\033[K\n"; };
-    const std::string checkpoint = parley::model::train(o, events, progress);
+    if (!jsonProgress) events.onWarning = [](const std::string& w) { std::cerr << "\rwarning: " << w << "\033[K\n"; };
+    std::string checkpoint;
+    try {
+        checkpoint = parley::model::train(o, events, progress);
+    } catch (const parley::Cancelled&) {
+        // Stopped by SIGINT/SIGTERM: once steps ran, the checkpoint is written and resumable.
+        const std::string written = parley::model::runCheckpointPath(o.runDir);
+        if (!std::filesystem::exists(written)) throw;
+        checkpoint = written;
+    }
     if (!quiet) std::cerr << "\n";
     std::signal(SIGINT, SIG_DFL);
     if (!root) return g_cancel.load() ? 130 : 0;
+    if (json) {
+        parley::cli::writeJsonLine({{"type", "done"}, {"checkpoint", checkpoint}, {"stopped", g_cancel.load()}});
+        return g_cancel.load() ? 130 : 0;
+    }
     std::cout << (g_cancel.load() ? "stopped; checkpoint saved: " : "done; checkpoint: ") << checkpoint << "\n";
     if (!o.shipPath.empty() && !g_cancel.load()) std::cout << "shipped (fp16, inference only): " << o.shipPath << "\n";
     return g_cancel.load() ? 130 : 0;
@@ -135,7 +232,10 @@ const parley::cli::RegisterCommand reg{{
     "  --ship FILE          when done, also write an fp16 inference-only copy to FILE\n"
     "  --keep-every N       also keep an inference-only snapshot every N steps\n"
     "                       (RUN/checkpoint-step<N>.parleymodel)\n"
-    "  --quiet              no progress line\n",
+    "  --quiet              no progress line\n"
+    "  --progress-json      progress as JSON lines on stdout instead (rank 0's; every rank's errors):\n"
+    "                       rank_started, progress, loss, val, checkpoint, ranks (every rank's\n"
+    "                       steps/s, samples/s and time waiting, every 10 steps), warning, error, done\n",
     runTrain}};
 
 }  // namespace

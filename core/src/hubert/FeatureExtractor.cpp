@@ -1,12 +1,13 @@
 #include "parley/hubert/FeatureExtractor.h"
 
 #include "parley/base/Error.h"
-#include "parley/hubert/HubertModel.h"
+#include "hubert/HubertModel.h"
 
 namespace parley::hubert {
 
 struct FeatureExtractor::Impl {
     LoadedHubert loaded;
+    torch::Device device{torch::kCPU};
 };
 
 FeatureExtractor::FeatureExtractor(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -14,10 +15,12 @@ FeatureExtractor::FeatureExtractor(FeatureExtractor&&) noexcept = default;
 FeatureExtractor& FeatureExtractor::operator=(FeatureExtractor&&) noexcept = default;
 FeatureExtractor::~FeatureExtractor() = default;
 
-FeatureExtractor FeatureExtractor::load(const std::string& path) {
+FeatureExtractor FeatureExtractor::load(const std::string& path, const std::string& device) {
     configureTorchThreads();
     auto impl = std::make_unique<Impl>();
     impl->loaded = loadHubert(path);
+    impl->device = torch::Device(device);
+    impl->loaded.module->to(impl->device);
     return FeatureExtractor(std::move(impl));
 }
 
@@ -30,6 +33,7 @@ Features FeatureExtractor::extract(const std::vector<float>& mono16k, int layer,
     resolveLayer(layer, config.numHiddenLayers);  // a bad layer fails before any work
     auto wave = torch::from_blob(const_cast<float*>(mono16k.data()), {std::int64_t(mono16k.size())}, torch::kFloat32);
     if (impl_->loaded.doNormalize) wave = normalizeWaveform(wave);
+    wave = wave.to(impl_->device);
     WindowOptions options;
     options.windowSeconds = windowSeconds;
     options.overlapSeconds = overlapSeconds;

@@ -6,7 +6,7 @@
 
 #include "AutocastScope.h"
 #include "parley/base/Error.h"
-#include "parley/hubert/HubertModel.h"
+#include "hubert/HubertModel.h"
 
 namespace parley::hubert {
 namespace {
@@ -66,7 +66,7 @@ std::vector<torch::Tensor> extractLayersWindowed(HubertModel& model, const torch
         progress.checkCancelled();
         auto outputs = model->forward(input.unsqueeze(0), deepest);
         std::vector<torch::Tensor> picked;
-        for (int k : resolved) picked.push_back(outputs[k - 1][0].to(torch::kFloat32).contiguous());
+        for (int k : resolved) picked.push_back(outputs[k - 1][0].to(torch::kCPU, torch::kFloat32).contiguous());
         progress.report(1.0);
         return picked;
     }
@@ -83,7 +83,8 @@ std::vector<torch::Tensor> extractLayersWindowed(HubertModel& model, const torch
         auto outputs = model->forward(input.narrow(0, first, length).unsqueeze(0), deepest);
         auto weights = rampWeights(frames, overlap, f0 > 0, f0 + frames < total).unsqueeze(1);
         for (std::size_t i = 0; i < resolved.size(); ++i) {
-            auto y = outputs[resolved[i] - 1][0].narrow(0, 0, frames).to(torch::kFloat32);
+            // Summed in host memory whichever device ran the window.
+            auto y = outputs[resolved[i] - 1][0].narrow(0, 0, frames).to(torch::kCPU, torch::kFloat32);
             if (!sums[i].defined()) sums[i] = torch::zeros({total, y.size(1)}, torch::kFloat32);
             sums[i].narrow(0, f0, frames).add_(y * weights);
         }

@@ -121,7 +121,7 @@ public:
                 : opt_.hubertWeights;
         // The ranks meet before the data is read: a wrong address or port fails fast.
         if (opt_.distributed.active()) {
-            dp_ = std::make_unique<DataParallel>(opt_.distributed, opt_.syncBatchNorm);
+            dp_ = std::make_unique<DataParallel>(opt_.distributed, opt_.syncBatchNorm, device_.is_cuda());
             hosts_ = dp_->communicator().hosts();
         }
         if (isRoot()) fs::create_directories(opt_.runDir);
@@ -219,7 +219,7 @@ private:
                 position_ = 0;
             }
             if (config_.encoder == "hubert") model_->audioEncoder().setFrozen(epoch_ < config_.hubertFreezeEpochs);
-            trainStep();
+            timeStep();
             if (position_ >= int64_t(permutation_.size())) {
                 ++epoch_;
                 permutation_.clear();
@@ -246,6 +246,9 @@ private:
         }
         if (!val_->clips().empty() && step_ % config_.validationInterval != 0) validate();
         save(ckpt);
+        // Stopped early: the checkpoint is written (resume continues from it), then the cancel
+        // is reported the one way core reports it.
+        if (!finished()) throw Cancelled();
         if (!opt_.shipPath.empty() && isRoot()) exportCheckpoint(ckpt, opt_.shipPath, true);
         return ckpt;
     }
@@ -257,6 +260,7 @@ private:
         Batch batch;
         double weight = 1;  // the share's fraction of the global batch
         bool hasSamples = true;
+        std::size_t samples = 0;  // this rank's clips (0 for the stand-in)
     };
     Share shareOf(const BatchMaker::Plan& plan) const {
         const std::size_t n = plan.samples.size();
@@ -264,7 +268,7 @@ private:
         const bool hasSamples = end > begin;
         if (!hasSamples) std::tie(begin, end) = std::pair<std::size_t, std::size_t>{0, 1};
         return {batches_->build(plan, begin, end).to(device_), hasSamples ? double(end - begin) / double(n) : 0.0,
-                hasSamples};
+                hasSamples, hasSamples ? end - begin : 0};
     }
     std::optional<SyncBatchNormScope> batchNormScope(bool hasSamples) {
         return dp_ ? dp_->batchNormScope(hasSamples) : std::optional<SyncBatchNormScope>();
@@ -307,7 +311,37 @@ private:
         for (std::size_t i = 0; i < norms.size(); ++i) norms[i]->options.momentum(momenta[i]);
     }
 
-    void trainStep() {
+    // One step, timed for the ranks' throughput; every kRankThroughputInterval steps the ranks
+    // swap their paces (a collective: every rank reaches the same step) and rank 0 reports them.
+    void timeStep() {
+        const double blockedBefore = dp_ ? dp_->communicator().blockingSeconds() : 0;
+        const auto started = std::chrono::steady_clock::now();
+        pace_.samples += double(trainStep());
+        pace_.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+        if (dp_) pace_.blocked += dp_->communicator().blockingSeconds() - blockedBefore;
+        pace_.steps += 1;
+        if (step_ % kRankThroughputInterval != 0) return;
+        const double s = std::max(pace_.seconds, 1e-9);
+        const std::vector<double> mine{pace_.steps / s, pace_.samples / s, pace_.blocked / s};
+        pace_ = {};
+        const auto all = dp_ ? dp_->gather(mine) : std::vector<std::vector<double>>{mine};
+        if (!isRoot()) return;
+        RankThroughput t;
+        t.step = step_;
+        nlohmann::json steps, samples, waiting;
+        for (const auto& r : all) {
+            t.ranks.push_back({r[0], r[1], r[2]});
+            steps.push_back(r[0]);
+            samples.push_back(r[1]);
+            waiting.push_back(r[2]);
+        }
+        if (events_.onRankThroughput) events_.onRankThroughput(t);
+        appendLog({{"type", "ranks"}, {"step", step_}, {"steps_per_s", steps}, {"samples_per_s", samples},
+                   {"waiting", waiting}});
+    }
+
+    // Returns this rank's number of clips in the step.
+    std::size_t trainStep() {
         std::vector<std::size_t> indices;
         while (indices.size() < globalBatch() && position_ < int64_t(permutation_.size()))
             indices.push_back(std::size_t(permutation_[std::size_t(position_++)]));
@@ -361,6 +395,7 @@ private:
         if (events_.onLoss && isRoot()) events_.onLoss(last_);
         appendLog({{"type", "loss"}, {"step", step_}, {"epoch", last_.epoch}, {"total", last_.total},
                    {"rec", last_.reconstruction}, {"l1", last_.l1}, {"lr", last_.lr}});
+        return share.samples;
     }
 
     void validate() {
@@ -463,6 +498,9 @@ private:
     long epoch_ = 0, step_ = 0, calibratedAt_ = -1;
     int threads_ = 1;
     LossPoint last_;
+    struct Pace {
+        double steps = 0, samples = 0, seconds = 0, blocked = 0;
+    } pace_;  // since the last throughput report
     std::ofstream log_;
     torch::Device device_{torch::kCPU};
     std::unique_ptr<DataParallel> dp_;

@@ -22,8 +22,12 @@ struct Features {
 
 class FeatureExtractor {
 public:
-    // See loadHubert (HubertModel.h) for what `path` may be. Throws parley::Error.
-    static FeatureExtractor load(const std::string& path);
+    // `path`: a Hugging Face folder (model.safetensors + config.json [+ preprocessor_config.json]),
+    // a .safetensors file with those beside it, or a torchaudio / fairseq state dict saved with
+    // torch.save (.pt/.pth/.bin). Throws parley::Error naming the file (and a missing tensor).
+    // `device`: "cpu" or "cuda:N" as parley::model::resolveDevice gives it (the caller checks that
+    // it exists); the features always come back in host memory.
+    static FeatureExtractor load(const std::string& path, const std::string& device = "cpu");
     FeatureExtractor(FeatureExtractor&&) noexcept;
     FeatureExtractor& operator=(FeatureExtractor&&) noexcept;
     ~FeatureExtractor();

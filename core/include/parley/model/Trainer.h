@@ -1,7 +1,10 @@
 #pragma once
-// Training, torch-free for its users. The caller owns the thread: run() blocks, reporting each
-// step to the sink and polling the cancel flag in Progress; pause is the caller's (it simply
-// stops calling run() after a cancel and resumes from the last checkpoint with resume = true).
+// Training, torch-free for its users. The caller owns the thread: train() blocks, reporting each
+// step to the events and polling the cancel flag in Progress.
+// Cancellation, as everywhere in core, always throws parley::Cancelled, never returns normally:
+// while clips load, at once (no checkpoint yet); once steps run, after the step in progress and
+// after writing the checkpoint (onCheckpoint reports it; runCheckpointPath() names it). Pause is
+// the caller's: a cancel, then train() again with resume = true.
 #include <functional>
 #include <string>
 #include <vector>
@@ -14,7 +17,7 @@ namespace parley::model {
 struct TrainOptions {
     std::string dataDir;
     std::string runDir;
-    std::string config = "default";  // "paper" | "default" | "tiny" | path to a JSON config
+    std::string config = "default";  // "paper" | "paper-hubert" | "default" | "tiny" | a JSON config
     long epochs = -1;                // -1 = the preset's
     bool resume = false;
     bool noComposite = false;        // ablation: no style modulation
@@ -51,6 +54,23 @@ struct ValidationPoint {
     double loss = 0;                 // reconstruction loss on the validation clips (normalised units)
 };
 
+// Every rank's pace over the steps since the last report, gathered every
+// kRankThroughputInterval steps (one small collective, not one per step) and reported by rank 0
+// (a single process reports its own). Only the time inside the training steps counts: rank 0's
+// validation and checkpoints, which the others wait out, are left out.
+struct RankThroughput {
+    long step = 0;
+    struct Rank {
+        double stepsPerSecond = 0;
+        double samplesPerSecond = 0;   // the clips of its share of the global batch
+        // Of its step time, blocked in the step's blocking collectives (BatchNorm statistics, the
+        // losses: mostly waiting for the others); the gradient all-reduce overlaps backward.
+        double waitingFraction = 0;
+    };
+    std::vector<Rank> ranks;           // in rank order
+};
+constexpr long kRankThroughputInterval = 10;
+
 struct TrainEvents {
     std::function<void(const LossPoint&)> onLoss;
     std::function<void(const ValidationPoint&)> onValidation;
@@ -58,10 +78,11 @@ struct TrainEvents {
     // Each problem the dataset reader found (a clip without audio, skipped; a clip whose vertex
     // count disagrees with its template), once, before training: a skipped clip is never silent.
     std::function<void(const std::string& warning)> onWarning;
+    std::function<void(const RankThroughput&)> onRankThroughput;
 };
 
-// Blocks until done or cancelled (then saves a checkpoint and returns normally).
-// Returns the path of the last checkpoint written.
+// Blocks until done; returns the path of the checkpoint. Throws parley::Cancelled when cancelled
+// (above), parley::Error for bad data or options.
 std::string train(const TrainOptions& options, const TrainEvents& events, const Progress& progress);
 
 // The checkpoint a run directory holds (RUN/checkpoint.parleymodel).

@@ -9,6 +9,8 @@
 #include <torch/csrc/distributed/c10d/ProcessGroupGloo.hpp>
 #include <torch/csrc/distributed/c10d/TCPStore.hpp>
 
+#include "model/distributed/NcclGroup.h"
+
 namespace parley::model {
 
 namespace {
@@ -37,8 +39,10 @@ std::string thisHost() {
 
 }  // namespace
 
-Communicator::Communicator(const DistributedOptions& options) : options_(options) {
+Communicator::Communicator(const DistributedOptions& options, bool cuda) : options_(options) {
     const auto timeout = std::chrono::milliseconds(long(options.timeoutSeconds * 1000));
+    // Before the rendezvous: a build without NCCL fails on every rank at once, not at a timeout.
+    if (cuda) requireNccl();
     try {
         c10d::TCPStoreOptions so;
         so.port = std::uint16_t(options.masterPort);
@@ -54,7 +58,9 @@ Communicator::Communicator(const DistributedOptions& options) : options_(options
             return c10::intrusive_ptr<c10d::ProcessGroup>(c10::make_intrusive<c10d::ProcessGroupGloo>(
                 c10::make_intrusive<c10d::PrefixStore>(prefix, store_), options.rank, options.worldSize, o));
         };
-        gradients_ = group("gradients/");
+        gradients_ = cuda ? makeNcclGroup(c10::make_intrusive<c10d::PrefixStore>("gradients/", store_), options.rank,
+                                          options.worldSize, timeout)
+                          : group("gradients/");
         step_ = group("step/");
     } catch (const DistributedError&) {
         throw;

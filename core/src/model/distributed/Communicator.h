@@ -3,7 +3,8 @@
 // it at MASTER_ADDR:MASTER_PORT, as torchrun expects) and two Gloo process groups over it. The
 // gradient group carries only the Reducer's buckets, which run asynchronously during backward;
 // the step group carries the small blocking collectives (BatchNorm statistics, the stop flag,
-// losses, broadcasts), so those never queue behind a bucket.
+// losses, broadcasts), so those never queue behind a bucket. Ranks on CUDA reduce their
+// gradients with NCCL instead (NcclGroup.h).
 #include <string>
 #include <vector>
 
@@ -17,8 +18,9 @@ namespace parley::model {
 
 class Communicator {
 public:
-    // Blocks until every rank has joined (or the timeout passes: DistributedError).
-    explicit Communicator(const DistributedOptions& options);
+    // Blocks until every rank has joined (or the timeout passes: DistributedError). `cuda`: the
+    // gradients live on a GPU, and go through NCCL (parley::Error at once where it is missing).
+    Communicator(const DistributedOptions& options, bool cuda);
 
     int rank() const { return options_.rank; }
     int size() const { return options_.worldSize; }

@@ -2,8 +2,8 @@
 
 namespace parley::model {
 
-DataParallel::DataParallel(const DistributedOptions& options, bool syncBatchNorm)
-    : communicator_(options), syncBatchNorm_(syncBatchNorm) {}
+DataParallel::DataParallel(const DistributedOptions& options, bool syncBatchNorm, bool cuda)
+    : communicator_(options, cuda), syncBatchNorm_(syncBatchNorm) {}
 
 void DataParallel::broadcast(torch::nn::Module& model) {
     torch::NoGradGuard guard;
@@ -42,6 +42,16 @@ std::vector<double> DataParallel::sum(const std::vector<double>& values) {
     auto t = torch::tensor(values, torch::kFloat64);
     communicator_.allReduceSum(t, "summing the step's losses");
     return std::vector<double>(t.data_ptr<double>(), t.data_ptr<double>() + t.numel());
+}
+
+std::vector<std::vector<double>> DataParallel::gather(const std::vector<double>& values) {
+    const auto n = int64_t(values.size());
+    auto t = torch::zeros({size(), n}, torch::kFloat64);
+    t[rank()].copy_(torch::tensor(values, torch::kFloat64));
+    communicator_.allReduceSum(t, "gathering the ranks' throughput");
+    std::vector<std::vector<double>> rows;
+    for (int r = 0; r < size(); ++r) rows.emplace_back(t[r].data_ptr<double>(), t[r].data_ptr<double>() + n);
+    return rows;
 }
 
 ReductionTimes DataParallel::reductionTimes() const { return reducer_ ? reducer_->times() : ReductionTimes{}; }

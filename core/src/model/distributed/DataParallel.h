@@ -15,7 +15,8 @@ namespace parley::model {
 
 class DataParallel {
 public:
-    DataParallel(const DistributedOptions& options, bool syncBatchNorm);
+    // `cuda`: the model is on a GPU (its gradients then go through NCCL).
+    DataParallel(const DistributedOptions& options, bool syncBatchNorm, bool cuda);
 
     Communicator& communicator() { return communicator_; }
     int rank() const { return communicator_.rank(); }
@@ -34,6 +35,9 @@ public:
     bool anyStop(bool local);
     // Sums `values` over the ranks (the step's weighted losses).
     std::vector<double> sum(const std::vector<double>& values);
+    // Every rank's `values` (the same count on each), in rank order: an all-gather done as a sum
+    // of zero-padded rows, on the step group.
+    std::vector<std::vector<double>> gather(const std::vector<double>& values);
     ReductionTimes reductionTimes() const;
 
 private:

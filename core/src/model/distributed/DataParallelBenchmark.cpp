@@ -17,13 +17,13 @@ DataParallelBenchResult benchmarkDataParallel(const BenchOptions& o, const Distr
     using Clock = std::chrono::steady_clock;
     DataParallelBenchResult r;
     r.threads = setComputeThreads(o.threads);
+    const torch::Device device(resolveDevice(o.device, distributed.localRank));
     std::unique_ptr<DataParallel> dp;
-    if (distributed.active()) dp = std::make_unique<DataParallel>(distributed, true);
+    if (distributed.active()) dp = std::make_unique<DataParallel>(distributed, true, device.is_cuda());
     r.worldSize = dp ? dp->size() : 1;
     const ModelConfig config = ModelConfig::resolve(o.preset);
     torch::manual_seed(0);
     FaceModel model(config, int64_t(o.vertices));
-    const torch::Device device(resolveDevice(o.device, distributed.localRank));
     model->to(device);
     if (dp) dp->broadcast(*model);
     model->train();
