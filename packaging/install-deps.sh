@@ -3,7 +3,8 @@
 # Idempotent: when everything is present it only checks and exits (no apt-get update).
 #   packaging/install-deps.sh          everything (core, CLI, GUI, tests)
 #   packaging/install-deps.sh --no-gui core + CLI + tests only (no Qt)
-# clang-14 and libclang-rt-14-dev (libFuzzer, ASan, UBSan runtimes) build the fuzz and asan-ubsan presets.
+# clang-14 and libclang-rt-14-dev (libFuzzer, ASan, UBSan runtimes) build the fuzz and asan-ubsan presets;
+# clang-format-14 and clang-tidy-14 run the lint step (tools/lint.sh).
 set -euo pipefail
 
 core_pkgs=(
@@ -14,7 +15,7 @@ core_pkgs=(
   festival festvox-kdlpc16k festvox-us-slt-hts
   libtorch-dev libgloo-dev libopenblas0-pthread
   libgtest-dev libgmock-dev libbenchmark-dev
-  clang-14 libclang-rt-14-dev
+  clang-14 libclang-rt-14-dev clang-format-14 clang-tidy-14
 )
 gui_pkgs=(
   qt6-base-dev qt6-base-dev-tools libqt6opengl6-dev libqt6openglwidgets6

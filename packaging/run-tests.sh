@@ -43,3 +43,10 @@ if [[ "$fuzz_seconds" != 0 ]]; then
   # a new input; exploring is for longer runs by hand (they take a fresh seed).
   FUZZ_SEED="${FUZZ_SEED:-1}" FUZZ_JOBS="$jobs" tests/fuzz/run-fuzzers.sh "$fuzz_seconds"
 fi
+
+# Formatting of every tracked C++ file (.clang-format) and clang-tidy (.clang-tidy) on the
+# Qt-free, torch-free core areas, from the core build's compile_commands.json; about 3 minutes
+# on two cores. LINT=0 skips the step.
+if [[ "${LINT:-1}" != 0 ]]; then
+  tools/lint.sh build/core
+fi

@@ -125,8 +125,7 @@ long Arguments::atLeast(const std::string& name, long fallback, long minimum) {
     auto v = option(name);
     if (!v) return fallback;
     const long n = toInteger(name, *v);
-    if (n < minimum)
-        throw Error("option --" + name + " must be at least " + std::to_string(minimum) + ", got " + *v);
+    if (n < minimum) throw Error("option --" + name + " must be at least " + std::to_string(minimum) + ", got " + *v);
     // Counts are kept in an int by most callers: refuse what would wrap there.
     if (n > 2147483647L) throw Error("option --" + name + " is out of range: " + *v);
     return n;

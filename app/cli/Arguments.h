@@ -12,10 +12,10 @@ class Arguments {
 public:
     explicit Arguments(std::vector<std::string> args) : args_(std::move(args)) {}
 
-    bool flag(const std::string& name);                                   // --name
-    std::optional<std::string> option(const std::string& name);           // --name VALUE
+    bool flag(const std::string& name);                          // --name
+    std::optional<std::string> option(const std::string& name);  // --name VALUE
     std::string option(const std::string& name, const std::string& fallback);
-    std::string required(const std::string& name);                        // throws if absent
+    std::string required(const std::string& name);  // throws if absent
     double number(const std::string& name, double fallback);
     // --name A,B,...: comma-separated finite numbers, each checked like number(); the fallback
     // when absent.
@@ -30,8 +30,8 @@ public:
     // than the hardware's threads is capped there with a note on stderr, since creating tens of
     // thousands of compute threads only hangs the machine.
     int threads(const std::string& name = "threads");
-    std::vector<std::string> repeated(const std::string& name);           // --name A --name B
-    std::vector<std::string> positionals();                                // after options are taken
+    std::vector<std::string> repeated(const std::string& name);  // --name A --name B
+    std::vector<std::string> positionals();                      // after options are taken
     // The first argument when it is a word (not an option): a verb's sub-verb, e.g. "fit" in
     // `parley-cli character fit ...`; empty when there is none.
     std::string subcommand();

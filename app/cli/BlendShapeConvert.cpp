@@ -44,7 +44,8 @@ int runBlendShapeConvert(const std::string& in, const std::string& out, Argument
         binding = character::readCharacter(characterPath);
         if (binding->sourceVertexCount() != animator.info().vertexCount)
             throw Error(characterPath, "was fitted to a template of " + std::to_string(binding->sourceVertexCount()) +
-                                           " vertices; " + checkpoint + " has " + std::to_string(animator.info().vertexCount));
+                                           " vertices; " + checkpoint + " has " +
+                                           std::to_string(animator.info().vertexCount));
         templ.positions = binding->sourceRest;
     }
     animator.checkTopology(templ);
@@ -64,7 +65,8 @@ int runBlendShapeConvert(const std::string& in, const std::string& out, Argument
         if (!quiet) {
             char line[200];
             std::snprintf(line, sizeof line,
-                          "projected %zu frames onto %zu elements of W: residual RMS %.3g (max %.3g) for motion RMS %.3g (%.1f%%)\n",
+                          "projected %zu frames onto %zu elements of W: residual RMS %.3g (max %.3g) for motion RMS "
+                          "%.3g (%.1f%%)\n",
                           seq.frames, shapes.count(), p.residualRms, p.residualMax, p.motionRms,
                           p.motionRms > 0 ? 100.0 * p.residualRms / p.motionRms : 0.0);
             std::cout << line;
@@ -81,8 +83,9 @@ int runBlendShapeConvert(const std::string& in, const std::string& out, Argument
         if (!quiet) {
             std::cout << "wrote " << out << ": " << weights.frames << " frames, " << shapes.count() << " blend shapes";
             if (!written.table)
-                std::cout << " (" << written.gltf.sparseTargets << " sparse; morph data " << written.gltf.targetBytes / 1024
-                          << " KiB of " << written.gltf.denseTargetBytes / 1024 << " KiB dense)";
+                std::cout << " (" << written.gltf.sparseTargets << " sparse; morph data "
+                          << written.gltf.targetBytes / 1024 << " KiB of " << written.gltf.denseTargetBytes / 1024
+                          << " KiB dense)";
             std::cout << "\n";
         }
         return 0;
@@ -91,7 +94,8 @@ int runBlendShapeConvert(const std::string& in, const std::string& out, Argument
     const VertexSequence seq = evaluateBlendShapes(mesh.positions, shapes, weights);
     writeSequence(out, seq, &mesh);
     if (!quiet)
-        std::cout << "wrote " << out << ": " << seq.frames << " frames x " << seq.vertices << " vertices at " << seq.fps << " fps\n";
+        std::cout << "wrote " << out << ": " << seq.frames << " frames x " << seq.vertices << " vertices at " << seq.fps
+                  << " fps\n";
     return 0;
 }
 

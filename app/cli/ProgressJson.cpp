@@ -15,7 +15,7 @@ void writeJsonLine(const nlohmann::json& record) {
     while (done < line.size()) {
         const ssize_t n = ::write(STDOUT_FILENO, line.data() + done, line.size() - done);
         if (n < 0 && errno == EINTR) continue;
-        if (n <= 0) return;   // the reader went away
+        if (n <= 0) return;  // the reader went away
         done += std::size_t(n);
     }
 }

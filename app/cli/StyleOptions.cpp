@@ -45,8 +45,8 @@ std::vector<float> readGains(const std::string& path, std::size_t channels) {
     }
     requireFinite(path, gains.data(), gains.size(), "gains");
     if (gains.size() != channels)
-        throw Error(path, "has " + std::to_string(gains.size()) + " gains, the model has " +
-                                      std::to_string(channels) + " elements");
+        throw Error(path, "has " + std::to_string(gains.size()) + " gains, the model has " + std::to_string(channels) +
+                              " elements");
     return gains;
 }
 

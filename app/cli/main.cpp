@@ -12,7 +12,8 @@
 namespace {
 
 void printOverview() {
-    std::cout << "parley-cli - speech-driven 3D face animation (Parley " PARLEY_VERSION ")\n\n"
+    std::cout << "parley-cli - speech-driven 3D face animation (Parley " PARLEY_VERSION
+                 ")\n\n"
                  "usage: parley-cli VERB [OPTIONS]\n\nverbs:\n";
     const auto commands = parley::cli::CommandRegistry::instance().sorted();
     std::size_t width = 0;
@@ -28,8 +29,8 @@ int main(int argc, char** argv) {
     // Verbs that run for minutes start again with passive OpenMP waits: two threads then train
     // 1.7x faster than with spinning ones. One-shot verbs (animate a line) skip the second
     // start-up, which costs them more (0.6 s) than spinning does (docs/model-evaluation.md#speed).
-    static const std::set<std::string> kLongRunning = {"train", "eval", "eval-speech", "bench", "bench-hubert",
-                                                       "bench-character", "features"};
+    static const std::set<std::string> kLongRunning = {
+        "train", "eval", "eval-speech", "bench", "bench-hubert", "bench-character", "features"};
     if (argc >= 2 && kLongRunning.count(argv[1])) parley::relaunchWithPassiveThreadWaits(argv);
     if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h" ||
         std::string(argv[1]) == "help") {

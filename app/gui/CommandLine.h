@@ -17,9 +17,9 @@ struct CommandLine {
     QString viewMode;         // shaded | motion | wireframe | side-by-side
     bool noRecovery = false;  // do not offer autosave recovery
     int screenshotTimeout = 300;
-    int benchMixer = 0;       // weight changes to time, then exit
-    int benchViewport = 0;    // frames per case to render offscreen and time, then exit
-    QString train;            // start a training run on this dataset folder in the monitor
+    int benchMixer = 0;     // weight changes to time, then exit
+    int benchViewport = 0;  // frames per case to render offscreen and time, then exit
+    QString train;          // start a training run on this dataset folder in the monitor
     QString trainPreset = QStringLiteral("tiny");
     int trainEpochs = -1;     // -1: the preset's
     int trainProcesses = 1;   // above 1: a local data-parallel run

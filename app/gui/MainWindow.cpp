@@ -6,7 +6,6 @@
 #include <QCloseEvent>
 #include <QDialog>
 #include <QDialogButtonBox>
-#include <QTextBrowser>
 #include <QDir>
 #include <QDockWidget>
 #include <QFileDialog>
@@ -21,6 +20,7 @@
 #include <QPushButton>
 #include <QStatusBar>
 #include <QStyle>
+#include <QTextBrowser>
 #include <QToolBar>
 #include <QToolButton>
 #include <QUndoView>
@@ -36,19 +36,19 @@
 #include "document/RecentFiles.h"
 #include "document/UndoToolbarActions.h"
 #include "engine/AnimationEngine.h"
-#include "live/LivePanel.h"
-#include "live/LiveSession.h"
 #include "engine/StyleMixing.h"
 #include "export/ExportDialog.h"
 #include "inspector/HeadRegionPresets.h"
 #include "inspector/InspectorPanel.h"
 #include "library/LibraryPanel.h"
+#include "live/LivePanel.h"
+#include "live/LiveSession.h"
 #include "mixer/MixerPanel.h"
-#include "settings/HubertWeightsSetting.h"
-#include "settings/PreferencesDialog.h"
 #include "parley/model/Animator.h"
 #include "parley/synth/HeadAppearance.h"
 #include "parley/synth/ProceduralHead.h"
+#include "settings/HubertWeightsSetting.h"
+#include "settings/PreferencesDialog.h"
 #include "timeline/AudioPlayer.h"
 #include "timeline/TimelineWidget.h"
 #include "training/TrainingMonitor.h"
@@ -114,9 +114,11 @@ MainWindow::MainWindow()
     connect(engine_, &AnimationEngine::modelChanged, this, [this] {
         auto a = engine_->animator();
         inspector_->setModel(engine_->elementMagnitudes(), a ? a->info().channels : 0, engine_->templateMesh());
-        if (!a) statusBar()->showMessage(tr("No model loaded: showing the template; audio plays without animation."), 8000);
-        if (a) library_->showTrainingSet(QFileInfo(QString::fromStdString(a->info().path)).completeBaseName(),
-                                         QString::fromStdString(a->info().datasetDir));
+        if (!a)
+            statusBar()->showMessage(tr("No model loaded: showing the template; audio plays without animation."), 8000);
+        if (a)
+            library_->showTrainingSet(QFileInfo(QString::fromStdString(a->info().path)).completeBaseName(),
+                                      QString::fromStdString(a->info().datasetDir));
         else library_->showTrainingSet({}, {});
     });
     connect(engine_, &AnimationEngine::hubertWeightsMissing, this, &MainWindow::showHubertInstructions);
@@ -135,13 +137,14 @@ MainWindow::MainWindow()
             qInfo("parley: new animation (%zu frames) %.1f ms after the request", anim->frames, ms);
         }
         viewport_->setTime(player_->position());
-        updateFrameLabel();   // "frame i / n" of the new animation, not the last one's count
+        updateFrameLabel();  // "frame i / n" of the new animation, not the last one's count
     });
     connect(engine_, &AnimationEngine::busyChanged, this, [this](bool b) {
         busy_->setVisible(b);
         if (!b) {
             busy_->setValue(0);
-            if (statusBar()->currentMessage() == lastProgress_) statusBar()->clearMessage();   // progress is done; errors stay
+            if (statusBar()->currentMessage() == lastProgress_)
+                statusBar()->clearMessage();  // progress is done; errors stay
         }
     });
     connect(engine_, &AnimationEngine::progressChanged, this, [this](double f, const QString& m) {
@@ -158,7 +161,7 @@ MainWindow::MainWindow()
     connect(player_, &AudioPlayer::playingChanged, this, [this](bool on) {
         playAction_->setChecked(on);
         playAction_->setIcon(style()->standardIcon(on ? QStyle::SP_MediaPause : QStyle::SP_MediaPlay));
-        playAction_->setIconText(on ? tr("Pause") : tr("Play"));   // the button says what a click does
+        playAction_->setIconText(on ? tr("Pause") : tr("Play"));  // the button says what a click does
     });
     connect(player_, &AudioPlayer::notice, this, [this](const QString& m) { statusBar()->showMessage(m, 10000); });
     connect(timeline_, &TimelineWidget::scrubbed, player_, &AudioPlayer::seek);
@@ -169,13 +172,15 @@ MainWindow::MainWindow()
 
     // Remembered so a training monitor opened later starts on the dataset the library shows.
     connect(library_, &LibraryPanel::datasetOpened, this, [this](const QString& folder) { lastDataset_ = folder; });
-    connect(library_, &LibraryPanel::addToMixRequested, this, [this](const QVector<StyleEntry>& e) { doc_.addStyleClips(e); });
+    connect(library_, &LibraryPanel::addToMixRequested, this,
+            [this](const QVector<StyleEntry>& e) { doc_.addStyleClips(e); });
     connect(library_, &LibraryPanel::previewRequested, this,
             [this](const LibraryClip& c) { previewClip(c.path, c.name, c.fps, c.stride); });
     connect(library_, &LibraryPanel::failed, this, &MainWindow::showError);
-    connect(library_, &LibraryPanel::generateCorpusRequested, this, [this] { trainingMonitor()->openCorpusGenerator(); });
+    connect(library_, &LibraryPanel::generateCorpusRequested, this,
+            [this] { trainingMonitor()->openCorpusGenerator(); });
     connect(inspector_, &InspectorPanel::failed, this, &MainWindow::showError);
-    connect(character_, &CharacterPanel::failed, this, &MainWindow::showError);   // it shows its own dialog too
+    connect(character_, &CharacterPanel::failed, this, &MainWindow::showError);  // it shows its own dialog too
     connect(character_, &CharacterPanel::activeBindingChanged, this, &MainWindow::showTemplateOrCharacter);
     // Live: its frames take the viewport over while it runs; the project's animation comes back
     // after, and a recorded take becomes the project's audio (one undo step, animated offline).
@@ -196,9 +201,8 @@ MainWindow::MainWindow()
         viewport_->setAnimation(engine_->animation());
         viewport_->setTime(player_->position());
     });
-    connect(live_, &LivePanel::latencyChanged, this, [this](double ms) {
-        viewport_->setFrameText(tr("live, %1 ms behind the voice").arg(ms, 0, 'f', 0));
-    });
+    connect(live_, &LivePanel::latencyChanged, this,
+            [this](double ms) { viewport_->setFrameText(tr("live, %1 ms behind the voice").arg(ms, 0, 'f', 0)); });
     connect(live_, &LivePanel::takeRecorded, this, [this](const QString& path) {
         doc_.setAudioPath(path);
         statusBar()->showMessage(tr("Take recorded: %1").arg(QDir::toNativeSeparators(path)), 10000);
@@ -233,7 +237,8 @@ void MainWindow::buildDocks() {
         auto* d = new QDockWidget(title, this);
         d->setObjectName(name);
         d->setWidget(w);
-        d->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable | QDockWidget::DockWidgetClosable);
+        d->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable |
+                       QDockWidget::DockWidgetClosable);
         addDockWidget(area, d);
         return d;
     };
@@ -264,13 +269,15 @@ void MainWindow::buildActions() {
     file->addAction(tr("&New Project"), QKeySequence::New, this, [this] {
         if (maybeSave()) newDefaultProject();
     });
-    QAction* openAct = file->addAction(s->standardIcon(QStyle::SP_DialogOpenButton), tr("&Open…"), QKeySequence::Open, this, &MainWindow::openDialog);
+    QAction* openAct = file->addAction(s->standardIcon(QStyle::SP_DialogOpenButton), tr("&Open…"), QKeySequence::Open,
+                                       this, &MainWindow::openDialog);
     recentMenu_ = file->addMenu(tr("Open &Recent"));
-    QAction* saveAct = file->addAction(s->standardIcon(QStyle::SP_DialogSaveButton), tr("&Save"), QKeySequence::Save, this, &MainWindow::save);
+    QAction* saveAct = file->addAction(s->standardIcon(QStyle::SP_DialogSaveButton), tr("&Save"), QKeySequence::Save,
+                                       this, &MainWindow::save);
     file->addAction(tr("Save &As…"), QKeySequence::SaveAs, this, &MainWindow::saveAs);
     file->addSeparator();
-    QAction* audioAct = file->addAction(s->standardIcon(QStyle::SP_MediaVolume), tr("Import &Audio…"), QKeySequence(tr("Ctrl+I")), this,
-                                        &MainWindow::importAudioDialog);
+    QAction* audioAct = file->addAction(s->standardIcon(QStyle::SP_MediaVolume), tr("Import &Audio…"),
+                                        QKeySequence(tr("Ctrl+I")), this, &MainWindow::importAudioDialog);
     audioAct->setIconText(tr("Audio"));
     file->addAction(tr("Set &Template Mesh…"), this, &MainWindow::setTemplateDialog);
     file->addAction(tr("Set &Model…"), this, &MainWindow::setModelDialog);
@@ -278,13 +285,14 @@ void MainWindow::buildActions() {
     file->addAction(tr("Load &Character…"), this, [this] {
         characterDock_->show();
         characterDock_->raise();
-        const QString f = QFileDialog::getOpenFileName(this, tr("Load Character Mesh"), {},
-                                                       tr("Meshes (*.obj *.ply *.off *.stl *.fbx *.gltf *.glb *.dae);;All files (*)"));
+        const QString f = QFileDialog::getOpenFileName(
+            this, tr("Load Character Mesh"), {},
+            tr("Meshes (*.obj *.ply *.off *.stl *.fbx *.gltf *.glb *.dae);;All files (*)"));
         if (!f.isEmpty()) character_->loadCharacterMesh(f);
     });
     file->addSeparator();
-    QAction* exportAct = file->addAction(s->standardIcon(QStyle::SP_ArrowRight), tr("&Export Animation…"), QKeySequence(tr("Ctrl+E")), this,
-                                         &MainWindow::showExportDialog);
+    QAction* exportAct = file->addAction(s->standardIcon(QStyle::SP_ArrowRight), tr("&Export Animation…"),
+                                         QKeySequence(tr("Ctrl+E")), this, &MainWindow::showExportDialog);
     exportAct->setIconText(tr("Export"));
     file->addSeparator();
     file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
@@ -324,8 +332,10 @@ void MainWindow::buildActions() {
     shadedAction_->setShortcut(QKeySequence(tr("Ctrl+1")));
     motionAction_->setShortcut(QKeySequence(tr("Ctrl+2")));
     motionAction_->setToolTip(tr("Heat map of each vertex's motion (std over time)"));
-    connect(shadedAction_, &QAction::triggered, this, [this] { viewport_->setDisplayMode(Viewport::DisplayMode::Shaded); });
-    connect(motionAction_, &QAction::triggered, this, [this] { viewport_->setDisplayMode(Viewport::DisplayMode::MotionHeat); });
+    connect(shadedAction_, &QAction::triggered, this,
+            [this] { viewport_->setDisplayMode(Viewport::DisplayMode::Shaded); });
+    connect(motionAction_, &QAction::triggered, this,
+            [this] { viewport_->setDisplayMode(Viewport::DisplayMode::MotionHeat); });
     wireAction_ = view->addAction(tr("&Wireframe"));
     wireAction_->setCheckable(true);
     wireAction_->setShortcut(QKeySequence(tr("W")));
@@ -340,14 +350,16 @@ void MainWindow::buildActions() {
             const QSignalBlocker block(sideAction_);
             sideAction_->setChecked(false);
             libraryDock_->show();
-            statusBar()->showMessage(tr("Side by Side needs a reference clip: double-click a clip in the Style Library."), 10000);
+            statusBar()->showMessage(
+                tr("Side by Side needs a reference clip: double-click a clip in the Style Library."), 10000);
             return;
         }
         viewport_->setSideBySide(on);
     });
     fixedScaleAction_ = view->addAction(tr("Fi&xed Motion Scale"));
     fixedScaleAction_->setCheckable(true);
-    fixedScaleAction_->setToolTip(tr("Keep the motion heat map's top where it is now, so other styles are compared on the same scale"));
+    fixedScaleAction_->setToolTip(
+        tr("Keep the motion heat map's top where it is now, so other styles are compared on the same scale"));
     connect(fixedScaleAction_, &QAction::toggled, this, [this](bool on) {
         viewport_->setFixedMotionScale(on ? viewport_->currentMotionScale() : 0.f);
         if (on && viewport_->fixedMotionScale() <= 0) {
@@ -355,12 +367,14 @@ void MainWindow::buildActions() {
             fixedScaleAction_->setChecked(false);
             statusBar()->showMessage(tr("There is no motion to take a scale from yet."), 6000);
         } else if (on) {
-            statusBar()->showMessage(tr("Motion heat map fixed at %1 mm").arg(viewport_->fixedMotionScale() * 1000.0, 0, 'g', 3), 6000);
+            statusBar()->showMessage(
+                tr("Motion heat map fixed at %1 mm").arg(viewport_->fixedMotionScale() * 1000.0, 0, 'g', 3), 6000);
         }
     });
     view->addSeparator();
     view->addAction(tr("&Frame All"), QKeySequence(tr("F")), viewport_, &Viewport::frameAll);
-    view->addAction(tr("F&ront View"), QKeySequence(tr("1")), this, [this] { viewport_->setView(Camera::View::Front); });
+    view->addAction(tr("F&ront View"), QKeySequence(tr("1")), this,
+                    [this] { viewport_->setView(Camera::View::Front); });
     view->addAction(tr("Si&de View"), QKeySequence(tr("3")), this, [this] { viewport_->setView(Camera::View::Right); });
     view->addSeparator();
     for (QDockWidget* d : {libraryDock_, mixerDock_, inspectorDock_, characterDock_, liveDock_, timelineDock_})
@@ -376,8 +390,8 @@ void MainWindow::buildActions() {
     loopAction_->setCheckable(true);
     loopAction_->setShortcut(QKeySequence(tr("L")));
     connect(loopAction_, &QAction::toggled, player_, &AudioPlayer::setLoop);
-    QAction* toStart = play->addAction(s->standardIcon(QStyle::SP_MediaSkipBackward), tr("To &Start"), QKeySequence(Qt::Key_Home), this,
-                                       [this] { player_->seek(0); });
+    QAction* toStart = play->addAction(s->standardIcon(QStyle::SP_MediaSkipBackward), tr("To &Start"),
+                                       QKeySequence(Qt::Key_Home), this, [this] { player_->seek(0); });
     play->addAction(tr("&Next Frame"), QKeySequence(Qt::Key_Right), this, [this] {
         const double fps = engine_->animation() ? engine_->animation()->fps : 30.0;
         player_->seek(player_->position() + 1.0 / fps);
@@ -414,7 +428,8 @@ void MainWindow::buildActions() {
     tools->addAction(tr("Open &Dataset in Library…"), library_, &LibraryPanel::chooseDataset);
     tools->addAction(tr("&Generate Synthetic Corpus…"), this, [this] { trainingMonitor()->openCorpusGenerator(); });
     tools->addAction(tr("&Compare Checkpoint in Inspector…"), this, [this] {
-        const QString f = QFileDialog::getOpenFileName(this, tr("Compare with Checkpoint"), {}, tr("Parley models (*.parleymodel);;All files (*)"));
+        const QString f = QFileDialog::getOpenFileName(this, tr("Compare with Checkpoint"), {},
+                                                       tr("Parley models (*.parleymodel);;All files (*)"));
         if (!f.isEmpty()) {
             inspector_->compareWith(f);
             inspectorDock_->raise();
@@ -425,11 +440,12 @@ void MainWindow::buildActions() {
     help->addAction(tr("&Keyboard Shortcuts"), this, &MainWindow::showShortcuts);
     help->addSeparator();
     help->addAction(tr("&About Parley"), this, [this] {
-        QMessageBox::about(this, tr("About Parley"),
-                           tr("<h3>Parley %1</h3><p>Speech-driven 3D face animation with composite and regional facial movements "
-                              "(after Wu et al., ACM MM 2023).</p><p>Drop an audio file on the window to animate it; drag reference "
-                              "clips into the mixer to steer the style; scale regions in the W inspector.</p>")
-                               .arg(QStringLiteral(PARLEY_VERSION)));
+        QMessageBox::about(
+            this, tr("About Parley"),
+            tr("<h3>Parley %1</h3><p>Speech-driven 3D face animation with composite and regional facial movements "
+               "(after Wu et al., ACM MM 2023).</p><p>Drop an audio file on the window to animate it; drag reference "
+               "clips into the mixer to steer the style; scale regions in the W inspector.</p>")
+                .arg(QStringLiteral(PARLEY_VERSION)));
     });
 
     QToolBar* tb = addToolBar(tr("Main"));
@@ -506,19 +522,19 @@ TrainingMonitor* MainWindow::trainingMonitor() {
 void MainWindow::onDocumentChanged(const DocumentChange& c) {
     const ProjectState& s = doc_.state();
     switch (c.kind) {
-    case DocumentChange::Checkpoint: engine_->setCheckpoint(s.checkpointPath); break;
-    case DocumentChange::Template: engine_->setTemplate(s.templatePath); break;
-    case DocumentChange::Audio: engine_->setAudio(s.audioPath); break;
-    case DocumentChange::StyleMix:
-    case DocumentChange::StyleWeight: engine_->setStyleMix(s.styleMix); break;
-    case DocumentChange::Regions:
-    case DocumentChange::RegionGain: engine_->setRegions(s.regions); break;
-    case DocumentChange::ExportSettings:
-    case DocumentChange::Character:            // the character panel follows the document itself
-    case DocumentChange::CharacterLandmarks: break;
-    case DocumentChange::Everything:
-        engine_->setInputs({s.checkpointPath, s.templatePath, s.audioPath, s.styleMix, s.regions});
-        break;
+        case DocumentChange::Checkpoint: engine_->setCheckpoint(s.checkpointPath); break;
+        case DocumentChange::Template: engine_->setTemplate(s.templatePath); break;
+        case DocumentChange::Audio: engine_->setAudio(s.audioPath); break;
+        case DocumentChange::StyleMix:
+        case DocumentChange::StyleWeight: engine_->setStyleMix(s.styleMix); break;
+        case DocumentChange::Regions:
+        case DocumentChange::RegionGain: engine_->setRegions(s.regions); break;
+        case DocumentChange::ExportSettings:
+        case DocumentChange::Character:  // the character panel follows the document itself
+        case DocumentChange::CharacterLandmarks: break;
+        case DocumentChange::Everything:
+            engine_->setInputs({s.checkpointPath, s.templatePath, s.audioPath, s.styleMix, s.regions});
+            break;
     }
 }
 
@@ -548,7 +564,8 @@ void MainWindow::offerRecovery() {
     const QString what = c.originalPath.isEmpty() ? tr("an untitled project") : QFileInfo(c.originalPath).fileName();
     const auto answer = QMessageBox::question(
         this, tr("Recover Unsaved Work?"),
-        tr("Parley did not close normally. Autosaved changes to %1 from %2 were found. Recover them?").arg(what, c.savedAt),
+        tr("Parley did not close normally. Autosaved changes to %1 from %2 were found. Recover them?")
+            .arg(what, c.savedAt),
         QMessageBox::Yes | QMessageBox::Discard, QMessageBox::Yes);
     if (answer == QMessageBox::Yes) {
         try {
@@ -580,9 +597,12 @@ void MainWindow::updateTitle() {
 void MainWindow::updateRecentMenu() {
     recentMenu_->clear();
     for (const QString& f : recent_->files())
-        recentMenu_->addAction(QFileInfo(f).fileName(), this, [this, f] {
-            if (maybeSave()) openProject(f);
-        })->setToolTip(f);
+        recentMenu_
+            ->addAction(QFileInfo(f).fileName(), this,
+                        [this, f] {
+                            if (maybeSave()) openProject(f);
+                        })
+            ->setToolTip(f);
     if (!recent_->files().isEmpty()) {
         recentMenu_->addSeparator();
         recentMenu_->addAction(tr("Clear List"), recent_, &RecentFiles::clear);
@@ -592,8 +612,9 @@ void MainWindow::updateRecentMenu() {
 
 bool MainWindow::maybeSave() {
     if (!doc_.isModified()) return true;
-    const auto answer = QMessageBox::warning(this, tr("Unsaved Changes"), tr("Save the changes to %1?").arg(doc_.displayName()),
-                                             QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+    const auto answer =
+        QMessageBox::warning(this, tr("Unsaved Changes"), tr("Save the changes to %1?").arg(doc_.displayName()),
+                             QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
     if (answer == QMessageBox::Save) return save();
     if (answer == QMessageBox::Discard) {
         autosave_->discard();
@@ -605,7 +626,7 @@ bool MainWindow::maybeSave() {
 bool MainWindow::save() {
     if (doc_.filePath().isEmpty()) return saveAs();
     try {
-        character_->saveBindingWithProject(doc_.filePath());   // a fit not yet in a file goes beside the project
+        character_->saveBindingWithProject(doc_.filePath());  // a fit not yet in a file goes beside the project
         doc_.save(doc_.filePath());
         recent_->add(doc_.filePath());
         statusBar()->showMessage(tr("Saved %1").arg(doc_.filePath()), 4000);
@@ -617,7 +638,8 @@ bool MainWindow::save() {
 }
 
 bool MainWindow::saveAs() {
-    QString path = QFileDialog::getSaveFileName(this, tr("Save Project"), doc_.filePath(), tr("Parley projects (*.parley)"));
+    QString path =
+        QFileDialog::getSaveFileName(this, tr("Save Project"), doc_.filePath(), tr("Parley projects (*.parley)"));
     if (path.isEmpty()) return false;
     if (QFileInfo(path).suffix().isEmpty()) path += QStringLiteral(".parley");
     try {
@@ -633,22 +655,25 @@ bool MainWindow::saveAs() {
 
 void MainWindow::openDialog() {
     if (!maybeSave()) return;
-    const QString f = QFileDialog::getOpenFileName(this, tr("Open Project"), {}, tr("Parley projects (*.parley);;All files (*)"));
+    const QString f =
+        QFileDialog::getOpenFileName(this, tr("Open Project"), {}, tr("Parley projects (*.parley);;All files (*)"));
     if (!f.isEmpty()) openProject(f);
 }
 
 void MainWindow::importAudioDialog() {
     const QString f = QFileDialog::getOpenFileName(this, tr("Import Audio"), {}, audioFileDialogFilter());
-    if (!f.isEmpty()) inputs_->setAudio(f);   // a file that is not audio is refused, the audio stays
+    if (!f.isEmpty()) inputs_->setAudio(f);  // a file that is not audio is refused, the audio stays
 }
 
 void MainWindow::setTemplateDialog() {
-    const QString f = QFileDialog::getOpenFileName(this, tr("Template Mesh"), {}, tr("Meshes (*.obj *.ply *.off *.stl *.fbx *.gltf *.glb *.dae);;All files (*)"));
+    const QString f = QFileDialog::getOpenFileName(
+        this, tr("Template Mesh"), {}, tr("Meshes (*.obj *.ply *.off *.stl *.fbx *.gltf *.glb *.dae);;All files (*)"));
     if (!f.isEmpty()) inputs_->setTemplate(f);
 }
 
 void MainWindow::setModelDialog() {
-    const QString f = QFileDialog::getOpenFileName(this, tr("Model Checkpoint"), {}, tr("Parley models (*.parleymodel);;All files (*)"));
+    const QString f = QFileDialog::getOpenFileName(this, tr("Model Checkpoint"), {},
+                                                   tr("Parley models (*.parleymodel);;All files (*)"));
     if (!f.isEmpty()) doc_.setCheckpointPath(f);
 }
 
@@ -657,7 +682,8 @@ void MainWindow::showExportDialog() {
     if (showingCharacter_) dialog->setCharacter(character_->activeBinding());
     dialog->setDecodeInputs(engine_->decodeInputs());
     dialog->setAttribute(Qt::WA_DeleteOnClose);
-    connect(dialog, &ExportDialog::exported, this, [this](const QString& p) { statusBar()->showMessage(tr("Exported %1").arg(p), 6000); });
+    connect(dialog, &ExportDialog::exported, this,
+            [this](const QString& p) { statusBar()->showMessage(tr("Exported %1").arg(p), 6000); });
     dialog->open();
 }
 
@@ -668,7 +694,8 @@ PreferencesDialog* MainWindow::showPreferences() {
         dialog->setAttribute(Qt::WA_DeleteOnClose);
         connect(dialog, &PreferencesDialog::hubertWeightsChanged, this, [this](const QString& path) {
             engine_->setHubertWeights(path);
-            statusBar()->showMessage(path.isEmpty() ? tr("HuBERT weights: the default place") : tr("HuBERT weights: %1").arg(path), 5000);
+            statusBar()->showMessage(
+                path.isEmpty() ? tr("HuBERT weights: the default place") : tr("HuBERT weights: %1").arg(path), 5000);
         });
     }
     dialog->show();
@@ -708,9 +735,10 @@ void MainWindow::showTemplateOrCharacter() {
     const auto templ = engine_->templateMesh();
     auto binding = character_->activeBinding();
     if (binding && templ && binding->sourceVertexCount() != templ->vertexCount()) {
-        showError(tr("The character was bound to a template of %1 vertices; the model's has %2. Fit it again for this model.")
-                      .arg(binding->sourceVertexCount())
-                      .arg(templ->vertexCount()));
+        showError(
+            tr("The character was bound to a template of %1 vertices; the model's has %2. Fit it again for this model.")
+                .arg(binding->sourceVertexCount())
+                .arg(templ->vertexCount()));
         binding.reset();
     }
     // The mapper first: setMesh then finds the animation in a topology it can show. A character
@@ -724,11 +752,12 @@ void MainWindow::showTemplateOrCharacter() {
     } else {
         viewport_->setMesh(templ);
         const auto& head = proceduralHead();
-        viewport_->setVertexColors(templ && templ->vertexCount() == head.mesh.vertexCount() ? parley::synth::headColors(head)
-                                                                                           : std::vector<float>{});
+        viewport_->setVertexColors(templ && templ->vertexCount() == head.mesh.vertexCount()
+                                       ? parley::synth::headColors(head)
+                                       : std::vector<float>{});
         viewport_->setPrimaryLabel({});
     }
-    if (showingCharacter_ != bool(binding)) {   // another object, maybe in other units
+    if (showingCharacter_ != bool(binding)) {  // another object, maybe in other units
         viewport_->setView(Camera::View::Front);
         viewport_->frameAll();
     }
@@ -756,7 +785,7 @@ void MainWindow::showManual() {
     dialog->setAttribute(Qt::WA_DeleteOnClose);
     auto* layout = new QVBoxLayout(dialog);
     auto* text = new QTextBrowser;
-    text->setSearchPaths({QFileInfo(found).absolutePath()});   // the screenshots are relative to it
+    text->setSearchPaths({QFileInfo(found).absolutePath()});  // the screenshots are relative to it
     text->setMarkdown(QString::fromUtf8(f.readAll()));
     layout->addWidget(text);
     auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close);
@@ -779,10 +808,11 @@ void MainWindow::showShortcuts() {
                         .arg(name.toHtmlEscaped(), a->shortcut().toString(QKeySequence::NativeText).toHtmlEscaped());
         }
     }
-    rows += tr("<tr><td>Viewport: orbit / pan / zoom</td><td><b>left drag / middle or shift+left drag / wheel</b></td></tr>");
+    rows += tr(
+        "<tr><td>Viewport: orbit / pan / zoom</td><td><b>left drag / middle or shift+left drag / wheel</b></td></tr>");
     rows += tr("<tr><td>Timeline: zoom / scroll</td><td><b>wheel / shift+wheel</b></td></tr>");
-    auto* box = new QMessageBox(QMessageBox::NoIcon, tr("Keyboard Shortcuts"), QStringLiteral("<table cellpadding=3>%1</table>").arg(rows),
-                                QMessageBox::Close, this);
+    auto* box = new QMessageBox(QMessageBox::NoIcon, tr("Keyboard Shortcuts"),
+                                QStringLiteral("<table cellpadding=3>%1</table>").arg(rows), QMessageBox::Close, this);
     box->setAttribute(Qt::WA_DeleteOnClose);
     box->open();
 }
@@ -801,10 +831,13 @@ void MainWindow::closeEvent(QCloseEvent* e) {
         if (!training_->isVisible()) training_->show();
         disconnect(closeAfterTraining_);
         // Queued: the monitor may stop at once, inside this closeEvent.
-        closeAfterTraining_ = connect(training_, &TrainingMonitor::closedAfterStopping, this, [this] {
-            disconnect(closeAfterTraining_);
-            close();
-        }, Qt::QueuedConnection);
+        closeAfterTraining_ = connect(
+            training_, &TrainingMonitor::closedAfterStopping, this,
+            [this] {
+                disconnect(closeAfterTraining_);
+                close();
+            },
+            Qt::QueuedConnection);
         training_->close();
         // "No, continue training": the main window stays, and a later close of the monitor alone
         // must not take it along.
@@ -822,8 +855,8 @@ void MainWindow::closeEvent(QCloseEvent* e) {
 
 void MainWindow::dragEnterEvent(QDragEnterEvent* e) {
     for (const QUrl& u : e->mimeData()->urls())
-        if (u.isLocalFile() && (isAudioFileName(u.toLocalFile()) ||
-                                QFileInfo(u.toLocalFile()).suffix() == QLatin1String("parley"))) {
+        if (u.isLocalFile() &&
+            (isAudioFileName(u.toLocalFile()) || QFileInfo(u.toLocalFile()).suffix() == QLatin1String("parley"))) {
             e->acceptProposedAction();
             return;
         }

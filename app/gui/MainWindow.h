@@ -55,7 +55,7 @@ public:
     void offerRecovery();
     void setViewMode(const QString& mode);
     void showExportDialog();
-    widgets::PreferencesDialog* showPreferences();   // non-modal; applies the settings on OK
+    widgets::PreferencesDialog* showPreferences();  // non-modal; applies the settings on OK
     void previewClip(const QString& path, const QString& name, double fps, int stride);
 
 protected:
@@ -84,7 +84,7 @@ private:
     // The viewport shows the model's template, or the character in use (its own topology, the
     // engine's frames carried onto it).
     void showTemplateOrCharacter();
-    void updateFrameLabel();   // the status bar's time and frame
+    void updateFrameLabel();  // the status bar's time and frame
 
     widgets::ProjectDocument doc_;
     widgets::AnimationEngine* engine_;
@@ -103,7 +103,7 @@ private:
     QDockWidget *libraryDock_, *mixerDock_, *inspectorDock_, *characterDock_, *liveDock_, *timelineDock_;
     bool showingCharacter_ = false;
     QMenu* recentMenu_;
-    QAction *liveAction_ = nullptr;
+    QAction* liveAction_ = nullptr;
     QAction *playAction_, *loopAction_, *wireAction_, *sideAction_, *fixedScaleAction_;
     QActionGroup* modeGroup_;
     QAction *shadedAction_, *motionAction_;
@@ -111,7 +111,7 @@ private:
     QProgressBar* busy_;
     QString lastProgress_;
     QMetaObject::Connection closeAfterTraining_;
-    QString lastDataset_;   // the library's dataset folder, for the training monitor
+    QString lastDataset_;  // the library's dataset folder, for the training monitor
 };
 
 }  // namespace parley::gui

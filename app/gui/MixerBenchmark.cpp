@@ -42,14 +42,15 @@ void MixerBenchmark::next() {
     if (done_ >= steps_) {
         std::vector<double> v = latencies_;
         std::sort(v.begin(), v.end());
-        std::printf("parley: mixer latency over %zu weight changes: median %.1f ms, min %.1f ms, max %.1f ms (%zu frames)\n", v.size(),
-                    v[v.size() / 2], v.front(), v.back(), window_->engine()->animation()->frames);
+        std::printf(
+            "parley: mixer latency over %zu weight changes: median %.1f ms, min %.1f ms, max %.1f ms (%zu frames)\n",
+            v.size(), v[v.size() / 2], v.front(), v.back(), window_->engine()->animation()->frames);
         std::fflush(stdout);
         QApplication::exit(0);
         return;
     }
     waiting_ = true;
-    const double w = 0.2 + 0.8 * double(done_ % 5) / 4.0 + 0.01 * done_;   // always a new value
+    const double w = 0.2 + 0.8 * double(done_ % 5) / 4.0 + 0.01 * done_;  // always a new value
     window_->document()->setStyleWeight(0, w);
 }
 

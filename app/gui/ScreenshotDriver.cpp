@@ -4,11 +4,11 @@
 #include <QDialog>
 #include <QDir>
 #include <QDockWidget>
+#include <QFileInfo>
+#include <QImage>
 #include <QMap>
 #include <QOpenGLWidget>
 #include <QPainter>
-#include <QFileInfo>
-#include <QImage>
 #include <QPixmap>
 #include <cstdio>
 
@@ -23,10 +23,11 @@
 namespace parley::gui {
 
 namespace {
-constexpr int kQuietTicksNeeded = 6;   // 6 x 250 ms with nothing computing
+constexpr int kQuietTicksNeeded = 6;  // 6 x 250 ms with nothing computing
 }
 
-ScreenshotDriver::ScreenshotDriver(MainWindow* window, CommandLine options) : QObject(window), window_(window), options_(std::move(options)) {
+ScreenshotDriver::ScreenshotDriver(MainWindow* window, CommandLine options)
+    : QObject(window), window_(window), options_(std::move(options)) {
     timer_.setInterval(250);
     connect(&timer_, &QTimer::timeout, this, &ScreenshotDriver::poll);
 }
@@ -40,7 +41,8 @@ void ScreenshotDriver::start() {
 void ScreenshotDriver::poll() {
     if (capturing_) return;
     if (clock_.elapsed() > options_.screenshotTimeout * 1000LL) {
-        std::fprintf(stderr, "parley: gave up waiting for the first frame after %d s; saving what is shown\n", options_.screenshotTimeout);
+        std::fprintf(stderr, "parley: gave up waiting for the first frame after %d s; saving what is shown\n",
+                     options_.screenshotTimeout);
         capture();
         return;
     }
@@ -54,7 +56,7 @@ void ScreenshotDriver::capture() {
     capturing_ = true;
     timer_.stop();
     QWidget* target = window_;
-    QWidget* overlay = nullptr;   // a dialog drawn over the target, as a window manager would show it
+    QWidget* overlay = nullptr;  // a dialog drawn over the target, as a window manager would show it
     if (options_.panel == QLatin1String("export")) {
         window_->showExportDialog();
         for (QWidget* w : QApplication::topLevelWidgets())
@@ -93,10 +95,10 @@ void ScreenshotDriver::capture() {
         if (overlay) {
             QPainter p(&shot);
             const QPixmap top = overlay->grab();
-            const int bar = 26;   // a title bar, as a window manager would draw it
+            const int bar = 26;  // a title bar, as a window manager would draw it
             const QPoint at((shot.width() - top.width()) / 2, (shot.height() - top.height() - bar) / 3 + bar);
             const QRect frame(at - QPoint(1, bar), top.size() + QSize(2, bar + 1));
-            p.fillRect(frame.translated(6, 6), QColor(0, 0, 0, 110));   // a hint of a shadow
+            p.fillRect(frame.translated(6, 6), QColor(0, 0, 0, 110));  // a hint of a shadow
             p.fillRect(frame, QColor(52, 55, 62));
             p.setPen(QColor(225, 228, 235));
             p.drawText(QRect(frame.left(), frame.top(), frame.width(), bar), Qt::AlignCenter, overlay->windowTitle());
@@ -110,7 +112,8 @@ void ScreenshotDriver::capture() {
         for (QOpenGLWidget* gl : target->findChildren<QOpenGLWidget*>())
             if (gl->isVisible() && gl->window() == target->window())
                 painter.drawImage(QRect(gl->mapTo(target, QPoint(0, 0)), gl->size()), gl->grabFramebuffer());
-        if (auto* gl = qobject_cast<QOpenGLWidget*>(target)) painter.drawImage(QRect(QPoint(0, 0), gl->size()), gl->grabFramebuffer());
+        if (auto* gl = qobject_cast<QOpenGLWidget*>(target))
+            painter.drawImage(QRect(QPoint(0, 0), gl->size()), gl->grabFramebuffer());
         painter.end();
         QDir().mkpath(QFileInfo(options_.screenshot).absolutePath());
         const bool ok = shot.save(options_.screenshot, "PNG");

@@ -21,8 +21,8 @@ namespace {
 using widgets::OffscreenRenderer;
 using widgets::RenderStyle;
 
-constexpr int kRounds = 4;          // alternating old/new rounds per case
-constexpr int kDistinctFrames = 24; // the animation cycles through these
+constexpr int kRounds = 4;           // alternating old/new rounds per case
+constexpr int kDistinctFrames = 24;  // the animation cycles through these
 
 struct Timing {
     double seconds = 0, cpuSeconds = 0;
@@ -40,7 +40,7 @@ std::vector<std::vector<float>> wobble(const parley::Mesh& mesh, double share) {
     std::vector<float> sorted = depth;
     const std::size_t moving = std::min(sorted.size(), std::size_t(share * double(sorted.size())));
     constexpr float kInf = std::numeric_limits<float>::infinity();
-    float front = moving == 0 ? kInf : -kInf;   // vertices at least this far forward move
+    float front = moving == 0 ? kInf : -kInf;  // vertices at least this far forward move
     if (moving > 0 && moving < sorted.size()) {
         std::nth_element(sorted.begin(), sorted.begin() + long(sorted.size() - moving), sorted.end());
         front = sorted[sorted.size() - moving];
@@ -78,10 +78,10 @@ void run(OffscreenRenderer& renderer, const std::vector<std::vector<float>>& fra
     renderer.finish();
     QElapsedTimer timer;
     timer.start();
-    const std::clock_t cpu = std::clock();   // all of the process's threads: llvmpipe rasterises on its own
+    const std::clock_t cpu = std::clock();  // all of the process's threads: llvmpipe rasterises on its own
     for (int f = first; f < first + count; ++f) {
         renderer.draw(frames[f % frames.size()].data(), {}, camera, size, style);
-        renderer.finish();   // a window's buffer swap waits for its frame: frames do not overlap
+        renderer.finish();  // a window's buffer swap waits for its frame: frames do not overlap
     }
     if (!timing) return;
     timing->seconds += double(timer.nsecsElapsed()) / 1e9;
@@ -101,7 +101,7 @@ void compare(const parley::Mesh& mesh, int samples, double movingShare, int fram
     OffscreenRenderer* renderers[2] = {&current, &legacy};
     for (OffscreenRenderer* r : renderers) {
         r->setMesh(mesh);
-        run(*r, poses, 0, 3, camera, size, nullptr);   // warm-up: shader compilation, first uploads
+        run(*r, poses, 0, 3, camera, size, nullptr);  // warm-up: shader compilation, first uploads
     }
     const int perRound = std::max(1, frames / kRounds);
     for (int round = 0; round < kRounds; ++round)
@@ -110,12 +110,12 @@ void compare(const parley::Mesh& mesh, int samples, double movingShare, int fram
             run(*renderers[which], poses, 3 + round * perRound, perRound, camera, size, &timing[which]);
         }
     const widgets::RenderTopology topology = widgets::buildRenderTopology(mesh);
-    std::printf("  %6zu vertices, %6zu triangles, %s, %3.0f%% moving: %6.1f fps, %5.1f ms CPU "
-                "(old path %6.1f fps, %5.1f ms CPU): %.2fx fps, %.2fx CPU\n",
-                mesh.vertexCount(), topology.triangles.size() / 3, samples ? "4x MSAA" : "no MSAA", 100 * movingShare,
-                timing[0].fps(), timing[0].cpuMs(), timing[1].fps(),
-                timing[1].cpuMs(), timing[0].fps() / std::max(timing[1].fps(), 1e-9),
-                timing[1].cpuMs() / std::max(timing[0].cpuMs(), 1e-9));
+    std::printf(
+        "  %6zu vertices, %6zu triangles, %s, %3.0f%% moving: %6.1f fps, %5.1f ms CPU "
+        "(old path %6.1f fps, %5.1f ms CPU): %.2fx fps, %.2fx CPU\n",
+        mesh.vertexCount(), topology.triangles.size() / 3, samples ? "4x MSAA" : "no MSAA", 100 * movingShare,
+        timing[0].fps(), timing[0].cpuMs(), timing[1].fps(), timing[1].cpuMs(),
+        timing[0].fps() / std::max(timing[1].fps(), 1e-9), timing[1].cpuMs() / std::max(timing[0].cpuMs(), 1e-9));
     std::fflush(stdout);
 }
 
@@ -132,10 +132,11 @@ int runViewportBenchmark(int frames) {
         std::fprintf(stderr, "parley: --bench-viewport: %s\n", qPrintable(probe.error()));
         return 1;
     }
-    std::printf("viewport benchmark: %s, %dx%d, %d frames per case and path, %d CPU threads\n"
-                "(new positions every frame, as during playback; old path = the renderer before issue 17: one shader\n"
-                " for all modes, every normal recomputed and both vertex buffers uploaded in full every frame)\n",
-                qPrintable(probe.rendererName()), size.width(), size.height(), frames, QThread::idealThreadCount());
+    std::printf(
+        "viewport benchmark: %s, %dx%d, %d frames per case and path, %d CPU threads\n"
+        "(new positions every frame, as during playback; old path = the renderer before issue 17: one shader\n"
+        " for all modes, every normal recomputed and both vertex buffers uploaded in full every frame)\n",
+        qPrintable(probe.rendererName()), size.width(), size.height(), frames, QThread::idealThreadCount());
     for (const parley::Mesh* mesh : {&head, &dense})
         for (int samples : {4, 0}) compare(*mesh, samples, 1.0, frames, size);
     // The app turns multisampling off on software renderers; big meshes are timed without it.

@@ -11,13 +11,13 @@
 #include "MainWindow.h"
 #include "MixerBenchmark.h"
 #include "ScreenshotDriver.h"
-#include "engine/AnimationEngine.h"
-#include "live/LivePanel.h"
 #include "ViewportBenchmark.h"
 #include "common/AppIcon.h"
 #include "common/DarkTheme.h"
+#include "engine/AnimationEngine.h"
 #include "library/LibraryPanel.h"
 #include "library/StyleLibraryModel.h"
+#include "live/LivePanel.h"
 #include "parley/base/ThreadWaitPolicy.h"
 #include "parley/model/Trainer.h"
 #include "timeline/AudioPlayer.h"
@@ -36,7 +36,8 @@ void chooseMultisampling() {
         QOffscreenSurface surface;
         surface.create();
         if (probe.create() && probe.makeCurrent(&surface)) {
-            const QString renderer = QString::fromLatin1(reinterpret_cast<const char*>(probe.functions()->glGetString(GL_RENDERER)));
+            const QString renderer =
+                QString::fromLatin1(reinterpret_cast<const char*>(probe.functions()->glGetString(GL_RENDERER)));
             if (renderer.contains(QLatin1String("llvmpipe")) || renderer.contains(QLatin1String("softpipe")) ||
                 renderer.contains(QLatin1String("swrast")))
                 parley::widgets::Viewport::setPreferredSamples(0);
@@ -75,28 +76,32 @@ int main(int argc, char** argv) {
     if (!cmd.input.isEmpty() && QFileInfo(cmd.input).suffix().toLower() == QLatin1String("parley")) {
         if (!window.openProject(cmd.input)) return 1;
     } else {
-        window.newDefaultProject(cmd.input);   // an audio file, or nothing: the embedded default
+        window.newDefaultProject(cmd.input);  // an audio file, or nothing: the embedded default
     }
     if (!cmd.viewMode.isEmpty()) window.setViewMode(cmd.viewMode);
     if (!cmd.dataset.isEmpty()) {
         auto* library = window.library();
         const QStringList mix = cmd.mix;
         const QString reference = cmd.reference;
-        QObject::connect(library, &parley::widgets::LibraryPanel::datasetOpened, &window, [&window, library, mix, reference] {
-            auto find = [library](const QString& text) -> const parley::widgets::LibraryClip* {
-                for (int r = 0; r < library->model()->rowCount(); ++r) {
-                    const auto& clip = library->model()->clip(r);
-                    if (clip.name.contains(text, Qt::CaseInsensitive) || clip.id.contains(text, Qt::CaseInsensitive)) return &clip;
-                }
-                return nullptr;
-            };
-            QVector<parley::widgets::StyleEntry> entries;
-            for (const QString& text : mix)
-                if (const auto* clip = find(text)) entries.append(clip->toStyleEntry());
-            if (!entries.isEmpty()) window.document()->addStyleClips(entries);
-            if (!reference.isEmpty())
-                if (const auto* clip = find(reference)) window.previewClip(clip->path, clip->name, clip->fps, clip->stride);
-        });
+        QObject::connect(library, &parley::widgets::LibraryPanel::datasetOpened, &window,
+                         [&window, library, mix, reference] {
+                             auto find = [library](const QString& text) -> const parley::widgets::LibraryClip* {
+                                 for (int r = 0; r < library->model()->rowCount(); ++r) {
+                                     const auto& clip = library->model()->clip(r);
+                                     if (clip.name.contains(text, Qt::CaseInsensitive) ||
+                                         clip.id.contains(text, Qt::CaseInsensitive))
+                                         return &clip;
+                                 }
+                                 return nullptr;
+                             };
+                             QVector<parley::widgets::StyleEntry> entries;
+                             for (const QString& text : mix)
+                                 if (const auto* clip = find(text)) entries.append(clip->toStyleEntry());
+                             if (!entries.isEmpty()) window.document()->addStyleClips(entries);
+                             if (!reference.isEmpty())
+                                 if (const auto* clip = find(reference))
+                                     window.previewClip(clip->path, clip->name, clip->fps, clip->stride);
+                         });
         library->openDataset(cmd.dataset);
     }
     window.show();

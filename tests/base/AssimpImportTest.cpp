@@ -47,9 +47,9 @@ public:
         const int index = int(views_.size());
         views_.push_back("{\"buffer\":0,\"byteOffset\":" + std::to_string(offset) +
                          ",\"byteLength\":" + std::to_string(values.size() * sizeof(T)) + "}");
-        accessors_.push_back("{\"bufferView\":" + std::to_string(index) + ",\"componentType\":" +
-                             std::to_string(componentType) + ",\"count\":" + std::to_string(values.size() / components) +
-                             ",\"type\":\"" + type + "\"" + minMax + "}");
+        accessors_.push_back(
+            "{\"bufferView\":" + std::to_string(index) + ",\"componentType\":" + std::to_string(componentType) +
+            ",\"count\":" + std::to_string(values.size() / components) + ",\"type\":\"" + type + "\"" + minMax + "}");
         return index;
     }
     std::string json() const {
@@ -59,8 +59,8 @@ public:
             return "[" + out + "]";
         };
         return "\"buffers\":[{\"byteLength\":" + std::to_string(bytes_.size()) +
-               ",\"uri\":\"data:application/octet-stream;base64," + base64(bytes_) + "\"}],\"bufferViews\":" +
-               list(views_) + ",\"accessors\":" + list(accessors_);
+               ",\"uri\":\"data:application/octet-stream;base64," + base64(bytes_) +
+               "\"}],\"bufferViews\":" + list(views_) + ",\"accessors\":" + list(accessors_);
     }
 
 private:
@@ -79,8 +79,8 @@ std::string twoPartGltf() {
                                                 ",\"min\":[0,0,0],\"max\":[1,1,0]");
     const int faceUvs = buffer.add<float>({0, 0, 1, 0, 1, 1, 0.5f, 0.5f, 0.75f, 0.75f, 0, 1}, "VEC2", kFloat);
     const int faceIndices = buffer.add<std::uint16_t>({0, 1, 2, 3, 4, 5}, "SCALAR", kUShort);
-    const int eyePositions = buffer.add<float>({0, 0, 0, 1, 0, 0, 0, 1, 0}, "VEC3", kFloat,
-                                               ",\"min\":[0,0,0],\"max\":[1,1,0]");
+    const int eyePositions =
+        buffer.add<float>({0, 0, 0, 1, 0, 0, 0, 1, 0}, "VEC3", kFloat, ",\"min\":[0,0,0],\"max\":[1,1,0]");
     const int eyeUvs = buffer.add<float>({0, 0, 1, 0, 0, 1}, "VEC2", kFloat);
     const int eyeIndices = buffer.add<std::uint16_t>({0, 1, 2}, "SCALAR", kUShort);
     auto primitive = [](int positions, int uvs, int indices, int material) {
@@ -92,7 +92,8 @@ std::string twoPartGltf() {
            "{\"name\":\"Eye_L\",\"mesh\":1,\"translation\":[1,2,3]}],"
            "\"meshes\":[{\"name\":\"FaceMesh\",\"primitives\":[" +
            primitive(facePositions, faceUvs, faceIndices, 0) + "]},{\"name\":\"EyeMesh\",\"primitives\":[" +
-           primitive(eyePositions, eyeUvs, eyeIndices, 1) + "]}],"
+           primitive(eyePositions, eyeUvs, eyeIndices, 1) +
+           "]}],"
            "\"materials\":[{\"name\":\"skin\"},{\"name\":\"eye\"}]," +
            buffer.json() + "}";
 }

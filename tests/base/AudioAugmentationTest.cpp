@@ -177,7 +177,8 @@ TEST(Augmentation, RoomKeepsTheDirectPathAndAddsADecayingTail) {
     // Energy in 50 ms windows falls by 60 dB per RT60, i.e. 12 dB per 0.1 s here.
     auto windowDb = [&](double t0) {
         double e = 0;
-        for (std::size_t i = std::size_t(t0 * kRate); i < std::size_t((t0 + 0.05) * kRate); ++i) e += double(h[i]) * h[i];
+        for (std::size_t i = std::size_t(t0 * kRate); i < std::size_t((t0 + 0.05) * kRate); ++i)
+            e += double(h[i]) * h[i];
         return 10 * std::log10(e);
     };
     EXPECT_NEAR(windowDb(0.05) - windowDb(0.35), 60.0 * 0.3 / rt60, 3.0);

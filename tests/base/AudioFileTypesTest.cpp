@@ -23,7 +23,7 @@ TEST(AudioFileTypes, NamesAreMatchedBySuffixInAnyCase) {
     EXPECT_TRUE(parley::hasAudioFileSuffix("voice.Flac"));
     EXPECT_TRUE(parley::hasAudioFileSuffix("a.b.mp3"));
     EXPECT_FALSE(parley::hasAudioFileSuffix("face.obj"));
-    EXPECT_FALSE(parley::hasAudioFileSuffix("wav"));        // a name, not a suffix
+    EXPECT_FALSE(parley::hasAudioFileSuffix("wav"));  // a name, not a suffix
     EXPECT_FALSE(parley::hasAudioFileSuffix("clip.wav.txt"));
     EXPECT_FALSE(parley::hasAudioFileSuffix("folder/."));
 }

@@ -126,8 +126,8 @@ TEST(Audio, ModelInputOnlyGivesTheSameSamplesWithoutTheOriginal) {
 TEST(Audio, EveryWavWidthReadsTheSameTone) {
     ScratchDir dir("audio");
     const auto tone = sine(440, 22050, 0.5, 1);
-    for (int subtype : {SF_FORMAT_PCM_U8, SF_FORMAT_PCM_16, SF_FORMAT_PCM_24, SF_FORMAT_PCM_32, SF_FORMAT_FLOAT,
-                        SF_FORMAT_DOUBLE}) {
+    for (int subtype :
+         {SF_FORMAT_PCM_U8, SF_FORMAT_PCM_16, SF_FORMAT_PCM_24, SF_FORMAT_PCM_32, SF_FORMAT_FLOAT, SF_FORMAT_DOUBLE}) {
         const std::string path = dir.file("tone" + std::to_string(subtype) + ".wav");
         ASSERT_TRUE(writeWithSndfile(path, SF_FORMAT_WAV | subtype, tone, 22050, 1));
         const AudioClip clip = loadAudio(path);
@@ -208,7 +208,7 @@ TEST(Audio, WriteWavRoundTripsAt16Bit) {
     ScratchDir dir("audio");
     const std::string path = dir.file("out.wav");
     auto samples = sine(440, 16000, 0.5, 1, 0.9f);
-    samples[10] = 1.5f;    // clipped, not wrapped
+    samples[10] = 1.5f;  // clipped, not wrapped
     samples[11] = -2.0f;
     writeWav(path, samples, 16000);
     SF_INFO info{};
@@ -258,8 +258,8 @@ TEST(Audio, BrokenInputsNameTheFile) {
     expectError(dir.file("header-only.wav"), "not a readable audio file");
     ASSERT_TRUE(writeWithSndfile(dir.file("empty.wav"), SF_FORMAT_WAV | SF_FORMAT_PCM_16, {}, 16000, 1));
     expectError(dir.file("empty.wav"), "empty");
-    ASSERT_TRUE(writeWithSndfile(dir.file("short.wav"), SF_FORMAT_WAV | SF_FORMAT_PCM_16, sine(440, 16000, 0.05, 1),
-                                 16000, 1));
+    ASSERT_TRUE(
+        writeWithSndfile(dir.file("short.wav"), SF_FORMAT_WAV | SF_FORMAT_PCM_16, sine(440, 16000, 0.05, 1), 16000, 1));
     expectError(dir.file("short.wav"), "too short (0.050 s");
     EXPECT_NO_THROW(loadAudio(dir.file("short.wav"), 0.01));
     expectError(dir.path().string(), "is a folder");

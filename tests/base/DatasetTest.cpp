@@ -97,9 +97,9 @@ TEST(Dataset, VocasetLayoutStandardSplitsAndStride) {
     // Subject names with underscores split correctly from the sentence.
     EXPECT_EQ(d.clips().front().subject, "FaceTalk_170728_03272_TA");
     EXPECT_EQ(d.clips().front().sentence, "sentence01");
-    EXPECT_EQ(names(d.splits().train), (std::set<std::string>{"FaceTalk_170728_03272_TA/sentence01",
-                                                              "FaceTalk_170728_03272_TA/sentence21",
-                                                              "FaceTalk_170728_03272_TA/sentence40"}));
+    EXPECT_EQ(names(d.splits().train),
+              (std::set<std::string>{"FaceTalk_170728_03272_TA/sentence01", "FaceTalk_170728_03272_TA/sentence21",
+                                     "FaceTalk_170728_03272_TA/sentence40"}));
     EXPECT_EQ(names(d.splits().val),
               (std::set<std::string>{"FaceTalk_170811_03275_TA/sentence21", "FaceTalk_170811_03275_TA/sentence40"}));
     EXPECT_EQ(names(d.splits().test),
@@ -164,9 +164,9 @@ TEST(Dataset, TemplatesPickleWithTopologyFromASampleMesh) {
 TEST(Dataset, MissingHalvesAreSkippedWithWarnings) {
     ScratchDir dir("dataset");
     makeFaceFormer(dir.path(), {"F2"}, {"e01", "e02"});
-    writeClipAudio(dir.path() / "wav" / "F2_e03.wav");                    // no vertices
-    writeClipVertices(dir.path() / "vertices_npy" / "F2_e04.npy", 3);       // no audio
-    writeClipAudio(dir.path() / "wav" / "Z9_e01.wav");                     // no such subject
+    writeClipAudio(dir.path() / "wav" / "F2_e03.wav");                 // no vertices
+    writeClipVertices(dir.path() / "vertices_npy" / "F2_e04.npy", 3);  // no audio
+    writeClipAudio(dir.path() / "wav" / "Z9_e01.wav");                 // no such subject
     writeClipVertices(dir.path() / "vertices_npy" / "Z9_e01.npy", 3);
     writeBytes((dir.path() / "wav" / "notes.txt").string(), "ignored");
     const Dataset d = Dataset::open(dir.path().string());
@@ -298,7 +298,8 @@ TEST(Dataset, BrokenFoldersExplainWhatIsMissing) {
     Mesh bigger = tetrahedron();
     bigger.positions.insert(bigger.positions.end(), {5, 5, 5});
     writeMesh((dir.path() / "mixed" / "templates" / "F3.obj").string(), bigger);
-    EXPECT_THAT(openError(dir.path() / "mixed"), HasSubstr("templates disagree on the vertex count: F2 has 4, F3 has 5"));
+    EXPECT_THAT(openError(dir.path() / "mixed"),
+                HasSubstr("templates disagree on the vertex count: F2 has 4, F3 has 5"));
 
     makeFaceFormer(dir.path() / "badjson", {"F2"}, {"e01"});
     writeBytes((dir.path() / "badjson" / "parley-corpus.json").string(), "{ not json");

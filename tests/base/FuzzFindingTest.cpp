@@ -30,7 +30,8 @@ TEST(FuzzFindings, PlyPropertyBeforeAnyElementIsAnErrorNotACrash) {
     ScratchDir dir("fuzz-finding");
     const std::string path = dir.file("early-property.ply");
     writeBytes(path, std::string("ply\nformat ascii 1.0\nproperty double z\nelement vertex 3\nproperty float x\n"
-                                 "property float y\n") + kPlyBody);
+                                 "property float y\n") +
+                         kPlyBody);
     const std::string message = errorOf([&] { readMesh(path); });
     EXPECT_THAT(message, HasSubstr(path));
     EXPECT_THAT(message, HasSubstr("a property comes before any element"));
@@ -42,7 +43,8 @@ TEST(FuzzFindings, PlyHeaderWithoutEndHeaderIsAnErrorNotAHang) {
     ScratchDir dir("fuzz-finding");
     for (const char* magic : {"ply", "PLY"}) {
         const std::string path = dir.file(std::string("no-end-") + magic + ".ply");
-        writeBytes(path, std::string(magic) + "\nformat binary_little_endian 1.0\nelement vertex 5\nproperty float x\n");
+        writeBytes(path,
+                   std::string(magic) + "\nformat binary_little_endian 1.0\nelement vertex 5\nproperty float x\n");
         const std::string message = errorOf([&] { readMesh(path); });
         EXPECT_THAT(message, HasSubstr(path)) << magic;
         EXPECT_THAT(message, HasSubstr("no end_header line")) << magic;
@@ -71,8 +73,8 @@ TEST(FuzzFindings, PlyHeaderLinesOpenMeshCannotParseAreErrorsNotHangs) {
 TEST(FuzzFindings, PlyWithoutAKnownFormatIsAnError) {
     ScratchDir dir("fuzz-finding");
     const std::string path = dir.file("no-format.ply");
-    writeBytes(path, std::string("ply\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n") +
-                         kPlyBody);
+    writeBytes(path,
+               std::string("ply\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n") + kPlyBody);
     EXPECT_THAT(errorOf([&] { readMesh(path); }), HasSubstr("corrupt ply header (no format line)"));
 }
 
@@ -126,11 +128,11 @@ TEST(FuzzFindings, MddWithAnInfiniteFrameTimeIsAnError) {
         for (int i = 3; i >= 0; --i) out.push_back(char((v >> (8 * i)) & 0xff));
     };
     std::string b;
-    be32(b, 2);             // frames
-    be32(b, 1);             // points
-    be32(b, 0xff800000u);   // time of frame 0: -inf
-    be32(b, 0x40a00000u);   // time of frame 1: 5.0
-    for (int i = 0; i < 6; ++i) be32(b, 0x3f800000u);   // 2 frames x 1 point x xyz = 1.0
+    be32(b, 2);                                        // frames
+    be32(b, 1);                                        // points
+    be32(b, 0xff800000u);                              // time of frame 0: -inf
+    be32(b, 0x40a00000u);                              // time of frame 1: 5.0
+    for (int i = 0; i < 6; ++i) be32(b, 0x3f800000u);  // 2 frames x 1 point x xyz = 1.0
     writeBytes(path, b);
     EXPECT_THAT(errorOf([&] { readMdd(path); }), HasSubstr(path + ": frame time 0 is not a finite number"));
 }

@@ -61,7 +61,8 @@ TEST(HostileCounts, NpyShapeLargerThanTheFile) {
     ScratchDir dir("hostile-npy");
     std::string dict = "{'descr': '<f4', 'fortran_order': False, 'shape': (1000000000, 15), }";
     dict += std::string(118 - dict.size() - 1, ' ') + "\n";
-    const std::string bytes = std::string("\x93NUMPY\x01\x00", 8) + char(dict.size()) + '\0' + dict + std::string(60, '\0');
+    const std::string bytes =
+        std::string("\x93NUMPY\x01\x00", 8) + char(dict.size()) + '\0' + dict + std::string(60, '\0');
     EXPECT_THAT(hostile(dir, "bomb.npy", bytes, readSeq), HasSubstr("truncated data"));
 }
 

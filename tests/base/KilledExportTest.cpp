@@ -10,8 +10,8 @@
 
 #include <chrono>
 #include <filesystem>
-#include <functional>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <thread>
 
@@ -27,7 +27,8 @@ namespace {
 // Every coordinate of frame t of version v is v * 1000 + t, so a frame says whose it is.
 VertexSequence version(int v, std::size_t frames, std::size_t vertices) {
     VertexSequence s(frames, vertices, 30.0);
-    for (std::size_t t = 0; t < frames; ++t) std::fill(s.frame(t), s.frame(t) + 3 * vertices, float(v * 1000 + long(t)));
+    for (std::size_t t = 0; t < frames; ++t)
+        std::fill(s.frame(t), s.frame(t) + 3 * vertices, float(v * 1000 + long(t)));
     return s;
 }
 
@@ -104,8 +105,8 @@ void killedExports(const std::string& target, std::size_t frames, std::size_t ve
         (held == 1 ? olds : news) += 1;
         leftBehind = std::max(leftBehind, leftovers(dir, path));
     }
-    std::cout << "  " << target << ": " << kKills << " kills over " << duration * 1e3 << " ms: " << olds << " old, " << news
-              << " new; up to " << leftBehind << " leftovers of killed writers\n";
+    std::cout << "  " << target << ": " << kKills << " kills over " << duration * 1e3 << " ms: " << olds << " old, "
+              << news << " new; up to " << leftBehind << " leftovers of killed writers\n";
     EXPECT_GT(olds, 0);
     EXPECT_GT(news, 0);
     // The next export of the same target removes the killed writers' temporaries and staging.
@@ -149,5 +150,5 @@ TEST(KilledExport, FolderWithOtherFilesKeepsThem) {
     { std::ofstream(fs::path(path) / "notes.txt") << "mine"; }
     writeSequence(path, version(2, 3, 4), &topology);
     EXPECT_TRUE(fs::exists(fs::path(path) / "notes.txt"));
-    EXPECT_EQ(versionIn(path, 3, 4), 2);   // the two frames beyond the new range went too
+    EXPECT_EQ(versionIn(path, 3, 4), 2);  // the two frames beyond the new range went too
 }

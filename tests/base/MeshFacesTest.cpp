@@ -27,7 +27,7 @@ Mesh quad() {
 
 TEST(MeshFaces, AWellFormedMeshIsDrawable) {
     EXPECT_TRUE(hasDrawableFaces(quad()));
-    Mesh polygon = quad();   // a quad face is as drawable as two triangles
+    Mesh polygon = quad();  // a quad face is as drawable as two triangles
     polygon.faceStart = {0, 4};
     polygon.faceVertices = {0, 1, 2, 3};
     EXPECT_TRUE(hasDrawableFaces(polygon));
@@ -38,11 +38,11 @@ TEST(MeshFaces, TablesThatCannotBeDrawnAreNot) {
     clearFaces(none);
     EXPECT_FALSE(hasDrawableFaces(none));
 
-    Mesh zeros = quad();   // a zero-filled face table: offsets fine, every corner vertex 0
+    Mesh zeros = quad();  // a zero-filled face table: offsets fine, every corner vertex 0
     std::fill(zeros.faceVertices.begin(), zeros.faceVertices.end(), 0u);
     EXPECT_FALSE(hasDrawableFaces(zeros));
 
-    Mesh shortFace = quad();   // a face of two corners
+    Mesh shortFace = quad();  // a face of two corners
     shortFace.faceStart = {0, 2, 6};
     EXPECT_FALSE(hasDrawableFaces(shortFace));
 
@@ -54,7 +54,7 @@ TEST(MeshFaces, TablesThatCannotBeDrawnAreNot) {
     notFromZero.faceStart = {3, 6};
     EXPECT_FALSE(hasDrawableFaces(notFromZero));
 
-    Mesh outOfRange = quad();   // a corner naming vertex 4 of four
+    Mesh outOfRange = quad();  // a corner naming vertex 4 of four
     outOfRange.faceVertices[5] = 4;
     EXPECT_FALSE(hasDrawableFaces(outOfRange));
 }
@@ -72,7 +72,7 @@ TEST(MeshFaces, ClearFacesKeepsThePositionsOnly) {
 
 TEST(MeshFaces, BorrowsEverythingButThePositionsFromAMeshOfTheSameVertexCount) {
     const Mesh donor = quad();
-    Mesh bare;   // the same four vertices, moved, with no faces
+    Mesh bare;  // the same four vertices, moved, with no faces
     bare.positions = {0, 0, 1, 2, 0, 1, 2, 2, 1, 0, 2, 1};
     const auto positions = bare.positions;
     ASSERT_TRUE(borrowFaces(bare, donor));

@@ -71,9 +71,10 @@ TEST(MeshHostileFiles, OffCountsBeyondTheFileOrNegativeAreRejected) {
     EXPECT_THAT(hostile(dir, "index.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 one 2\n"),
                 HasSubstr("face 0: 'one' is not a vertex index"));
     // Binary OFF: counts are raw uint32s.
-    EXPECT_THAT(hostile(dir, "binary.off", "OFF BINARY\n" + raw<std::uint32_t>(1000000000) + raw<std::uint32_t>(1) +
-                                              raw<std::uint32_t>(0)),
-                HasSubstr("header declares 1000000000 vertices"));
+    EXPECT_THAT(
+        hostile(dir, "binary.off",
+                "OFF BINARY\n" + raw<std::uint32_t>(1000000000) + raw<std::uint32_t>(1) + raw<std::uint32_t>(0)),
+        HasSubstr("header declares 1000000000 vertices"));
     std::string oneFace = "OFF BINARY\n" + raw<std::uint32_t>(3) + raw<std::uint32_t>(1) + raw<std::uint32_t>(0);
     for (int i = 0; i < 9; ++i) oneFace += raw<float>(float(i));
     EXPECT_THAT(hostile(dir, "bincorners.off", oneFace + raw<std::uint32_t>(0xffffffffu) + raw<std::uint32_t>(0)),
@@ -85,10 +86,10 @@ TEST(MeshHostileFiles, PlyCountsBeyondTheFileOrNegativeAreRejected) {
     const std::string faces = "element face 1\nproperty list uchar int vertex_indices\nend_header\n";
     EXPECT_THAT(hostile(dir, "billion.ply",
                         "ply\nformat ascii 1.0\nelement vertex 1000000000\nproperty float x\nproperty float y\n"
-                        "property float z\n" + faces + "0 0 0\n"),
+                        "property float z\n" +
+                            faces + "0 0 0\n"),
                 HasSubstr("corrupt or truncated ply mesh (header declares 1000000000 vertices and 1 faces"));
-    EXPECT_THAT(hostile(dir, "negative.ply",
-                        "ply\nformat ascii 1.0\nelement vertex -5\nproperty float x\n" + faces),
+    EXPECT_THAT(hostile(dir, "negative.ply", "ply\nformat ascii 1.0\nelement vertex -5\nproperty float x\n" + faces),
                 HasSubstr("element 'vertex' has a negative count, -5"));
     EXPECT_THAT(hostile(dir, "word.ply", kPlyVertexHeader + faces + "0 0 0\n1 zero 0\n0 1 0\n3 0 1 2\n"),
                 HasSubstr("vertex 1: 'zero' is not a number"));
@@ -106,15 +107,17 @@ TEST(MeshHostileFiles, PlyCountsBeyondTheFileOrNegativeAreRejected) {
     big.replace(big.find("vertex 3"), 8, "vertex 4000000000");
     EXPECT_THAT(hostile(dir, "binvertices.ply", big + vertices),
                 HasSubstr("bytes of data cannot hold 4000000000 vertex items of 12 bytes or more"));
-    EXPECT_THAT(hostile(dir, "binlist.ply", binaryHeader + vertices + raw<std::uint32_t>(0xffffffffu) + raw<std::int32_t>(0)),
-                HasSubstr("the data ends in face 0 of 1"));
+    EXPECT_THAT(
+        hostile(dir, "binlist.ply", binaryHeader + vertices + raw<std::uint32_t>(0xffffffffu) + raw<std::int32_t>(0)),
+        HasSubstr("the data ends in face 0 of 1"));
     std::string signedList = binaryHeader;
     signedList.replace(signedList.find("list uint"), 9, "list int");
     EXPECT_THAT(hostile(dir, "binnegative.ply", signedList + vertices + raw<std::int32_t>(-3)),
                 HasSubstr("face 0: negative list length"));
     // An element without properties would be read a billion times over zero bytes.
-    EXPECT_THAT(hostile(dir, "empty.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 1000000000\nend_header\n"),
-                HasSubstr("vertex 0: no properties"));
+    EXPECT_THAT(
+        hostile(dir, "empty.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 1000000000\nend_header\n"),
+        HasSubstr("vertex 0: no properties"));
 }
 
 TEST(MeshHostileFiles, StlWithImpossibleCountsOrNonNumericVerticesIsRejected) {
@@ -129,7 +132,8 @@ TEST(MeshHostileFiles, StlWithImpossibleCountsOrNonNumericVerticesIsRejected) {
     EXPECT_THAT(hostile(dir, "nan.stl", facet + "  vertex 1 0 nan\n  vertex 0 1 0\n endloop\nendfacet\nendsolid x\n"),
                 HasSubstr("line 5: a vertex needs three numeric coordinates"));
     EXPECT_THAT(hostile(dir, "short.stl", facet + "  vertex 1 0\n"), HasSubstr("three numeric coordinates"));
-    EXPECT_THAT(hostile(dir, "cut.stl", facet), HasSubstr("truncated ASCII STL (the facet at line 3 ends after 1 vertices)"));
+    EXPECT_THAT(hostile(dir, "cut.stl", facet),
+                HasSubstr("truncated ASCII STL (the facet at line 3 ends after 1 vertices)"));
 }
 
 TEST(MeshHostileFiles, ObjIndicesBeyondRangeAreErrorsAndPointCloudsStillRead) {
@@ -150,7 +154,8 @@ TEST(MeshHostileFiles, ObjIndicesBeyondRangeAreErrorsAndPointCloudsStillRead) {
 TEST(MeshHostileFiles, ValidFilesStillPassTheChecks) {
     ScratchDir dir("hostile");
     // ASCII OFF with colours and an extra vertex column, PLY with an extra element before faces.
-    writeBytes(dir.file("color.off"), "COFF\n3 1 0\n0 0 0 255 0 0 255\n1 0 0 0 255 0 255\n0 1 0 0 0 255 255\n3 0 1 2 9 9 9\n");
+    writeBytes(dir.file("color.off"),
+               "COFF\n3 1 0\n0 0 0 255 0 0 255\n1 0 0 0 255 0 255\n0 1 0 0 0 255 255\n3 0 1 2 9 9 9\n");
     EXPECT_EQ(readMesh(dir.file("color.off")).faceCount(), 1u);
     writeBytes(dir.file("extra.ply"), kPlyVertexHeader +
                                           "property uchar red\nelement material 1\nproperty float k\n"

@@ -21,7 +21,7 @@ namespace {
 // vertex (index 5) no face uses.
 Mesh scrambledMesh() {
     Mesh m;
-    m.positions = {1, 1, 0,  0, 0, 0,  2, 0.5f, 0.25f,  0, 1, 0,  1, 0, 0,  9, 9, 9,  2, 1.5f, -0.125f};
+    m.positions = {1, 1, 0, 0, 0, 0, 2, 0.5f, 0.25f, 0, 1, 0, 1, 0, 0, 9, 9, 9, 2, 1.5f, -0.125f};
     m.addFace({1, 4, 0, 3});
     m.addFace({4, 2, 0});
     m.addFace({0, 2, 6});

@@ -149,9 +149,9 @@ TEST(Metrics, FaceRegionRestrictsTheFaceMean) {
 TEST(Metrics, RejectsInconsistentInput) {
     const auto gt = seq({{O, O, O}}), pred = seq({{O, O, O}});
     const std::vector<float> templ(9, 0.f);
-    EXPECT_THROW(MetricAccumulator({{0}, {3}, {}}).add(pred, gt, templ), Error);       // index out of range
-    EXPECT_THROW(MetricAccumulator({{}, {1}, {}}).add(pred, gt, templ), Error);        // no lips
-    EXPECT_THROW(MetricAccumulator({{0}, {1}, {}}).add(pred, gt, {0, 0, 0}), Error);   // template size
+    EXPECT_THROW(MetricAccumulator({{0}, {3}, {}}).add(pred, gt, templ), Error);      // index out of range
+    EXPECT_THROW(MetricAccumulator({{}, {1}, {}}).add(pred, gt, templ), Error);       // no lips
+    EXPECT_THROW(MetricAccumulator({{0}, {1}, {}}).add(pred, gt, {0, 0, 0}), Error);  // template size
     EXPECT_THROW(MetricAccumulator({{0}, {1}, {}}).add(pred, seq({{O, O}}), templ), Error);
     EXPECT_THROW(MetricAccumulator({{0}, {1}, {}}).add(VertexSequence(0, 3, 30.0), gt, templ), Error);
     const MetricRow empty = MetricAccumulator({{0}, {1}, {}}).result();

@@ -5,9 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <functional>
 #include <cstdint>
 #include <cstring>
+#include <functional>
 #include <limits>
 
 #include "ErrorOf.h"
@@ -77,7 +77,8 @@ TEST(NonFiniteInput, EverySequenceFormatRefusesNanAndInfAtLoad) {
     for (const char* name : {"clip.npy", "clip.pc2", "clip.mdd"}) {
         const std::string path = dir.file(name);
         writeSequence(path, sequenceWith(kNan, 7));
-        EXPECT_THAT(errorOf([&] { readSequence(path); }), HasSubstr(path + ": vertex data hold a non-finite value (nan) at index 7"))
+        EXPECT_THAT(errorOf([&] { readSequence(path); }),
+                    HasSubstr(path + ": vertex data hold a non-finite value (nan) at index 7"))
             << name;
         writeSequence(path, sequenceWith(-kInf, 0));
         EXPECT_THAT(errorOf([&] { readSequence(path); }), HasSubstr("(-inf) at index 0")) << name;
@@ -88,7 +89,8 @@ TEST(NonFiniteInput, ObjFramesRefuseNanNamingTheFrameFile) {
     ScratchDir dir("nonfinite-obj");
     const std::string frame = dir.file("f_0001.obj");
     writeBytes(frame, "v 0 0 0\nv 1 nan 0\nv 0 1 0\nf 1 2 3\n");
-    EXPECT_THAT(errorOf([&] { readObjSequence(frame); }), HasSubstr(frame + ": vertex coordinates hold a non-finite value"));
+    EXPECT_THAT(errorOf([&] { readObjSequence(frame); }),
+                HasSubstr(frame + ": vertex coordinates hold a non-finite value"));
 }
 
 // Templates too, in every reader: "inf" and "nan" parse as numbers in OBJ (strtof).
@@ -97,15 +99,17 @@ TEST(NonFiniteInput, MeshesRefuseInfAndNanNamingTheFile) {
     const std::vector<std::pair<std::string, std::string>> files = {
         {"t.obj", "v 0 0 0\nv 1 inf 0\nv 0 1 0\nf 1 2 3\n"},
         {"t.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 nan 0\n3 0 1 2\n"},
-        {"t.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
-                  "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 -inf\n3 0 1 2\n"}};
+        {"t.ply",
+         "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+         "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 -inf\n3 0 1 2\n"}};
     for (const auto& [name, text] : files) {
         const std::string path = dir.file(name);
         writeBytes(path, text);
         // OBJ by the finite check; OFF and PLY already by their structure checks.
         EXPECT_THAT(errorOf([&] { readMesh(path); }),
-                    ::testing::AllOf(HasSubstr(path + ": "), ::testing::AnyOf(HasSubstr("vertex positions hold a non-finite value"),
-                                                                             HasSubstr("is not a number"))))
+                    ::testing::AllOf(HasSubstr(path + ": "),
+                                     ::testing::AnyOf(HasSubstr("vertex positions hold a non-finite value"),
+                                                      HasSubstr("is not a number"))))
             << name;
     }
 }
@@ -116,7 +120,8 @@ TEST(NonFiniteInput, FloatWavWithNanIsRefusedWithTheSample) {
     samples[4000] = kNan;
     const std::string path = dir.file("speech.wav");
     writeBytes(path, floatWav(samples));
-    EXPECT_THAT(errorOf([&] { loadAudio(path); }), HasSubstr(path + ": audio sample 4000 (channel 0, at 0.250 s) is not a finite number"));
+    EXPECT_THAT(errorOf([&] { loadAudio(path); }),
+                HasSubstr(path + ": audio sample 4000 (channel 0, at 0.250 s) is not a finite number"));
     samples[4000] = 0.f;
     writeBytes(path, floatWav(samples));
     EXPECT_NO_THROW(loadAudio(path));

@@ -117,12 +117,15 @@ TEST(Npy, RoundTripIsBitExact) {
 }
 
 TEST(Npy, ReadsNumpyFilesOfEveryByteOrderAndVersion) {
-    struct Case { const char* name; const char* dtype; int version; std::vector<std::size_t> shape; };
+    struct Case {
+        const char* name;
+        const char* dtype;
+        int version;
+        std::vector<std::size_t> shape;
+    };
     const std::vector<Case> cases = {
-        {"le_f4_2x6.npy", "<f4", 1, {2, 6}},
-        {"be_f8_3x6.npy", ">f8", 1, {3, 6}},
-        {"be_f4_2x2x3.npy", ">f4", 1, {2, 2, 3}},
-        {"le_f8_2x4x3_v2.npy", "<f8", 2, {2, 4, 3}},
+        {"le_f4_2x6.npy", "<f4", 1, {2, 6}},      {"be_f8_3x6.npy", ">f8", 1, {3, 6}},
+        {"be_f4_2x2x3.npy", ">f4", 1, {2, 2, 3}}, {"le_f8_2x4x3_v2.npy", "<f8", 2, {2, 4, 3}},
         {"le_f4_3x3_v3.npy", "<f4", 3, {3, 3}},
     };
     for (const auto& c : cases) {
@@ -224,7 +227,10 @@ TEST(Npy, RejectsFortranOrderAndUnsupportedDtypes) {
 
 TEST(Npy, HeaderParsingIsStrict) {
     ScratchDir dir("npy");
-    struct Case { const char* header; const char* needle; };
+    struct Case {
+        const char* header;
+        const char* needle;
+    };
     const std::vector<Case> bad = {
         {"{'descr': '<f4', 'fortran_order': False}\n", "lacks 'shape'"},
         {"{'descr': '<f4', 'fortran_order': False, 'shape': (2,), 'extra': 1}\n", "unexpected key 'extra'"},
@@ -262,6 +268,4 @@ TEST(Npy, AcceptsLiteralVariantsNumpyHasWritten) {
     EXPECT_TRUE(e.data.empty());
 }
 
-TEST(Npy, MissingFileIsNamed) {
-    expectRejected("/nonexistent/parley/none.npy", "cannot open");
-}
+TEST(Npy, MissingFileIsNamed) { expectRejected("/nonexistent/parley/none.npy", "cannot open"); }

@@ -54,9 +54,9 @@ std::string templatesError(const std::string& path) {
 }  // namespace
 
 TEST(Pickle, ReadsTemplatesOfEveryProtocolAndFlavour) {
-    for (const char* name : {"templates_p2_py2.pkl", "templates_p2.pkl", "templates_p4.pkl", "templates_p5.pkl",
-                             "templates_p0.pkl", "templates_p0_py2.pkl", "templates_fortran_bigendian.pkl",
-                             "templates_float32.pkl"})
+    for (const char* name :
+         {"templates_p2_py2.pkl", "templates_p2.pkl", "templates_p4.pkl", "templates_p5.pkl", "templates_p0.pkl",
+          "templates_p0_py2.pkl", "templates_fortran_bigendian.pkl", "templates_float32.pkl"})
         expectFixtureTemplates(readTemplatesPickle(fixture(name)), name);
 }
 
@@ -64,20 +64,22 @@ TEST(Pickle, ReadsFlameMasksAndAddsUpperFace) {
     for (const char* name : {"flame_masks_p2_py2.pkl", "flame_masks_p4.pkl"}) {
         const auto masks = readFlameMasks(fixture(name));
         ASSERT_EQ(masks.size(), 5u) << name;
-        EXPECT_THAT(masks.at("lips"), ElementsAre(1, 2, 3)) << name;  // sorted, repeat removed
+        EXPECT_THAT(masks.at("lips"), ElementsAre(1, 2, 3)) << name;         // sorted, repeat removed
         EXPECT_THAT(masks.at("eye_region"), ElementsAre(4, 9, 10)) << name;  // int32 in the file
         EXPECT_THAT(masks.at("upper"), ElementsAre(4, 7, 8, 9, 10)) << name;
         EXPECT_EQ(masks.at("face").size(), 12u) << name;
     }
     // A templates pickle is floats, not indices.
-    EXPECT_THAT([] {
-        try {
-            readFlameMasks(fixture("templates_p2.pkl"));
-        } catch (const Error& e) {
-            return std::string(e.what());
-        }
-        return std::string("no error");
-    }(), HasSubstr("expected an integer index array, found float64"));
+    EXPECT_THAT(
+        [] {
+            try {
+                readFlameMasks(fixture("templates_p2.pkl"));
+            } catch (const Error& e) {
+                return std::string(e.what());
+            }
+            return std::string("no error");
+        }(),
+        HasSubstr("expected an integer index array, found float64"));
 }
 
 TEST(Pickle, RejectsWrongContentSayingWhatWasFound) {

@@ -75,8 +75,13 @@ TEST(SequenceIO, Pc2HeaderIsExact) {
     const std::string b = readBytes(dir.file("a.pc2"));
     ASSERT_EQ(b.size(), 32u + 2 * 3 * 12);
     // "POINTCACHE2\0", version 1, 3 points, start frame 5.0f, sample rate 1.0f, 2 samples (LE).
-    EXPECT_EQ(hex(b.substr(0, 32)), "504f494e5443414348453200"
-                                    "01000000" "03000000" "0000a040" "0000803f" "02000000");
+    EXPECT_EQ(hex(b.substr(0, 32)),
+              "504f494e5443414348453200"
+              "01000000"
+              "03000000"
+              "0000a040"
+              "0000803f"
+              "02000000");
     // Then frame 0 vertex 0: x = 0.0, y = 0.125f, z = 0.25f, little-endian.
     float y = 0.125f;
     EXPECT_EQ(b.substr(32, 4), std::string(4, '\0'));
@@ -95,8 +100,16 @@ TEST(SequenceIO, MddIsBigEndianWithFrameTimes) {
     const std::string b = readBytes(dir.file("a.mdd"));
     ASSERT_EQ(b.size(), 8u + 3 * 4 + 3 * 2 * 12);
     // 3 frames, 2 points, times 0, 0.04, 0.08 s; then frame 0 vertex 0 = (0, 0.125, 0.25), all BE.
-    EXPECT_EQ(hex(b.substr(0, 20)), "00000003" "00000002" "00000000" "3d23d70a" "3da3d70a");
-    EXPECT_EQ(hex(b.substr(20, 12)), "00000000" "3e000000" "3e800000");
+    EXPECT_EQ(hex(b.substr(0, 20)),
+              "00000003"
+              "00000002"
+              "00000000"
+              "3d23d70a"
+              "3da3d70a");
+    EXPECT_EQ(hex(b.substr(20, 12)),
+              "00000000"
+              "3e000000"
+              "3e800000");
     const auto back = readMdd(dir.file("a.mdd"));
     EXPECT_EQ(back.fps, 25.0);
     EXPECT_EQ(back.data, s.data);
@@ -229,7 +242,11 @@ TEST(SequenceIO, CancelledObjExportLeavesNothing) {
     ScratchDir dir("seqio");
     std::atomic<bool> cancel{false};
     int reports = 0;
-    Progress progress([&](double, const std::string&) { if (++reports == 2) cancel = true; }, &cancel);
+    Progress progress(
+        [&](double, const std::string&) {
+            if (++reports == 2) cancel = true;
+        },
+        &cancel);
     EXPECT_THROW(writeObjSequence(dir.file("new"), "f", sample(5, 4), quadAndTriangle(), progress), Cancelled);
     EXPECT_TRUE(dir.names().empty()) << "no target folder, no staging folder";
 
@@ -281,8 +298,7 @@ TEST(SequenceIO, ObjReaderOrdersByFrameNumberAndRejectsGapsAndMismatches) {
     writeBytes(dir.path() / "seq" / "face_5.obj", "v 5 0 0\nv 1 2 3\n");
     writeBytes(dir.path() / "seq" / "template.obj", "v 1 2 3\n");
     expectError([&] { readObjSequence(dir.file("seq")); }, dir.file("seq/template.obj"), "no frame number");
-    expectError([&] { readObjSequence(dir.file("nowhere/nothing_####.obj")); }, "nothing_####.obj",
-                "does not exist");
+    expectError([&] { readObjSequence(dir.file("nowhere/nothing_####.obj")); }, "nothing_####.obj", "does not exist");
     expectError([&] { readObjSequence(dir.file("seq/none_####.obj")); }, "none_####.obj", "no OBJ frames found");
 }
 

@@ -21,7 +21,8 @@ std::vector<float> tone(int rate, double seconds, double hz) {
 std::vector<float> streamed(const std::vector<float>& in, std::size_t chunk) {
     StreamResampler r(48000, 16000);
     std::vector<float> out;
-    for (std::size_t at = 0; at < in.size(); at += chunk) r.process(in.data() + at, std::min(chunk, in.size() - at), out);
+    for (std::size_t at = 0; at < in.size(); at += chunk)
+        r.process(in.data() + at, std::min(chunk, in.size() - at), out);
     r.flush(out);
     return out;
 }
@@ -33,7 +34,8 @@ TEST(StreamResampler, ChunkedOutputHasTheRightLengthAndTone) {
     // The tone survives: compare with the 16 kHz tone away from the filter's start-up.
     const auto ideal = tone(16000, 1.0, 440);
     double err = 0;
-    for (std::size_t i = 200; i + 200 < std::min(whole.size(), ideal.size()); ++i) err = std::max(err, double(std::abs(whole[i] - ideal[i])));
+    for (std::size_t i = 200; i + 200 < std::min(whole.size(), ideal.size()); ++i)
+        err = std::max(err, double(std::abs(whole[i] - ideal[i])));
     EXPECT_LT(err, 0.01);
     for (std::size_t chunk : {std::size_t(1), std::size_t(480), std::size_t(4097)}) {
         const auto other = streamed(in, chunk);

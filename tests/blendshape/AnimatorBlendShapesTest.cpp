@@ -75,7 +75,8 @@ TEST(AnimatorBlendShapes, GlbPlaysTheDecodedSequence) {
     o.audioName = "hello.wav";
     const auto stats = writeGltf(path, d.templ, d.shapes, d.weights, o);
     std::cout << "  targets " << stats.sparseTargets << " sparse, " << stats.denseTargets << " dense; target bytes "
-              << stats.targetBytes << " of " << stats.denseTargetBytes << " dense; file " << stats.fileBytes << " bytes\n";
+              << stats.targetBytes << " of " << stats.denseTargetBytes << " dense; file " << stats.fileBytes
+              << " bytes\n";
     const auto m = test::loadGltf(path);
     const auto& prim = m.meshes.at(0).primitives.at(0);
     EXPECT_EQ(prim.targets.size(), d.shapes.count());
@@ -85,7 +86,8 @@ TEST(AnimatorBlendShapes, GlbPlaysTheDecodedSequence) {
     const auto frames = test::gltfFrames(m);
     double err = 0;
     for (std::size_t t = 0; t < frames.size(); ++t)
-        for (std::size_t k = 0; k < frames[t].size(); ++k) err = std::max(err, double(std::abs(frames[t][k] - d.reference.frame(t)[k])));
+        for (std::size_t k = 0; k < frames[t].size(); ++k)
+            err = std::max(err, double(std::abs(frames[t][k] - d.reference.frame(t)[k])));
     std::cout << "  glb frames vs decode: max |error| " << err << "\n";
     EXPECT_LT(err, 1e-4);
 }
@@ -122,11 +124,13 @@ TEST(AnimatorBlendShapes, SparseThresholdSavesSpaceAtASmallError) {
         const auto frames = test::gltfFrames(test::loadGltf(path));
         double err = 0;
         for (std::size_t t = 0; t < frames.size(); ++t)
-            for (std::size_t k = 0; k < frames[t].size(); ++k) err = std::max(err, double(std::abs(frames[t][k] - d.reference.frame(t)[k])));
+            for (std::size_t k = 0; k < frames[t].size(); ++k)
+                err = std::max(err, double(std::abs(frames[t][k] - d.reference.frame(t)[k])));
         std::cout << "  threshold " << threshold << ": " << stats.sparseTargets << " of " << d.shapes.count()
-                  << " targets sparse, morph data " << stats.targetBytes << " of " << stats.denseTargetBytes << " bytes ("
-                  << 100.0 * double(stats.targetBytes) / double(stats.denseTargetBytes) << "%), file " << stats.fileBytes
-                  << " bytes, max |error| " << err << " (" << 100.0 * err / motion << "% of the largest motion " << motion << ")\n";
+                  << " targets sparse, morph data " << stats.targetBytes << " of " << stats.denseTargetBytes
+                  << " bytes (" << 100.0 * double(stats.targetBytes) / double(stats.denseTargetBytes) << "%), file "
+                  << stats.fileBytes << " bytes, max |error| " << err << " (" << 100.0 * err / motion
+                  << "% of the largest motion " << motion << ")\n";
         if (threshold <= 0.01f) {
             EXPECT_LT(err, 0.02 * motion);
         }

@@ -23,7 +23,8 @@ inline std::string tempPath(const std::string& name) {
 inline Mesh seamedGrid(int cols = 12, int rows = 8) {
     Mesh m;
     for (int r = 0; r <= rows; ++r)
-        for (int c = 0; c <= cols; ++c) m.positions.insert(m.positions.end(), {float(c) * 0.01f, float(r) * 0.01f, 0.f});
+        for (int c = 0; c <= cols; ++c)
+            m.positions.insert(m.positions.end(), {float(c) * 0.01f, float(r) * 0.01f, 0.f});
     const int mid = cols / 2;
     auto uvIndex = [&](int c, int r, bool rightIsland) {
         const std::uint32_t i = std::uint32_t(m.uvs.size() / 2);
@@ -34,10 +35,11 @@ inline Mesh seamedGrid(int cols = 12, int rows = 8) {
     for (int r = 0; r < rows; ++r)
         for (int c = 0; c < cols; ++c) {
             const bool right = c >= mid;
-            const std::uint32_t v00 = std::uint32_t(r * (cols + 1) + c), v10 = v00 + 1, v01 = v00 + std::uint32_t(cols + 1),
-                                v11 = v01 + 1;
+            const std::uint32_t v00 = std::uint32_t(r * (cols + 1) + c), v10 = v00 + 1,
+                                v01 = v00 + std::uint32_t(cols + 1), v11 = v01 + 1;
             m.addFace({v00, v10, v11, v01});
-            for (auto [cc, rr] : {std::pair{c, r}, {c + 1, r}, {c + 1, r + 1}, {c, r + 1}}) m.faceUvs.push_back(uvIndex(cc, rr, right));
+            for (auto [cc, rr] : {std::pair{c, r}, {c + 1, r}, {c + 1, r + 1}, {c, r + 1}})
+                m.faceUvs.push_back(uvIndex(cc, rr, right));
         }
     return m;
 }

@@ -39,7 +39,8 @@ double maxFrameError(const tinygltf::Model& m, const Fixture& f) {
     for (std::size_t g = 0; g < rest.size() / 3; ++g) {
         const std::size_t v = vertexAt.at({rest[3 * g], rest[3 * g + 1], rest[3 * g + 2]});
         for (std::size_t t = 0; t < frames.size(); ++t)
-            for (int a = 0; a < 3; ++a) worst = std::max(worst, double(std::abs(frames[t][3 * g + a] - expected.frame(t)[3 * v + a])));
+            for (int a = 0; a < 3; ++a)
+                worst = std::max(worst, double(std::abs(frames[t][3 * g + a] - expected.frame(t)[3 * v + a])));
     }
     return worst;
 }
@@ -116,14 +117,16 @@ TEST(GltfExport, AccessorsMeetTheValidatorRules) {
         ASSERT_EQ(a.minValues.size(), 3u);
         for (int k = 0; k < 3; ++k) {
             float lo = 1e30f, hi = -1e30f;
-            for (std::size_t i = std::size_t(k); i < values.size(); i += 3) lo = std::min(lo, values[i]), hi = std::max(hi, values[i]);
+            for (std::size_t i = std::size_t(k); i < values.size(); i += 3)
+                lo = std::min(lo, values[i]), hi = std::max(hi, values[i]);
             EXPECT_EQ(float(a.minValues[std::size_t(k)]), lo);
             EXPECT_EQ(float(a.maxValues[std::size_t(k)]), hi);
         }
     }
     const auto normals = test::accessorFloats(m, prim.attributes.at("NORMAL"));
     for (std::size_t i = 0; i < normals.size(); i += 3)
-        EXPECT_NEAR(normals[i] * normals[i] + normals[i + 1] * normals[i + 1] + normals[i + 2] * normals[i + 2], 1.0, 1e-5);
+        EXPECT_NEAR(normals[i] * normals[i] + normals[i + 1] * normals[i + 1] + normals[i + 2] * normals[i + 2], 1.0,
+                    1e-5);
 }
 
 TEST(GltfExport, SparseThresholdDropsOnlyTinyDisplacements) {

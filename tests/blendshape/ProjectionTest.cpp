@@ -28,7 +28,8 @@ TEST(BlendShapeProjection, MotionOutsideTheShapesIsReportedAsResidual) {
     std::mt19937 rng(3);
     std::normal_distribution<float> noise(0.f, 0.001f);
     for (std::size_t t = 0; t < seq.frames; ++t)
-        for (std::size_t k = 0; k < mesh.positions.size(); ++k) seq.frame(t)[k] = mesh.positions[k] + (k % 3 == 1 ? noise(rng) : 0.f);
+        for (std::size_t k = 0; k < mesh.positions.size(); ++k)
+            seq.frame(t)[k] = mesh.positions[k] + (k % 3 == 1 ? noise(rng) : 0.f);
     // y displacements are orthogonal to every shape here except the bumps' tiny x part: almost all residual.
     const auto p = projectOntoBlendShapes(seq, mesh.positions, shapes);
     EXPECT_GT(p.residualRms, 0.9 * p.motionRms);

@@ -70,11 +70,12 @@ TEST(SilentWeights, GatedWeightsRestWhereTheGatedVerticesDo) {
               << ", weight gate " << silentWeights << ", no gate " << silentRaw << " (speech " << speech << ")\n";
     ASSERT_GT(silent, 40u);
     ASSERT_GT(speech, 0);
-    EXPECT_LT(silentWeights, 0.15 * speech);   // the silence goal, through the weights
-    EXPECT_LE(silentWeights, silentRaw + 1e-9);            // the gate only ever closes
-    EXPECT_LT(std::abs(silentWeights - silentGated), 0.05 * speech);   // and agrees with the vertex gate
+    EXPECT_LT(silentWeights, 0.15 * speech);                          // the silence goal, through the weights
+    EXPECT_LE(silentWeights, silentRaw + 1e-9);                       // the gate only ever closes
+    EXPECT_LT(std::abs(silentWeights - silentGated), 0.05 * speech);  // and agrees with the vertex gate
     double err = 0;
-    for (std::size_t i = 0; i < vertices.data.size(); ++i) err = std::max(err, double(std::abs(fromWeights.data[i] - vertices.data[i])));
+    for (std::size_t i = 0; i < vertices.data.size(); ++i)
+        err = std::max(err, double(std::abs(fromWeights.data[i] - vertices.data[i])));
     std::cout << "  " << report.gatedFrames << " gated frames; weights' frames vs gated vertices: max |error| " << err
               << " (projection residual " << report.residualMax << ")\n";
     EXPECT_GT(report.gatedFrames, silent);

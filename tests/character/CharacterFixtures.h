@@ -2,8 +2,8 @@
 // Targets made from the procedural head for the character tests, each with the ground truth of
 // where its vertices lie on the head: a decimated copy (OpenMesh's quadric decimater; surviving
 // vertices keep their positions), a 1-to-4 subdivided copy (new vertices at edge midpoints), both
-// from MeshResampling, and a re-triangulated copy with shuffled vertex order. All are moved into another frame (centimetres,
-// Z-up, turned, shifted), as a character from another tool arrives.
+// from MeshResampling, and a re-triangulated copy with shuffled vertex order. All are moved into another frame
+// (centimetres, Z-up, turned, shifted), as a character from another tool arrives.
 #include <Eigen/Geometry>
 #include <map>
 #include <random>
@@ -29,14 +29,16 @@ inline character::Similarity characterFrame() {
     s.scale = 100;  // metres -> centimetres
     // Z-up (the head's +y becomes +z), then turned 25 degrees about the new up axis.
     s.rotation = (Eigen::AngleAxisd(25 * M_PI / 180, Eigen::Vector3d::UnitZ()) *
-                  Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX())).toRotationMatrix();
+                  Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()))
+                     .toRotationMatrix();
     s.translation = {12, -5, 140};
     return s;
 }
 
 inline void moveInto(Mesh& mesh, const character::Similarity& s) {
     for (std::size_t v = 0; v < mesh.vertexCount(); ++v) {
-        const Eigen::Vector3d p = s.apply({mesh.positions[3 * v], mesh.positions[3 * v + 1], mesh.positions[3 * v + 2]});
+        const Eigen::Vector3d p =
+            s.apply({mesh.positions[3 * v], mesh.positions[3 * v + 1], mesh.positions[3 * v + 2]});
         for (int k = 0; k < 3; ++k) mesh.positions[3 * v + k] = float(p[k]);
     }
 }
@@ -52,7 +54,8 @@ inline DerivedTarget faceMaskTarget(const Mesh& head) {
     DerivedTarget t;
     for (std::size_t i = 0; i < tri.size(); i += 3) {
         bool front = true;
-        for (int k = 0; k < 3; ++k) front = front && head.positions[3 * tri[i + k] + 2] > 0.02f;  // 2 cm in front of the ears
+        for (int k = 0; k < 3; ++k)
+            front = front && head.positions[3 * tri[i + k] + 2] > 0.02f;  // 2 cm in front of the ears
         if (!front) continue;
         std::uint32_t corner[3];
         for (int k = 0; k < 3; ++k) {
@@ -96,13 +99,15 @@ inline DerivedTarget retriangulatedTarget(const Mesh& head, unsigned seed = 7) {
             std::copy(flipped, flipped + 6, tri.begin() + long(i));
         }
     }
-    for (std::size_t i = 0; i < tri.size(); i += 3) t.mesh.addFace({newIndex[tri[i]], newIndex[tri[i + 1]], newIndex[tri[i + 2]]});
+    for (std::size_t i = 0; i < tri.size(); i += 3)
+        t.mesh.addFace({newIndex[tri[i]], newIndex[tri[i + 1]], newIndex[tri[i + 2]]});
     return t;
 }
 
 // Landmarks on a target: the template's, moved by `frame` and snapped to the target's surface.
 inline character::LandmarkSet landmarksOnTarget(const Mesh& target, const character::SourceRig& rig,
-                                                 const character::Similarity& frame, const std::vector<std::string>& only = {}) {
+                                                const character::Similarity& frame,
+                                                const std::vector<std::string>& only = {}) {
     std::vector<Eigen::Vector3d> points(target.vertexCount());
     for (std::size_t v = 0; v < points.size(); ++v)
         points[v] = {target.positions[3 * v], target.positions[3 * v + 1], target.positions[3 * v + 2]};

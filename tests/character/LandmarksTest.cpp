@@ -59,14 +59,20 @@ TEST(Landmarks, FileRoundTripsAndBadFilesNameTheProblem) {
     const std::string bad = dir.file("bad.json");
     EXPECT_NE(readError(bad, "{").find("not valid JSON"), std::string::npos);
     EXPECT_NE(readError(bad, R"({"points": []})").find("\"landmarks\""), std::string::npos);
-    EXPECT_NE(readError(bad, R"({"landmarks": [{"name": "nose", "position": [0,0,0]}]})").find("unknown landmark 'nose'"),
+    EXPECT_NE(
+        readError(bad, R"({"landmarks": [{"name": "nose", "position": [0,0,0]}]})").find("unknown landmark 'nose'"),
+        std::string::npos);
+    EXPECT_NE(readError(bad, R"({"landmarks": [{"name": "chin", "position": [0,0]}]})").find("three numbers"),
               std::string::npos);
-    EXPECT_NE(readError(bad, R"({"landmarks": [{"name": "chin", "position": [0,0]}]})").find("three numbers"), std::string::npos);
-    EXPECT_NE(readError(bad, R"({"landmarks": [{"name": "chin", "position": [0,0,0]}, {"name": "chin", "position": [1,0,0]}]})")
-                  .find("twice"),
+    EXPECT_NE(
+        readError(bad,
+                  R"({"landmarks": [{"name": "chin", "position": [0,0,0]}, {"name": "chin", "position": [1,0,0]}]})")
+            .find("twice"),
+        std::string::npos);
+    EXPECT_NE(readError(bad, R"({"landmarks": [{"name": "chin", "position": [0, 1e999, 0]}]})").find(bad),
               std::string::npos);
-    EXPECT_NE(readError(bad, R"({"landmarks": [{"name": "chin", "position": [0, 1e999, 0]}]})").find(bad), std::string::npos);
-    EXPECT_EQ(readError(bad, R"({"landmarks": [{"name": "chin", "position": [0,0,0]}]})"), "") << "a valid file must read";
+    EXPECT_EQ(readError(bad, R"({"landmarks": [{"name": "chin", "position": [0,0,0]}]})"), "")
+        << "a valid file must read";
 }
 
 TEST(Landmarks, GuessFromFiveSeedsLandsNearTheTruth) {
@@ -83,7 +89,8 @@ TEST(Landmarks, GuessFromFiveSeedsLandsNearTheTruth) {
     for (const auto& t : truth.landmarks) {
         const auto* g = guessed.find(t.name);
         ASSERT_NE(g, nullptr) << t.name;
-        const double d = std::hypot(g->position[0] - t.position[0], g->position[1] - t.position[1], g->position[2] - t.position[2]);
+        const double d =
+            std::hypot(g->position[0] - t.position[0], g->position[1] - t.position[1], g->position[2] - t.position[2]);
         EXPECT_LT(d, 0.04 * size) << t.name;
     }
     // Seeds are kept as placed.

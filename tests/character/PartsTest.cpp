@@ -20,7 +20,8 @@ void addBox(Mesh& mesh, const synth::Vec3& c, const synth::Vec3& half, int group
             const double extent = k == 0 ? half.x : k == 1 ? half.y : half.z;
             mesh.positions.push_back(float(0.01 * (centre + sign * extent)));
         }
-    const std::uint32_t quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+    const std::uint32_t quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                                       {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
     for (const auto& q : quads) {
         mesh.addFace({base + q[0], base + q[1], base + q[2], base + q[3]});
         if (group >= 0) mesh.faceGroup.push_back(std::uint32_t(group));
@@ -34,7 +35,8 @@ void addSphere(Mesh& mesh, const synth::Vec3& c, double r, int group) {
     for (int i = 0; i <= rings; ++i)
         for (int j = 0; j < segments; ++j) {
             const double phi = M_PI * i / rings, theta = 2 * M_PI * j / segments;
-            const synth::Vec3 p = c + synth::Vec3{std::sin(phi) * std::cos(theta), std::cos(phi), std::sin(phi) * std::sin(theta)} * r;
+            const synth::Vec3 p =
+                c + synth::Vec3{std::sin(phi) * std::cos(theta), std::cos(phi), std::sin(phi) * std::sin(theta)} * r;
             mesh.positions.insert(mesh.positions.end(), {float(0.01 * p.x), float(0.01 * p.y), float(0.01 * p.z)});
         }
     for (int i = 0; i < rings; ++i)
@@ -91,7 +93,8 @@ void checkParts(bool named) {
     for (auto v : c.lowerTeeth) ASSERT_EQ(binding.motion[v], character::PartMotion::Jaw) << v;
     if (named) {
         bool sawEye = false;
-        for (const auto& p : binding.parts) sawEye = sawEye || (p.name == "Eye_L" && p.reason.find("named") != std::string::npos);
+        for (const auto& p : binding.parts)
+            sawEye = sawEye || (p.name == "Eye_L" && p.reason.find("named") != std::string::npos);
         EXPECT_TRUE(sawEye);
     }
 
@@ -115,8 +118,8 @@ void checkParts(bool named) {
         // Truth: the rig's jaw turns about the x axis through the hinge (chin down and back) while
         // the condyles glide 1.1 cm forward.
         const Eigen::Vector3d local = inverse.apply(rest);
-        const Eigen::Vector3d turned = hinge + Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitX()) * (local - hinge) +
-                                       Eigen::Vector3d(0, 0, 0.011);
+        const Eigen::Vector3d turned =
+            hinge + Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitX()) * (local - hinge) + Eigen::Vector3d(0, 0, 0.011);
         const Eigen::Vector3d truth = frame.apply(turned) - rest;
         error2 += (got - rest - truth).squaredNorm();
         motion2 += truth.squaredNorm();
@@ -127,9 +130,11 @@ void checkParts(bool named) {
     // Rigid: distances within the lower teeth are kept.
     for (std::size_t i = 1; i < c.lowerTeeth.size(); ++i) {
         const auto a = c.lowerTeeth[0], b = c.lowerTeeth[i];
-        const double before = std::hypot(c.mesh.positions[3 * a] - c.mesh.positions[3 * b], c.mesh.positions[3 * a + 1] - c.mesh.positions[3 * b + 1],
+        const double before = std::hypot(c.mesh.positions[3 * a] - c.mesh.positions[3 * b],
+                                         c.mesh.positions[3 * a + 1] - c.mesh.positions[3 * b + 1],
                                          c.mesh.positions[3 * a + 2] - c.mesh.positions[3 * b + 2]);
-        const double after = std::hypot(out[3 * a] - out[3 * b], out[3 * a + 1] - out[3 * b + 1], out[3 * a + 2] - out[3 * b + 2]);
+        const double after =
+            std::hypot(out[3 * a] - out[3 * b], out[3 * a + 1] - out[3 * b + 1], out[3 * a + 2] - out[3 * b + 2]);
         EXPECT_NEAR(before, after, 1e-3 * before);
     }
 }

@@ -49,7 +49,8 @@ Outcome retargetError(const DerivedTarget& target, const CharacterBinding& bindi
         for (std::size_t f = 0; f < out.frames; ++f) {
             Eigen::Vector3d truth = Eigen::Vector3d::Zero();
             for (const auto& [src, w] : target.source[v])
-                for (int k = 0; k < 3; ++k) truth[k] += w * (s.performance.frame(f)[3 * src + k] - s.head.mesh.positions[3 * src + k]);
+                for (int k = 0; k < 3; ++k)
+                    truth[k] += w * (s.performance.frame(f)[3 * src + k] - s.head.mesh.positions[3 * src + k]);
             truth = linear * truth;
             Eigen::Vector3d got;
             for (int k = 0; k < 3; ++k) got[k] = out.frame(f)[3 * v + k] - target.mesh.positions[3 * v + k];
@@ -59,8 +60,8 @@ Outcome retargetError(const DerivedTarget& target, const CharacterBinding& bindi
     }
     outcome.relativeError = std::sqrt(error2 / motion2);
     // Printed for docs/character.md: the measured figure, not only the bound.
-    std::cout << "  retarget error " << 100 * outcome.relativeError << "% of the motion's RMS over " << outcome.faceVertices
-              << " face vertices of " << target.mesh.vertexCount() << "\n";
+    std::cout << "  retarget error " << 100 * outcome.relativeError << "% of the motion's RMS over "
+              << outcome.faceVertices << " face vertices of " << target.mesh.vertexCount() << "\n";
     return outcome;
 }
 

@@ -33,13 +33,14 @@ TEST(BenchCommand, PrintsTheTwinsFiguresAndParleysSpeedUp) {
                                   "\\\"end_to_end_per_second\\\": 2.0, \\\"train_steps_per_second\\\": 0.001}\"\n");
     const auto run = parley::test::runCliCombined(kTiny + "--twin " + shellQuote(twin));
     ASSERT_EQ(run.status, 0) << run.output;
-    EXPECT_THAT(run.output, HasSubstr("python twin:   decoder 1.00000, end to end 2.00000 s per second, training 0.00 steps/s"));
+    EXPECT_THAT(run.output,
+                HasSubstr("python twin:   decoder 1.00000, end to end 2.00000 s per second, training 0.00 steps/s"));
     // Parley's tiny decoder is far faster than 1 s per second and trains far above 0.001 steps/s.
     EXPECT_THAT(run.output, HasSubstr("parley/twin:"));
     const auto line = run.output.substr(run.output.find("parley/twin:"));
     double decoder = 0, endToEnd = 0, training = 0;
-    ASSERT_EQ(std::sscanf(line.c_str(), "parley/twin: decoder %lfx, end to end %lfx, training %lfx", &decoder, &endToEnd,
-                          &training),
+    ASSERT_EQ(std::sscanf(line.c_str(), "parley/twin: decoder %lfx, end to end %lfx, training %lfx", &decoder,
+                          &endToEnd, &training),
               3)
         << line;
     EXPECT_GT(decoder, 10);

@@ -22,7 +22,8 @@ std::string bytesOf(const std::string& path) {
 
 TEST(BlendShapeCommand, AnimateToGlbAndBackThroughAWeightsTable) {
     ScratchDir dir("cli-blendshape");
-    const auto glb = runCli(dir, {"animate", "--audio", kAudio, "--out", dir.file("face.glb"), "--keep-silence-motion"});
+    const auto glb =
+        runCli(dir, {"animate", "--audio", kAudio, "--out", dir.file("face.glb"), "--keep-silence-motion"});
     ASSERT_EQ(glb.status, 0) << glb.err;
     const std::string bytes = bytesOf(dir.file("face.glb"));
     ASSERT_GT(bytes.size(), 12u);
@@ -30,8 +31,11 @@ TEST(BlendShapeCommand, AnimateToGlbAndBackThroughAWeightsTable) {
     EXPECT_NE(bytes.find("\"targetNames\""), std::string::npos);
     EXPECT_NE(bytes.find("\"weights\""), std::string::npos);
 
-    ASSERT_EQ(runCli(dir, {"animate", "--audio", kAudio, "--out", dir.file("face.csv"), "--keep-silence-motion"}).status, 0);
-    ASSERT_EQ(runCli(dir, {"animate", "--audio", kAudio, "--out", dir.file("direct.npy"), "--keep-silence-motion"}).status, 0);
+    ASSERT_EQ(
+        runCli(dir, {"animate", "--audio", kAudio, "--out", dir.file("face.csv"), "--keep-silence-motion"}).status, 0);
+    ASSERT_EQ(
+        runCli(dir, {"animate", "--audio", kAudio, "--out", dir.file("direct.npy"), "--keep-silence-motion"}).status,
+        0);
     const auto back = runCli(dir, {"convert", dir.file("face.csv"), dir.file("back.npy")});
     ASSERT_EQ(back.status, 0) << back.err;
     const VertexSequence direct = readSequence(dir.file("direct.npy"));
@@ -39,13 +43,15 @@ TEST(BlendShapeCommand, AnimateToGlbAndBackThroughAWeightsTable) {
     ASSERT_EQ(fromTable.frames, direct.frames);
     ASSERT_EQ(fromTable.data.size(), direct.data.size());
     double worst = 0;
-    for (std::size_t i = 0; i < direct.data.size(); ++i) worst = std::max(worst, double(std::abs(direct.data[i] - fromTable.data[i])));
+    for (std::size_t i = 0; i < direct.data.size(); ++i)
+        worst = std::max(worst, double(std::abs(direct.data[i] - fromTable.data[i])));
     EXPECT_LT(worst, 1e-4);  // metres; the table's text precision
 }
 
 TEST(BlendShapeCommand, ProjectingAModelClipOntoWReportsASmallResidual) {
     ScratchDir dir("cli-blendshape");
-    ASSERT_EQ(runCli(dir, {"animate", "--audio", kAudio, "--out", dir.file("clip.npy"), "--keep-silence-motion"}).status, 0);
+    ASSERT_EQ(
+        runCli(dir, {"animate", "--audio", kAudio, "--out", dir.file("clip.npy"), "--keep-silence-motion"}).status, 0);
     const auto projected = runCli(dir, {"convert", dir.file("clip.npy"), dir.file("clip.glb")});
     ASSERT_EQ(projected.status, 0) << projected.err;
     EXPECT_NE((projected.out + projected.err).find("residual"), std::string::npos) << projected.out << projected.err;

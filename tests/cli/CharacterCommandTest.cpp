@@ -34,7 +34,8 @@ void writeCharacter(const ScratchDir& dir, const std::string& templateLandmarks)
     identity.mouthWidth = 1.06;
     Mesh head = synth::buildHead(identity).mesh;
     for (std::size_t v = 0; v < head.vertexCount(); ++v) {
-        const Eigen::Vector3d p = toCharacter({head.positions[3 * v], head.positions[3 * v + 1], head.positions[3 * v + 2]});
+        const Eigen::Vector3d p =
+            toCharacter({head.positions[3 * v], head.positions[3 * v + 1], head.positions[3 * v + 2]});
         for (int k = 0; k < 3; ++k) head.positions[3 * v + k] = float(p[k]);
     }
     head.groupNames = {"Face"};
@@ -57,7 +58,8 @@ std::string bytesOf(const std::string& path) {
 
 TEST(CharacterCommand, LandmarksFitAnimateInTheCharactersTopology) {
     ScratchDir dir("cli-character");
-    const auto landmarks = runCli(dir, {"character", "landmarks", "--out", dir.file("template.json"), "--picture", dir.file("l.png")});
+    const auto landmarks =
+        runCli(dir, {"character", "landmarks", "--out", dir.file("template.json"), "--picture", dir.file("l.png")});
     ASSERT_EQ(landmarks.status, 0) << landmarks.err;
     const auto set = character::readLandmarks(dir.file("template.json"));
     EXPECT_GE(set.landmarks.size(), 12u);
@@ -65,8 +67,8 @@ TEST(CharacterCommand, LandmarksFitAnimateInTheCharactersTopology) {
     EXPECT_GT(bytesOf(dir.file("l.png")).size(), 1000u);
 
     writeCharacter(dir, dir.file("template.json"));
-    const auto fit = runCli(dir, {"character", "fit", "--target", dir.file("hero.obj"), "--landmarks", dir.file("hero-landmarks.json"),
-                                  "--out", dir.file("hero.parleychar"), "--quiet"});
+    const auto fit = runCli(dir, {"character", "fit", "--target", dir.file("hero.obj"), "--landmarks",
+                                  dir.file("hero-landmarks.json"), "--out", dir.file("hero.parleychar"), "--quiet"});
     ASSERT_EQ(fit.status, 0) << fit.err;
     EXPECT_NE(fit.out.find("residual"), std::string::npos);
     EXPECT_NE(fit.out.find("lips"), std::string::npos);
@@ -75,7 +77,8 @@ TEST(CharacterCommand, LandmarksFitAnimateInTheCharactersTopology) {
     ASSERT_EQ(info.status, 0) << info.err;
     EXPECT_NE(info.out.find("Face"), std::string::npos);
 
-    const auto animate = runCli(dir, {"animate", "--audio", kAudio, "--character", dir.file("hero.parleychar"), "--out", dir.file("frames/")});
+    const auto animate = runCli(
+        dir, {"animate", "--audio", kAudio, "--character", dir.file("hero.parleychar"), "--out", dir.file("frames/")});
     ASSERT_EQ(animate.status, 0) << animate.err;
     const Mesh hero = readMesh(dir.file("hero.obj"));
     const Mesh first = readMesh(dir.file("frames/frames_0001.obj"));
@@ -89,8 +92,11 @@ TEST(CharacterCommand, AFailedRefitKeepsThePreviousBinding) {
     ScratchDir dir("cli-character");
     ASSERT_EQ(runCli(dir, {"character", "landmarks", "--out", dir.file("template.json")}).status, 0);
     writeCharacter(dir, dir.file("template.json"));
-    const std::vector<std::string> fitArgs = {"character", "fit", "--target", dir.file("hero.obj"), "--landmarks",
-                                              dir.file("hero-landmarks.json"), "--out", dir.file("hero.parleychar"), "--quiet"};
+    const std::vector<std::string> fitArgs = {"character",   "fit",
+                                              "--target",    dir.file("hero.obj"),
+                                              "--landmarks", dir.file("hero-landmarks.json"),
+                                              "--out",       dir.file("hero.parleychar"),
+                                              "--quiet"};
     ASSERT_EQ(runCli(dir, fitArgs).status, 0);
     const std::string before = bytesOf(dir.file("hero.parleychar"));
 
@@ -113,8 +119,8 @@ TEST(CharacterCommand, BadInvocationsSayWhatIsWrong) {
     EXPECT_NE(runCli(dir, {"character", "dance"}).err.find("unknown sub-verb 'dance'"), std::string::npos);
     std::ofstream(dir.file("cloud.obj")) << "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
     std::ofstream(dir.file("l.json")) << R"({"landmarks": []})";
-    const auto cloud = runCli(dir, {"character", "fit", "--target", dir.file("cloud.obj"), "--landmarks", dir.file("l.json"), "--out",
-                                    dir.file("c.parleychar")});
+    const auto cloud = runCli(dir, {"character", "fit", "--target", dir.file("cloud.obj"), "--landmarks",
+                                    dir.file("l.json"), "--out", dir.file("c.parleychar")});
     EXPECT_NE(cloud.err.find("no faces"), std::string::npos) << cloud.err;
     const auto both = runCli(dir, {"animate", "--audio", kAudio, "--character", dir.file("c.parleychar"), "--template",
                                    dir.file("cloud.obj"), "--out", dir.file("x.npy")});

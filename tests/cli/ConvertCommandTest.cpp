@@ -22,7 +22,8 @@ VertexSequence sample(std::size_t frames, std::size_t vertices) {
 
 // A square of two triangles: 4 vertices, as a user's template mesh file.
 void writeTemplate(const std::string& path) {
-    writeBytes(path, "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nf 1/1 2/2 3/3\nf 1/1 3/3 4/4\n");
+    writeBytes(path,
+               "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nf 1/1 2/2 3/3\nf 1/1 3/3 4/4\n");
 }
 
 }  // namespace

@@ -53,7 +53,8 @@ TEST(EvalSpeechCommand, WrongTranscriptSaysItDoesNotMatch) {
 TEST(EvalSpeechCommand, SilenceAndUnsupportedLanguageAreClearErrors) {
     ScratchDir dir("cli-eval-speech");
     parley::writeWav(dir.file("silence.wav"), std::vector<float>(32000, 0.f), 16000);
-    const auto silence = runCliCombined("eval-speech --audio " + shellQuote(dir.file("silence.wav")) + " --transcript 'hello'");
+    const auto silence =
+        runCliCombined("eval-speech --audio " + shellQuote(dir.file("silence.wav")) + " --transcript 'hello'");
     EXPECT_EQ(silence.status, 1);
     EXPECT_THAT(silence.output, HasSubstr("no speech found"));
     const auto german = runCliCombined("eval-speech --audio " + shellQuote(kWav) + " --language de");

@@ -40,14 +40,16 @@ TEST(FeaturesCommand, WritesTheRequestedLayerAsFramesByChannels) {
     const auto wav = writeFixtureWav(dir);
     for (const char* model : {"base_like", "large_like"}) {
         const auto out = dir.file(std::string(model) + ".npy");
-        const auto run = features("--encoder hubert --weights '" + data(model) + "' --audio '" + wav + "' --layer 2 --out '" + out + "'");
+        const auto run = features("--encoder hubert --weights '" + data(model) + "' --audio '" + wav +
+                                  "' --layer 2 --out '" + out + "'");
         ASSERT_EQ(run.status, 0) << run.output;
         EXPECT_THAT(run.output, HasSubstr("layer 2 of 3"));
         const auto got = parley::readNpy(out);
         const auto expected = parley::readNpy(data(std::string(model) + "_layer2.npy"));
         ASSERT_EQ(got.shape, expected.shape);
         double err = 0;
-        for (std::size_t i = 0; i < got.data.size(); ++i) err = std::max(err, double(std::fabs(got.data[i] - expected.data[i])));
+        for (std::size_t i = 0; i < got.data.size(); ++i)
+            err = std::max(err, double(std::fabs(got.data[i] - expected.data[i])));
         EXPECT_LT(err, 0.05) << model;  // 16-bit PCM rounding of the input
     }
 }
@@ -63,13 +65,15 @@ TEST(FeaturesCommand, ErrorsAreClear) {
     EXPECT_THAT(run.output, HasSubstr("model.safetensors"));
     EXPECT_THAT(run.output, HasSubstr(dir.file("none") + "/hubert-large-ll60k"));
 
-    run = features("--encoder hubert --weights '" + data("base_like") + "' --audio '" + wav + "' --layer 7 --out '" + out + "'");
+    run = features("--encoder hubert --weights '" + data("base_like") + "' --audio '" + wav + "' --layer 7 --out '" +
+                   out + "'");
     EXPECT_EQ(run.status, 1);
     EXPECT_THAT(run.output, HasSubstr("layer 7 is out of range"));
     run = features("--encoder mel --weights '" + data("base_like") + "' --audio '" + wav + "' --out '" + out + "'");
     EXPECT_EQ(run.status, 1);
     EXPECT_THAT(run.output, HasSubstr("unknown --encoder 'mel'"));
-    run = features("--encoder hubert --weights '" + data("base_like") + "' --audio '" + wav + "' --dtype fp8 --out '" + out + "'");
+    run = features("--encoder hubert --weights '" + data("base_like") + "' --audio '" + wav + "' --dtype fp8 --out '" +
+                   out + "'");
     EXPECT_EQ(run.status, 1);
     EXPECT_THAT(run.output, HasSubstr("unknown precision 'fp8'"));
     EXPECT_FALSE(std::filesystem::exists(out));
@@ -79,7 +83,8 @@ TEST(FeaturesCommand, Bfloat16RunsAndHelpDescribesTheOptions) {
     ScratchDir dir("features");
     const auto wav = writeFixtureWav(dir);
     const auto out = dir.file("bf16.npy");
-    const auto run = features("--weights '" + data("large_like") + "' --audio '" + wav + "' --dtype bf16 --out '" + out + "'");
+    const auto run =
+        features("--weights '" + data("large_like") + "' --audio '" + wav + "' --dtype bf16 --out '" + out + "'");
     ASSERT_EQ(run.status, 0) << run.output;
     EXPECT_THAT(run.output, HasSubstr("bf16"));
     EXPECT_EQ(parley::readNpy(out).shape, (std::vector<std::size_t>{62, 32}));

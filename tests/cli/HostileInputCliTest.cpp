@@ -25,7 +25,8 @@ namespace {
 
 std::string speech(const ScratchDir& dir) {
     std::vector<float> s(16000);
-    for (std::size_t i = 0; i < s.size(); ++i) s[i] = 0.3f * float(std::sin(0.05 * double(i)) * std::sin(0.0004 * double(i)));
+    for (std::size_t i = 0; i < s.size(); ++i)
+        s[i] = 0.3f * float(std::sin(0.05 * double(i)) * std::sin(0.0004 * double(i)));
     const std::string path = dir.file("speech.wav");
     writeWav(path, s, 16000);
     return path;
@@ -107,7 +108,8 @@ TEST(HostileCli, ModelWhoseZipDirectoryClaimsTerabytesIsRefused) {
         for (int i = 0; i < n; ++i) z.push_back(char((v >> (8 * i)) & 0xff));
     };
     const std::string name = "archive/data.pkl";
-    le(0x04034b50, 4), le(20, 2), le(0, 2), le(0, 2), le(0, 4), le(0, 4), le(4, 4), le(4, 4), le(name.size(), 2), le(0, 2);
+    le(0x04034b50, 4), le(20, 2), le(0, 2), le(0, 2), le(0, 4), le(0, 4), le(4, 4), le(4, 4), le(name.size(), 2),
+        le(0, 2);
     z += name + "abcd";
     const std::uint64_t directory = z.size();
     le(0x02014b50, 4), le(45, 2), le(45, 2), le(0, 2), le(0, 2), le(0, 4), le(0, 4), le(4, 4), le(0xffffffff, 4);

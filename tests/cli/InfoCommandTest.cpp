@@ -62,16 +62,17 @@ TEST(InfoCommand, DescribesMeshNpyAndPointCache) {
     writeMesh(dir.file("face.obj"), quadMesh());
     writeSequenceNpy(dir.file("clip.npy"), ramp(12, 4, 30));
     writePc2(dir.file("clip.pc2"), ramp(5, 3, 25));
-    const CliResult r =
-        info(quoted(dir.file("face.obj")) + " " + quoted(dir.file("clip.npy")) + " " + quoted(dir.file("clip.pc2")) +
-             " --fps 24");
+    const CliResult r = info(quoted(dir.file("face.obj")) + " " + quoted(dir.file("clip.npy")) + " " +
+                             quoted(dir.file("clip.pc2")) + " --fps 24");
     EXPECT_EQ(r.status, 0) << r.output;
     EXPECT_THAT(r.output, HasSubstr("type:        mesh\nvertices:    4\n"
                                     "faces:       2 (1 triangles, 1 quads, 0 other)\nuvs:         no\n"));
     EXPECT_THAT(r.output, HasSubstr("bbox size:   2 1 0.5"));
     EXPECT_THAT(r.output, HasSubstr("shape:       (12, 12)\ndtype:       <f4\nnpy version: 1.0\n"
                                     "frames:      12\nvertices:    4\nduration:    0.500 s at 24 fps"));
-    EXPECT_THAT(r.output, HasSubstr("type:        point cache (PC2)\nframes:      5\nvertices:    3\nfps:         24 (assumed: --fps)"));
+    EXPECT_THAT(
+        r.output,
+        HasSubstr("type:        point cache (PC2)\nframes:      5\nvertices:    3\nfps:         24 (assumed: --fps)"));
 }
 
 TEST(InfoCommand, DescribesPicklesAndDatasets) {

@@ -29,7 +29,8 @@ void writeCase(const ScratchDir& dir) {
     fs::create_directories(dir.path() / "pred");
     fs::create_directories(dir.path() / "gt");
     writeSeq(dir.file("gt/A.npy"), {{0, 0, 0, 0, 0, 0, 0, 0, 0}, {0, 0, 0, 0, 0, 0, 0, 0, 2}});
-    writeSeq(dir.file("pred/A.npy"), {{3, 4, 0, 0, 0, 0, 1, 0, 0}, {0, 0, 1, 0, 2, 0, 0, 0, 2}, {100, 0, 0, 0, 0, 0, 0, 0, 0}});
+    writeSeq(dir.file("pred/A.npy"),
+             {{3, 4, 0, 0, 0, 0, 1, 0, 0}, {0, 0, 1, 0, 2, 0, 0, 0, 2}, {100, 0, 0, 0, 0, 0, 0, 0, 0}});
     writeSeq(dir.file("gt/B.npy"), {{0, 0, 0, 0, 0, 0, 0, 0, 0}});
     writeSeq(dir.file("pred/B.npy"), {{0, 0, 0, 0, 6, 8, 0, 0, 0}});
     writeBytes(dir.file("lips.txt"), "0, 1\n");
@@ -49,8 +50,15 @@ double jsonNumber(const std::string& json, const std::string& key) {
 }
 
 std::vector<std::string> metricArgs(const ScratchDir& dir, const std::string& pred, const std::string& gt) {
-    return {"metrics", "--pred", dir.file(pred), "--gt", dir.file(gt), "--lip", dir.file("lips.txt"),
-            "--upper", dir.file("upper.txt")};
+    return {"metrics",
+            "--pred",
+            dir.file(pred),
+            "--gt",
+            dir.file(gt),
+            "--lip",
+            dir.file("lips.txt"),
+            "--upper",
+            dir.file("upper.txt")};
 }
 
 }  // namespace
@@ -152,7 +160,8 @@ TEST(MetricsCommand, PerSubjectTemplatesFromAFolder) {
     writeSeq(dir.file("gt/S1_a.npy"), {{0, 0, 0, 1, 0, 0, 1, 1, 1, 0, 1, 0}, {0, 0, 0, 1, 0, 0, 1, 1, 3, 0, 1, 2}});
     writeSeq(dir.file("pred/S1_a.npy"), {{0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0}, {0, 0, 1, 1, 0, 0, 1, 1, 2, 0, 1, 1}});
     writeSeq(dir.file("gt/S10_b.npy"), {{5, 0, 0, 6, 0, 0, 6, 1, 1, 5, 1, 0}, {5, 0, 0, 6, 0, 0, 7, 1, 4, 5, 1, 0}});
-    writeSeq(dir.file("pred/S10_b.npy"), {{5, 0, 0, 6, 0, 0, 6, 1, 0, 5, 1, 0}, {5, 0, 0, 6, 0, 0, 6.5f, 1, 1, 5, 1, 3}});
+    writeSeq(dir.file("pred/S10_b.npy"),
+             {{5, 0, 0, 6, 0, 0, 6, 1, 0, 5, 1, 0}, {5, 0, 0, 6, 0, 0, 6.5f, 1, 1, 5, 1, 3}});
     writeBytes(dir.file("lips.txt"), "0 1");
     writeBytes(dir.file("upper.txt"), "2 3");
     auto run = [&](const std::string& pred, const std::string& gt, const std::string& templ) {

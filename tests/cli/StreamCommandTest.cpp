@@ -26,7 +26,8 @@ double number(const std::string& text, const std::string& pattern) {
 
 TEST(StreamCommand, ReportsLatencyWritesFramesAndMatchesAnimateWhenExact) {
     ScratchDir dir("stream");
-    const auto r = runCli(dir, {"stream", "--audio", kAudio, "--out", dir.file("live.npy"), "--exact", "--clip-statistics", "--compare"});
+    const auto r = runCli(
+        dir, {"stream", "--audio", kAudio, "--out", dir.file("live.npy"), "--exact", "--clip-statistics", "--compare"});
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_THAT(r.out, HasSubstr("latency "));
     EXPECT_THAT(r.out, HasSubstr("chunk compute: median"));
@@ -39,7 +40,7 @@ TEST(StreamCommand, ReportsLatencyWritesFramesAndMatchesAnimateWhenExact) {
     EXPECT_LT(difference, 1e-5) << r.out;
     const auto npy = readNpy(dir.file("live.npy"));
     ASSERT_EQ(npy.shape.size(), 2u);
-    EXPECT_EQ(npy.shape[0], 178u);   // hello.wav: 5.93 s at 30 fps
+    EXPECT_EQ(npy.shape[0], 178u);  // hello.wav: 5.93 s at 30 fps
 }
 
 TEST(StreamCommand, TheLookaheadIsAHundredMillisecondsUnlessAsked) {

@@ -34,18 +34,21 @@ protected:
     std::string train(const std::string& name, std::vector<std::string> extra, bool fresh = true) const {
         const std::string out = run(name);
         if (fresh) fs::remove_all(out);
-        std::vector<std::string> args{"train", "--data", corpus_, "--out", out, "--config", "tiny", "--quiet", "--seed", "3"};
+        std::vector<std::string> args{"train",    "--data", corpus_,   "--out",  out,
+                                      "--config", "tiny",   "--quiet", "--seed", "3"};
         args.insert(args.end(), extra.begin(), extra.end());
         const std::string log = test::tempDir(name) + "/output.txt";
         const Ended e = test::waitFor(test::startCli(args, log), kRunDeadline);
-        EXPECT_TRUE(e.ended && e.exitCode == 0) << "exit " << e.exitCode << " signal " << e.signal << ":\n" << readText(log);
+        EXPECT_TRUE(e.ended && e.exitCode == 0) << "exit " << e.exitCode << " signal " << e.signal << ":\n"
+                                                << readText(log);
         return out;
     }
 
     static std::map<std::string, torch::Tensor> tensorsOf(const std::string& runDir, bool buffers) {
         FaceModel model = loadModel(runCheckpointPath(runDir));
         std::map<std::string, torch::Tensor> t;
-        for (const auto& p : buffers ? model->named_buffers() : model->named_parameters()) t[p.key()] = p.value().detach().clone();
+        for (const auto& p : buffers ? model->named_buffers() : model->named_parameters())
+            t[p.key()] = p.value().detach().clone();
         return t;
     }
 
@@ -76,7 +79,8 @@ protected:
         int n = 0;
         for (const auto& [name, d] : run) {
             const double allowed = std::max(tolerance, 4 * floor.at(name));
-            if (std::getenv("PARLEY_TEST_VERBOSE")) std::cout << "  " << name << " " << d << " allowed " << allowed << "\n";
+            if (std::getenv("PARLEY_TEST_VERBOSE"))
+                std::cout << "  " << name << " " << d << " allowed " << allowed << "\n";
             if (d > allowed) {
                 ++n;
                 std::cout << "  " << name << ": " << d << " (allowed " << allowed << ")\n";
@@ -88,16 +92,17 @@ protected:
     // Two ranks of an endless run, started as torchrun would (no process watches them); each
     // writes DIR/rankR.txt.
     static std::vector<test::Process> startTorchrunRanks(const std::string& dir, const std::string& out,
-                                                        const std::vector<std::string>& extra) {
+                                                         const std::vector<std::string>& extra) {
         const std::string port = std::to_string(freeTcpPort());
         std::vector<test::Process> ranks;
         for (int r = 0; r < 2; ++r) {
-            std::vector<std::string> args{"train", "--data", corpus_, "--out", out, "--config", "tiny", "--quiet",
-                                          "--threads", "1", "--steps", "1000000", "--epochs", "100000"};
+            std::vector<std::string> args{"train",   "--data",    corpus_, "--out",   out,       "--config", "tiny",
+                                          "--quiet", "--threads", "1",     "--steps", "1000000", "--epochs", "100000"};
             args.insert(args.end(), extra.begin(), extra.end());
-            ranks.push_back(test::startCli(args, dir + "/rank" + std::to_string(r) + ".txt",
-                                           {"RANK=" + std::to_string(r), "WORLD_SIZE=2", "LOCAL_RANK=" + std::to_string(r),
-                                            "LOCAL_WORLD_SIZE=2", "MASTER_ADDR=127.0.0.1", "MASTER_PORT=" + port}));
+            ranks.push_back(
+                test::startCli(args, dir + "/rank" + std::to_string(r) + ".txt",
+                               {"RANK=" + std::to_string(r), "WORLD_SIZE=2", "LOCAL_RANK=" + std::to_string(r),
+                                "LOCAL_WORLD_SIZE=2", "MASTER_ADDR=127.0.0.1", "MASTER_PORT=" + port}));
         }
         return ranks;
     }
@@ -116,11 +121,13 @@ TEST_F(DataParallelTraining, TwoRanksOfBatchFourReachTheParametersOfOneRankOfBat
     const auto two = train("two-ranks", {"--nproc", "2", "--batch", "4", "--steps", "6"});
     for (const bool buffers : {false, true}) {
         const auto floor = differences(one, oneOtherOrder, buffers);
-        EXPECT_EQ(beyondNoise(differences(one, two, buffers), floor, kTolerance), 0) << (buffers ? "buffers" : "parameters");
+        EXPECT_EQ(beyondNoise(differences(one, two, buffers), floor, kTolerance), 0)
+            << (buffers ? "buffers" : "parameters");
     }
 
     // The comparison has teeth: per-rank BatchNorm (statistics of 4 clips, not 8) ends elsewhere.
-    const auto local = train("two-ranks-local-bn", {"--nproc", "2", "--batch", "4", "--steps", "6", "--batchnorm", "local"});
+    const auto local =
+        train("two-ranks-local-bn", {"--nproc", "2", "--batch", "4", "--steps", "6", "--batchnorm", "local"});
     EXPECT_GT(beyondNoise(differences(one, local, false), differences(one, oneOtherOrder, false), kTolerance), 10);
 
     // Only rank 0 writes, and its log's start record names the world and every rank's host.
@@ -154,8 +161,8 @@ TEST_F(DataParallelTraining, ResumesATwoRankCheckpointOnOneRank) {
 TEST_F(DataParallelTraining, AKilledRankEndsTheRunWithAnErrorNamingIt) {
     const std::string dir = test::tempDir("killed"), out = dir + "/run", output = dir + "/output.txt";
     fs::remove_all(out);
-    const auto job = test::startCli({"train", "--data", corpus_, "--out", out, "--config", "tiny", "--quiet", "--nproc", "2",
-                                     "--steps", "1000000", "--epochs", "100000"},
+    const auto job = test::startCli({"train", "--data", corpus_, "--out", out, "--config", "tiny", "--quiet", "--nproc",
+                                     "2", "--steps", "1000000", "--epochs", "100000"},
                                     output);
     ASSERT_TRUE(test::waitForLines(out + "/log.jsonl", "\"type\":\"loss\"", 3, kRunDeadline)) << readText(output);
     const auto victim = test::rankPid(output, 1);
@@ -166,7 +173,8 @@ TEST_F(DataParallelTraining, AKilledRankEndsTheRunWithAnErrorNamingIt) {
     ASSERT_TRUE(e.ended) << "still running a minute after a rank died:\n" << readText(output);
     EXPECT_EQ(e.exitCode, 1);
     const std::string text = readText(output);
-    EXPECT_NE(text.find("rank 1 (pid " + std::to_string(*victim) + ") was killed by signal 9"), std::string::npos) << text;
+    EXPECT_NE(text.find("rank 1 (pid " + std::to_string(*victim) + ") was killed by signal 9"), std::string::npos)
+        << text;
 }
 
 // Without --nproc nobody watches the ranks: the survivor must notice by itself.
@@ -174,7 +182,8 @@ TEST_F(DataParallelTraining, UnderTorchrunARankWhosePeerDiedFailsByItself) {
     const std::string dir = test::tempDir("torchrun-killed"), out = dir + "/run";
     fs::remove_all(out);
     const auto ranks = startTorchrunRanks(dir, out, {});
-    ASSERT_TRUE(test::waitForLines(out + "/log.jsonl", "\"type\":\"loss\"", 3, kRunDeadline)) << readText(dir + "/rank0.txt");
+    ASSERT_TRUE(test::waitForLines(out + "/log.jsonl", "\"type\":\"loss\"", 3, kRunDeadline))
+        << readText(dir + "/rank0.txt");
     kill(ranks[1].pid, SIGKILL);
     test::waitFor(ranks[1], 10);
     const Ended e = test::waitFor(ranks[0], 60);
@@ -189,7 +198,8 @@ TEST_F(DataParallelTraining, ARankThatHangsEndsTheRunAfterTheTimeout) {
     const std::string dir = test::tempDir("hung"), out = dir + "/run";
     fs::remove_all(out);
     const auto ranks = startTorchrunRanks(dir, out, {"--timeout", "5"});
-    ASSERT_TRUE(test::waitForLines(out + "/log.jsonl", "\"type\":\"loss\"", 3, kRunDeadline)) << readText(dir + "/rank0.txt");
+    ASSERT_TRUE(test::waitForLines(out + "/log.jsonl", "\"type\":\"loss\"", 3, kRunDeadline))
+        << readText(dir + "/rank0.txt");
     kill(ranks[1].pid, SIGSTOP);  // alive, connections open, silent
     const Ended e = test::waitFor(ranks[0], 60);
     kill(ranks[1].pid, SIGKILL);
@@ -201,7 +211,8 @@ TEST_F(DataParallelTraining, ARankThatHangsEndsTheRunAfterTheTimeout) {
 }
 
 TEST_F(DataParallelTraining, TwoRanksOnCudaMatchOneRank) {
-    if (!torch::cuda::is_available()) GTEST_SKIP() << "no CUDA: this libtorch was built without it, or no GPU is visible";
+    if (!torch::cuda::is_available())
+        GTEST_SKIP() << "no CUDA: this libtorch was built without it, or no GPU is visible";
     const auto one = train("cuda-one", {"--batch", "8", "--steps", "6", "--device", "cuda"});
     const auto floor = train("cuda-one-cpu", {"--batch", "8", "--steps", "6", "--device", "cpu"});
     const auto two = train("cuda-two", {"--nproc", "2", "--batch", "4", "--steps", "6", "--device", "cuda"});

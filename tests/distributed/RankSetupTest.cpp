@@ -55,7 +55,8 @@ TEST(DistributedEnvironment, ReadsTorchrunsVariablesAndNamesAMalformedOne) {
 TEST(Device, AutoAndCpuAlwaysWorkAndCudaWithoutItSaysSo) {
     EXPECT_EQ(resolveDevice("cpu"), "cpu");
     EXPECT_EQ(resolveDevice("auto"), cudaAvailable() ? "cuda:0" : "cpu");
-    EXPECT_NE(test::errorOf([] { resolveDevice("gpu"); }).find("expected auto, cpu, cuda or cuda:N"), std::string::npos);
+    EXPECT_NE(test::errorOf([] { resolveDevice("gpu"); }).find("expected auto, cpu, cuda or cuda:N"),
+              std::string::npos);
     EXPECT_NE(test::errorOf([] { resolveDevice("cuda:x"); }).find("cuda:x"), std::string::npos);
     if (cudaAvailable()) GTEST_SKIP() << "CUDA is available: the CPU-only error cannot be shown here";
     EXPECT_NE(test::errorOf([] { resolveDevice("cuda"); }).find("CUDA is not available"), std::string::npos);

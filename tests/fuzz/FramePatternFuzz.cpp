@@ -1,7 +1,7 @@
 // libFuzzer target for OBJ-sequence frame patterns ("frames/face_####.obj", "face_%04d.obj"): the
 // input is the path itself. A parsed pattern must match the names it makes.
-#include "base/FramePattern.h"
 #include "FuzzInput.h"
+#include "base/FramePattern.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     using namespace parley;

@@ -18,8 +18,7 @@ namespace parley::fuzz {
 // The per-process folder, removed at exit (inputs that crash are saved by libFuzzer itself).
 class InputFolder {
 public:
-    InputFolder()
-        : path_(std::filesystem::temp_directory_path() / ("parley-fuzz-" + std::to_string(::getpid()))) {
+    InputFolder() : path_(std::filesystem::temp_directory_path() / ("parley-fuzz-" + std::to_string(::getpid()))) {
         std::filesystem::create_directories(path_);
     }
     ~InputFolder() {

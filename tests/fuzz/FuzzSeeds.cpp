@@ -130,7 +130,8 @@ void writeSeeds(const fs::path& data) {
         "vt 0 0\nvt 1 0\nvt 1 1\nvn 0 0 1\ng jaw\nusemtl skin\nf 1/1/1 2/2/1 3/3/1\nf -1 -2 -3\n"
         "s off\nf 1//1 3//1 4//1\nl 1 2\n";
     text("obj-fuzz", "hand.obj", objText);
-    fs::copy_file(seed("obj-fuzz", "quad.obj"), seed("objsequence-fuzz", "quad.obj"), fs::copy_options::overwrite_existing);
+    fs::copy_file(seed("obj-fuzz", "quad.obj"), seed("objsequence-fuzz", "quad.obj"),
+                  fs::copy_options::overwrite_existing);
     text("objsequence-fuzz", "hand.obj", objText);
     text("objsequence-fuzz", "tabs.obj", "v\t1\t2\t3\r\n  v 4 5 6 7\nvt 1 2\nv -1 -2 -3\n");
 
@@ -164,8 +165,12 @@ void writeSeeds(const fs::path& data) {
                              {{"format", "pt"}});
     hubert::writeSafeTensors(seed("safetensors-fuzz", "scalar.safetensors"), {{"s", {}, {7}}, {"empty", {0, 4}, {}}});
 
-    const std::vector<std::pair<std::string, std::string>> records = {
-        {"archive/data.pkl", "\x80\x02}q\x00.", }, {"archive/data/0", std::string(16, '\x01')}, {"archive/version", "3\n"}};
+    const std::vector<std::pair<std::string, std::string>> records = {{
+                                                                          "archive/data.pkl",
+                                                                          "\x80\x02}q\x00.",
+                                                                      },
+                                                                      {"archive/data/0", std::string(16, '\x01')},
+                                                                      {"archive/version", "3\n"}};
     text("zip-fuzz", "stored.zip", zipOf(records, false));
     text("zip-fuzz", "zip64.zip", zipOf(records, true));
     text("zip-fuzz", "empty.zip", zipOf({}, false));

@@ -24,8 +24,7 @@ inline int fuzzWeightsTable(const std::uint8_t* data, std::size_t size, const ch
         std::vector<std::string> missing;
         const BlendShapeWeights matched = matchWeightColumns(w, {"e0_lips", "e1", "e2_brows"}, &missing);
         require(matched.values.size() == matched.frames * 3, "matched values are frames x 3");
-    } catch (const Error&) {
-    }
+    } catch (const Error&) {}
     return 0;
 }
 

@@ -19,7 +19,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                     const pickle::NdArray array = pickle::toNdArray(path, "key", *root->items[i + 1]);
                     const std::vector<double> values = array.toDoubles();
                     fuzz::require(values.size() == array.count(), "one double per element");
-                    if (array.kind != 'f') fuzz::require(array.toIntegers().size() == array.count(), "one integer per element");
+                    if (array.kind != 'f')
+                        fuzz::require(array.toIntegers().size() == array.count(), "one integer per element");
                     (void)array.dtypeName();
                     (void)array.shapeText();
                 } catch (const Error& e) {

@@ -1,4 +1,5 @@
-// libFuzzer target for STL meshes (ASCII and binary): StlStructureCheck then OpenMesh's reader, through readMesh, which also validates every index.
+// libFuzzer target for STL meshes (ASCII and binary): StlStructureCheck then OpenMesh's reader, through readMesh, which
+// also validates every index.
 #include "FuzzReaders.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -12,7 +12,7 @@ public:
         f.setVersion(3, 3);
         f.setProfile(QSurfaceFormat::CoreProfile);
         f.setDepthBufferSize(24);
-        f.setSamples(4);   // as the app asks
+        f.setSamples(4);  // as the app asks
         QSurfaceFormat::setDefaultFormat(f);
         if (qEnvironmentVariableIsEmpty("DISPLAY") && qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY")) return;
         static int argc = 1;

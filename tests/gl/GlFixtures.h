@@ -31,14 +31,14 @@ inline parley::Mesh bumpySphere(int rows, int columns, float radius = 0.1f) {
     for (int r = 0; r < rows; ++r)
         for (int c = 0; c < columns; ++c) {
             const auto a = std::uint32_t(r * columns + c), b = std::uint32_t(r * columns + (c + 1) % columns);
-            m.addFace({a, a + std::uint32_t(columns), b + std::uint32_t(columns), b});   // quads
+            m.addFace({a, a + std::uint32_t(columns), b + std::uint32_t(columns), b});  // quads
         }
     return m;
 }
 
 struct ImageDiff {
-    double meanAbs = 0;       // mean absolute channel difference, 0..255
-    double badFraction = 0;   // pixels with any channel off by more than 32
+    double meanAbs = 0;      // mean absolute channel difference, 0..255
+    double badFraction = 0;  // pixels with any channel off by more than 32
 };
 
 inline ImageDiff compareImages(const QImage& a0, const QImage& b0) {

@@ -53,9 +53,9 @@ TEST(RenderBaseline, DeformedFrameDiffersFromRestPose) {
     std::vector<float> squashed = mesh.positions;
     for (std::size_t v = 0; v < mesh.vertexCount(); ++v) squashed[v * 3 + 1] *= 0.5f;
     const QImage deformed = r.render(squashed.data(), {}, cam, {128, 128}, {});
-    EXPECT_GT(compareImages(rest, deformed).badFraction, 0.05);   // the per-frame upload took effect
+    EXPECT_GT(compareImages(rest, deformed).badFraction, 0.05);  // the per-frame upload took effect
     const QImage again = r.render(mesh.positions.data(), {}, cam, {128, 128}, {});
-    EXPECT_LT(compareImages(rest, again).meanAbs, 0.01);         // and back
+    EXPECT_LT(compareImages(rest, again).meanAbs, 0.01);  // and back
 }
 
 TEST(Viewport, DrawsTheMesh) {

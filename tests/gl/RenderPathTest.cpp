@@ -71,8 +71,8 @@ int maxChannelDifference(const QImage& a, const QImage& b) {
     for (int y = 0; y < a.height(); ++y)
         for (int x = 0; x < a.width(); ++x) {
             const QRgb p = a.pixel(x, y), q = b.pixel(x, y);
-            worst = std::max({worst, std::abs(qRed(p) - qRed(q)), std::abs(qGreen(p) - qGreen(q)),
-                              std::abs(qBlue(p) - qBlue(q))});
+            worst = std::max(
+                {worst, std::abs(qRed(p) - qRed(q)), std::abs(qGreen(p) - qGreen(q)), std::abs(qBlue(p) - qBlue(q))});
         }
     return worst;
 }
@@ -124,7 +124,7 @@ TEST(RenderPath, EachModesProgramDrawsWhatTheLegacyProgramDrew) {
         const QImage a = current.render(cam, style), b = legacy.render(cam, style);
         // The same formulas; llvmpipe may round a last bit differently in a differently compiled shader.
         EXPECT_LE(maxChannelDifference(a, b), 1);
-        EXPECT_GT(compareImages(a, QImage(a.size(), QImage::Format_RGB32)).meanAbs, 5.0);   // it drew something
+        EXPECT_GT(compareImages(a, QImage(a.size(), QImage::Format_RGB32)).meanAbs, 5.0);  // it drew something
     }
 }
 
@@ -149,7 +149,7 @@ TEST(RenderPath, PartialUploadsDrawTheFullFrame) {
     for (std::size_t f = 0; f < frames.size(); ++f) {
         SCOPED_TRACE(f);
         const QImage partial = streamed.render(frames[f].data(), {}, cam, {kSize, kSize}, {});
-        parley::Mesh posed = mesh;   // a renderer that starts from this frame uploads all of it
+        parley::Mesh posed = mesh;  // a renderer that starts from this frame uploads all of it
         posed.positions = frames[f];
         OffscreenRenderer fresh;
         fresh.setMesh(posed);

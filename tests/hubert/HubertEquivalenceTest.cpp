@@ -4,8 +4,8 @@
 #include <gtest/gtest.h>
 
 #include "HubertFixtures.h"
-#include "parley/hubert/FeatureExtractor.h"
 #include "hubert/HubertModel.h"
+#include "parley/hubert/FeatureExtractor.h"
 
 using namespace parley::hubert;
 using parley::test::fixtureInput;
@@ -18,9 +18,9 @@ namespace {
 constexpr double kTolerance = 1e-4;
 
 struct Case {
-    const char* name;       // fixture prefix of the expected outputs
-    const char* weights;    // what loadHubert gets
-    bool expectNormalize;   // what preprocessor_config.json says
+    const char* name;      // fixture prefix of the expected outputs
+    const char* weights;   // what loadHubert gets
+    bool expectNormalize;  // what preprocessor_config.json says
     bool expectPreNorm;
 };
 

@@ -7,10 +7,10 @@
 
 #include "HubertFixtures.h"
 #include "ScratchDir.h"
-#include "parley/hubert/WeightNames.h"
-#include "parley/base/Error.h"
 #include "hubert/HubertModel.h"
+#include "parley/base/Error.h"
 #include "parley/hubert/SafeTensors.h"
+#include "parley/hubert/WeightNames.h"
 #include "parley/hubert/WeightsLocation.h"
 
 using namespace parley::hubert;
@@ -84,7 +84,8 @@ TEST(HubertLoader, ConfigThatDisagreesWithTheWeightsFails) {
     replaceInFile(dir.file("config.json"), "\"feat_extract_norm\": \"group\"", "\"feat_extract_norm\": \"batch\"");
     EXPECT_THAT(loadError(dir.path().string()), HasSubstr("unsupported feat_extract_norm 'batch'"));
     replaceInFile(dir.file("config.json"), "\"feat_extract_norm\": \"batch\"", "\"feat_extract_norm\": \"layer\"");
-    EXPECT_THAT(loadError(dir.path().string()), HasSubstr("missing tensor 'feature_extractor.conv_layers.1.layer_norm"));
+    EXPECT_THAT(loadError(dir.path().string()),
+                HasSubstr("missing tensor 'feature_extractor.conv_layers.1.layer_norm"));
     replaceInFile(dir.file("config.json"), "\"feat_extract_norm\": \"layer\"", "\"feat_extract_norm\": \"group\"");
     replaceInFile(dir.file("config.json"), "\"num_attention_heads\": 4", "\"num_attention_heads\": 5");
     EXPECT_THAT(loadError(dir.path().string()), HasSubstr("not divisible by num_attention_heads 5"));
@@ -128,16 +129,20 @@ TEST(WeightNames, MapsEveryKnownNamingToHuggingFace) {
     // torchaudio
     EXPECT_EQ(canonicalWeightName("encoder.transformer.layers.0.feed_forward.output_dense.bias"),
               "encoder.layers.0.feed_forward.output_dense.bias");
-    EXPECT_EQ(canonicalWeightName("encoder.feature_projection.projection.weight"), "feature_projection.projection.weight");
+    EXPECT_EQ(canonicalWeightName("encoder.feature_projection.projection.weight"),
+              "feature_projection.projection.weight");
     // fairseq
     EXPECT_EQ(canonicalWeightName("feature_extractor.conv_layers.0.2.weight"),
               "feature_extractor.conv_layers.0.layer_norm.weight");
     EXPECT_EQ(canonicalWeightName("feature_extractor.conv_layers.4.2.1.bias"),
               "feature_extractor.conv_layers.4.layer_norm.bias");
-    EXPECT_EQ(canonicalWeightName("feature_extractor.conv_layers.6.0.weight"), "feature_extractor.conv_layers.6.conv.weight");
+    EXPECT_EQ(canonicalWeightName("feature_extractor.conv_layers.6.0.weight"),
+              "feature_extractor.conv_layers.6.conv.weight");
     EXPECT_EQ(canonicalWeightName("encoder.pos_conv.0.weight_v"), "encoder.pos_conv_embed.conv.weight_v");
-    EXPECT_EQ(canonicalWeightName("encoder.layers.11.self_attn_layer_norm.weight"), "encoder.layers.11.layer_norm.weight");
-    EXPECT_EQ(canonicalWeightName("encoder.layers.2.fc1.weight"), "encoder.layers.2.feed_forward.intermediate_dense.weight");
+    EXPECT_EQ(canonicalWeightName("encoder.layers.11.self_attn_layer_norm.weight"),
+              "encoder.layers.11.layer_norm.weight");
+    EXPECT_EQ(canonicalWeightName("encoder.layers.2.fc1.weight"),
+              "encoder.layers.2.feed_forward.intermediate_dense.weight");
     EXPECT_EQ(canonicalWeightName("post_extract_proj.bias"), "feature_projection.projection.bias");
     EXPECT_EQ(canonicalWeightName("layer_norm.weight"), "feature_projection.layer_norm.weight");
     EXPECT_EQ(canonicalWeightName("encoder.layer_norm.weight"), "encoder.layer_norm.weight");
@@ -149,7 +154,7 @@ TEST(WeightsLocation, NoWeightsMeansDownloadInstructions) {
     try {
         resolveWeights(std::nullopt);
         FAIL() << "expected an error";
-    } catch (const WeightsNotFound& e) {   // its own type: the GUI offers the instructions on it
+    } catch (const WeightsNotFound& e) {  // its own type: the GUI offers the instructions on it
         const std::string what = e.what();
         EXPECT_THAT(what, HasSubstr("facebook/hubert-large-ll60k"));
         EXPECT_THAT(what, HasSubstr("model.safetensors"));

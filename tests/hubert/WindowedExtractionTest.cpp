@@ -72,7 +72,8 @@ TEST(WindowedExtraction, Bfloat16StaysCloseToFloat32) {
             const double scale = a[k].abs().max().item<double>();
             EXPECT_GT(err, 0.0) << "bf16 must actually run in bf16";
             EXPECT_LT(err, 0.1 * scale) << name << " layer " << k + 1;
-            std::printf("[ bf16 ] %s layer %zu: max |bf16 - fp32| = %.4g (max |fp32| = %.3g)\n", name, k + 1, err, scale);
+            std::printf("[ bf16 ] %s layer %zu: max |bf16 - fp32| = %.4g (max |fp32| = %.3g)\n", name, k + 1, err,
+                        scale);
         }
         EXPECT_FALSE(at::autocast::is_cpu_enabled()) << "autocast must be restored";
     }

@@ -18,7 +18,8 @@ const std::string kAudio = std::string(PARLEY_RESOURCE_DIR) + "/samples/hello.wa
 
 double maxDifference(const VertexSequence& a, const VertexSequence& b) {
     double err = 0;
-    for (std::size_t i = 0; i < std::min(a.data.size(), b.data.size()); ++i) err = std::max(err, double(std::abs(a.data[i] - b.data[i])));
+    for (std::size_t i = 0; i < std::min(a.data.size(), b.data.size()); ++i)
+        err = std::max(err, double(std::abs(a.data[i] - b.data[i])));
     return err;
 }
 

@@ -50,7 +50,9 @@ TEST(AugmentConfig, OffByDefaultAndAbsentFromTheJson) {
     ASSERT_TRUE(c.toJson().contains("augment"));
     EXPECT_EQ(ModelConfig::fromJson(c.toJson()).toJson(), c.toJson());
     // Shorthand: a number is a probability, a range turns the effect on over it.
-    const auto s = augmentationFromJson({{"copies", 2}, {"speed", {0.95, 1.05}}, {"telephone", 0.25},
+    const auto s = augmentationFromJson({{"copies", 2},
+                                         {"speed", {0.95, 1.05}},
+                                         {"telephone", 0.25},
                                          {"noise", {{"p", 0.5}, {"snr_db", {10, 20}}, {"kinds", {"pink"}}}}});
     EXPECT_EQ(s.copies, 2);
     EXPECT_EQ(s.speedProbability, 1.0);
@@ -117,7 +119,8 @@ TEST(AugmentedTrainingSet, CopiesAreSeededAndTheirMotionFollowsTheSpeed) {
             std::copy(flat.data_ptr<float>(), flat.data_ptr<float>() + flat.numel(), clip.data.begin());
             const VertexSequence moved = speedPerturbMotion(clip, v.speed);
             ASSERT_EQ(int64_t(moved.frames), v.frames);
-            const auto expected = torch::from_blob(const_cast<float*>(moved.data.data()), {v.frames, c.vertices.size(1)});
+            const auto expected =
+                torch::from_blob(const_cast<float*>(moved.data.data()), {v.frames, c.vertices.size(1)});
             EXPECT_TRUE(torch::allclose(motion, expected, 1e-5, 1e-5)) << v.recipe;
             EXPECT_TRUE(torch::allclose(v.motion(c.vertices, 3, 5), expected.narrow(0, 3, 5), 1e-5, 1e-5));
             EXPECT_NE(v.frames, c.frames) << v.recipe;  // every copy here is sped up or slowed down

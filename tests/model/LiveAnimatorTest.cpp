@@ -92,7 +92,7 @@ TEST_F(LiveAnimatorTest, FullLookaheadAndClipStatisticsGiveTheOfflineFrames) {
     options.exact = true;
     auto live = withClipStatistics(options);
     EXPECT_NEAR(live->lookaheadSeconds(), LiveAnimator::fullLookaheadSeconds(animator), 1e-12);
-    EXPECT_GT(live->lookaheadSeconds(), 0.2);   // the default model reads ~0.45 s ahead
+    EXPECT_GT(live->lookaheadSeconds(), 0.2);  // the default model reads ~0.45 s ahead
     const VertexSequence streamed = run(*live, 320);
     ASSERT_EQ(streamed.frames, expected.frames);
     EXPECT_GT(largestMotion(expected, templ), 1e-3);
@@ -117,7 +117,8 @@ TEST_F(LiveAnimatorTest, ChunkSizesFromOneSampleToOneSecondGiveTheSameFrames) {
     LiveAnimator reference(animator, templ, style);
     const VertexSequence frames = run(reference, 320);
     EXPECT_EQ(frames.frames, std::size_t(std::lround(audio.mono16k.size() / 16000.0 * 30)));
-    for (std::size_t chunk : {std::size_t(1), std::size_t(7), std::size_t(161), std::size_t(4799), std::size_t(16000)}) {
+    for (std::size_t chunk :
+         {std::size_t(1), std::size_t(7), std::size_t(161), std::size_t(4799), std::size_t(16000)}) {
         LiveAnimator live(animator, templ, style);
         const VertexSequence other = run(live, chunk);
         ASSERT_EQ(other.frames, frames.frames) << "chunk " << chunk;
@@ -157,7 +158,8 @@ TEST_F(LiveAnimatorTest, RunningStatisticsFollowTheOfflineMotion) {
     auto magnitude = [&](const VertexSequence& s) {
         std::vector<double> m(s.frames, 0.0);
         for (std::size_t f = 0; f < s.frames; ++f)
-            for (std::size_t i = 0; i < templ.positions.size(); ++i) m[f] += std::pow(s.frame(f)[i] - templ.positions[i], 2);
+            for (std::size_t i = 0; i < templ.positions.size(); ++i)
+                m[f] += std::pow(s.frame(f)[i] - templ.positions[i], 2);
         return m;
     };
     const auto a = magnitude(expected), b = magnitude(streamed);

@@ -86,7 +86,7 @@ TEST(Network, TemplateGradDecidesWhetherTheTemplateEmbeddingTrainsW) {
         c.templateGrad = templateGrad;
         torch::manual_seed(4);
         FaceModel model(c, 10);
-        auto z = torch::randn({1, 16, 6}).requires_grad_();   // so the result has a graph either way
+        auto z = torch::randn({1, 16, 6}).requires_grad_();  // so the result has a graph either way
         auto templ = torch::randn({1, 30});
         auto sigma = torch::ones({1, 16}), mu = torch::zeros({1, 16});
         auto fused = model->fuse(z, timeStats(z, c.adainEps), sigma, mu, templ);
@@ -95,10 +95,8 @@ TEST(Network, TemplateGradDecidesWhetherTheTemplateEmbeddingTrainsW) {
                         torch::matmul(templ, model->embedding().t()).unsqueeze(2);
         EXPECT_TRUE(torch::allclose(fused, expected, 1e-5, 1e-6));
         auto g = torch::autograd::grad({fused.sum()}, {model->embedding()}, {}, false, false, /*allow_unused=*/true)[0];
-        if (templateGrad)
-            EXPECT_TRUE(g.defined() && g.abs().max().item<float>() > 0.f);
-        else
-            EXPECT_TRUE(!g.defined() || g.abs().max().item<float>() == 0.f);
+        if (templateGrad) EXPECT_TRUE(g.defined() && g.abs().max().item<float>() > 0.f);
+        else EXPECT_TRUE(!g.defined() || g.abs().max().item<float>() == 0.f);
     }
     // Configs written before the key existed trained with the gradient; new presets say so.
     nlohmann::json old = ModelConfig::fromPreset("default").toJson();
@@ -157,12 +155,12 @@ TEST(MelSpectrogram, UtteranceNormalisationIgnoresLevelAndSilence) {
     // (The frames at the seam differ: their window holds both.)
     const auto frames = loud.size(1);
     auto a = loud.narrow(1, 2, frames - 4), b = quiet.narrow(1, 25 + 2, frames - 4);
-    EXPECT_LT((a - b).abs().max().item<float>(), 0.15);   // against a 4.2 shift without it
+    EXPECT_LT((a - b).abs().max().item<float>(), 0.15);  // against a 4.2 shift without it
     // Without it the level shows: log(0.1^2 / 0.8^2) = -4.2 in every bin.
     auto rawA = mel(sound * 0.8)[0].narrow(1, 2, frames - 4), rawB = mel(withSilence)[0].narrow(1, 27, frames - 4);
     EXPECT_NEAR((rawB - rawA).mean().item<float>(), std::log(0.01 / 0.64), 0.05);
     // The speech frames' mean is zero in every bin; the silence sits far below it.
-    EXPECT_LT(quiet.narrow(1, 27, frames - 4).mean(1).abs().max().item<float>(), 0.3);   // seam frames count too
+    EXPECT_LT(quiet.narrow(1, 27, frames - 4).mean(1).abs().max().item<float>(), 0.3);  // seam frames count too
     EXPECT_LT(quiet.narrow(1, 0, 20).mean().item<float>(), -5.f);
     nlohmann::json j = ModelConfig::fromPreset("tiny").toJson();
     j["mel_normalisation"] = "cepstral";
@@ -193,7 +191,7 @@ TEST(Config, PresetsRoundTripThroughJson) {
     EXPECT_DOUBLE_EQ(paper.lr, 1e-4);
     EXPECT_DOUBLE_EQ(paper.beta, 1e-4);
     EXPECT_EQ(paper.batch, 8);
-    EXPECT_EQ(paper.encoder, "mel");   // runs without downloaded weights
+    EXPECT_EQ(paper.encoder, "mel");  // runs without downloaded weights
     // paper-hubert: the same sizes and schedule with the paper's audio encoder.
     const ModelConfig full = ModelConfig::fromPreset("paper-hubert");
     EXPECT_EQ(full.encoder, "hubert");
@@ -205,7 +203,7 @@ TEST(Config, PresetsRoundTripThroughJson) {
     EXPECT_TRUE(configUsesHubert("paper-hubert"));
     EXPECT_FALSE(configUsesHubert("paper"));
     const std::string file = test::tempDir("uses-hubert") + "/c.json";
-    std::ofstream(file) << R"({"preset": "paper-hubert", "epochs": 3})";   // encoder from the preset
+    std::ofstream(file) << R"({"preset": "paper-hubert", "epochs": 3})";  // encoder from the preset
     EXPECT_TRUE(configUsesHubert(file));
     EXPECT_THROW(configUsesHubert(file + ".missing"), Error);
     EXPECT_THROW(ModelConfig::fromJson(nlohmann::json{{"chanels", 3}}), Error);
@@ -274,7 +272,7 @@ TEST(Training, ProximalL1ZeroesTheEntriesTheMotionDoesNotNeed) {
     };
     const FaceModel paper = run("l1-adam", 0.0), proximal = run("l1-prox", 0.5);
     const auto zeros = [](const FaceModel& m) { return (m->embedding() == 0).sum().item<int64_t>(); };
-    EXPECT_EQ(zeros(paper), 0);   // Adam's steps never land on zero
+    EXPECT_EQ(zeros(paper), 0);  // Adam's steps never land on zero
     EXPECT_GT(zeros(proximal), proximal->embedding().numel() / 10);
     EXPECT_EQ(proximal->config().l1Proximal, 0.5);
     EXPECT_THROW(ModelConfig::fromJson(nlohmann::json{{"preset", "tiny"}, {"l1_proximal", -1}}), Error);
@@ -351,7 +349,7 @@ TEST(HubertEncoder, MissingWeightsSayWhatToDownload) {
 TEST(HubertEncoder, PaperHubertTrainingFailsBeforeReadingDataWithoutWeights) {
     const std::string dir = test::tempDir("paper-hubert");
     TrainOptions o;
-    o.dataDir = dir + "/no-such-dataset";   // never opened: the weights are checked first
+    o.dataDir = dir + "/no-such-dataset";  // never opened: the weights are checked first
     o.runDir = dir + "/run";
     o.config = "paper-hubert";
     o.hubertWeights = dir + "/no-such-weights";

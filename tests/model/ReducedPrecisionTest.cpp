@@ -32,9 +32,9 @@ TEST(ReducedPrecision, Bf16FramesStayWithinTwoPercentOfTheFp32Motion) {
         largest = std::max(largest, d);
         sum += d;
     }
-    ASSERT_GT(motion, 1e-3);                 // the clip moves the face (metres)
-    EXPECT_GT(largest, 0.0);                 // bf16 really ran: its rounding shows
-    EXPECT_LT(largest, 0.02 * motion);       // the stated bound: 2% of the largest motion
+    ASSERT_GT(motion, 1e-3);            // the clip moves the face (metres)
+    EXPECT_GT(largest, 0.0);            // bf16 really ran: its rounding shows
+    EXPECT_LT(largest, 0.02 * motion);  // the stated bound: 2% of the largest motion
     EXPECT_LT(sum / double(reference.data.size()), 0.002 * motion);
 }
 

@@ -19,7 +19,9 @@ AudioClip burst(double db, double floorDb) {
         state = state * 1664525u + 1013904223u;
         const double noise = (double(state) / 4294967296.0 - 0.5) * std::sqrt(12.0) * std::pow(10.0, floorDb / 20);
         const bool speech = i >= std::size_t(kModelSampleRate) && i < std::size_t(2 * kModelSampleRate);
-        const double tone = speech ? std::sqrt(2.0) * std::pow(10.0, db / 20) * std::sin(2 * M_PI * 220 * double(i) / kModelSampleRate) : 0;
+        const double tone =
+            speech ? std::sqrt(2.0) * std::pow(10.0, db / 20) * std::sin(2 * M_PI * 220 * double(i) / kModelSampleRate)
+                   : 0;
         clip.mono16k[i] = float(tone + noise);
     }
     return clip;
@@ -29,10 +31,10 @@ TEST(SilenceGate, PresenceFollowsSpeechWhateverItsLevel) {
     for (double db : {-12.0, -30.0}) {
         const auto presence = model::speechPresence(burst(db, -70), 30.0, 90);
         ASSERT_EQ(presence.size(), 90u);
-        EXPECT_LT(presence[10], 0.01f) << db;   // leading silence
-        EXPECT_GT(presence[45], 0.99f) << db;   // speech
-        EXPECT_LT(presence[80], 0.01f) << db;   // trailing silence
-        EXPECT_GT(presence[28], 0.5f) << db;    // held a little before the onset
+        EXPECT_LT(presence[10], 0.01f) << db;  // leading silence
+        EXPECT_GT(presence[45], 0.99f) << db;  // speech
+        EXPECT_LT(presence[80], 0.01f) << db;  // trailing silence
+        EXPECT_GT(presence[28], 0.5f) << db;   // held a little before the onset
     }
 }
 
@@ -55,10 +57,10 @@ TEST(SilenceGate, MouthRestsAndUpperFaceMoves) {
         for (std::size_t i = 0; i < 3 * seq.vertices; ++i) seq.frame(f)[i] = head.mesh.positions[i] + 0.01f;
     model::restInSilence(seq, head.mesh, {0.f, 0.5f, 1.f}, weights);
     const std::size_t lip = head.lowerLipMid(), lid = head.upperLid[0].front();
-    EXPECT_FLOAT_EQ(seq.frame(0)[3 * lip + 1], head.mesh.positions[3 * lip + 1]);          // at rest
-    EXPECT_NEAR(seq.frame(1)[3 * lip + 1], head.mesh.positions[3 * lip + 1] + 0.005f, 1e-6); // half way
-    EXPECT_FLOAT_EQ(seq.frame(2)[3 * lip + 1], head.mesh.positions[3 * lip + 1] + 0.01f);   // speech
-    EXPECT_FLOAT_EQ(seq.frame(0)[3 * lid + 1], head.mesh.positions[3 * lid + 1] + 0.01f);   // the lids keep moving
+    EXPECT_FLOAT_EQ(seq.frame(0)[3 * lip + 1], head.mesh.positions[3 * lip + 1]);             // at rest
+    EXPECT_NEAR(seq.frame(1)[3 * lip + 1], head.mesh.positions[3 * lip + 1] + 0.005f, 1e-6);  // half way
+    EXPECT_FLOAT_EQ(seq.frame(2)[3 * lip + 1], head.mesh.positions[3 * lip + 1] + 0.01f);     // speech
+    EXPECT_FLOAT_EQ(seq.frame(0)[3 * lid + 1], head.mesh.positions[3 * lid + 1] + 0.01f);     // the lids keep moving
 }
 
 TEST(SilenceGate, OtherTopologiesAreLeftAlone) {

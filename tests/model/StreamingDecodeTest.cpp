@@ -17,10 +17,10 @@ const std::string kAudio = std::string(PARLEY_RESOURCE_DIR) + "/samples/hello.wa
 
 TEST(StreamingDecode, FramesArriveOnceInOrderAndEqualDecode) {
     Animator animator(kModel);
-    animator.setWindowFrames(40);   // several windows, so the crossfade is streamed too
+    animator.setWindowFrames(40);  // several windows, so the crossfade is streamed too
     const Mesh templ = animator.defaultTemplate();
     AudioClip audio = loadAudio(kAudio);
-    audio.mono16k.resize(audio.mono16k.size() + 16000, 0.f);   // a second of silence for the gate
+    audio.mono16k.resize(audio.mono16k.size() + 16000, 0.f);  // a second of silence for the gate
     const auto features = animator.encodeAudio(audio);
     const auto style = animator.neutralStyle();
     const VertexSequence whole = animator.decode(features, style, templ);
@@ -28,13 +28,15 @@ TEST(StreamingDecode, FramesArriveOnceInOrderAndEqualDecode) {
 
     std::size_t next = 0, largest = 0, chunks = 0;
     double err = 0;
-    const std::size_t frames = animator.decodeStreaming(features, style, templ, {}, [&](const float* rows, std::size_t first, std::size_t count) {
-        ASSERT_EQ(first, next);
-        next += count;
-        largest = std::max(largest, count);
-        ++chunks;
-        for (std::size_t i = 0; i < count * width; ++i) err = std::max(err, double(std::abs(rows[i] - whole.frame(first)[i])));
-    });
+    const std::size_t frames = animator.decodeStreaming(
+        features, style, templ, {}, [&](const float* rows, std::size_t first, std::size_t count) {
+            ASSERT_EQ(first, next);
+            next += count;
+            largest = std::max(largest, count);
+            ++chunks;
+            for (std::size_t i = 0; i < count * width; ++i)
+                err = std::max(err, double(std::abs(rows[i] - whole.frame(first)[i])));
+        });
     EXPECT_EQ(frames, whole.frames);
     EXPECT_EQ(next, whole.frames);
     EXPECT_GT(chunks, 3u);
@@ -43,9 +45,11 @@ TEST(StreamingDecode, FramesArriveOnceInOrderAndEqualDecode) {
 
     const VertexSequence animated = animator.animate(audio, style, templ);
     double gatedErr = 0;
-    animator.animateStreaming(audio, features, style, templ, {}, [&](const float* rows, std::size_t first, std::size_t count) {
-        for (std::size_t i = 0; i < count * width; ++i) gatedErr = std::max(gatedErr, double(std::abs(rows[i] - animated.frame(first)[i])));
-    });
+    animator.animateStreaming(
+        audio, features, style, templ, {}, [&](const float* rows, std::size_t first, std::size_t count) {
+            for (std::size_t i = 0; i < count * width; ++i)
+                gatedErr = std::max(gatedErr, double(std::abs(rows[i] - animated.frame(first)[i])));
+        });
     EXPECT_LT(gatedErr, 1e-6);
 }
 
@@ -57,7 +61,8 @@ torch::Tensor wholeClipLogMel(const MelSpectrogram& mel, const torch::Tensor& sa
     auto frames = x.unfold(1, MelSpectrogram::kWindow, MelSpectrogram::kHop) *
                   torch::hann_window(MelSpectrogram::kWindow, true, torch::kFloat32);
     const int64_t n = MelSpectrogram::kWindow, bins = n / 2 + 1;
-    auto phase = 2.0 * M_PI * torch::arange(n, torch::kFloat64).unsqueeze(1) * torch::arange(bins, torch::kFloat64).unsqueeze(0) / n;
+    auto phase = 2.0 * M_PI * torch::arange(n, torch::kFloat64).unsqueeze(1) *
+                 torch::arange(bins, torch::kFloat64).unsqueeze(0) / n;
     auto re = torch::matmul(frames, torch::cos(phase).to(torch::kFloat32));
     auto im = torch::matmul(frames, torch::sin(phase).to(torch::kFloat32));
     return torch::log(torch::matmul(re * re + im * im, mel.filterbank()) + 1e-6).transpose(1, 2);
@@ -66,7 +71,8 @@ torch::Tensor wholeClipLogMel(const MelSpectrogram& mel, const torch::Tensor& sa
 TEST(StreamingDecode, BlockedLogMelEqualsTheWholeClip) {
     const MelSpectrogram mel(80);
     // Lengths across the 2048-frame blocks: inside one, exactly at a boundary, a few past it.
-    for (int64_t length : {int64_t(16000), int64_t(2047 * 320), int64_t(2048 * 320 * 2 + 123), int64_t(2048 * 320 * 3 - 1)}) {
+    for (int64_t length :
+         {int64_t(16000), int64_t(2047 * 320), int64_t(2048 * 320 * 2 + 123), int64_t(2048 * 320 * 3 - 1)}) {
         const auto samples = torch::sin(torch::arange(length, torch::kFloat32) * 0.013) * 0.3 +
                              torch::randn({length}, torch::kFloat32) * 0.01;
         const auto blocked = mel(samples);

@@ -4,9 +4,9 @@
 // speaker-specific rhythm (a style that the audio cannot explain).
 #include <cmath>
 #include <filesystem>
-#include <unistd.h>
 #include <random>
 #include <string>
+#include <unistd.h>
 
 #include "parley/base/Audio.h"
 #include "parley/base/Mesh.h"
@@ -40,7 +40,8 @@ struct TinyClip {
 
 // Loudness envelope of random syllables; the lower rows follow it, the upper rows follow the
 // speaker's own rhythm `styleRate` with amplitude `styleAmp`.
-inline TinyClip makeClip(const Mesh& templ, int side, double seconds, unsigned seed, double styleAmp, double styleRate) {
+inline TinyClip makeClip(const Mesh& templ, int side, double seconds, unsigned seed, double styleAmp,
+                         double styleRate) {
     std::mt19937 rng(seed);
     const int sr = 16000;
     const std::size_t samples = std::size_t(seconds * sr);

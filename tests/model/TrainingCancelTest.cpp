@@ -42,7 +42,7 @@ TEST(TrainingCancel, ACancelBetweenStepsThrowsAfterWritingTheCheckpoint) {
     EXPECT_THROW(train(o, events, Progress({}, &cancel)), Cancelled);
     ASSERT_TRUE(std::filesystem::exists(runCheckpointPath(o.runDir)));
     EXPECT_EQ(reported, runCheckpointPath(o.runDir));
-    EXPECT_EQ(stoppedAt, 3);   // the step in progress ends, no further one starts
+    EXPECT_EQ(stoppedAt, 3);  // the step in progress ends, no further one starts
 
     // The resume starts at the next step and, uncancelled, returns normally.
     TrainOptions resume = o;

@@ -85,7 +85,8 @@ TEST(LipMetrics, ClosureCountsOneFrameEitherSideOfTheSpanButNotTwo) {
 }
 
 TEST(LipMetrics, LabiodentalContactWhenTheLowerLipRisesNearlyShut) {
-    const std::vector<PhoneSpan> phones = {{"aa", 0.5, 1.0}, {"f", 1.0, 1.2}, {"aa", 1.2, 1.7}, {"v", 1.7, 1.9}, {"aa", 1.9, 2.4}};
+    const std::vector<PhoneSpan> phones = {
+        {"aa", 0.5, 1.0}, {"f", 1.0, 1.2}, {"aa", 1.2, 1.7}, {"v", 1.7, 1.9}, {"aa", 1.9, 2.4}};
     LipTracks t = restTracks();
     set(t.gap, 0.5, 2.4, 1.0);
     set(t.gap, 1.0, 1.2, 0.2);  // /f/: within 30% of the range of closed
@@ -96,7 +97,8 @@ TEST(LipMetrics, LabiodentalContactWhenTheLowerLipRisesNearlyShut) {
 }
 
 TEST(LipMetrics, RoundingWhenTheMouthNarrowsOnUw) {
-    const std::vector<PhoneSpan> phones = {{"iy", 0.5, 1.0}, {"uw", 1.0, 1.4}, {"iy", 1.4, 2.0}, {"w", 2.0, 2.2}, {"iy", 2.2, 2.6}};
+    const std::vector<PhoneSpan> phones = {
+        {"iy", 0.5, 1.0}, {"uw", 1.0, 1.4}, {"iy", 1.4, 2.0}, {"w", 2.0, 2.2}, {"iy", 2.2, 2.6}};
     LipTracks narrows = restTracks(), constant = restTracks();
     set(narrows.gap, 0.5, 2.6, 0.5);
     set(constant.gap, 0.5, 2.6, 0.5);
@@ -109,7 +111,8 @@ TEST(LipMetrics, RoundingWhenTheMouthNarrowsOnUw) {
 }
 
 TEST(LipMetrics, ApertureWhenOpenVowelsOpenWiderThanTheSpeechMedian) {
-    const std::vector<PhoneSpan> phones = {{"t", 0.5, 0.8}, {"aa", 0.8, 1.1}, {"s", 1.1, 1.6}, {"ae", 1.6, 1.9}, {"s", 1.9, 2.4}};
+    const std::vector<PhoneSpan> phones = {
+        {"t", 0.5, 0.8}, {"aa", 0.8, 1.1}, {"s", 1.1, 1.6}, {"ae", 1.6, 1.9}, {"s", 1.9, 2.4}};
     LipTracks opens = restTracks(), flat = restTracks();
     set(opens.gap, 0.5, 2.4, 0.3);
     set(flat.gap, 0.5, 2.4, 0.3);

@@ -99,7 +99,7 @@ TEST(PhoneAligner, SilenceBeforeTheSpeechShiftsEveryWordByItsLength) {
     // decoding and so moved every word of a padded recording earlier by the silence removed.
     const std::vector<float>& speech = recording().mono16k;
     std::mt19937 rng(5);
-    std::normal_distribution<float> floor(0.f, 0.001f);   // a -60 dBFS noise floor
+    std::normal_distribution<float> floor(0.f, 0.001f);  // a -60 dBFS noise floor
     for (bool digital : {true, false}) {
         std::vector<float> padded(16000, 0.f);
         if (!digital)
@@ -112,11 +112,12 @@ TEST(PhoneAligner, SilenceBeforeTheSpeechShiftsEveryWordByItsLength) {
         ASSERT_EQ(a.words.size(), plain.words.size());
         for (std::size_t i = 0; i < a.words.size(); ++i) {
             // Within 0.1 s (three animation frames; the bug moved them by 0.7 s).
-            EXPECT_NEAR(a.words[i].start, plain.words[i].start + 1.0, 0.1) << a.words[i].word << (digital ? " (digital silence)" : " (noise floor)");
+            EXPECT_NEAR(a.words[i].start, plain.words[i].start + 1.0, 0.1)
+                << a.words[i].word << (digital ? " (digital silence)" : " (noise floor)");
             EXPECT_NEAR(a.words[i].end, plain.words[i].end + 1.0, 0.1) << a.words[i].word;
         }
         EXPECT_EQ(a.phones.back().phone, "sil");
-        EXPECT_NEAR(a.phones.back().end, padded.size() / 16000.0, 0.02);   // to the last whole 10 ms frame
+        EXPECT_NEAR(a.phones.back().end, padded.size() / 16000.0, 0.02);  // to the last whole 10 ms frame
     }
 }
 
@@ -157,11 +158,14 @@ TEST(PhoneAligner, WrongTranscriptIsAMismatch) {
     PhoneAligner aligner;
     EXPECT_EQ(reasonOf([&] { aligner.align(recording().mono16k, "the cat sat on the mat", kWav); }),
               SpeechError::Reason::TranscriptMismatch);
-    EXPECT_EQ(reasonOf([&] { aligner.align(recording().mono16k, "the quick brown fox jumps over the lazy dog again", kWav); }),
+    EXPECT_EQ(reasonOf([&] {
+                  aligner.align(recording().mono16k, "the quick brown fox jumps over the lazy dog again", kWav);
+              }),
               SpeechError::Reason::TranscriptMismatch);
     // A transcript far longer than what was said cannot fit either.
     EXPECT_EQ(reasonOf([&] {
-                  aligner.align(recording().mono16k, transcript() + " " + transcript() + " " + transcript() + " " + transcript(), kWav);
+                  aligner.align(recording().mono16k,
+                                transcript() + " " + transcript() + " " + transcript() + " " + transcript(), kWav);
               }),
               SpeechError::Reason::TranscriptMismatch);
 }

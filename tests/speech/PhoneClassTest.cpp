@@ -74,6 +74,7 @@ TEST(CorpusPhones, ReadsStoredTimingsAsArpabetSeconds) {
 TEST(CorpusPhones, MissingManifestOrTimingsIsAnError) {
     test::ScratchDir dir("corpus-phones");
     EXPECT_THROW(readCorpusPhones(dir.path().string()), Error);
-    std::ofstream(dir.file("parley-corpus.json")) << R"({"sampleRate": 1000, "clips": [{"subject": "A", "sentence": "s1"}]})";
+    std::ofstream(dir.file("parley-corpus.json"))
+        << R"({"sampleRate": 1000, "clips": [{"subject": "A", "sentence": "s1"}]})";
     EXPECT_THROW(readCorpusPhones(dir.path().string()), Error);
 }

@@ -5,11 +5,11 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <unistd.h>
 #include <fstream>
 #include <iterator>
 #include <set>
 #include <sstream>
+#include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
@@ -30,7 +30,9 @@ namespace fs = std::filesystem;
 namespace {
 
 // Per process: ctest runs each test as its own process, two at a time.
-fs::path tempRoot() { return fs::path(PARLEY_BINARY_DIR) / "test-tmp" / ("synth-corpus-" + std::to_string(::getpid())); }
+fs::path tempRoot() {
+    return fs::path(PARLEY_BINARY_DIR) / "test-tmp" / ("synth-corpus-" + std::to_string(::getpid()));
+}
 
 CorpusOptions smallCorpus(const fs::path& dir, std::uint64_t seed) {
     CorpusOptions o;
@@ -117,7 +119,8 @@ TEST_F(Corpus, LipsCloseWithinTwoFramesOfEveryBilabial) {
         for (const auto& ph : clip["phonemes"]) {
             if (!isBilabialStop(ph["phoneme"].get<std::string>())) continue;
             ++bilabials;
-            const double start = ph["startSample"].get<double>() / 22050 * 30, end = ph["endSample"].get<double>() / 22050 * 30;
+            const double start = ph["startSample"].get<double>() / 22050 * 30,
+                         end = ph["endSample"].get<double>() / 22050 * 30;
             const long first = std::max(0L, long(std::floor(start)) - 2);
             const long last = std::min(long(seq.frames) - 1, long(std::ceil(end)) + 2);
             double closest = 1e9;
@@ -144,7 +147,8 @@ TEST_F(Corpus, SameSeedIsByteIdenticalOtherSeedDiffers) {
     generateCorpus(smallCorpus(tempRoot() / "c", 6));
     EXPECT_FALSE(slurp(dir() / "vertices_npy" / "Speaker01_sentence01.npy") ==
                  slurp(tempRoot() / "c" / "vertices_npy" / "Speaker01_sentence01.npy"));
-    EXPECT_FALSE(slurp(dir() / "templates" / "Speaker01.obj") == slurp(tempRoot() / "c" / "templates" / "Speaker01.obj"));
+    EXPECT_FALSE(slurp(dir() / "templates" / "Speaker01.obj") ==
+                 slurp(tempRoot() / "c" / "templates" / "Speaker01.obj"));
 }
 
 TEST_F(Corpus, SilencePadPutsTheSameSpeechBetweenSilentRestingEnds) {
@@ -172,7 +176,7 @@ TEST_F(Corpus, SilencePadPutsTheSameSpeechBetweenSilentRestingEnds) {
         const long shift = ph[1]["startSample"].get<long>() - orig[0]["startSample"].get<long>();
         std::size_t matched = 0;
         for (std::size_t i = 0; i < orig.size(); ++i) {
-            if (orig[i]["phoneme"] == "_") continue;   // an engine's own end pause merges with the pad
+            if (orig[i]["phoneme"] == "_") continue;  // an engine's own end pause merges with the pad
             const auto& q = ph[i + (orig[0]["phoneme"] == "_" ? 0 : 1)];
             EXPECT_EQ(q["phoneme"], orig[i]["phoneme"]) << stem;
             EXPECT_EQ(q["startSample"].get<long>(), orig[i]["startSample"].get<long>() + shift) << stem;
@@ -190,7 +194,8 @@ TEST_F(Corpus, SilencePadPutsTheSameSpeechBetweenSilentRestingEnds) {
         const Mesh& templ = d.templateOf(p["subject"].get<std::string>());
         double worst = 0;
         for (std::uint32_t v : lips)
-            for (int k = 0; k < 3; ++k) worst = std::max(worst, double(std::abs(seq.frame(0)[3 * v + k] - templ.positions[3 * v + k])));
+            for (int k = 0; k < 3; ++k)
+                worst = std::max(worst, double(std::abs(seq.frame(0)[3 * v + k] - templ.positions[3 * v + k])));
         // Within 1 mm of the template (speech opens them 6-12 mm; coarticulation of the first
         // phone may start inside the lead).
         EXPECT_LT(worst, 1e-3) << stem << ": lips off rest in the leading silence";

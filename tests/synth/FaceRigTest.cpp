@@ -15,7 +15,9 @@ using namespace parley::synth;
 
 namespace {
 
-Vec3 at(const std::vector<float>& p, std::uint32_t v) { return Vec3{p[3 * v], p[3 * v + 1], p[3 * v + 2]} * 100.0; }  // cm
+Vec3 at(const std::vector<float>& p, std::uint32_t v) {
+    return Vec3{p[3 * v], p[3 * v + 1], p[3 * v + 2]} * 100.0;
+}  // cm
 
 const HeadModel& head() {
     static const HeadModel h = buildHead();
@@ -133,7 +135,7 @@ TEST(FaceRig, ControlsMoveTheirRegions) {
     RigControls round;
     round.lipRound = 1;
     const auto p = rig.evaluate(round);
-    EXPECT_GT(at(p, h.upperLipMid()).z - h.rest[h.upperLipMid()].z, 0.4);          // forward
+    EXPECT_GT(at(p, h.upperLipMid()).z - h.rest[h.upperLipMid()].z, 0.4);                          // forward
     EXPECT_LT(std::abs(at(p, h.upperLip.back()).x), std::abs(h.rest[h.upperLip.back()].x) - 0.5);  // corners in
     RigControls puff;
     puff.cheekPuff = 1;

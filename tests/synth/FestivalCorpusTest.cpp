@@ -25,10 +25,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path tempRoot() { return fs::path(PARLEY_BINARY_DIR) / "test-tmp" / ("synth-festival-" + std::to_string(::getpid())); }
+fs::path tempRoot() {
+    return fs::path(PARLEY_BINARY_DIR) / "test-tmp" / ("synth-festival-" + std::to_string(::getpid()));
+}
 
 // CI installs festival with two voices (packaging/install-deps.sh); a developer machine may not.
-#define REQUIRE_FESTIVAL()                                                                       \
+#define REQUIRE_FESTIVAL() \
     if (FestivalEngine::voiceNames().empty()) GTEST_SKIP() << FestivalEngine::missingReason()
 
 }  // namespace
@@ -56,7 +58,7 @@ TEST(FestivalSegments, BadFilesAreNamedErrors) {
         }
         return std::string("no error");
     };
-    EXPECT_NE(message("0.1 100 pau\n").find("/tmp/speech.segs"), std::string::npos);         // no header
+    EXPECT_NE(message("0.1 100 pau\n").find("/tmp/speech.segs"), std::string::npos);  // no header
     EXPECT_NE(message("#\n0.5 100 b\n0.2 100 m\n").find("backwards"), std::string::npos);
     EXPECT_NE(message("#\n0.5 100\n").find("line 2"), std::string::npos);
     EXPECT_NE(message("#\nnan 100 b\n").find("not a segment"), std::string::npos);
@@ -112,14 +114,16 @@ TEST(FestivalCorpus, RecordsEngineAndVoiceAndClosesTheLipsOnBilabials) {
         EXPECT_EQ(clip["voice"], FestivalEngine::voiceNames().front());
         const std::string stem = clip["subject"].get<std::string>() + "_" + clip["sentence"].get<std::string>();
         const long samples = clip["samples"].get<long>();
-        const VertexSequence seq = readSequenceNpy((fs::path(o.outDir) / "vertices_npy" / (stem + ".npy")).string(), 30.0);
+        const VertexSequence seq =
+            readSequenceNpy((fs::path(o.outDir) / "vertices_npy" / (stem + ".npy")).string(), 30.0);
         const std::vector<double> gap = test::lipGaps(seq, head);
         for (const auto& ph : clip["phonemes"]) {
             EXPECT_LE(ph["endSample"].get<long>(), samples) << stem;
             if (!isBilabialStop(ph["phoneme"].get<std::string>())) continue;
             ++bilabials;
             const long first = std::max(0L, long(std::floor(ph["startSample"].get<long>() / 22050.0 * 30)) - 2);
-            const long last = std::min(long(seq.frames) - 1, long(std::ceil(ph["endSample"].get<long>() / 22050.0 * 30)) + 2);
+            const long last =
+                std::min(long(seq.frames) - 1, long(std::ceil(ph["endSample"].get<long>() / 22050.0 * 30)) + 2);
             double closest = 1e9;
             for (long f = first; f <= last; ++f) closest = std::min(closest, gap[std::size_t(f)]);
             EXPECT_LT(closest, 0.0005) << stem << " " << ph["phoneme"] << " at " << ph["startTime"] << " s";

@@ -101,7 +101,8 @@ TEST(FliteCorpus, RecordsEngineAndVoiceAndClosesTheLipsOnBilabials) {
         const AudioInfo audio = probeAudio((fs::path(o.outDir) / "wav" / (stem + ".wav")).string());
         EXPECT_EQ(audio.sampleRate, 22050);
         EXPECT_EQ(audio.frames, samples);
-        const VertexSequence seq = readSequenceNpy((fs::path(o.outDir) / "vertices_npy" / (stem + ".npy")).string(), 30.0);
+        const VertexSequence seq =
+            readSequenceNpy((fs::path(o.outDir) / "vertices_npy" / (stem + ".npy")).string(), 30.0);
         const std::vector<double> gap = test::lipGaps(seq, head);
         EXPECT_GT(*std::max_element(gap.begin(), gap.end()), 0.006) << stem;  // the mouth opens in between
         for (const auto& ph : clip["phonemes"]) {

@@ -25,12 +25,15 @@ TEST(HeadMesh, HasRealisticSizeAndOnlyTriangles) {
     const HeadModel head = buildHead();
     EXPECT_GE(head.mesh.vertexCount(), 3000u);
     EXPECT_LE(head.mesh.vertexCount(), 6000u);
-    for (std::size_t f = 0; f < head.mesh.faceCount(); ++f) EXPECT_EQ(head.mesh.faceStart[f + 1] - head.mesh.faceStart[f], 3u);
+    for (std::size_t f = 0; f < head.mesh.faceCount(); ++f)
+        EXPECT_EQ(head.mesh.faceStart[f + 1] - head.mesh.faceStart[f], 3u);
     for (float x : head.mesh.positions) ASSERT_TRUE(std::isfinite(x));
     // Metres, an adult head: about 15 cm wide and 30+ cm from crown to neck.
     float lo[3] = {1e9f, 1e9f, 1e9f}, hi[3] = {-1e9f, -1e9f, -1e9f};
     for (std::size_t v = 0; v < head.mesh.vertexCount(); ++v)
-        for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], head.mesh.positions[3 * v + k]), hi[k] = std::max(hi[k], head.mesh.positions[3 * v + k]);
+        for (int k = 0; k < 3; ++k)
+            lo[k] = std::min(lo[k], head.mesh.positions[3 * v + k]),
+            hi[k] = std::max(hi[k], head.mesh.positions[3 * v + k]);
     EXPECT_NEAR(hi[0] - lo[0], 0.155, 0.03);
     EXPECT_GT(hi[1] - lo[1], 0.28);
 }
@@ -48,7 +51,8 @@ TEST(HeadMesh, EveryEdgeIsUsedOnceInEachDirection) {
     for (const auto& [edge, count] : directed) {
         ASSERT_EQ(count, 1) << "edge " << edge.first << "->" << edge.second << " used " << count << " times";
         // Closed surface: the mouth and eye openings are closed by the cavity and eyeball sheets.
-        ASSERT_EQ(directed.count({edge.second, edge.first}), 1u) << "boundary edge " << edge.first << "-" << edge.second;
+        ASSERT_EQ(directed.count({edge.second, edge.first}), 1u)
+            << "boundary edge " << edge.first << "-" << edge.second;
     }
     // Euler characteristic of a sphere.
     const long v = long(head.mesh.vertexCount()), e = long(directed.size() / 2), f = long(tris.size() / 3);
@@ -60,7 +64,8 @@ TEST(HeadMesh, FacesPointOutwards) {
     const auto tris = triangles(head);
     double volume = 0;
     for (std::size_t t = 0; t < tris.size(); t += 3) {
-        const Vec3 a = at(head.mesh.positions, tris[t]), b = at(head.mesh.positions, tris[t + 1]), c = at(head.mesh.positions, tris[t + 2]);
+        const Vec3 a = at(head.mesh.positions, tris[t]), b = at(head.mesh.positions, tris[t + 1]),
+                   c = at(head.mesh.positions, tris[t + 2]);
         volume += dot(a, cross(b, c)) / 6.0;
     }
     // A head is a few litres.
@@ -104,7 +109,8 @@ TEST(HeadMesh, IdentityChangesShapeNotTopology) {
     ASSERT_EQ(a.mesh.vertexCount(), b.mesh.vertexCount());
     EXPECT_EQ(a.mesh.faceVertices, b.mesh.faceVertices);
     double moved = 0;
-    for (std::size_t i = 0; i < a.mesh.positions.size(); ++i) moved = std::max(moved, double(std::abs(a.mesh.positions[i] - b.mesh.positions[i])));
+    for (std::size_t i = 0; i < a.mesh.positions.size(); ++i)
+        moved = std::max(moved, double(std::abs(a.mesh.positions[i] - b.mesh.positions[i])));
     EXPECT_GT(moved, 0.002);  // metres
     // Deterministic.
     Rng again(7);

@@ -63,7 +63,8 @@ double mean(const std::vector<double>& x) { return std::accumulate(x.begin(), x.
 double pearson(const std::vector<double>& a, const std::vector<double>& b) {
     const double ma = mean(a), mb = mean(b);
     double sab = 0, saa = 0, sbb = 0;
-    for (std::size_t i = 0; i < a.size(); ++i) sab += (a[i] - ma) * (b[i] - mb), saa += (a[i] - ma) * (a[i] - ma), sbb += (b[i] - mb) * (b[i] - mb);
+    for (std::size_t i = 0; i < a.size(); ++i)
+        sab += (a[i] - ma) * (b[i] - mb), saa += (a[i] - ma) * (a[i] - ma), sbb += (b[i] - mb) * (b[i] - mb);
     return sab / std::sqrt(saa * sbb);
 }
 
@@ -112,8 +113,9 @@ TEST(TalkingStyle, BrowMotionIsIndependentOfTheJaw) {
     lively.browAccent = 0.6;
     std::vector<double> brow, gap;
     std::uint64_t seed = 100;
-    for (const char* text : {"Please pass me the blue bowl of soup.", "Five brave women found the hidden valley.",
-                             "The bus was full, so we walked home in the rain.", "Mum baked apple pie for the whole family."}) {
+    for (const char* text :
+         {"Please pass me the blue bowl of soup.", "Five brave women found the hidden valley.",
+          "The bus was full, so we walked home in the rain.", "Mum baked apple pie for the whole family."}) {
         const Track t = animate(speak(text), lively, seed++);
         brow.insert(brow.end(), t.brow.begin(), t.brow.end());
         gap.insert(gap.end(), t.lipGap.begin(), t.lipGap.end());
@@ -124,8 +126,9 @@ TEST(TalkingStyle, BrowMotionIsIndependentOfTheJaw) {
 }
 
 TEST(TalkingStyle, BlinkRateFollowsTheStyle) {
-    const Utterance u = speak("The moon was bright above the quiet farm, and the boat moved slowly past the pier, "
-                              "while the old fisherman sang softly to the gulls.");
+    const Utterance u = speak(
+        "The moon was bright above the quiet farm, and the boat moved slowly past the pier, "
+        "while the old fisherman sang softly to the gulls.");
     const std::size_t frames = framesFor(u.samples.size(), u.sampleRate, 30.0);
     auto countBlinks = [&](double rate) {
         TalkingStyle s;

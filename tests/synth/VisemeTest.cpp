@@ -38,7 +38,8 @@ TEST(Visemes, DiphthongsAndClustersSplitAffricatesDoNot) {
 TEST(Coarticulation, BilabialsDominateLipClosureRoundingSpreads) {
     // /a m u/ at 22050 Hz: 150 ms each.
     const int rate = 22050;
-    std::vector<PhonemeEvent> ph = {{"_", 0, 3307}, {"a", 3307, 6615}, {"m", 6615, 9922}, {"u", 9922, 13230}, {"_", 13230, 16537}};
+    std::vector<PhonemeEvent> ph = {
+        {"_", 0, 3307}, {"a", 3307, 6615}, {"m", 6615, 9922}, {"u", 9922, 13230}, {"_", 13230, 16537}};
     const double fps = 100;
     const auto frames = coarticulate(ph, rate, fps, 75, 1.0);
     auto at = [&](double seconds) { return frames[std::size_t(seconds * fps)]; };

@@ -2,8 +2,8 @@
 // statistics, the camera and the per-frame geometry.
 #include <cmath>
 #include <glm/glm.hpp>
-#include <random>
 #include <gtest/gtest.h>
+#include <random>
 
 #include "engine/RegionalGains.h"
 #include "inspector/ElementStats.h"
@@ -19,7 +19,7 @@ TEST(WaveformSummary, ColumnsMatchBruteForceAtEveryZoom) {
     std::uniform_real_distribution<float> u(-1.f, 1.f);
     std::vector<float> s(16000 * 3 + 123);
     for (float& x : s) x = u(rng) * 0.5f;
-    s[20000] = 0.99f;   // a peak that every level must keep
+    s[20000] = 0.99f;  // a peak that every level must keep
     const WaveformSummary w(s, 16000);
     EXPECT_GT(w.levelCount(), 8u);
     EXPECT_EQ(w.level(w.levelCount() - 1).size(), 1u);
@@ -41,7 +41,7 @@ TEST(WaveformSummary, ColumnsMatchBruteForceAtEveryZoom) {
             }
         }
     }
-    const auto outside = w.columns(10.0, 11.0, 10);   // past the end: empty spans
+    const auto outside = w.columns(10.0, 11.0, 10);  // past the end: empty spans
     for (const auto& c : outside) EXPECT_LT(c.hi, c.lo);
 }
 
@@ -50,7 +50,7 @@ TEST(RegionalGains, ElementsAndPaintedRegions) {
     const std::vector<float> m = {1, 0, 0, 0, 1, 1, 1, 1, 0, 0, 0, 2};
     EXPECT_EQ(elementGainsFor({}, m, 3, 4), (std::vector<float>{1, 1, 1}));
     RegionAdjustment chosen;
-    chosen.elements = {2, 7};   // 7 is out of range: ignored
+    chosen.elements = {2, 7};  // 7 is out of range: ignored
     chosen.gain = 0.5;
     EXPECT_EQ(elementGainsFor({chosen}, m, 3, 4), (std::vector<float>{1, 1, 0.5f}));
     RegionAdjustment painted;
@@ -61,19 +61,19 @@ TEST(RegionalGains, ElementsAndPaintedRegions) {
     EXPECT_FLOAT_EQ(shares[1], 0.5f);
     EXPECT_FLOAT_EQ(shares[2], 0.f);
     const auto g = elementGainsFor({painted, chosen}, m, 3, 4);
-    EXPECT_FLOAT_EQ(g[0], 1.5f);    // wholly inside: full gain
-    EXPECT_FLOAT_EQ(g[1], 1.25f);   // half inside: half the change
-    EXPECT_FLOAT_EQ(g[2], 0.5f);    // outside the painting, scaled by the explicit adjustment
+    EXPECT_FLOAT_EQ(g[0], 1.5f);   // wholly inside: full gain
+    EXPECT_FLOAT_EQ(g[1], 1.25f);  // half inside: half the change
+    EXPECT_FLOAT_EQ(g[2], 0.5f);   // outside the painting, scaled by the explicit adjustment
 }
 
 TEST(ElementStats, ConcentrationAndOrder) {
     const std::size_t n = 100;
     std::vector<float> m(3 * n, 0.f);
-    m[0 * n + 5] = 2.f;                                        // #0: one vertex
-    for (std::size_t v = 0; v < n; ++v) m[1 * n + v] = 1.f;    // #1: everywhere
-    for (std::size_t v = 0; v < 10; ++v) m[2 * n + v] = 1.f;   // #2: ten vertices
+    m[0 * n + 5] = 2.f;                                       // #0: one vertex
+    for (std::size_t v = 0; v < n; ++v) m[1 * n + v] = 1.f;   // #1: everywhere
+    for (std::size_t v = 0; v < 10; ++v) m[2 * n + v] = 1.f;  // #2: ten vertices
     std::vector<float> pos(3 * n, 0.f);
-    for (std::size_t v = 0; v < n; ++v) pos[v * 3 + 1] = float(v);   // y = index
+    for (std::size_t v = 0; v < n; ++v) pos[v * 3 + 1] = float(v);  // y = index
     const auto stats = elementStatistics(m, 3, n, pos.data());
     ASSERT_EQ(stats.size(), 3u);
     EXPECT_FLOAT_EQ(stats[0].concentration, 0.01f);
@@ -81,14 +81,14 @@ TEST(ElementStats, ConcentrationAndOrder) {
     EXPECT_FLOAT_EQ(stats[2].concentration, 0.09f);
     EXPECT_FLOAT_EQ(stats[0].centroid.y, 5.f);
     EXPECT_EQ(orderElements(stats, ElementOrder::Locality), (std::vector<int>{0, 2, 1}));
-    EXPECT_EQ(orderElements(stats, ElementOrder::Position), (std::vector<int>{1, 0, 2}));   // highest centroid first
+    EXPECT_EQ(orderElements(stats, ElementOrder::Position), (std::vector<int>{1, 0, 2}));  // highest centroid first
 }
 
 TEST(Camera, FramesAndOrbits) {
     Camera cam;
     cam.frame(glm::vec3(1, 2, 3), 0.1f);
     EXPECT_NEAR(glm::length(cam.eye() - glm::vec3(1, 2, 3)), cam.distance(), 1e-5);
-    EXPECT_GT(cam.eye().z, 3.f);   // front view looks from +Z
+    EXPECT_GT(cam.eye().z, 3.f);  // front view looks from +Z
     // The framed sphere's edge projects inside the image.
     const glm::mat4 mvp = cam.projection(1.f) * cam.view();
     const glm::vec4 edge = mvp * glm::vec4(1.1f, 2.f, 3.f, 1.f);
@@ -97,7 +97,7 @@ TEST(Camera, FramesAndOrbits) {
     cam.orbit(100, 0);
     EXPECT_NEAR(glm::length(cam.eye() - cam.target()), d, 1e-5);
     EXPECT_NE(cam.yaw(), 0.f);
-    cam.orbit(0, 100000);   // pitch is limited short of the pole
+    cam.orbit(0, 100000);  // pitch is limited short of the pole
     EXPECT_LT(cam.pitch(), 1.571f);
     cam.setView(Camera::View::Right);
     EXPECT_GT(cam.eye().x, 1.f + 0.9f * d);
@@ -110,18 +110,18 @@ TEST(MeshGeometry, TopologyNormalsAndMotion) {
     quad.positions = {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0};
     quad.addFace({0, 1, 2, 3});
     const RenderTopology t = buildRenderTopology(quad);
-    EXPECT_EQ(t.triangles.size(), 6u);   // a fan of two triangles
-    EXPECT_EQ(t.edges.size(), 8u);       // four polygon edges, not the diagonal
+    EXPECT_EQ(t.triangles.size(), 6u);  // a fan of two triangles
+    EXPECT_EQ(t.edges.size(), 8u);      // four polygon edges, not the diagonal
     std::vector<float> n;
     computeVertexNormals(quad.positions.data(), 4, t.triangles, n);
     for (int v = 0; v < 4; ++v) EXPECT_FLOAT_EQ(n[v * 3 + 2], 1.f);
 
     const parley::Mesh fine = subdivideMidpoint(quad);
-    EXPECT_EQ(fine.vertexCount(), 9u);   // 4 corners + 5 edge midpoints (incl. the diagonal)
+    EXPECT_EQ(fine.vertexCount(), 9u);  // 4 corners + 5 edge midpoints (incl. the diagonal)
     EXPECT_EQ(fine.faceCount(), 8u);
 
     parley::VertexSequence s(4, 2, 30.0);
-    for (std::size_t f = 0; f < 4; ++f) s.frame(f)[3] = (f % 2) ? 1.f : -1.f;   // vertex 1 swings in x
+    for (std::size_t f = 0; f < 4; ++f) s.frame(f)[3] = (f % 2) ? 1.f : -1.f;  // vertex 1 swings in x
     const auto m = motionMagnitude(s);
     EXPECT_FLOAT_EQ(m[0], 0.f);
     EXPECT_FLOAT_EQ(m[1], 1.f);

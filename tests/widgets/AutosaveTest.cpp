@@ -19,7 +19,7 @@ TEST(Autosave, WritesOnlyUnsavedWorkAndRecoversIt) {
         doc.setAudioPath(dir.filePath(QStringLiteral("first.wav")));
         doc.save(project);
         Autosave autosave(&doc, recovery);
-        EXPECT_FALSE(autosave.saveNow());   // nothing unsaved
+        EXPECT_FALSE(autosave.saveNow());  // nothing unsaved
         doc.setAudioPath(dir.filePath(QStringLiteral("second.wav")));
         StyleEntry e;
         e.id = QStringLiteral("clip");
@@ -42,11 +42,11 @@ TEST(Autosave, WritesOnlyUnsavedWorkAndRecoversIt) {
     ASSERT_EQ(doc.state().styleMix.size(), 1);
     EXPECT_EQ(doc.state().styleMix[0].path, dir.filePath(QStringLiteral("clip.npy")));
     EXPECT_EQ(doc.filePath(), QFileInfo(project).absoluteFilePath());
-    EXPECT_TRUE(doc.isModified());                  // recovered work is not yet saved
-    EXPECT_TRUE(next.candidates().isEmpty());        // and the copy is consumed
+    EXPECT_TRUE(doc.isModified());             // recovered work is not yet saved
+    EXPECT_TRUE(next.candidates().isEmpty());  // and the copy is consumed
 
     EXPECT_TRUE(next.saveNow());
     EXPECT_TRUE(QFile::exists(next.recoveryFile()));
-    doc.save(project);                               // a clean save removes this session's copy
+    doc.save(project);  // a clean save removes this session's copy
     EXPECT_FALSE(QFile::exists(next.recoveryFile()));
 }

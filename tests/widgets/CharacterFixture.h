@@ -18,8 +18,8 @@ inline const parley::synth::HeadModel& testHead() {
     return head;
 }
 
-constexpr double kCharacterScale = 100.0;                       // metres -> centimetres
-constexpr std::array<double, 3> kCharacterOffset{4.0, -3.0, 2.5};   // centimetres
+constexpr double kCharacterScale = 100.0;                          // metres -> centimetres
+constexpr std::array<double, 3> kCharacterOffset{4.0, -3.0, 2.5};  // centimetres
 
 inline std::array<double, 3> toCharacter(const std::array<double, 3>& p) {
     return {p[0] * kCharacterScale + kCharacterOffset[0], p[1] * kCharacterScale + kCharacterOffset[1],

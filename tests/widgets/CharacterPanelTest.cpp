@@ -71,7 +71,7 @@ TEST(CharacterPanel, ListsTheCatalogueWithTheFiveSeedsMarked) {
     }
     EXPECT_EQ(seeds, 5);
     ASSERT_NE(f.panel.rig(), nullptr);
-    EXPECT_FALSE(f.panel.canGuess());   // no character yet
+    EXPECT_FALSE(f.panel.canGuess());  // no character yet
 }
 
 TEST(CharacterPanel, LandmarkPlacementIsUndoable) {
@@ -83,21 +83,23 @@ TEST(CharacterPanel, LandmarkPlacementIsUndoable) {
 
     f.panel.placeLandmark(QStringLiteral("nose_tip"), {1, 2, 3});
     ASSERT_NE(findLandmark(f.doc, QStringLiteral("nose_tip")), nullptr);
-    EXPECT_EQ(f.panel.landmarkModel()->statusAt(f.panel.landmarkModel()->rowOf(QStringLiteral("nose_tip"))), LandmarkStatus::Placed);
-    f.panel.placeLandmark(QStringLiteral("nose_tip"), {4, 5, 6});   // a move
+    EXPECT_EQ(f.panel.landmarkModel()->statusAt(f.panel.landmarkModel()->rowOf(QStringLiteral("nose_tip"))),
+              LandmarkStatus::Placed);
+    f.panel.placeLandmark(QStringLiteral("nose_tip"), {4, 5, 6});  // a move
     EXPECT_EQ(undo->count(), base + 2);
     EXPECT_TRUE(undo->text(base + 1).contains(QStringLiteral("Move")));
     f.panel.clearLandmark(QStringLiteral("nose_tip"));
     EXPECT_EQ(findLandmark(f.doc, QStringLiteral("nose_tip")), nullptr);
 
-    undo->undo();   // clear
+    undo->undo();  // clear
     ASSERT_NE(findLandmark(f.doc, QStringLiteral("nose_tip")), nullptr);
     EXPECT_EQ(findLandmark(f.doc, QStringLiteral("nose_tip"))->position, (std::array<double, 3>{4, 5, 6}));
-    undo->undo();   // move
+    undo->undo();  // move
     EXPECT_EQ(findLandmark(f.doc, QStringLiteral("nose_tip"))->position, (std::array<double, 3>{1, 2, 3}));
-    undo->undo();   // place
+    undo->undo();  // place
     EXPECT_EQ(findLandmark(f.doc, QStringLiteral("nose_tip")), nullptr);
-    EXPECT_EQ(f.panel.landmarkModel()->statusAt(f.panel.landmarkModel()->rowOf(QStringLiteral("nose_tip"))), LandmarkStatus::Missing);
+    EXPECT_EQ(f.panel.landmarkModel()->statusAt(f.panel.landmarkModel()->rowOf(QStringLiteral("nose_tip"))),
+              LandmarkStatus::Missing);
     undo->redo();
     EXPECT_EQ(findLandmark(f.doc, QStringLiteral("nose_tip"))->position, (std::array<double, 3>{1, 2, 3}));
 }
@@ -109,19 +111,20 @@ TEST(CharacterPanel, GuessTheRestRunsOffTheGuiThreadAsOneStepAndMarksTheGuesses)
     ASSERT_TRUE(f.panel.canGuess());
     const int before = f.doc.undoStack()->count();
     ASSERT_TRUE(f.panel.guessRemaining());
-    EXPECT_TRUE(f.panel.isBusy());   // on the job runner, not the GUI thread
+    EXPECT_TRUE(f.panel.isBusy());  // on the job runner, not the GUI thread
     ASSERT_TRUE(processUntil([&] { return !f.panel.isBusy(); })) << f.panel.lastError().toStdString();
     EXPECT_EQ(f.doc.undoStack()->count(), before + 1);
     const auto& catalogue = parley::character::landmarkCatalogue();
     EXPECT_EQ(f.doc.state().character.landmarks.size(), int(catalogue.size()));
     CharacterLandmarkModel* model = f.panel.landmarkModel();
     for (int r = 0; r < model->rowCount(); ++r)
-        EXPECT_EQ(model->statusAt(r), model->isSeed(r) ? LandmarkStatus::Placed : LandmarkStatus::Guessed) << model->nameAt(r).toStdString();
+        EXPECT_EQ(model->statusAt(r), model->isSeed(r) ? LandmarkStatus::Placed : LandmarkStatus::Guessed)
+            << model->nameAt(r).toStdString();
     // The character is the template moved and scaled: a guess lands where the template's landmark is.
     const CharacterLandmark* chin = findLandmark(f.doc, QStringLiteral("chin"));
     ASSERT_NE(chin, nullptr);
     const auto expected = characterLandmark(*f.panel.rig(), "chin");
-    for (int k = 0; k < 3; ++k) EXPECT_NEAR(chin->position[std::size_t(k)], expected[std::size_t(k)], 1.0);   // 1 cm
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(chin->position[std::size_t(k)], expected[std::size_t(k)], 1.0);  // 1 cm
     f.doc.undoStack()->undo();
     EXPECT_EQ(f.doc.state().character.landmarks.size(), 5);
 }
@@ -142,7 +145,8 @@ TEST(CharacterPanel, AClickOnTheCharacterPlacesTheSelectedLandmarkOnItsSurface) 
     ASSERT_EQ(picked.count(), 1);
     const CharacterLandmark* nose = findLandmark(f.doc, QStringLiteral("nose_tip"));
     ASSERT_NE(nose, nullptr);
-    for (int k = 0; k < 3; ++k) EXPECT_NEAR(nose->position[std::size_t(k)], target[std::size_t(k)], 0.5);   // within half a pixel's reach
+    for (int k = 0; k < 3; ++k)
+        EXPECT_NEAR(nose->position[std::size_t(k)], target[std::size_t(k)], 0.5);  // within half a pixel's reach
     EXPECT_EQ(f.doc.undoStack()->text(f.doc.undoStack()->count() - 1), QStringLiteral("Place Landmark nose_tip"));
     // The selection moved on to the next landmark still missing.
     EXPECT_NE(f.panel.selectedLandmark(), QStringLiteral("nose_tip"));
@@ -163,7 +167,7 @@ TEST(CharacterPanel, FitRunsOnTheJobRunnerAndProducesABinding) {
     QSignalSpy finished(f.panel.job(), &CoreJob::finished);
     ASSERT_TRUE(f.panel.startFit());
     EXPECT_TRUE(f.panel.isBusy());
-    EXPECT_FALSE(f.panel.canFit());   // one fit at a time
+    EXPECT_FALSE(f.panel.canFit());  // one fit at a time
     ASSERT_TRUE(processUntil([&] { return !f.panel.isBusy(); }, 120000));
     ASSERT_EQ(finished.count(), 1) << f.panel.lastError().toStdString();
     EXPECT_GE(progress.count(), 1);
@@ -174,7 +178,7 @@ TEST(CharacterPanel, FitRunsOnTheJobRunnerAndProducesABinding) {
     EXPECT_FALSE(binding->report.regions.empty());
     EXPECT_EQ(f.panel.reportView()->table()->rowCount(), int(binding->report.regions.size()));
     EXPECT_LT(binding->report.landmarkRms, 0.05 * binding->report.headSize);
-    EXPECT_EQ(f.panel.characterView()->displayMode(), Viewport::DisplayMode::Scalars);   // the residual heat map
+    EXPECT_EQ(f.panel.characterView()->displayMode(), Viewport::DisplayMode::Scalars);  // the residual heat map
 
     // Use Character: an undo step that makes the binding the active one.
     QSignalSpy active(&f.panel, &CharacterPanel::activeBindingChanged);
@@ -188,13 +192,15 @@ TEST(CharacterPanel, FitRunsOnTheJobRunnerAndProducesABinding) {
     std::vector<float> out(binding->targetVertexCount() * 3);
     binding->transferFrame(binding->sourceRest.data(), out.data());
     double worst = 0;
-    for (std::size_t i = 0; i < out.size(); ++i) worst = std::max(worst, double(std::abs(out[i] - binding->target.positions[i])));
+    for (std::size_t i = 0; i < out.size(); ++i)
+        worst = std::max(worst, double(std::abs(out[i] - binding->target.positions[i])));
     EXPECT_LT(worst, 1e-3);
 
     // Export with the character in use writes its topology: the rest pose comes out as the target.
     QTemporaryDir exportDir;
     auto rest = std::make_shared<parley::VertexSequence>(3, binding->sourceVertexCount(), 30.0);
-    for (std::size_t t = 0; t < 3; ++t) std::copy(binding->sourceRest.begin(), binding->sourceRest.end(), rest->frame(t));
+    for (std::size_t t = 0; t < 3; ++t)
+        std::copy(binding->sourceRest.begin(), binding->sourceRest.end(), rest->frame(t));
     ExportDialog dialog(&f.doc, rest, std::make_shared<const parley::Mesh>(testHead().mesh));
     dialog.setCharacter(binding);
     ExportSettings settings;
@@ -242,7 +248,8 @@ TEST(CharacterPanel, ABadMeshIsRefusedWithADialogAndChangesNothing) {
     EXPECT_TRUE(f.panel.lastError().contains(QStringLiteral("broken.obj"))) << f.panel.lastError().toStdString();
     bool dialog = false;
     for (QWidget* w : QApplication::topLevelWidgets())
-        if (auto* box = qobject_cast<QMessageBox*>(w); box && box->isVisible()) dialog = box->text().contains(QStringLiteral("broken.obj"));
+        if (auto* box = qobject_cast<QMessageBox*>(w); box && box->isVisible())
+            dialog = box->text().contains(QStringLiteral("broken.obj"));
     EXPECT_TRUE(dialog);
     closeMessageBoxes();
     EXPECT_FALSE(f.panel.loadCharacterMesh(f.dir.filePath(QStringLiteral("missing.fbx"))));

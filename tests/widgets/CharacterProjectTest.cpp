@@ -26,7 +26,7 @@ TEST(CharacterProject, TheCharacterRoundTripsThroughTheProjectFile) {
     s.character.landmarks = {{QStringLiteral("nose_tip"), {0.5, -1.25, 12.0}, false},
                              {QStringLiteral("chin"), {0.25, -9.5, 8.125}, true}};
     const QByteArray json = serializeProject(s, project);
-    EXPECT_TRUE(json.contains("\"chars/head.parleychar\""));   // relative to the project
+    EXPECT_TRUE(json.contains("\"chars/head.parleychar\""));  // relative to the project
     const ProjectState back = deserializeProject(json, project);
     EXPECT_TRUE(back.character == s.character);
     EXPECT_TRUE(back == s);
@@ -61,7 +61,7 @@ TEST(CharacterProject, ReopeningAProjectRestoresTheFittedCharacter) {
         panel.setUseCharacter(true);
         fitted = panel.binding();
         landmarks = doc.state().character.landmarks;
-        panel.saveBindingWithProject(project);   // what File > Save does first
+        panel.saveBindingWithProject(project);  // what File > Save does first
         doc.save(project);
         EXPECT_FALSE(doc.isModified());
         EXPECT_EQ(doc.state().character.bindingPath, dir.filePath(QStringLiteral("talking.parleychar")));

@@ -30,13 +30,13 @@ TEST(CoreJob, DeliversTheResultOnTheGuiThreadThenFinishes) {
         };
     }));
     EXPECT_TRUE(job.isRunning());
-    EXPECT_FALSE(job.start([](const parley::Progress&) { return CoreJob::Delivery{}; }));   // one at a time
+    EXPECT_FALSE(job.start([](const parley::Progress&) { return CoreJob::Delivery{}; }));  // one at a time
     ASSERT_TRUE(processUntil([&] { return !job.isRunning(); }));
     EXPECT_EQ(finished.count(), 1);
     EXPECT_EQ(result, 42);
     EXPECT_EQ(deliveredOn, QThread::currentThread());
     ASSERT_GE(progress.count(), 1);
-    EXPECT_LT(progress.count(), 100);   // throttled
+    EXPECT_LT(progress.count(), 100);  // throttled
     EXPECT_DOUBLE_EQ(progress.last().at(0).toDouble(), 1.0);
 }
 
@@ -59,7 +59,8 @@ TEST(CoreJob, CancelAndFailureAreTheirOwnOutcomes) {
     EXPECT_EQ(finished.count(), 0);
     EXPECT_FALSE(delivered);
 
-    ASSERT_TRUE(job.start([](const parley::Progress&) -> CoreJob::Delivery { throw parley::Error("head.fbx", "fit diverged"); }));
+    ASSERT_TRUE(job.start(
+        [](const parley::Progress&) -> CoreJob::Delivery { throw parley::Error("head.fbx", "fit diverged"); }));
     ASSERT_TRUE(job.wait(10000));
     ASSERT_EQ(failed.count(), 1);
     EXPECT_EQ(failed.at(0).at(0).toString(), QStringLiteral("head.fbx: fit diverged"));
@@ -97,8 +98,8 @@ TEST(CoreJob, SupersedeCancelsTheRunningJobAndRunsTheNewOneAfterIt) {
     }));
     int result = 0;
     job.supersede([&](const parley::Progress& p) -> CoreJob::Delivery {
-        secondSawOld = firstStopped.load();   // never two threads at once
-        p.checkCancelled();                   // the flag was reset for it
+        secondSawOld = firstStopped.load();  // never two threads at once
+        p.checkCancelled();                  // the flag was reset for it
         return [&] {
             result = 7;
             order << QStringLiteral("second");
@@ -110,11 +111,11 @@ TEST(CoreJob, SupersedeCancelsTheRunningJobAndRunsTheNewOneAfterIt) {
     EXPECT_TRUE(secondSawOld);
     EXPECT_EQ(result, 7);
     EXPECT_TRUE(partial);
-    EXPECT_FALSE(firstFinal);   // the superseded job's own result is dropped
+    EXPECT_FALSE(firstFinal);  // the superseded job's own result is dropped
     EXPECT_EQ(order, (QStringList{QStringLiteral("partial"), QStringLiteral("second")}));
     EXPECT_EQ(finished.count(), 1);
     EXPECT_EQ(cancelled.count(), 0);
-    ASSERT_EQ(running.count(), 2);   // true once, false once
+    ASSERT_EQ(running.count(), 2);  // true once, false once
     EXPECT_TRUE(running.at(0).at(0).toBool());
     EXPECT_FALSE(running.at(1).at(0).toBool());
 }
@@ -149,7 +150,7 @@ TEST(CoreJob, AbandonForgetsTheJobAndAllowsANewOne) {
     bool final = false;
     ASSERT_TRUE(job.start([&](const parley::Progress& p) -> CoreJob::Delivery {
         auto rest = untilCancelled(stopped, final)(p);
-        p.report(1.0, "old");   // after the abandon: must not arrive
+        p.report(1.0, "old");  // after the abandon: must not arrive
         return rest;
     }));
     job.abandon();
@@ -160,7 +161,7 @@ TEST(CoreJob, AbandonForgetsTheJobAndAllowsANewOne) {
     EXPECT_TRUE(stopped);
     EXPECT_FALSE(final);
     EXPECT_TRUE(second);
-    EXPECT_EQ(finished.count(), 1);   // the second job's
+    EXPECT_EQ(finished.count(), 1);  // the second job's
     EXPECT_EQ(cancelled.count(), 0);
     for (const auto& args : progress) EXPECT_NE(args.at(1).toString(), QStringLiteral("old"));
 }
@@ -182,7 +183,8 @@ TEST(CoreJob, DeliverHandsPartialResultsOverInOrder) {
         throw parley::Error("clip.wav", "unreadable");
     }));
     ASSERT_TRUE(job.wait(10000));
-    EXPECT_EQ(got, (QStringList{QStringLiteral("0"), QStringLiteral("1"), QStringLiteral("2"), QStringLiteral("failed")}));
+    EXPECT_EQ(got,
+              (QStringList{QStringLiteral("0"), QStringLiteral("1"), QStringLiteral("2"), QStringLiteral("failed")}));
     EXPECT_EQ(on, QThread::currentThread());
     EXPECT_EQ(failed.count(), 1);
 }

@@ -47,13 +47,13 @@ TEST(CorpusGenerator, StartsWithTheDocumentedDefaults) {
     EXPECT_EQ(o.text, CorpusOptions::Text::Composed);
     EXPECT_EQ(o.languages, std::vector<std::string>{"en"});
     EXPECT_FALSE(o.outDir.empty());
-    EXPECT_EQ(monitor.openCorpusGenerator(), dialog);   // one dialog per monitor
+    EXPECT_EQ(monitor.openCorpusGenerator(), dialog);  // one dialog per monitor
 
     CorpusOptions bank = o;
     bank.text = CorpusOptions::Text::Bank;
     bank.languages = {"de", "en"};
     dialog->setOptions(bank);
-    EXPECT_EQ(dialog->options().languages, (std::vector<std::string>{"en", "de"}));   // English first
+    EXPECT_EQ(dialog->options().languages, (std::vector<std::string>{"en", "de"}));  // English first
 }
 
 TEST(CorpusGenerator, GeneratesATinyCorpusAndFillsTheDatasetField) {
@@ -62,11 +62,12 @@ TEST(CorpusGenerator, GeneratesATinyCorpusAndFillsTheDatasetField) {
     CorpusGeneratorDialog* dialog = smallCorpusDialog(monitor, dir, 1);
     const CorpusOptions o = dialog->options();
     QSignalSpy generated(dialog, &CorpusGeneratorDialog::corpusGenerated);
-    QSignalSpy announced(&monitor, &TrainingMonitor::corpusGenerated);   // the main window lists it in the library
+    QSignalSpy announced(&monitor, &TrainingMonitor::corpusGenerated);  // the main window lists it in the library
     QSignalSpy progress(dialog->job(), &CorpusJob::progressChanged);
     dialog->startGeneration();
     EXPECT_TRUE(dialog->job()->isRunning());
-    ASSERT_TRUE(processUntil([&] { return !dialog->job()->isRunning(); }, 180000)) << dialog->statusText().toStdString();
+    ASSERT_TRUE(processUntil([&] { return !dialog->job()->isRunning(); }, 180000))
+        << dialog->statusText().toStdString();
     ASSERT_EQ(generated.count(), 1) << dialog->lastError().toStdString();
     const QString folder = QString::fromStdString(o.outDir);
     EXPECT_EQ(generated.at(0).at(0).toString(), folder);
@@ -77,7 +78,7 @@ TEST(CorpusGenerator, GeneratesATinyCorpusAndFillsTheDatasetField) {
     EXPECT_EQ(announced.at(0).at(0).toString(), folder);
     EXPECT_TRUE(monitor.statusText().contains(folder));
     EXPECT_GE(progress.count(), 1);
-    EXPECT_FALSE(dialog->isVisible());   // done: it closes
+    EXPECT_FALSE(dialog->isVisible());  // done: it closes
     EXPECT_TRUE(dialog->lastError().isEmpty());
 }
 
@@ -90,7 +91,7 @@ TEST(CorpusGenerator, CancelStopsWithoutFillingTheField) {
     QSignalSpy cancelled(dialog->job(), &CorpusJob::cancelled);
     dialog->startGeneration();
     ASSERT_TRUE(dialog->job()->isRunning());
-    dialog->reject();   // Escape / the Cancel button while running: cancels, stays open
+    dialog->reject();  // Escape / the Cancel button while running: cancels, stays open
     EXPECT_TRUE(dialog->isVisible());
     ASSERT_TRUE(processUntil([&] { return !dialog->job()->isRunning(); }, 120000));
     EXPECT_EQ(cancelled.count(), 1);
@@ -99,7 +100,7 @@ TEST(CorpusGenerator, CancelStopsWithoutFillingTheField) {
     EXPECT_FALSE(QFileInfo::exists(dir.filePath(QStringLiteral("corpus/parley-corpus.json"))));
     EXPECT_TRUE(dialog->statusText().contains(QStringLiteral("Cancelled"))) << dialog->statusText().toStdString();
     EXPECT_TRUE(dialog->isVisible());
-    dialog->reject();   // idle now: closes
+    dialog->reject();  // idle now: closes
     EXPECT_FALSE(dialog->isVisible());
 }
 
@@ -108,7 +109,7 @@ TEST(CorpusGenerator, UnwritableFolderIsNamedInAMessageBox) {
     QFile blocker(dir.filePath(QStringLiteral("a-file")));
     ASSERT_TRUE(blocker.open(QIODevice::WriteOnly));
     blocker.close();
-    const QString folder = dir.filePath(QStringLiteral("a-file/corpus"));   // under a regular file: cannot exist
+    const QString folder = dir.filePath(QStringLiteral("a-file/corpus"));  // under a regular file: cannot exist
     TrainingMonitor monitor;
     CorpusGeneratorDialog* dialog = monitor.openCorpusGenerator();
     CorpusOptions o = dialog->options();

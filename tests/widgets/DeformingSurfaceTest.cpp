@@ -47,7 +47,7 @@ TEST(DeformingSurface, IncrementalNormalsEqualFullRecomputation) {
     const std::size_t n = mesh.vertexCount();
     DeformingSurface s;
     s.setTopology(n, topo.triangles);
-    const float radius = 0.02f;   // metres: a few percent of the head
+    const float radius = 0.02f;  // metres: a few percent of the head
     // First frame, a small bump (incremental), another elsewhere, everything (full), back to rest.
     const std::vector<std::vector<float>> frames = {mesh.positions, bump(mesh.positions, 100, radius, 0.003f),
                                                     bump(mesh.positions, 3000, radius, -0.002f),
@@ -70,18 +70,19 @@ TEST(DeformingSurface, IncrementalNormalsEqualFullRecomputation) {
                     EXPECT_TRUE(covered(ranges, v)) << "vertex " << v;
                 }
             EXPECT_GT(changed, 0u);
-            if (f == 1 || f == 2) {   // local: a small part of the buffer is uploaded
+            if (f == 1 || f == 2) {  // local: a small part of the buffer is uploaded
                 std::size_t uploaded = 0;
                 for (const VertexRange& r : ranges) uploaded += r.end - r.begin;
                 EXPECT_LT(uploaded, n / 4);
                 EXPECT_LE(ranges.size(), 32u);
             }
         }
-        for (std::size_t i = 1; i < ranges.size(); ++i) EXPECT_GT(ranges[i].begin, ranges[i - 1].end);   // sorted, disjoint
+        for (std::size_t i = 1; i < ranges.size(); ++i)
+            EXPECT_GT(ranges[i].begin, ranges[i - 1].end);  // sorted, disjoint
         previousPositions = frames[f];
         previousNormals = expected;
     }
-    EXPECT_TRUE(s.update(mesh.positions.data()).empty());   // the same frame again: nothing to upload
+    EXPECT_TRUE(s.update(mesh.positions.data()).empty());  // the same frame again: nothing to upload
 }
 
 TEST(DeformingSurface, LegacyPathUploadsEverythingEveryFrame) {
@@ -107,12 +108,12 @@ TEST(DeformingSurface, DegenerateTrianglesAndIsolatedVertices) {
     s.setTopology(4, triangles);
     std::vector<float> expected;
     for (int f = 0; f < 3; ++f) {
-        p[7] = 1.f + 0.25f * float(f);   // only vertex 2 moves
+        p[7] = 1.f + 0.25f * float(f);  // only vertex 2 moves
         s.update(p.data());
         computeVertexNormals(p.data(), 4, triangles, expected);
         EXPECT_TRUE(bitwiseEqual(s.normals(), expected));
     }
-    EXPECT_FLOAT_EQ(s.normals()[3 * 3 + 2], 1.f);   // no faces: +z
+    EXPECT_FLOAT_EQ(s.normals()[3 * 3 + 2], 1.f);  // no faces: +z
 }
 
 TEST(DeformingSurface, MergesNearbyRangesAndCapsTheirNumber) {
@@ -131,7 +132,7 @@ TEST(MeshGeometry, PartialSubdivisionKeepsTheHeadClosed) {
     ASSERT_NE(topo.cull, RenderTopology::Cull::None);
     const std::size_t faces = topo.triangles.size() / 3;
     std::vector<char> refine(faces, 0);
-    for (std::size_t f = 0; f < faces; f += 7) refine[f] = 1;   // scattered: the closure must fill in
+    for (std::size_t f = 0; f < faces; f += 7) refine[f] = 1;  // scattered: the closure must fill in
     const parley::Mesh fine = subdivideMidpoint(mesh, refine);
     EXPECT_GT(fine.vertexCount(), mesh.vertexCount() + faces / 7);
     EXPECT_LT(fine.vertexCount(), mesh.vertexCount() + topo.edges.size() / 2);

@@ -44,7 +44,7 @@ TEST(ProjectDocument, StyleMixEditsAreUndoable) {
     ProjectDocument doc;
     doc.addStyleClips({clip(QStringLiteral("a")), clip(QStringLiteral("b"))});
     ASSERT_EQ(doc.state().styleMix.size(), 2);
-    doc.addStyleClips({clip(QStringLiteral("a"))});   // duplicate id: ignored, no command
+    doc.addStyleClips({clip(QStringLiteral("a"))});  // duplicate id: ignored, no command
     EXPECT_EQ(doc.undoStack()->count(), 1);
     doc.addStyleClips({clip(QStringLiteral("c"))}, 0);
     EXPECT_EQ(doc.state().styleMix.front().id, QStringLiteral("c"));
@@ -64,13 +64,13 @@ TEST(ProjectDocument, WeightDragMergesIntoOneStep) {
     for (double w : {0.9, 0.7, 0.5, 0.25}) doc.setStyleWeight(0, w);
     EXPECT_EQ(doc.undoStack()->count(), before + 1);
     EXPECT_DOUBLE_EQ(doc.state().styleMix[0].weight, 0.25);
-    doc.setStyleWeight(1, 2.0);   // another row: its own step
+    doc.setStyleWeight(1, 2.0);  // another row: its own step
     EXPECT_EQ(doc.undoStack()->count(), before + 2);
     doc.undoStack()->undo();
     doc.undoStack()->undo();
     EXPECT_DOUBLE_EQ(doc.state().styleMix[0].weight, 1.0);
     EXPECT_DOUBLE_EQ(doc.state().styleMix[1].weight, 1.0);
-    doc.setStyleWeight(0, -3.0);   // clamped, never negative
+    doc.setStyleWeight(0, -3.0);  // clamped, never negative
     EXPECT_DOUBLE_EQ(doc.state().styleMix[0].weight, 0.0);
 }
 

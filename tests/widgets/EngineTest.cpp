@@ -45,7 +45,7 @@ TEST(AnimationEngine, WithoutModelShowsTemplateAndLoadsAudio) {
     EXPECT_EQ(engine.templateMesh()->vertexCount(), 3u);
     ASSERT_TRUE(engine.audio());
     EXPECT_NEAR(engine.audio()->duration(), 0.5, 1e-3);
-    EXPECT_FALSE(engine.animation());   // no model, no animation
+    EXPECT_FALSE(engine.animation());  // no model, no animation
     EXPECT_GE(templates.count(), 1);
 
     // A missing audio file is reported, naming it, and leaves no stale audio behind.
@@ -75,7 +75,7 @@ TEST(AnimationEngine, ReDecodesWhenGainsChange) {
     EXPECT_NEAR(double(first->frames), first->fps * 1.0, 2.0);
     ASSERT_TRUE(engine.elementMagnitudes());
 
-    RegionAdjustment silence;   // all elements at gain 0: the face stays on the template
+    RegionAdjustment silence;  // all elements at gain 0: the face stays on the template
     silence.name = QStringLiteral("all");
     for (std::size_t c = 0; c < engine.animator()->info().channels; ++c) silence.elements.append(int(c));
     silence.gain = 0.0;
@@ -103,7 +103,8 @@ TEST(AnimationEngine, NewAudioSupersedesARunningEncode) {
     ASSERT_TRUE(processUntil([&] { return engine.isBusy(); }, 10000));
     engine.setAudio(shortAudio);
     ASSERT_TRUE(engine.waitForIdle(120000));
-    ASSERT_TRUE(processUntil([&] { return !engine.isBusy() && engine.animation() && engine.animation()->frames < 60; }, 60000));
+    ASSERT_TRUE(
+        processUntil([&] { return !engine.isBusy() && engine.animation() && engine.animation()->frames < 60; }, 60000));
     EXPECT_NEAR(double(engine.animation()->frames), 1.5 * engine.animation()->fps, 2.0);
     ASSERT_TRUE(engine.audio());
     EXPECT_EQ(QString::fromStdString(engine.audio()->path), shortAudio);

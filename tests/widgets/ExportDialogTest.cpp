@@ -50,7 +50,7 @@ TEST(ExportDialog, WritesTheChosenRangeAndRemembersIt) {
     ASSERT_TRUE(parley::widgets::testing::processUntil([&] { return !dialog.isExporting(); }));
     ASSERT_EQ(done.count(), 1);
     const parley::NpyArray a = parley::readNpy(s.path.toStdString());
-    ASSERT_EQ(a.shape, (std::vector<std::size_t>{4, 9}));   // frames 2..5, 3 vertices x 3
+    ASSERT_EQ(a.shape, (std::vector<std::size_t>{4, 9}));  // frames 2..5, 3 vertices x 3
     EXPECT_FLOAT_EQ(a.data[0], 2.f);
     EXPECT_FLOAT_EQ(a.data[9], 3.f);
     EXPECT_EQ(doc.state().exportSettings, dialog.settings());
@@ -86,7 +86,8 @@ TEST(ExportDialog, AnotherFrameRateResamplesInTime) {
     s.fps = 50.0;
     dialog.setSettings(s);
     bool said = false;
-    for (QLabel* l : dialog.findChildren<QLabel*>()) said = said || l->text().startsWith(QStringLiteral("20 frames at 50 fps (0.40 s)"));
+    for (QLabel* l : dialog.findChildren<QLabel*>())
+        said = said || l->text().startsWith(QStringLiteral("20 frames at 50 fps (0.40 s)"));
     EXPECT_TRUE(said);
     dialog.startExport();
     ASSERT_TRUE(parley::widgets::testing::processUntil([&] { return !dialog.isExporting(); }));
@@ -94,8 +95,8 @@ TEST(ExportDialog, AnotherFrameRateResamplesInTime) {
     ASSERT_EQ(back.frames, 20u);
     EXPECT_NEAR(back.fps, 50.0, 1e-3);
     EXPECT_NEAR(back.duration(), 0.4, 1e-6);
-    EXPECT_FLOAT_EQ(back.frame(2)[0], 1.f);    // t = 0.04 s is source frame 1
-    EXPECT_FLOAT_EQ(back.frame(3)[0], 1.5f);   // halfway between frames 1 and 2
+    EXPECT_FLOAT_EQ(back.frame(2)[0], 1.f);   // t = 0.04 s is source frame 1
+    EXPECT_FLOAT_EQ(back.frame(3)[0], 1.5f);  // halfway between frames 1 and 2
 }
 
 TEST(ExportDialog, SixtyFpsFromThirtyIsTwiceTheFrames) {
@@ -131,14 +132,14 @@ TEST(ExportDialog, EveryExportOfOneDialogIsOneUndoStep) {
     EXPECT_EQ(doc.state().exportSettings.format, QStringLiteral("pc2"));
     doc.undoStack()->undo();
     EXPECT_EQ(doc.state().exportSettings, ExportSettings{});
-    ExportDialog second(&doc, ramp(6, 2), triangle());   // another dialog: another step
+    ExportDialog second(&doc, ramp(6, 2), triangle());  // another dialog: another step
     ExportSettings s;
     s.format = QStringLiteral("npy");
     s.path = dir.filePath(QStringLiteral("again.npy"));
     second.setSettings(s);
     second.startExport();
     ASSERT_TRUE(parley::widgets::testing::processUntil([&] { return !second.isExporting(); }));
-    EXPECT_EQ(doc.undoStack()->count(), 1);   // the undone step was replaced
+    EXPECT_EQ(doc.undoStack()->count(), 1);  // the undone step was replaced
     EXPECT_EQ(doc.undoStack()->index(), 1);
 }
 
@@ -149,15 +150,18 @@ struct BundledDecode {
     std::shared_ptr<DecodeInputs> inputs = std::make_shared<DecodeInputs>();
     std::shared_ptr<parley::VertexSequence> animation;
     BundledDecode() {
-        auto animator = std::make_shared<parley::model::Animator>(std::string(PARLEY_RESOURCE_DIR) + "/models/default.parleymodel");
-        auto audio = std::make_shared<parley::AudioClip>(parley::loadAudio(std::string(PARLEY_RESOURCE_DIR) + "/samples/hello.wav"));
+        auto animator =
+            std::make_shared<parley::model::Animator>(std::string(PARLEY_RESOURCE_DIR) + "/models/default.parleymodel");
+        auto audio = std::make_shared<parley::AudioClip>(
+            parley::loadAudio(std::string(PARLEY_RESOURCE_DIR) + "/samples/hello.wav"));
         audio->mono16k.resize(audio->mono16k.size() + 16000, 0.f);
         inputs->animator = animator;
         inputs->audio = audio;
         inputs->templ = std::make_shared<parley::Mesh>(animator->defaultTemplate());
         inputs->features = std::make_shared<parley::model::AudioFeatures>(animator->encodeAudio(*audio));
         inputs->style = animator->neutralStyle();
-        animation = std::make_shared<parley::VertexSequence>(animator->decode(*inputs->features, inputs->style, *inputs->templ, {}));
+        animation = std::make_shared<parley::VertexSequence>(
+            animator->decode(*inputs->features, inputs->style, *inputs->templ, {}));
         parley::model::restInSilence(*animation, *inputs->templ, *audio);
     }
 };
@@ -199,7 +203,7 @@ TEST(ExportDialog, BlendShapeTableMatchesTheVertexExport) {
         motion = std::max(motion, double(std::abs(v.data[i] - d.inputs->templ->positions[i % (3 * v.vertices)])));
     }
     std::cout << "  weights table vs vertex export: max |error| " << err << " (motion " << motion << ")\n";
-    EXPECT_LT(err, 0.02 * motion);   // the rest in silence differs per element vs per vertex
+    EXPECT_LT(err, 0.02 * motion);  // the rest in silence differs per element vs per vertex
 
     const std::string glb = exportAs(QStringLiteral("glb"), QStringLiteral("face.glb"));
     EXPECT_GT(std::filesystem::file_size(glb), 100000u);
@@ -214,7 +218,8 @@ TEST(ExportDialog, BlendShapesNeedTheModel) {
     s.path = dir.filePath(QStringLiteral("face.glb"));
     dialog.setSettings(s);
     bool said = false, enabled = true;
-    for (QLabel* l : dialog.findChildren<QLabel*>()) said = said || l->text().contains(QStringLiteral("need the model"));
+    for (QLabel* l : dialog.findChildren<QLabel*>())
+        said = said || l->text().contains(QStringLiteral("need the model"));
     for (QPushButton* b : dialog.findChildren<QPushButton*>())
         if (b->text() == QStringLiteral("Export")) enabled = b->isEnabled();
     EXPECT_TRUE(said);

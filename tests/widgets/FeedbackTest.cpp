@@ -51,7 +51,7 @@ TEST(Feedback, MotionHeatMapCanKeepAFixedScale) {
     mesh->addFace({0, 1, 2});
     view.setMesh(mesh);
     auto anim = std::make_shared<parley::VertexSequence>(4, 3, 30.0);
-    for (std::size_t t = 0; t < 4; ++t) anim->frame(t)[0] = 0.002f * float(t % 2);   // vertex 0 moves 2 mm
+    for (std::size_t t = 0; t < 4; ++t) anim->frame(t)[0] = 0.002f * float(t % 2);  // vertex 0 moves 2 mm
     view.setAnimation(anim);
     const float own = view.currentMotionScale();
     EXPECT_GT(own, 0.f);
@@ -59,10 +59,10 @@ TEST(Feedback, MotionHeatMapCanKeepAFixedScale) {
     auto calmer = std::make_shared<parley::VertexSequence>(*anim);
     for (float& v : calmer->data) v *= 0.25f;
     view.setAnimation(calmer);
-    EXPECT_FLOAT_EQ(view.currentMotionScale(), own);   // fixed: the calmer style shows calmer
+    EXPECT_FLOAT_EQ(view.currentMotionScale(), own);  // fixed: the calmer style shows calmer
     view.setFixedMotionScale(0.f);
-    EXPECT_LT(view.currentMotionScale(), own);         // per animation: it would look the same
-    EXPECT_FALSE(view.hasReference());                 // Side by Side has nothing to show yet
+    EXPECT_LT(view.currentMotionScale(), own);  // per animation: it would look the same
+    EXPECT_FALSE(view.hasReference());          // Side by Side has nothing to show yet
     view.setReference(anim, QStringLiteral("clip"));
     EXPECT_TRUE(view.hasReference());
 }

@@ -10,7 +10,7 @@ using namespace parley::widgets;
 TEST(HeadRegionPresets, TheHeadsRegionsForItsTopologyWithoutTheWholeFace) {
     const parley::synth::HeadModel head = parley::synth::buildHead();
     const HeadRegionPresets presets(head);
-    parley::Mesh moved = head.mesh;   // another speaker: the same vertex order, other positions
+    parley::Mesh moved = head.mesh;  // another speaker: the same vertex order, other positions
     for (float& p : moved.positions) p *= 1.1f;
     const auto got = presets.forTemplate(&moved);
     const auto masks = parley::synth::headRegionMasks(head);

@@ -29,8 +29,10 @@ void writeText(const QString& path, const QByteArray& text) {
 
 QString cube(const QTemporaryDir& dir) {
     parley::Mesh m;
-    for (int i = 0; i < 8; ++i) m.positions.insert(m.positions.end(), {float(i & 1), float((i >> 1) & 1), float((i >> 2) & 1)});
-    const std::uint32_t quads[6][4] = {{0, 1, 3, 2}, {4, 6, 7, 5}, {0, 4, 5, 1}, {2, 3, 7, 6}, {0, 2, 6, 4}, {1, 5, 7, 3}};
+    for (int i = 0; i < 8; ++i)
+        m.positions.insert(m.positions.end(), {float(i & 1), float((i >> 1) & 1), float((i >> 2) & 1)});
+    const std::uint32_t quads[6][4] = {{0, 1, 3, 2}, {4, 6, 7, 5}, {0, 4, 5, 1},
+                                       {2, 3, 7, 6}, {0, 2, 6, 4}, {1, 5, 7, 3}};
     for (const auto& q : quads) m.addFace({q[0], q[1], q[2], q[3]});
     const QString path = dir.filePath(QStringLiteral("cube.obj"));
     parley::writeMesh(path.toStdString(), m);

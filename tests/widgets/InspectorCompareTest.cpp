@@ -29,7 +29,8 @@ TEST(InspectorCompare, ASecondCheckpointFillsTheSecondGrid) {
     panel.compareWith(QStringLiteral("/nowhere/missing.parleymodel"));
     ASSERT_TRUE(panel.compareJob()->wait(60000));
     ASSERT_EQ(failed.count(), 1);
-    EXPECT_TRUE(failed.at(0).at(0).toString().contains(QStringLiteral("missing.parleymodel"))) << failed.at(0).at(0).toString().toStdString();
+    EXPECT_TRUE(failed.at(0).at(0).toString().contains(QStringLiteral("missing.parleymodel")))
+        << failed.at(0).at(0).toString().toStdString();
     EXPECT_EQ(panel.comparedGridModel()->rowCount(), 0);
 
     // Asked for one after the other: the first is superseded and says nothing.

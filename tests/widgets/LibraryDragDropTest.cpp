@@ -3,8 +3,8 @@
 #include <QListView>
 #include <QMimeData>
 #include <QSignalSpy>
-#include <memory>
 #include <gtest/gtest.h>
+#include <memory>
 
 #include "document/ProjectDocument.h"
 #include "library/StyleLibraryModel.h"
@@ -63,7 +63,8 @@ TEST(StyleMixModel, DropAddsClipsToTheDocument) {
     ProjectDocument doc;
     StyleMixModel mix(&doc);
     StyleLibraryModel library;
-    library.setClips({makeClip(QStringLiteral("one"), 30), makeClip(QStringLiteral("two"), 90), makeClip(QStringLiteral("three"), 9)});
+    library.setClips({makeClip(QStringLiteral("one"), 30), makeClip(QStringLiteral("two"), 90),
+                      makeClip(QStringLiteral("three"), 9)});
 
     std::unique_ptr<QMimeData> first(library.mimeData({library.index(0), library.index(2)}));
     EXPECT_TRUE(mix.canDropMimeData(first.get(), Qt::CopyAction, -1, 0, {}));
@@ -131,22 +132,22 @@ TEST(StyleMixModel, EditsAreRowInsertsAndRemovesThatKeepTheSelection) {
     QSignalSpy resets(&mix, &QAbstractItemModel::modelReset);
     doc.addStyleClips({mixEntry(QStringLiteral("a")), mixEntry(QStringLiteral("b"))});
     EXPECT_EQ(rowsOf(inserted), (QVector<QPair<int, int>>{{0, 1}}));
-    view.setCurrentIndex(mix.index(1));   // "b"
+    view.setCurrentIndex(mix.index(1));  // "b"
     view.selectionModel()->select(mix.index(1), QItemSelectionModel::ClearAndSelect);
 
-    doc.addStyleClips({mixEntry(QStringLiteral("x")), mixEntry(QStringLiteral("y"))}, 1);   // before "b"
+    doc.addStyleClips({mixEntry(QStringLiteral("x")), mixEntry(QStringLiteral("y"))}, 1);  // before "b"
     EXPECT_EQ(rowsOf(inserted).last(), (QPair<int, int>{1, 2}));
     ASSERT_EQ(view.selectionModel()->selectedIndexes().size(), 1);
     EXPECT_EQ(view.selectionModel()->selectedIndexes().first().data().toString(), QStringLiteral("b"));
     EXPECT_EQ(view.currentIndex().row(), 3);
 
-    doc.removeStyleClip(0);   // "a"
+    doc.removeStyleClip(0);  // "a"
     EXPECT_EQ(rowsOf(removed), (QVector<QPair<int, int>>{{0, 0}}));
     EXPECT_EQ(view.selectionModel()->selectedIndexes().first().data().toString(), QStringLiteral("b"));
 
-    doc.undoStack()->undo();   // "a" is back at row 0
+    doc.undoStack()->undo();  // "a" is back at row 0
     EXPECT_EQ(rowsOf(inserted).last(), (QPair<int, int>{0, 0}));
-    doc.undoStack()->undo();   // "x" and "y" go
+    doc.undoStack()->undo();  // "x" and "y" go
     EXPECT_EQ(rowsOf(removed).last(), (QPair<int, int>{1, 2}));
     EXPECT_EQ(view.selectionModel()->selectedIndexes().first().data().toString(), QStringLiteral("b"));
     EXPECT_EQ(view.currentIndex().row(), 1);
@@ -154,7 +155,7 @@ TEST(StyleMixModel, EditsAreRowInsertsAndRemovesThatKeepTheSelection) {
     ASSERT_EQ(mix.rowCount(), 2);
     EXPECT_EQ(mix.index(0).data().toString(), QStringLiteral("a"));
 
-    ProjectState fresh;   // a new document is a reset
+    ProjectState fresh;  // a new document is a reset
     doc.reset(fresh);
     EXPECT_EQ(resets.count(), 1);
     EXPECT_EQ(mix.rowCount(), 0);

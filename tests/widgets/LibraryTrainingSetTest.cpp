@@ -45,7 +45,8 @@ TEST(LibraryTrainingSet, ListsTheTrainSplitAsItsOwnGroup) {
     for (int r = 0; r < model->rowCount(); ++r) {
         const QModelIndex i = model->index(r);
         EXPECT_EQ(i.data(StyleLibraryModel::GroupRole).toString(), group);
-        EXPECT_TRUE(i.data(Qt::DisplayRole).toString().startsWith(QStringLiteral("Speaker01"))) << i.data().toString().toStdString();
+        EXPECT_TRUE(i.data(Qt::DisplayRole).toString().startsWith(QStringLiteral("Speaker01")))
+            << i.data().toString().toStdString();
         EXPECT_GT(i.data(StyleLibraryModel::DurationRole).toDouble(), 0.2);
         EXPECT_FALSE(i.data(Qt::DecorationRole).value<QPixmap>().isNull());
         EXPECT_FALSE(model->clip(r).sparkline.isEmpty());
@@ -62,7 +63,7 @@ TEST(LibraryTrainingSet, ListsTheTrainSplitAsItsOwnGroup) {
     ASSERT_TRUE(processUntil([&] { return opened.count() == 1; }, 60000));
     EXPECT_EQ(opened.at(0).at(0).toString(), corpus);
     EXPECT_EQ(model->rowCount(), 6 + 2);
-    processUntil([] { return false; }, 300);   // nothing more arrives from the first folder
+    processUntil([] { return false; }, 300);  // nothing more arrives from the first folder
     EXPECT_EQ(opened.count(), 1);
     EXPECT_EQ(failures.count(), 0);
 
@@ -107,7 +108,8 @@ TEST(LibraryTrainingSet, CheckpointNamesTheDatasetItWasTrainedOn) {
     o.threads = 1;
     const std::string checkpoint = parley::model::train(o, {}, {});
     const parley::model::Animator animator(checkpoint);
-    EXPECT_EQ(QFileInfo(QString::fromStdString(animator.info().datasetDir)).canonicalFilePath(), QFileInfo(corpus).canonicalFilePath());
+    EXPECT_EQ(QFileInfo(QString::fromStdString(animator.info().datasetDir)).canonicalFilePath(),
+              QFileInfo(corpus).canonicalFilePath());
 
     // As the main window does on modelChanged.
     LibraryPanel panel;

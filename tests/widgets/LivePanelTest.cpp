@@ -37,11 +37,12 @@ class UnpluggedInput : public LiveAudioInput {
 public:
     explicit UnpluggedInput(int lifeMs) : lifeMs_(lifeMs) {
         speech_ = parley::loadAudio(kHello.toStdString()).mono16k;
-        timer_.setParent(this);   // runs on the input's thread, as a device's callbacks would
+        timer_.setParent(this);  // runs on the input's thread, as a device's callbacks would
         timer_.setInterval(10);
         connect(&timer_, &QTimer::timeout, this, [this] {
             const std::size_t n = std::min<std::size_t>(160, speech_.size() - at_);
-            emit samples(std::vector<float>(speech_.begin() + std::ptrdiff_t(at_), speech_.begin() + std::ptrdiff_t(at_ + n)));
+            emit samples(
+                std::vector<float>(speech_.begin() + std::ptrdiff_t(at_), speech_.begin() + std::ptrdiff_t(at_ + n)));
             at_ += n;
             if (clock_.elapsed() > lifeMs_) {
                 timer_.stop();
@@ -131,7 +132,8 @@ protected:
     }
     void push(std::size_t from, std::size_t to) {
         for (std::size_t at = from; at < to; at += 320)
-            session->push(std::vector<float>(speech.begin() + std::ptrdiff_t(at), speech.begin() + std::ptrdiff_t(at + 320)));
+            session->push(
+                std::vector<float>(speech.begin() + std::ptrdiff_t(at), speech.begin() + std::ptrdiff_t(at + 320)));
     }
     AnimationEngine engine;
     std::unique_ptr<LiveSession> session;
@@ -153,7 +155,7 @@ TEST_F(LiveSessionTest, AStalledViewerDropsFramesInsteadOfQueueingThem) {
     EXPECT_EQ(status.droppedFrames, 90u - 8u);
     EXPECT_EQ(status.droppedAudioMs, 0u);
     EXPECT_TRUE(session->takeLatestFrame());
-    EXPECT_FALSE(session->takeLatestFrame());   // that was all that was held
+    EXPECT_FALSE(session->takeLatestFrame());  // that was all that was held
 }
 
 TEST_F(LiveSessionTest, AudioTheWorkerCannotKeepUpWithIsDroppedAndCounted) {
@@ -188,7 +190,8 @@ TEST(LivePanel, WithoutAModelOrAFileItSaysWhy) {
     EXPECT_FALSE(other.isLive());
     EXPECT_TRUE(other.statusText().contains(QStringLiteral("missing.wav"))) << other.statusText().toStdString();
     if (!QMediaDevices::audioInputs().isEmpty()) GTEST_SKIP() << "this machine has an audio input device";
-    other.goLive();   // the source list holds "No input device found" first
+    other.goLive();  // the source list holds "No input device found" first
     EXPECT_FALSE(other.isLive());
-    EXPECT_TRUE(other.statusText().contains(QStringLiteral("No audio input device"))) << other.statusText().toStdString();
+    EXPECT_TRUE(other.statusText().contains(QStringLiteral("No audio input device")))
+        << other.statusText().toStdString();
 }

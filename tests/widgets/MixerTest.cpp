@@ -25,24 +25,27 @@ StyleStats stats(float sigma, float mu) { return StyleStats{std::vector<float>(4
 }  // namespace
 
 TEST(StyleMixing, ZeroWeightsDropOut) {
-    const QVector<StyleEntry> mix = {entry(QStringLiteral("a"), 1.0), entry(QStringLiteral("b"), 0.0), entry(QStringLiteral("c"), 2.0)};
+    const QVector<StyleEntry> mix = {entry(QStringLiteral("a"), 1.0), entry(QStringLiteral("b"), 0.0),
+                                     entry(QStringLiteral("c"), 2.0)};
     QStringList looked;
     const auto styles = weightedStyles(mix, [&](const StyleEntry& e) {
         looked << e.id;
         return stats(1.f, 0.f);
     });
     ASSERT_EQ(styles.size(), 2u);
-    EXPECT_EQ(looked, (QStringList{QStringLiteral("a"), QStringLiteral("c")}));   // "b" is never even loaded
+    EXPECT_EQ(looked, (QStringList{QStringLiteral("a"), QStringLiteral("c")}));  // "b" is never even loaded
     EXPECT_FLOAT_EQ(styles[1].weight, 2.f);
 }
 
 TEST(StyleMixing, WeightsBecomeTheWeightedMeanOfStyles) {
     ProjectDocument doc;
-    doc.addStyleClips({entry(QStringLiteral("calm"), 1.0), entry(QStringLiteral("lively"), 1.0), entry(QStringLiteral("off"), 1.0)});
+    doc.addStyleClips(
+        {entry(QStringLiteral("calm"), 1.0), entry(QStringLiteral("lively"), 1.0), entry(QStringLiteral("off"), 1.0)});
     doc.setStyleWeight(1, 3.0);
     doc.setStyleWeight(2, 0.0);
-    const std::map<QString, StyleStats> library = {
-        {QStringLiteral("calm"), stats(0.5f, -1.f)}, {QStringLiteral("lively"), stats(1.5f, 3.f)}, {QStringLiteral("off"), stats(9.f, 9.f)}};
+    const std::map<QString, StyleStats> library = {{QStringLiteral("calm"), stats(0.5f, -1.f)},
+                                                   {QStringLiteral("lively"), stats(1.5f, 3.f)},
+                                                   {QStringLiteral("off"), stats(9.f, 9.f)}};
     const auto styles = weightedStyles(doc.state().styleMix, [&](const StyleEntry& e) { return library.at(e.id); });
     const StyleStats mixed = parley::model::Animator::mix(styles);
     ASSERT_EQ(mixed.sigma.size(), 4u);
@@ -52,8 +55,8 @@ TEST(StyleMixing, WeightsBecomeTheWeightedMeanOfStyles) {
     }
     // Solo picks one clip's statistics exactly.
     doc.soloStyleClip(0);
-    const StyleStats solo =
-        parley::model::Animator::mix(weightedStyles(doc.state().styleMix, [&](const StyleEntry& e) { return library.at(e.id); }));
+    const StyleStats solo = parley::model::Animator::mix(
+        weightedStyles(doc.state().styleMix, [&](const StyleEntry& e) { return library.at(e.id); }));
     EXPECT_NEAR(solo.sigma[0], 0.5, 1e-6);
     EXPECT_NEAR(solo.mu[3], -1.0, 1e-6);
 }
@@ -64,14 +67,14 @@ TEST(MixerPanel, SlidersSoloAndRemoveEditTheDocument) {
     doc.addStyleClips({entry(QStringLiteral("a"), 1.0), entry(QStringLiteral("b"), 1.0)});
     QList<QSlider*> sliders = panel.findChildren<QSlider*>(QStringLiteral("weight"));
     ASSERT_EQ(sliders.size(), 2);
-    EXPECT_EQ(sliders[0]->value(), 100);   // weight 1.0 shown as 100
+    EXPECT_EQ(sliders[0]->value(), 100);  // weight 1.0 shown as 100
     const int steps = doc.undoStack()->count();
     sliders[1]->setValue(60);
     sliders[1]->setValue(40);
     EXPECT_DOUBLE_EQ(doc.state().styleMix[1].weight, 0.4);
-    EXPECT_EQ(doc.undoStack()->count(), steps + 1);   // one drag, one undo step
+    EXPECT_EQ(doc.undoStack()->count(), steps + 1);  // one drag, one undo step
 
-    doc.undoStack()->undo();   // the panel follows the document
+    doc.undoStack()->undo();  // the panel follows the document
     EXPECT_EQ(sliders[1]->value(), 100);
 
     QToolButton* soloB = nullptr;

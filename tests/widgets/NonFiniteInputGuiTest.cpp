@@ -38,10 +38,10 @@ QString floatWav(const QTemporaryDir& dir, const QString& name, const std::vecto
     put32(b, 36 + data);
     b += "WAVEfmt ";
     put32(b, 16);
-    b.append("\x03\x00\x01\x00", 4);   // IEEE float, mono
+    b.append("\x03\x00\x01\x00", 4);  // IEEE float, mono
     put32(b, 16000);
     put32(b, 16000 * 4);
-    b.append("\x04\x00\x20\x00", 4);   // block align 4, 32 bits
+    b.append("\x04\x00\x20\x00", 4);  // block align 4, 32 bits
     b += "data";
     put32(b, data);
     b.append(reinterpret_cast<const char*>(samples.data()), int(data));
@@ -74,7 +74,8 @@ TEST(NonFiniteInputGui, FloatWavWithANanIsRefusedNamingTheSample) {
     QMessageBox* box = shownMessageBox();
     ASSERT_NE(box, nullptr);
     EXPECT_TRUE(box->text().contains(QStringLiteral("nan.wav")));
-    EXPECT_TRUE(box->informativeText().contains(QStringLiteral("not a finite number"))) << box->informativeText().toStdString();
+    EXPECT_TRUE(box->informativeText().contains(QStringLiteral("not a finite number")))
+        << box->informativeText().toStdString();
     EXPECT_TRUE(box->informativeText().contains(QStringLiteral("4321"))) << box->informativeText().toStdString();
     closeMessageBoxes();
 }
@@ -106,7 +107,9 @@ TEST(NonFiniteInputGui, StyleClipWithANanIsReportedAndLeftOutOfTheMix) {
     const std::size_t n = animator.info().vertexCount;
     // A still clip on the template, one coordinate NaN.
     std::vector<float> clip;
-    for (int t = 0; t < 40; ++t) clip.insert(clip.end(), animator.defaultTemplate().positions.begin(), animator.defaultTemplate().positions.end());
+    for (int t = 0; t < 40; ++t)
+        clip.insert(clip.end(), animator.defaultTemplate().positions.begin(),
+                    animator.defaultTemplate().positions.end());
     clip[3 * n * 7 + 11] = std::numeric_limits<float>::quiet_NaN();
     const QString style = dir.filePath(QStringLiteral("nan-style.npy"));
     parley::writeNpy(style.toStdString(), clip.data(), {40, 3 * n});

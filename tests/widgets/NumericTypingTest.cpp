@@ -20,7 +20,7 @@ namespace {
 void typeInto(QAbstractSpinBox* box, const QString& text) {
     box->setFocus();
     box->selectAll();
-    QTest::keyClicks(box, text, Qt::NoModifier, 20);   // 20 ms a key: a person typing
+    QTest::keyClicks(box, text, Qt::NoModifier, 20);  // 20 ms a key: a person typing
     QTest::keyClick(box, Qt::Key_Return);
 }
 
@@ -38,7 +38,7 @@ TEST(NumericTyping, RegionGainTakesTheWholeTypedNumber) {
     RegionAdjustment r;
     r.name = QStringLiteral("brows");
     r.elements = {1, 2};
-    r.gain = 2.0;   // not 1: the first keystroke of "1.5" must change the value to show the bug
+    r.gain = 2.0;  // not 1: the first keystroke of "1.5" must change the value to show the bug
     doc.addRegion(r);
     QDoubleSpinBox* spin = regionGainBox(panel);
     ASSERT_NE(spin, nullptr);
@@ -62,8 +62,8 @@ TEST(NumericTyping, EveryNumericFieldCommitsOnlyWhenComplete) {
     int checked = 0;
     for (QWidget* w : std::initializer_list<QWidget*>{&inspector, &exportDialog, &monitor, corpus})
         for (QAbstractSpinBox* box : w->findChildren<QAbstractSpinBox*>()) {
-            EXPECT_FALSE(box->keyboardTracking()) << qPrintable(w->metaObject()->className()) << " "
-                                                  << qPrintable(box->objectName());
+            EXPECT_FALSE(box->keyboardTracking())
+                << qPrintable(w->metaObject()->className()) << " " << qPrintable(box->objectName());
             ++checked;
         }
     EXPECT_GE(checked, 9);

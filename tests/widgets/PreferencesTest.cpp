@@ -63,7 +63,7 @@ TEST_F(Preferences, HubertWeightsRoundTripThroughSettings) {
     }
     EXPECT_EQ(HubertWeightsSetting::path(), QDir::cleanPath(weights.path()));
     {
-        PreferencesDialog again;   // a new dialog reads it back
+        PreferencesDialog again;  // a new dialog reads it back
         EXPECT_EQ(again.hubertWeights(), QDir::cleanPath(weights.path()));
         EXPECT_TRUE(again.checkResultText().startsWith(QStringLiteral("Found HuBERT weights")));
         again.setHubertWeights(QString());
@@ -73,7 +73,7 @@ TEST_F(Preferences, HubertWeightsRoundTripThroughSettings) {
     {
         PreferencesDialog cancelled;
         cancelled.setHubertWeights(weights.path());
-        cancelled.reject();   // Cancel stores nothing
+        cancelled.reject();  // Cancel stores nothing
     }
     EXPECT_TRUE(HubertWeightsSetting::path().isEmpty());
 
@@ -84,7 +84,7 @@ TEST_F(Preferences, HubertWeightsRoundTripThroughSettings) {
 
 TEST_F(Preferences, CheckNamesWhatIsMissing) {
     QTemporaryDir weights;
-    touch(weights.filePath(QStringLiteral("model.safetensors")));   // no config.json
+    touch(weights.filePath(QStringLiteral("model.safetensors")));  // no config.json
     HubertWeightsCheck c = HubertWeightsSetting::check(weights.path());
     EXPECT_FALSE(c.found);
     EXPECT_TRUE(c.message.contains(weights.path()));
@@ -126,7 +126,8 @@ TEST_F(Preferences, HubertConfigWithoutWeightsShowsInstructionsInsteadOfTraining
     EXPECT_EQ(monitor.session()->state(), TrainingSession::State::Idle);
     QMessageBox* box = nullptr;
     for (QWidget* w : QApplication::topLevelWidgets())
-        if (w->objectName() == QLatin1String("hubertInstructions") && w->isVisible()) box = qobject_cast<QMessageBox*>(w);
+        if (w->objectName() == QLatin1String("hubertInstructions") && w->isVisible())
+            box = qobject_cast<QMessageBox*>(w);
     ASSERT_NE(box, nullptr);
     EXPECT_TRUE(box->informativeText().contains(HubertWeightsSetting::downloadInstructions()));
     QSignalSpy prefs(&monitor, &TrainingMonitor::preferencesRequested);

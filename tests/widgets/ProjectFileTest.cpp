@@ -105,12 +105,14 @@ TEST(ProjectFile, ErrorsNameTheFile) {
     EXPECT_NE(message("[1, 2]").find("not a JSON object"), std::string::npos);
     EXPECT_NE(message(R"({"format":"something-else","version":1})").find("not a Parley project"), std::string::npos);
     EXPECT_NE(message(R"({"format":"parley-project","version":99})").find("version 99"), std::string::npos);
-    EXPECT_NE(message(R"({"format":"parley-project","version":1,"styleMix":[{"id":"a","weight":-1}]})").find("negative weight"),
+    EXPECT_NE(message(R"({"format":"parley-project","version":1,"styleMix":[{"id":"a","weight":-1}]})")
+                  .find("negative weight"),
               std::string::npos);
-    EXPECT_NE(message(R"({"format":"parley-project","version":1,"regions":[{"name":"r","vertices":[1,-2]}]})").find("non-negative"),
+    EXPECT_NE(message(R"({"format":"parley-project","version":1,"regions":[{"name":"r","vertices":[1,-2]}]})")
+                  .find("non-negative"),
               std::string::npos);
     ProjectDocument doc;
     doc.setAudioPath(QStringLiteral("/keep.wav"));
     EXPECT_THROW(doc.load(QStringLiteral("/nonexistent/dir/x.parley")), parley::Error);
-    EXPECT_EQ(doc.state().audioPath, QStringLiteral("/keep.wav"));   // a failed load changes nothing
+    EXPECT_EQ(doc.state().audioPath, QStringLiteral("/keep.wav"));  // a failed load changes nothing
 }

@@ -2,8 +2,8 @@
 // One QApplication for the whole widget test binary (offscreen platform, set by CTest), made
 // before the first test and kept to the end, with settings isolated from the user's.
 #include <QApplication>
-#include <QElapsedTimer>
 #include <QCoreApplication>
+#include <QElapsedTimer>
 #include <QStandardPaths>
 #include <gtest/gtest.h>
 

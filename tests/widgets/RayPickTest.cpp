@@ -25,6 +25,8 @@ TEST(RayPick, TheNearestTriangleIsHitWhereTheRayMeetsIt) {
     EXPECT_EQ(hit->triangle, 1u);
     EXPECT_NEAR(hit->point.z, 1.f, 1e-6f);
     EXPECT_NEAR(hit->distance, 4.f, 1e-5f);
-    EXPECT_FALSE(pickSurface({{0.9f, 0.9f, 5.f}, {0.f, 0.f, -1.f}}, positions.data(), 6, triangles).has_value());   // outside
-    EXPECT_FALSE(pickSurface({{0.25f, 0.25f, 5.f}, {0.f, 0.f, 1.f}}, positions.data(), 6, triangles).has_value());  // behind
+    EXPECT_FALSE(
+        pickSurface({{0.9f, 0.9f, 5.f}, {0.f, 0.f, -1.f}}, positions.data(), 6, triangles).has_value());  // outside
+    EXPECT_FALSE(
+        pickSurface({{0.25f, 0.25f, 5.f}, {0.f, 0.f, 1.f}}, positions.data(), 6, triangles).has_value());  // behind
 }

@@ -3,9 +3,9 @@
 #include <QTest>
 #include <gtest/gtest.h>
 
+#include "QtTestEnvironment.h"
 #include "timeline/AudioPlayer.h"
 #include "timeline/TimelineWidget.h"
-#include "QtTestEnvironment.h"
 
 using namespace parley::widgets;
 
@@ -20,7 +20,7 @@ TEST(TimelineWidget, PixelsAndTimeAgreeAndZoomKeepsTheCursor) {
     t.zoomAt(under, 4.0);
     EXPECT_NEAR(t.viewSpan(), 2.5, 1e-9);
     EXPECT_NEAR(t.timeAt(600), under, 0.01);
-    t.setView(-5, 1.0);   // clamped into the audio
+    t.setView(-5, 1.0);  // clamped into the audio
     EXPECT_DOUBLE_EQ(t.viewStart(), 0.0);
 }
 
@@ -42,7 +42,7 @@ TEST(AudioPlayer, SilentClockSeeksAndLoops) {
     auto clip = std::make_shared<parley::AudioClip>();
     clip->originalRate = 8000;
     clip->channels = 1;
-    clip->original.assign(8000, 0.f);   // one second
+    clip->original.assign(8000, 0.f);  // one second
     AudioPlayer player;
     player.setForceSilent(true);
     player.setAudio(clip);
@@ -59,7 +59,7 @@ TEST(AudioPlayer, SilentClockSeeksAndLoops) {
     player.pause();
     const double paused = player.position();
     EXPECT_FALSE(player.isPlaying());
-    EXPECT_DOUBLE_EQ(player.position(), paused);   // the clock stops while paused
+    EXPECT_DOUBLE_EQ(player.position(), paused);  // the clock stops while paused
     // Without loop, playback ends at the end.
     player.seek(0.95);
     player.play();

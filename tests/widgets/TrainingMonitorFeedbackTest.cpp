@@ -20,9 +20,9 @@ using namespace parley::widgets;
 TEST(TrainingMonitorFeedback, AnEarlierRunFolderIsNotReused) {
     QTemporaryDir dir;
     const QString run1 = dir.filePath(QStringLiteral("run1"));
-    EXPECT_EQ(TrainingMonitor::freshRunFolder(run1), run1);   // new: used as it is
+    EXPECT_EQ(TrainingMonitor::freshRunFolder(run1), run1);  // new: used as it is
     QDir().mkpath(run1);
-    EXPECT_EQ(TrainingMonitor::freshRunFolder(run1), run1);   // empty: too
+    EXPECT_EQ(TrainingMonitor::freshRunFolder(run1), run1);  // empty: too
     QFile f(run1 + QStringLiteral("/latest.parleymodel"));
     ASSERT_TRUE(f.open(QIODevice::WriteOnly));
     f.close();
@@ -49,7 +49,8 @@ TEST(TrainingMonitorFeedback, ValidationPointsAreDrawnAloneAndNoEtaWhileIdle) {
 // label's is shown, the rest of the progress line stays.
 TEST(TrainingMonitorFeedback, OneEtaOnScreen) {
     TrainingMonitor monitor;
-    emit monitor.session()->progressChanged(0.35, QStringLiteral("epoch 1/3 step 80/288 loss 2.472 2.783 steps/s ETA 1m14s"), 147);
+    emit monitor.session()->progressChanged(
+        0.35, QStringLiteral("epoch 1/3 step 80/288 loss 2.472 2.783 steps/s ETA 1m14s"), 147);
     EXPECT_EQ(monitor.statusText(), QStringLiteral("epoch 1/3 step 80/288 loss 2.472 2.783 steps/s"));
     int etas = 0;
     for (auto* l : monitor.findChildren<QLabel*>()) etas += l->text().contains(QStringLiteral("ETA")) ? 1 : 0;

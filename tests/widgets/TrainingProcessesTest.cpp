@@ -45,7 +45,8 @@ bool hasThroughput(const RankThroughputTable* t, int rank) {
 
 TEST(TrainingMonitorProcesses, TwoRanksShowTheirThroughputLossesAndPauseResumeToTheEnd) {
     TrainingMonitor monitor;
-    monitor.setDatasetFolder(QString::fromStdString(parley::test::writeTinyCorpus(parley::test::tempDir("procs-corpus"))));
+    monitor.setDatasetFolder(
+        QString::fromStdString(parley::test::writeTinyCorpus(parley::test::tempDir("procs-corpus"))));
     // A folder of its own: the default one is shared with whatever else runs these tests now.
     monitor.setRunFolder(QString::fromStdString(freshDir("procs-run")));
     monitor.setPreset(QStringLiteral("tiny"));
@@ -65,7 +66,8 @@ TEST(TrainingMonitorProcesses, TwoRanksShowTheirThroughputLossesAndPauseResumeTo
     monitor.startTraining();
     ASSERT_EQ(session->processes(), 2);
     const RankThroughputTable* table = monitor.rankTable();
-    ASSERT_TRUE(processUntil([&] { return (hasThroughput(table, 0) && hasThroughput(table, 1)) || !session->isActive(); }, 90000))
+    ASSERT_TRUE(processUntil(
+        [&] { return (hasThroughput(table, 0) && hasThroughput(table, 1)) || !session->isActive(); }, 90000))
         << monitor.statusText().toStdString();
     ASSERT_TRUE(session->isActive()) << monitor.statusText().toStdString();
     EXPECT_EQ(table->rowCount(), 2);
@@ -84,10 +86,12 @@ TEST(TrainingMonitorProcesses, TwoRanksShowTheirThroughputLossesAndPauseResumeTo
     session->resume();
     ASSERT_TRUE(processUntil([&] { return !session->isActive(); }, 120000));
     EXPECT_EQ(session->state(), State::Finished) << monitor.statusText().toStdString();
-    EXPECT_EQ(failures.count(), 0) << (failures.isEmpty() ? std::string() : failures.first().at(0).toString().toStdString());
+    EXPECT_EQ(failures.count(), 0) << (failures.isEmpty() ? std::string()
+                                                          : failures.first().at(0).toString().toStdString());
     EXPECT_EQ(firstAfterResume, pausedAt + 1) << "the resumed ranks did not continue from the pause";
     EXPECT_GT(lastStep, pausedAt);
-    EXPECT_TRUE(std::filesystem::exists(session->latestCheckpoint().toStdString())) << session->latestCheckpoint().toStdString();
+    EXPECT_TRUE(std::filesystem::exists(session->latestCheckpoint().toStdString()))
+        << session->latestCheckpoint().toStdString();
     EXPECT_TRUE(monitor.statusText().startsWith(QStringLiteral("Finished."))) << monitor.statusText().toStdString();
     EXPECT_EQ(totalLossPoints(monitor), int(lastStep));
     // Rank 0 logged every rank's pace too.
@@ -100,7 +104,8 @@ TEST(TrainingMonitorProcesses, TwoRanksShowTheirThroughputLossesAndPauseResumeTo
 
 TEST(TrainingMonitorProcesses, ARankThatDiesIsNamedInTheStatus) {
     TrainingMonitor monitor;
-    monitor.setDatasetFolder(QString::fromStdString(parley::test::writeTinyCorpus(parley::test::tempDir("procs-fail-corpus"))));
+    monitor.setDatasetFolder(
+        QString::fromStdString(parley::test::writeTinyCorpus(parley::test::tempDir("procs-fail-corpus"))));
     monitor.setRunFolder(QString::fromStdString(freshDir("procs-fail-run")));
     monitor.setPreset(QStringLiteral("tiny"));
     monitor.setEpochs(2000);
@@ -122,7 +127,8 @@ TEST(TrainingMonitorProcesses, ARankThatDiesIsNamedInTheStatus) {
     EXPECT_EQ(session->state(), State::Failed);
     ASSERT_EQ(failures.count(), 1);
     const QString expected = QStringLiteral("rank 1 (pid %1) was killed by signal 9").arg(rank1);
-    EXPECT_TRUE(failures.first().at(0).toString().contains(expected)) << failures.first().at(0).toString().toStdString();
+    EXPECT_TRUE(failures.first().at(0).toString().contains(expected))
+        << failures.first().at(0).toString().toStdString();
     EXPECT_TRUE(monitor.statusText().startsWith(QStringLiteral("Failed: "))) << monitor.statusText().toStdString();
     EXPECT_TRUE(monitor.statusText().contains(expected)) << monitor.statusText().toStdString();
 }
@@ -148,7 +154,8 @@ TEST(TrainingMonitorProcesses, AMissingCliIsNamed) {
     QSignalSpy notFound(&beside, &TrainingSession::failed);
     beside.start(o);
     ASSERT_EQ(notFound.count(), 1);
-    EXPECT_TRUE(notFound.first().at(0).toString().contains(QStringLiteral("parley-cli was not found beside the application")))
+    EXPECT_TRUE(
+        notFound.first().at(0).toString().contains(QStringLiteral("parley-cli was not found beside the application")))
         << notFound.first().at(0).toString().toStdString();
     EXPECT_EQ(beside.state(), State::Failed);
 }

@@ -26,7 +26,8 @@ TEST(TrainingSession, ResumeKeepsTheProgressWhereThePauseLeftIt) {
     o.threads = 1;
     TrainingSession session;
     QVector<double> fractions;
-    QObject::connect(&session, &TrainingSession::progressChanged, [&](double f, const QString&, double) { fractions.append(f); });
+    QObject::connect(&session, &TrainingSession::progressChanged,
+                     [&](double f, const QString&, double) { fractions.append(f); });
     session.start(o);
     ASSERT_TRUE(processUntil([&] { return !fractions.isEmpty() && fractions.last() > 0.3; }, 120000));
     session.pause();
@@ -57,7 +58,8 @@ TEST(TrainingSession, ResumeKeepsTheProgressWhereThePauseLeftIt) {
 TEST(TrainingMonitorClose, PausesWhileAskingNoContinuesYesStopsAndCloses) {
     using parley::widgets::testing::shownMessageBox;
     TrainingMonitor monitor;
-    monitor.setDatasetFolder(QString::fromStdString(parley::test::writeTinyCorpus(parley::test::tempDir("close-corpus"))));
+    monitor.setDatasetFolder(
+        QString::fromStdString(parley::test::writeTinyCorpus(parley::test::tempDir("close-corpus"))));
     monitor.setPreset(QStringLiteral("tiny"));
     monitor.setEpochs(200);
     monitor.show();
@@ -88,7 +90,8 @@ TEST(TrainingMonitorClose, PausesWhileAskingNoContinuesYesStopsAndCloses) {
     QSignalSpy closed(&monitor, &TrainingMonitor::closedAfterStopping);
     answer(QMessageBox::Yes);
     EXPECT_TRUE(processUntil([&] { return closed.count() == 1; }, 60000));
-    EXPECT_EQ(failures.count(), 0) << (failures.isEmpty() ? std::string() : failures.first().at(0).toString().toStdString());
+    EXPECT_EQ(failures.count(), 0) << (failures.isEmpty() ? std::string()
+                                                          : failures.first().at(0).toString().toStdString());
     EXPECT_FALSE(monitor.isVisible()) << monitor.statusText().toStdString();
     EXPECT_EQ(session->state(), TrainingSession::State::Idle);
     EXPECT_FALSE(session->latestCheckpoint().isEmpty());

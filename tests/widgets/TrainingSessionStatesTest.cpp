@@ -25,7 +25,8 @@ TEST(TrainingSession, PauseThenResumeThenCancel) {
     std::vector<State> states;
     long lastStep = 0;
     QObject::connect(&session, &TrainingSession::stateChanged, [&](State s) { states.push_back(s); });
-    QObject::connect(&session, &TrainingSession::lossPoints, [&](const QVector<parley::model::LossPoint>& p) { lastStep = p.back().step; });
+    QObject::connect(&session, &TrainingSession::lossPoints,
+                     [&](const QVector<parley::model::LossPoint>& p) { lastStep = p.back().step; });
     QSignalSpy failures(&session, &TrainingSession::failed);
 
     session.start(o);
@@ -41,9 +42,10 @@ TEST(TrainingSession, PauseThenResumeThenCancel) {
     EXPECT_EQ(session.state(), State::Running);
     EXPECT_TRUE(session.options().resume);
     long firstAfterResume = -1;
-    auto first = QObject::connect(&session, &TrainingSession::lossPoints, [&](const QVector<parley::model::LossPoint>& p) {
-        if (firstAfterResume < 0) firstAfterResume = p.front().step;
-    });
+    auto first =
+        QObject::connect(&session, &TrainingSession::lossPoints, [&](const QVector<parley::model::LossPoint>& p) {
+            if (firstAfterResume < 0) firstAfterResume = p.front().step;
+        });
     ASSERT_TRUE(processUntil([&] { return lastStep >= pausedAt + 5; }, 60000));
     QObject::disconnect(first);
     EXPECT_EQ(firstAfterResume, pausedAt + 1) << "the resumed run did not continue from the pause";
@@ -52,8 +54,10 @@ TEST(TrainingSession, PauseThenResumeThenCancel) {
     EXPECT_EQ(session.state(), State::Cancelling);
     ASSERT_TRUE(session.wait(60000));
     EXPECT_EQ(session.state(), State::Idle);
-    EXPECT_EQ(failures.count(), 0) << (failures.isEmpty() ? std::string() : failures.first().at(0).toString().toStdString());
-    const std::vector<State> expected{State::Running, State::Pausing, State::Paused, State::Running, State::Cancelling, State::Idle};
+    EXPECT_EQ(failures.count(), 0) << (failures.isEmpty() ? std::string()
+                                                          : failures.first().at(0).toString().toStdString());
+    const std::vector<State> expected{State::Running, State::Pausing,    State::Paused,
+                                      State::Running, State::Cancelling, State::Idle};
     EXPECT_EQ(states, expected);
     // Cancelled runs also keep their checkpoint; nothing runs any more.
     EXPECT_FALSE(session.latestCheckpoint().isEmpty());

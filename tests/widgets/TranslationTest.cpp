@@ -44,7 +44,7 @@ TEST(Translation, UndoStepNamesAreTranslated) {
     StyleEntry b = a;
     b.id = b.name = QStringLiteral("b");
     doc.addStyleClips({a, b});
-    EXPECT_EQ(doc.undoStack()->text(1), QStringLiteral("«Add 2 Style Clips»"));   // %n filled in after translation
+    EXPECT_EQ(doc.undoStack()->text(1), QStringLiteral("«Add 2 Style Clips»"));  // %n filled in after translation
     doc.removeStyleClip(0);
     EXPECT_EQ(doc.undoStack()->text(2), QStringLiteral("«Remove Style Clip a»"));
 }
@@ -57,6 +57,6 @@ TEST(Translation, ExportFormatLabelsAreTranslatedInTheDialogsContext) {
     auto* format = dialog.findChild<QComboBox*>();
     ASSERT_NE(format, nullptr);
     EXPECT_EQ(format->itemText(1), QStringLiteral("«PC2 point cache (Blender Mesh Cache, 3ds Max, Houdini)»"));
-    EXPECT_EQ(format->itemData(1).toString(), QStringLiteral("pc2"));   // the key stays untranslated
+    EXPECT_EQ(format->itemData(1).toString(), QStringLiteral("pc2"));  // the key stays untranslated
     EXPECT_TRUE(translator.asked.contains(QStringLiteral("parley::widgets::ExportDialog|NumPy .npy (T, 3N) float32")));
 }

@@ -13,12 +13,15 @@ const std::vector<parley::character::LandmarkDefinition>& catalogue() { return p
 CharacterLandmarkModel::CharacterLandmarkModel(ProjectDocument* document, QObject* parent)
     : QAbstractTableModel(parent), doc_(document) {
     connect(doc_, &ProjectDocument::changed, this, [this](const DocumentChange& c) {
-        if (c.kind == DocumentChange::CharacterLandmarks || c.kind == DocumentChange::Character || c.kind == DocumentChange::Everything)
+        if (c.kind == DocumentChange::CharacterLandmarks || c.kind == DocumentChange::Character ||
+            c.kind == DocumentChange::Everything)
             if (rowCount() > 0) emit dataChanged(index(0, 0), index(rowCount() - 1, ColumnCount - 1));
     });
 }
 
-int CharacterLandmarkModel::rowCount(const QModelIndex& parent) const { return parent.isValid() ? 0 : int(catalogue().size()); }
+int CharacterLandmarkModel::rowCount(const QModelIndex& parent) const {
+    return parent.isValid() ? 0 : int(catalogue().size());
+}
 
 int CharacterLandmarkModel::columnCount(const QModelIndex& parent) const { return parent.isValid() ? 0 : ColumnCount; }
 
@@ -30,7 +33,9 @@ QString CharacterLandmarkModel::descriptionAt(int row) const {
     return row >= 0 && row < rowCount() ? QString::fromUtf8(catalogue()[std::size_t(row)].description) : QString();
 }
 
-bool CharacterLandmarkModel::isSeed(int row) const { return row >= 0 && row < rowCount() && catalogue()[std::size_t(row)].guessSeed; }
+bool CharacterLandmarkModel::isSeed(int row) const {
+    return row >= 0 && row < rowCount() && catalogue()[std::size_t(row)].guessSeed;
+}
 
 int CharacterLandmarkModel::rowOf(const QString& name) const {
     for (int r = 0; r < rowCount(); ++r)
@@ -59,16 +64,18 @@ QVariant CharacterLandmarkModel::data(const QModelIndex& index, int role) const 
     const int row = index.row();
     const LandmarkStatus status = statusAt(row);
     if (role == Qt::DisplayRole) {
-        if (index.column() == NameColumn) return (isSeed(row) ? QStringLiteral("★ ") : QStringLiteral("   ")) + nameAt(row);
+        if (index.column() == NameColumn)
+            return (isSeed(row) ? QStringLiteral("★ ") : QStringLiteral("   ")) + nameAt(row);
         switch (status) {
-        case LandmarkStatus::Placed: return tr("placed");
-        case LandmarkStatus::Guessed: return tr("guessed");
-        case LandmarkStatus::Missing: break;
+            case LandmarkStatus::Placed: return tr("placed");
+            case LandmarkStatus::Guessed: return tr("guessed");
+            case LandmarkStatus::Missing: break;
         }
         return tr("missing");
     }
     if (role == Qt::ToolTipRole) {
-        const QString seed = isSeed(row) ? tr("<br><i>One of the five to place first: then Parley can guess the rest.</i>") : QString();
+        const QString seed =
+            isSeed(row) ? tr("<br><i>One of the five to place first: then Parley can guess the rest.</i>") : QString();
         return QStringLiteral("<b>%1</b><br>%2%3").arg(nameAt(row), descriptionAt(row), seed);
     }
     if (role == Qt::FontRole && index.column() == NameColumn && isSeed(row)) {
@@ -78,9 +85,9 @@ QVariant CharacterLandmarkModel::data(const QModelIndex& index, int role) const 
     }
     if (role == Qt::ForegroundRole && index.column() == StatusColumn) {
         switch (status) {
-        case LandmarkStatus::Placed: return QColor(110, 210, 140);
-        case LandmarkStatus::Guessed: return QColor(245, 175, 70);
-        case LandmarkStatus::Missing: break;
+            case LandmarkStatus::Placed: return QColor(110, 210, 140);
+            case LandmarkStatus::Guessed: return QColor(245, 175, 70);
+            case LandmarkStatus::Missing: break;
         }
         return QColor(150, 154, 162);
     }

@@ -26,7 +26,7 @@ public:
     QString nameAt(int row) const;
     QString descriptionAt(int row) const;
     bool isSeed(int row) const;
-    int rowOf(const QString& name) const;   // -1 when not in the catalogue
+    int rowOf(const QString& name) const;  // -1 when not in the catalogue
     LandmarkStatus statusAt(int row) const;
     // The first row after `row` (wrapping) whose landmark is missing; -1 when none is.
     int nextMissing(int row) const;

@@ -9,11 +9,13 @@ glm::mat3 uprightRotation(const parley::character::Similarity& sourceToTarget) {
     const Eigen::Matrix3d& r = sourceToTarget.rotation;
     glm::mat3 m(1.f);
     for (int col = 0; col < 3; ++col)
-        for (int row = 0; row < 3; ++row) m[col][row] = float(r(col, row));   // glm is column-major: m[col][row] = R^T(row, col)
+        for (int row = 0; row < 3; ++row)
+            m[col][row] = float(r(col, row));  // glm is column-major: m[col][row] = R^T(row, col)
     return m;
 }
 
-std::optional<glm::mat3> uprightFromLandmarks(const parley::character::SourceRig& rig, const QVector<CharacterLandmark>& placed) {
+std::optional<glm::mat3> uprightFromLandmarks(const parley::character::SourceRig& rig,
+                                              const QVector<CharacterLandmark>& placed) {
     std::vector<Eigen::Vector3d> src, dst;
     for (const CharacterLandmark& l : placed) {
         const auto* t = rig.landmarks.find(l.name.toStdString());
@@ -25,7 +27,7 @@ std::optional<glm::mat3> uprightFromLandmarks(const parley::character::SourceRig
     try {
         return uprightRotation(parley::character::fitSimilarity(src, dst));
     } catch (const std::exception&) {
-        return std::nullopt;   // collinear so far: keep the current view
+        return std::nullopt;  // collinear so far: keep the current view
     }
 }
 

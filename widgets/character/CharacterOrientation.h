@@ -19,7 +19,8 @@ enum class CharacterUp { FromLandmarks, Y, Z };
 glm::mat3 uprightRotation(const parley::character::Similarity& sourceToTarget);
 // From at least three of the placed landmarks that the template also has; nothing when there are
 // too few or they are (nearly) collinear.
-std::optional<glm::mat3> uprightFromLandmarks(const parley::character::SourceRig& rig, const QVector<CharacterLandmark>& placed);
+std::optional<glm::mat3> uprightFromLandmarks(const parley::character::SourceRig& rig,
+                                              const QVector<CharacterLandmark>& placed);
 // A stated up axis: Y up (identity) or Z up with the face towards -Y (Blender, 3ds Max).
 glm::mat3 rotationForUpAxis(CharacterUp up);
 

@@ -12,9 +12,9 @@
 #include <QMessageBox>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QScrollBar>
 #include <QShortcut>
 #include <QSplitter>
-#include <QScrollBar>
 #include <QTableView>
 #include <QVBoxLayout>
 #include <algorithm>
@@ -52,14 +52,16 @@ QVector<CharacterLandmark> fromLandmarkSet(const ch::LandmarkSet& set) {
 
 bool seedsPresent(const QVector<CharacterLandmark>& landmarks) {
     for (const std::string& seed : ch::guessSeedNames())
-        if (std::none_of(landmarks.begin(), landmarks.end(), [&](const CharacterLandmark& l) { return l.name.toStdString() == seed; }))
+        if (std::none_of(landmarks.begin(), landmarks.end(),
+                         [&](const CharacterLandmark& l) { return l.name.toStdString() == seed; }))
             return false;
     return true;
 }
 }  // namespace
 
 CharacterPanel::CharacterPanel(ProjectDocument* document, QWidget* parent)
-    : QWidget(parent), doc_(document), model_(new CharacterLandmarkModel(document, this)), jobRunner_(new CoreJob(this)) {
+    : QWidget(parent), doc_(document), model_(new CharacterLandmarkModel(document, this)),
+      jobRunner_(new CoreJob(this)) {
     buildUi();
     connect(doc_, &ProjectDocument::changed, this, &CharacterPanel::onDocumentChanged);
     connect(jobRunner_, &CoreJob::progressChanged, this, [this](double f, const QString& m) {
@@ -69,7 +71,8 @@ CharacterPanel::CharacterPanel(ProjectDocument* document, QWidget* parent)
     connect(jobRunner_, &CoreJob::runningChanged, this, [this] { updateUi(); });
     connect(jobRunner_, &CoreJob::cancelled, this, [this] {
         progress_->setValue(0);
-        if (job_ == Job::Fit) setStatus(binding_ ? tr("Fit cancelled; the previous binding is kept.") : tr("Fit cancelled."));
+        if (job_ == Job::Fit)
+            setStatus(binding_ ? tr("Fit cancelled; the previous binding is kept.") : tr("Fit cancelled."));
         else setStatus(tr("Guess cancelled."));
     });
     connect(jobRunner_, &CoreJob::failed, this, [this](const QString& message) {
@@ -77,14 +80,13 @@ CharacterPanel::CharacterPanel(ProjectDocument* document, QWidget* parent)
         if (job_ == Job::Fit)
             showError(tr("Fitting %1 failed").arg(characterName()),
                       message + (binding_ ? tr("\n\nThe previous binding is kept.") : QString()));
-        else
-            showError(tr("Cannot guess the landmarks of %1").arg(characterName()), message);
+        else showError(tr("Cannot guess the landmarks of %1").arg(characterName()), message);
     });
     sync();
 }
 
 CharacterPanel::~CharacterPanel() {
-    delete jobRunner_;   // cancels and waits; its pending results die with it
+    delete jobRunner_;  // cancels and waits; its pending results die with it
     jobRunner_ = nullptr;
 }
 
@@ -96,7 +98,7 @@ void CharacterPanel::buildUi() {
     saveBinding_ = new QPushButton(tr("Save Binding…"));
     meshInfo_ = new QLabel;
     meshInfo_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-    meshInfo_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);   // a long file name must not widen the dock
+    meshInfo_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);  // a long file name must not widen the dock
     top->addWidget(load_);
     top->addWidget(loadBinding_);
     top->addWidget(saveBinding_);
@@ -104,7 +106,9 @@ void CharacterPanel::buildUi() {
     up_->addItem(tr("Upright from landmarks"), int(CharacterUp::FromLandmarks));
     up_->addItem(tr("Y up"), int(CharacterUp::Y));
     up_->addItem(tr("Z up"), int(CharacterUp::Z));
-    up_->setToolTip(tr("How to show the character: as modelled (Y or Z up) until three landmarks are placed, then turned like the template"));
+    up_->setToolTip(
+        tr("How to show the character: as modelled (Y or Z up) until three landmarks are placed, then turned like the "
+           "template"));
     top->addWidget(meshInfo_, 1);
     top->addWidget(new QLabel(tr("View:")));
     top->addWidget(up_);
@@ -128,7 +132,8 @@ void CharacterPanel::buildUi() {
     // Wide enough that no name is cut, whatever the splitter would give it.
     table_->setMinimumWidth(table_->horizontalHeader()->length() + table_->verticalScrollBar()->sizeHint().width() +
                             2 * table_->frameWidth() + 4);
-    table_->horizontalHeader()->setSectionResizeMode(CharacterLandmarkModel::StatusColumn, QHeaderView::ResizeToContents);
+    table_->horizontalHeader()->setSectionResizeMode(CharacterLandmarkModel::StatusColumn,
+                                                     QHeaderView::ResizeToContents);
     hint_ = new QLabel;
     hint_->setWordWrap(true);
     auto* editRow = new QHBoxLayout;
@@ -138,7 +143,8 @@ void CharacterPanel::buildUi() {
     auto* del = new QShortcut(QKeySequence::Delete, this, nullptr, nullptr, Qt::WidgetWithChildrenShortcut);
     connect(del, &QShortcut::activated, this, [this] { clearLandmark(selected_); });
     guess_ = new QPushButton(tr("Guess the Rest"));
-    guess_->setToolTip(tr("From the five starred landmarks, place every other one by the similarity fit (shown as guessed)"));
+    guess_->setToolTip(
+        tr("From the five starred landmarks, place every other one by the similarity fit (shown as guessed)"));
     editRow->addWidget(clear_);
     editRow->addWidget(guess_, 1);
     leftLayout->addWidget(table_, 1);
@@ -160,7 +166,8 @@ void CharacterPanel::buildUi() {
     fitLayout->setContentsMargins(0, 0, 0, 0);
     auto* fitRow = new QHBoxLayout;
     fit_ = new QPushButton(tr("Fit"));
-    fit_->setToolTip(tr("Register the template onto the character (non-rigid ICP) and bind every character vertex to it"));
+    fit_->setToolTip(
+        tr("Register the template onto the character (non-rigid ICP) and bind every character vertex to it"));
     cancel_ = new QPushButton(tr("Cancel"));
     progress_ = new QProgressBar;
     progress_->setRange(0, 1000);
@@ -184,7 +191,7 @@ void CharacterPanel::buildUi() {
     right->addWidget(fitBox);
     right->setStretchFactor(0, 3);
     right->setStretchFactor(1, 1);
-    right->setSizes({520, 200});   // the views get the room
+    right->setSizes({520, 200});  // the views get the room
     split->addWidget(left);
     split->addWidget(right);
     split->setStretchFactor(0, 1);
@@ -200,7 +207,8 @@ void CharacterPanel::buildUi() {
         if (!f.isEmpty()) loadBinding(f);
     });
     connect(saveBinding_, &QPushButton::clicked, this, [this] {
-        QString f = QFileDialog::getSaveFileName(this, tr("Save Character Binding"), doc_->state().character.bindingPath, bindingFilter());
+        QString f = QFileDialog::getSaveFileName(this, tr("Save Character Binding"),
+                                                 doc_->state().character.bindingPath, bindingFilter());
         if (f.isEmpty()) return;
         if (QFileInfo(f).suffix().isEmpty()) f += QStringLiteral(".parleychar");
         saveBinding(f);
@@ -242,7 +250,7 @@ void CharacterPanel::showError(const QString& title, const QString& message) {
     box->setInformativeText(message);
     box->setTextInteractionFlags(Qt::TextSelectableByMouse);
     box->setAttribute(Qt::WA_DeleteOnClose);
-    box->open();   // not exec(): a dialog must not stop the event loop (or a test)
+    box->open();  // not exec(): a dialog must not stop the event loop (or a test)
 }
 
 void CharacterPanel::setTemplate(std::shared_ptr<const parley::Mesh> templ) {
@@ -259,7 +267,7 @@ void CharacterPanel::setTemplate(std::shared_ptr<const parley::Mesh> templ) {
     }
     templateView_->showMesh(rig_ ? std::shared_ptr<const parley::Mesh>(rig_, &rig_->templ) : templ_);
     updateMarkers();
-    updateOrientation(false);   // a project's landmarks may have arrived before the template
+    updateOrientation(false);  // a project's landmarks may have arrived before the template
     updateUi();
 }
 
@@ -268,8 +276,9 @@ std::shared_ptr<const parley::Mesh> CharacterPanel::meshFor(const QString& path,
     try {
         auto mesh = std::make_shared<const parley::Mesh>(parley::readMesh(path.toStdString()));
         if (mesh->vertexCount() == 0 || mesh->faceCount() == 0)
-            throw parley::Error(path.toStdString(), mesh->vertexCount() == 0 ? "the mesh has no vertices" : "the mesh has no faces");
-        if (meshes_.size() >= 4) meshes_.clear();   // a few for undo and redo; meshes can be large
+            throw parley::Error(path.toStdString(),
+                                mesh->vertexCount() == 0 ? "the mesh has no vertices" : "the mesh has no faces");
+        if (meshes_.size() >= 4) meshes_.clear();  // a few for undo and redo; meshes can be large
         meshes_.insert(path, mesh);
         return mesh;
     } catch (const std::exception& e) {
@@ -330,10 +339,11 @@ bool CharacterPanel::saveBinding(const QString& path) {
     try {
         ch::writeCharacter(absolute.toStdString(), *binding_);
     } catch (const std::exception& e) {
-        showError(tr("Cannot save the character binding %1").arg(QFileInfo(path).fileName()), QString::fromUtf8(e.what()));
+        showError(tr("Cannot save the character binding %1").arg(QFileInfo(path).fileName()),
+                  QString::fromUtf8(e.what()));
         return false;
     }
-    bindings_.insert(absolute, binding_);   // unsavedFit_ stays: undoing this step brings it back
+    bindings_.insert(absolute, binding_);  // unsavedFit_ stays: undoing this step brings it back
     CharacterState c = doc_->state().character;
     c.bindingPath = absolute;
     doc_->setCharacter(c, tr("Save Character Binding %1").arg(QFileInfo(path).fileName()));
@@ -342,10 +352,10 @@ bool CharacterPanel::saveBinding(const QString& path) {
 }
 
 void CharacterPanel::saveBindingWithProject(const QString& projectPath) {
-    if (!binding_ || !doc_->state().character.bindingPath.isEmpty()) return;   // no fit without a file of its own
+    if (!binding_ || !doc_->state().character.bindingPath.isEmpty()) return;  // no fit without a file of its own
     const QFileInfo project(projectPath);
     const QString path = project.absoluteDir().filePath(project.completeBaseName() + QStringLiteral(".parleychar"));
-    ch::writeCharacter(path.toStdString(), *binding_);   // throws parley::Error naming the file
+    ch::writeCharacter(path.toStdString(), *binding_);  // throws parley::Error naming the file
     bindings_.insert(path, binding_);
     CharacterState c = doc_->state().character;
     c.bindingPath = path;
@@ -365,11 +375,13 @@ void CharacterPanel::selectLandmark(const QString& name) {
 void CharacterPanel::placeLandmark(const QString& name, const std::array<double, 3>& position) {
     if (name.isEmpty() || !mesh_) return;
     QVector<CharacterLandmark> landmarks = doc_->state().character.landmarks;
-    auto it = std::find_if(landmarks.begin(), landmarks.end(), [&](const CharacterLandmark& l) { return l.name == name; });
+    auto it =
+        std::find_if(landmarks.begin(), landmarks.end(), [&](const CharacterLandmark& l) { return l.name == name; });
     const bool moved = it != landmarks.end();
     if (moved) *it = {name, position, false};
     else landmarks.append({name, position, false});
-    doc_->setCharacterLandmarks(landmarks, moved ? tr("Move Landmark %1").arg(name) : tr("Place Landmark %1").arg(name));
+    doc_->setCharacterLandmarks(landmarks,
+                                moved ? tr("Move Landmark %1").arg(name) : tr("Place Landmark %1").arg(name));
     // A new landmark moves the selection on, so placing them all is a run of clicks.
     if (!moved) {
         const int next = model_->nextMissing(model_->rowOf(name));
@@ -380,8 +392,9 @@ void CharacterPanel::placeLandmark(const QString& name, const std::array<double,
 void CharacterPanel::clearLandmark(const QString& name) {
     QVector<CharacterLandmark> landmarks = doc_->state().character.landmarks;
     const auto n = landmarks.size();
-    landmarks.erase(std::remove_if(landmarks.begin(), landmarks.end(), [&](const CharacterLandmark& l) { return l.name == name; }),
-                    landmarks.end());
+    landmarks.erase(
+        std::remove_if(landmarks.begin(), landmarks.end(), [&](const CharacterLandmark& l) { return l.name == name; }),
+        landmarks.end());
     if (landmarks.size() != n) doc_->setCharacterLandmarks(landmarks, tr("Clear Landmark %1").arg(name));
 }
 
@@ -432,12 +445,13 @@ bool CharacterPanel::startFit() {
     // The worker sees only its own copies; the result comes back by value on the GUI thread.
     const int project = project_;
     job_ = Job::Fit;
-    return jobRunner_->start([this, mesh, rig, landmarks, project](const parley::Progress& progress) -> CoreJob::Delivery {
-        auto result = std::make_shared<const Binding>(ch::fitCharacter(*mesh, landmarks, *rig, {}, progress));
-        return [this, result, project] {
-            if (project == project_) onFitDone(result);   // not a fit of the project opened meanwhile
-        };
-    });
+    return jobRunner_->start(
+        [this, mesh, rig, landmarks, project](const parley::Progress& progress) -> CoreJob::Delivery {
+            auto result = std::make_shared<const Binding>(ch::fitCharacter(*mesh, landmarks, *rig, {}, progress));
+            return [this, result, project] {
+                if (project == project_) onFitDone(result);  // not a fit of the project opened meanwhile
+            };
+        });
 }
 
 void CharacterPanel::cancelFit() {
@@ -476,23 +490,23 @@ void CharacterPanel::setUseCharacter(bool on) {
 
 void CharacterPanel::onDocumentChanged(const DocumentChange& change) {
     switch (change.kind) {
-    case DocumentChange::Everything:
-        // Another project: what this panel held belonged to the last one.
-        if (jobRunner_->isRunning()) jobRunner_->cancel();
-        ++project_;
-        unsavedFit_.reset();
-        meshes_.clear();
-        bindings_.clear();
-        reported_.clear();
-        sync();
-        break;
-    case DocumentChange::Character: sync(); break;
-    case DocumentChange::CharacterLandmarks:
-        updateMarkers();
-        updateOrientation(false);
-        updateUi();
-        break;
-    default: break;
+        case DocumentChange::Everything:
+            // Another project: what this panel held belonged to the last one.
+            if (jobRunner_->isRunning()) jobRunner_->cancel();
+            ++project_;
+            unsavedFit_.reset();
+            meshes_.clear();
+            bindings_.clear();
+            reported_.clear();
+            sync();
+            break;
+        case DocumentChange::Character: sync(); break;
+        case DocumentChange::CharacterLandmarks:
+            updateMarkers();
+            updateOrientation(false);
+            updateUi();
+            break;
+        default: break;
     }
 }
 
@@ -505,7 +519,7 @@ void CharacterPanel::sync() {
         QString error;
         binding = bindingFor(c.bindingPath, &error);
         if (!binding) {
-            binding = binding_;   // the previous binding stays
+            binding = binding_;  // the previous binding stays
             problems << error;
         }
     } else {
@@ -527,15 +541,15 @@ void CharacterPanel::sync() {
     if (newMesh) {
         mesh_ = mesh;
         characterView_->showMesh(mesh_);
-        if (mesh_ && selected_.isEmpty()) {   // ready to click: the first landmark still missing
+        if (mesh_ && selected_.isEmpty()) {  // ready to click: the first landmark still missing
             const int next = model_->nextMissing(-1);
             table_->selectRow(next >= 0 ? next : 0);
         }
     }
     if (mesh_)
-        meshInfo_->setText(tr("%1 · %L2 vertices · %L3 faces").arg(characterName()).arg(mesh_->vertexCount()).arg(mesh_->faceCount()));
-    else
-        meshInfo_->setText(tr("No character loaded"));
+        meshInfo_->setText(
+            tr("%1 · %L2 vertices · %L3 faces").arg(characterName()).arg(mesh_->vertexCount()).arg(mesh_->faceCount()));
+    else meshInfo_->setText(tr("No character loaded"));
     report_->setReport(binding_ ? &binding_->report : nullptr);
 
     const std::shared_ptr<const Binding> active = c.inUse ? binding_ : nullptr;
@@ -548,8 +562,9 @@ void CharacterPanel::sync() {
     updateHeatMap();
     updateUi();
     // Each unreadable file is reported once, not again at every later change of the character.
-    problems.erase(std::remove_if(problems.begin(), problems.end(), [this](const QString& p) { return reported_.contains(p); }),
-                   problems.end());
+    problems.erase(
+        std::remove_if(problems.begin(), problems.end(), [this](const QString& p) { return reported_.contains(p); }),
+        problems.end());
     for (const QString& p : problems) reported_.insert(p);
     if (!problems.isEmpty()) showError(tr("Cannot restore the character"), problems.join(QLatin1Char('\n')));
 }
@@ -563,7 +578,8 @@ void CharacterPanel::updateMarkers() {
     QVector<LandmarkViewport::Marker> templ;
     if (rig_)
         for (const ch::Landmark& l : rig_->landmarks.landmarks)
-            templ.append({QString::fromStdString(l.name), glm::vec3(float(l.position[0]), float(l.position[1]), float(l.position[2])),
+            templ.append({QString::fromStdString(l.name),
+                          glm::vec3(float(l.position[0]), float(l.position[1]), float(l.position[2])),
                           LandmarkViewport::MarkerKind::Template});
     templateView_->setMarkers(templ);
 }
@@ -583,7 +599,7 @@ void CharacterPanel::updateOrientation(bool force) {
     } else if (oriented_ == Oriented::No && rig_) {
         rotation = uprightFromLandmarks(*rig_, doc_->state().character.landmarks);
         if (rotation) from = Oriented::FromLandmarks;
-        else if (force) rotation = glm::mat3(1.f);   // as modelled, until there are landmarks
+        else if (force) rotation = glm::mat3(1.f);  // as modelled, until there are landmarks
     }
     if (!rotation && force) rotation = glm::mat3(1.f);
     if (!rotation) return;
@@ -594,7 +610,8 @@ void CharacterPanel::updateOrientation(bool force) {
 }
 
 void CharacterPanel::updateHeatMap() {
-    const bool show = heat_->isChecked() && binding_ && mesh_ && binding_->report.targetResidual.size() == mesh_->vertexCount();
+    const bool show =
+        heat_->isChecked() && binding_ && mesh_ && binding_->report.targetResidual.size() == mesh_->vertexCount();
     if (show) {
         characterView_->setScalars(binding_->report.targetResidual, tr("fit residual"));
         characterView_->setDisplayMode(Viewport::DisplayMode::Scalars);
@@ -604,12 +621,13 @@ void CharacterPanel::updateHeatMap() {
 }
 
 void CharacterPanel::updateUi() {
-    const bool fitting = isBusy();   // a fit or a guess: both need the mesh and landmarks as they are
+    const bool fitting = isBusy();  // a fit or a guess: both need the mesh and landmarks as they are
     const CharacterState& c = doc_->state().character;
     load_->setEnabled(!fitting);
     loadBinding_->setEnabled(!fitting);
     saveBinding_->setEnabled(!fitting && binding_);
-    clear_->setEnabled(!fitting && std::any_of(c.landmarks.begin(), c.landmarks.end(), [&](const CharacterLandmark& l) { return l.name == selected_; }));
+    clear_->setEnabled(!fitting && std::any_of(c.landmarks.begin(), c.landmarks.end(),
+                                               [&](const CharacterLandmark& l) { return l.name == selected_; }));
     guess_->setEnabled(canGuess());
     fit_->setEnabled(canFit());
     cancel_->setEnabled(fitting && job_ == Job::Fit);
@@ -624,13 +642,12 @@ void CharacterPanel::updateUi() {
     else if (!mesh_)
         setStatus(tr("Load a character mesh (OBJ, PLY, OFF, STL, FBX, glTF, GLB or Collada) to start."), true);
     else if (!seedsPresent(c.landmarks))
-        setStatus(tr("Place the five starred landmarks (select one, click on the character), then Guess the Rest."), true);
+        setStatus(tr("Place the five starred landmarks (select one, click on the character), then Guess the Rest."),
+                  true);
     else if (!binding_ && c.landmarks.size() < model_->rowCount())
         setStatus(tr("Guess the Rest, or place more landmarks yourself; then Fit."), true);
-    else if (!binding_)
-        setStatus(tr("Check the landmarks (guessed ones are orange), then Fit."), true);
-    else
-        setStatus(QString(), true);
+    else if (!binding_) setStatus(tr("Check the landmarks (guessed ones are orange), then Fit."), true);
+    else setStatus(QString(), true);
 }
 
 }  // namespace parley::widgets

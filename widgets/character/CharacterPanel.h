@@ -42,7 +42,7 @@ public:
     using Binding = parley::character::CharacterBinding;
 
     explicit CharacterPanel(ProjectDocument* document, QWidget* parent = nullptr);
-    ~CharacterPanel() override;   // cancels a running fit (a guess runs to its end)
+    ~CharacterPanel() override;  // cancels a running fit (a guess runs to its end)
 
     // The model's template (the animation engine's): the landmarks are matched to its rig.
     void setTemplate(std::shared_ptr<const parley::Mesh> templ);
@@ -56,7 +56,7 @@ public:
     QString selectedLandmark() const { return selected_; }
     void placeLandmark(const QString& name, const std::array<double, 3>& position);
     void clearLandmark(const QString& name);
-    bool guessRemaining();   // on the job runner, like the fit: one undo step when it is done
+    bool guessRemaining();  // on the job runner, like the fit: one undo step when it is done
     bool startFit();
     void cancelFit();
     void setUseCharacter(bool on);
@@ -71,7 +71,7 @@ public:
     std::shared_ptr<const parley::character::SourceRig> rig() const { return rig_; }
     bool canGuess() const;
     bool canFit() const;
-    bool isBusy() const;     // guessing or fitting
+    bool isBusy() const;  // guessing or fitting
 
     CoreJob* job() const { return jobRunner_; }
     LandmarkViewport* characterView() const { return characterView_; }
@@ -83,12 +83,12 @@ public:
 
 signals:
     void activeBindingChanged(std::shared_ptr<const parley::character::CharacterBinding> binding);
-    void failed(const QString& message);   // also shown in a dialog
+    void failed(const QString& message);  // also shown in a dialog
 
 private:
     void buildUi();
     void onDocumentChanged(const DocumentChange& change);
-    void sync();   // the document's character -> mesh, binding, views
+    void sync();  // the document's character -> mesh, binding, views
     void updateMarkers();
     void updateHeatMap();
     void updateOrientation(bool force);
@@ -107,22 +107,23 @@ private:
     QString rigError_;
     std::shared_ptr<const parley::Mesh> mesh_;
     std::shared_ptr<const Binding> binding_, unsavedFit_, active_, shownBinding_;
-    QHash<QString, std::shared_ptr<const parley::Mesh>> meshes_;     // by path: undo, redo, reopen
-    QHash<QString, std::shared_ptr<const Binding>> bindings_;        // by path
-    QSet<QString> reported_;                                         // load errors already shown
+    QHash<QString, std::shared_ptr<const parley::Mesh>> meshes_;  // by path: undo, redo, reopen
+    QHash<QString, std::shared_ptr<const Binding>> bindings_;     // by path
+    QSet<QString> reported_;                                      // load errors already shown
     QString selected_, lastError_;
     bool guidance_ = false;
-    int project_ = 0;         // bumped when another project is opened   // the status line says what to do next, not what happened
+    int project_ =
+        0;  // bumped when another project is opened   // the status line says what to do next, not what happened
 
     CharacterLandmarkModel* model_;
     CoreJob* jobRunner_;
-    enum class Job { Guess, Fit } job_ = Job::Fit;   // what jobRunner_ runs or ran last
+    enum class Job { Guess, Fit } job_ = Job::Fit;  // what jobRunner_ runs or ran last
     QTableView* table_ = nullptr;
     LandmarkViewport *characterView_ = nullptr, *templateView_ = nullptr;
     FitReportView* report_ = nullptr;
     QLabel *meshInfo_ = nullptr, *hint_ = nullptr, *status_ = nullptr;
-    QPushButton *load_ = nullptr, *loadBinding_ = nullptr, *saveBinding_ = nullptr, *clear_ = nullptr, *guess_ = nullptr,
-                *fit_ = nullptr, *cancel_ = nullptr;
+    QPushButton *load_ = nullptr, *loadBinding_ = nullptr, *saveBinding_ = nullptr, *clear_ = nullptr,
+                *guess_ = nullptr, *fit_ = nullptr, *cancel_ = nullptr;
     QProgressBar* progress_ = nullptr;
     QCheckBox *heat_ = nullptr, *use_ = nullptr;
     QComboBox* up_ = nullptr;

@@ -15,7 +15,7 @@ class FitReportView : public QWidget {
     Q_OBJECT
 public:
     explicit FitReportView(QWidget* parent = nullptr);
-    void setReport(const parley::character::FitReport* report);   // null clears
+    void setReport(const parley::character::FitReport* report);  // null clears
     QTableWidget* table() const { return table_; }
     QString summary() const;
 

@@ -7,7 +7,7 @@
 
 namespace parley::widgets {
 namespace {
-constexpr int kClickSlopPixels = 4;   // a press and release closer than this is a click, not an orbit
+constexpr int kClickSlopPixels = 4;  // a press and release closer than this is a click, not an orbit
 const QColor kPlaced(90, 205, 125), kGuessed(245, 170, 60), kTemplate(120, 170, 235), kRing(255, 255, 255);
 }  // namespace
 
@@ -43,8 +43,9 @@ glm::mat4 LandmarkViewport::projectionMatrix() const {
 
 std::optional<SurfaceHit> LandmarkViewport::pickAt(const QPointF& pos) const {
     if (!shown_ || triangles_.empty()) return std::nullopt;
-    const glm::mat4 view = modelView();   // so the ray is in the mesh's own coordinates
-    const Ray ray = rayThroughPixel(view, projectionMatrix(), float(pos.x()), float(pos.y()), float(width()), float(height()));
+    const glm::mat4 view = modelView();  // so the ray is in the mesh's own coordinates
+    const Ray ray =
+        rayThroughPixel(view, projectionMatrix(), float(pos.x()), float(pos.y()), float(width()), float(height()));
     return pickSurface(ray, shown_->positions.data(), shown_->vertexCount(), triangles_);
 }
 
@@ -70,7 +71,8 @@ void LandmarkViewport::updateOcclusion() {
         const glm::vec3 toMarker = markers_[i].position - eye;
         const float distance = glm::length(toMarker);
         if (distance <= 0.f) continue;
-        const auto hit = pickSurface({eye, toMarker / distance}, shown_->positions.data(), shown_->vertexCount(), triangles_);
+        const auto hit =
+            pickSurface({eye, toMarker / distance}, shown_->positions.data(), shown_->vertexCount(), triangles_);
         hidden_[i] = hit && hit->distance < distance - tolerance;
     }
 }
@@ -99,7 +101,7 @@ void LandmarkViewport::paintGL() {
             selectedAt = at;
         }
     }
-    if (selected) {   // drawn last, so nothing covers it
+    if (selected) {  // drawn last, so nothing covers it
         p.setBrush(Qt::NoBrush);
         p.setPen(QPen(kRing, 2.0));
         p.drawEllipse(*selectedAt, 11.0, 11.0);
@@ -123,7 +125,7 @@ void LandmarkViewport::mousePressEvent(QMouseEvent* e) {
 void LandmarkViewport::mouseReleaseEvent(QMouseEvent* e) {
     Viewport::mouseReleaseEvent(e);
     if (!pickable_ || e->button() != Qt::LeftButton || (e->modifiers() & Qt::ShiftModifier)) return;
-    if ((e->pos() - pressPos_).manhattanLength() > kClickSlopPixels) return;   // that was an orbit
+    if ((e->pos() - pressPos_).manhattanLength() > kClickSlopPixels) return;  // that was an orbit
     if (const auto hit = pickAt(e->position())) emit surfacePicked(QVector3D(hit->point.x, hit->point.y, hit->point.z));
 }
 

@@ -14,7 +14,8 @@ QStringList audioNamePatterns() {
 }
 
 QString audioFileDialogFilter() {
-    return QCoreApplication::translate("AudioFileFilter", "Audio (%1);;All files (*)").arg(audioNamePatterns().join(' '));
+    return QCoreApplication::translate("AudioFileFilter", "Audio (%1);;All files (*)")
+        .arg(audioNamePatterns().join(' '));
 }
 
 bool isAudioFileName(const QString& fileName) { return parley::hasAudioFileSuffix(fileName.toStdString()); }

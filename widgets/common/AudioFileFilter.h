@@ -6,8 +6,8 @@
 
 namespace parley::widgets {
 
-QStringList audioNamePatterns();                 // "*.wav", "*.flac", ...
-QString audioFileDialogFilter();                 // "Audio (*.wav ...);;All files (*)", translated
-bool isAudioFileName(const QString& fileName);   // by suffix, any case
+QStringList audioNamePatterns();                // "*.wav", "*.flac", ...
+QString audioFileDialogFilter();                // "Audio (*.wav ...);;All files (*)", translated
+bool isAudioFileName(const QString& fileName);  // by suffix, any case
 
 }  // namespace parley::widgets

@@ -15,9 +15,10 @@ CliProgram findCliProgram() {
         const QFileInfo f(c);
         if (f.isFile() && f.isExecutable()) return {f.absoluteFilePath(), {}};
     }
-    return {{}, QObject::tr("parley-cli was not found beside the application (looked for %1): it runs the processes of a "
-                            "multi-process training run; reinstall Parley, or train with 1 process")
-                    .arg(candidates.join(QStringLiteral(", ")))};
+    return {{},
+            QObject::tr("parley-cli was not found beside the application (looked for %1): it runs the processes of a "
+                        "multi-process training run; reinstall Parley, or train with 1 process")
+                .arg(candidates.join(QStringLiteral(", ")))};
 }
 
 }  // namespace parley::widgets

@@ -7,8 +7,8 @@
 namespace parley::widgets {
 
 struct CliProgram {
-    QString path;    // empty when not found
-    QString error;   // then: where it was looked for
+    QString path;   // empty when not found
+    QString error;  // then: where it was looked for
 };
 
 CliProgram findCliProgram();

@@ -27,16 +27,19 @@ void CoreJob::report(int generation, double fraction, const std::string& message
         sinceReport_.restart();
     }
     const QString m = QString::fromStdString(message);
-    QMetaObject::invokeMethod(this, [this, generation, fraction, m] {
-        if (generation == generation_) emit progressChanged(fraction, m);
-    }, Qt::QueuedConnection);
+    QMetaObject::invokeMethod(
+        this,
+        [this, generation, fraction, m] {
+            if (generation == generation_) emit progressChanged(fraction, m);
+        },
+        Qt::QueuedConnection);
 }
 
 bool CoreJob::start(Work work) {
     if (running_ || !work) return false;
     running_ = true;
     emit runningChanged(true);
-    if (threadActive_) waiting_ = std::move(work);   // an abandoned job is still stopping
+    if (threadActive_) waiting_ = std::move(work);  // an abandoned job is still stopping
     else launch(std::move(work));
     return true;
 }
@@ -47,7 +50,7 @@ void CoreJob::supersede(Work work) {
         start(std::move(work));
         return;
     }
-    ++generation_;   // the running job's reports no longer count
+    ++generation_;  // the running job's reports no longer count
     cancel_ = true;
     cancelWaiting_ = false;
     if (threadActive_) waiting_ = std::move(work);
@@ -55,7 +58,7 @@ void CoreJob::supersede(Work work) {
 }
 
 void CoreJob::launch(Work work) {
-    if (thread_) thread_->wait();   // it has ended; join it
+    if (thread_) thread_->wait();  // it has ended; join it
     cancel_ = cancelWaiting_;
     cancelWaiting_ = false;
     {
@@ -65,7 +68,8 @@ void CoreJob::launch(Work work) {
     const int generation = ++generation_;
     threadActive_ = true;
     thread_.reset(QThread::create([this, generation, work = std::move(work)] {
-        const parley::Progress progress([this, generation](double f, const std::string& m) { report(generation, f, m); }, &cancel_);
+        const parley::Progress progress(
+            [this, generation](double f, const std::string& m) { report(generation, f, m); }, &cancel_);
         Delivery delivery;
         QString error;
         bool wasCancelled = false;
@@ -77,16 +81,19 @@ void CoreJob::launch(Work work) {
             error = QString::fromUtf8(e.what());
         }
         // Queued on this object: if it is destroyed first, Qt drops the call.
-        QMetaObject::invokeMethod(this, [this, generation, delivery = std::move(delivery), error, wasCancelled] {
-            ended(generation, delivery, error, wasCancelled);
-        }, Qt::QueuedConnection);
+        QMetaObject::invokeMethod(
+            this,
+            [this, generation, delivery = std::move(delivery), error, wasCancelled] {
+                ended(generation, delivery, error, wasCancelled);
+            },
+            Qt::QueuedConnection);
     }));
     thread_->start();
 }
 
 void CoreJob::ended(int generation, const Delivery& delivery, const QString& error, bool wasCancelled) {
     threadActive_ = false;
-    if (generation == generation_) {   // neither superseded nor abandoned
+    if (generation == generation_) {  // neither superseded nor abandoned
         running_ = false;
         if (!error.isEmpty()) {
             emit failed(error);
@@ -104,7 +111,7 @@ void CoreJob::ended(int generation, const Delivery& delivery, const QString& err
 void CoreJob::cancel() {
     if (!running_) return;
     cancel_ = true;
-    if (waiting_) cancelWaiting_ = true;   // it starts cancelled, as if cancelled at once
+    if (waiting_) cancelWaiting_ = true;  // it starts cancelled, as if cancelled at once
 }
 
 void CoreJob::abandon() {
@@ -125,7 +132,7 @@ bool CoreJob::wait(int timeoutMs) {
     const QDeadlineTimer deadline = timeoutMs < 0 ? QDeadlineTimer(QDeadlineTimer::Forever) : QDeadlineTimer(timeoutMs);
     while (threadActive_) {
         if (!thread_->wait(deadline)) return false;
-        QCoreApplication::sendPostedEvents(this);   // its end, which may launch the waiting work
+        QCoreApplication::sendPostedEvents(this);  // its end, which may launch the waiting work
     }
     QCoreApplication::sendPostedEvents(this);
     return true;

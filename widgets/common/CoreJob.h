@@ -26,7 +26,7 @@ public:
     using Work = std::function<Delivery(const parley::Progress& progress)>;
 
     explicit CoreJob(QObject* parent = nullptr);
-    ~CoreJob() override;   // cancels and waits; nothing is delivered after that
+    ~CoreJob() override;  // cancels and waits; nothing is delivered after that
 
     // True from start() (or supersede()) until the outcome is reported, or abandon().
     bool isRunning() const { return running_; }
@@ -57,9 +57,9 @@ signals:
     void runningChanged(bool running);
 
 private:
-    void launch(Work work);   // no thread active
+    void launch(Work work);  // no thread active
     void ended(int generation, const Delivery& delivery, const QString& error, bool wasCancelled);
-    void report(int generation, double fraction, const std::string& message);   // worker thread
+    void report(int generation, double fraction, const std::string& message);  // worker thread
 
     std::unique_ptr<QThread> thread_;
     bool threadActive_ = false;   // thread_ runs, or its end has not been handled yet
@@ -68,7 +68,7 @@ private:
     int generation_ = 0;          // of the job whose reports count; bumped to forget one
     std::atomic<bool> cancel_{false};
     bool running_ = false;
-    QMutex mutex_;   // guards sinceReport_
+    QMutex mutex_;  // guards sinceReport_
     QElapsedTimer sinceReport_;
 };
 

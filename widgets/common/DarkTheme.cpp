@@ -9,7 +9,8 @@ namespace parley::widgets {
 void applyDarkTheme(QApplication& app) {
     app.setStyle(QStyleFactory::create(QStringLiteral("Fusion")));
     QPalette p;
-    const QColor window(45, 47, 52), base(32, 33, 37), text(220, 222, 228), disabled(120, 123, 130), accent(66, 133, 214);
+    const QColor window(45, 47, 52), base(32, 33, 37), text(220, 222, 228), disabled(120, 123, 130),
+        accent(66, 133, 214);
     p.setColor(QPalette::Window, window);
     p.setColor(QPalette::WindowText, text);
     p.setColor(QPalette::Base, base);

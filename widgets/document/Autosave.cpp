@@ -48,7 +48,7 @@ bool Autosave::saveNow() {
         writeFileAtomically((recoveryFile() + QStringLiteral(".json")).toStdString(),
                             QJsonDocument(meta).toJson().toStdString());
     } catch (const Error&) {
-        return false;   // autosave is best effort; the next tick tries again
+        return false;  // autosave is best effort; the next tick tries again
     }
     return true;
 }
@@ -91,13 +91,12 @@ void Autosave::recover(const RecoveryCandidate& candidate) {
     if (!candidate.originalPath.isEmpty() && QFile::exists(candidate.originalPath)) {
         try {
             original = readProjectFile(candidate.originalPath);
-        } catch (const Error&) {
-        }
+        } catch (const Error&) {}
     }
     doc_->reset(original, candidate.originalPath);
     ProjectState& s = doc_->mutableState();
     s = recovered;
-    doc_->undoStack()->resetClean();   // Qt: no clean state, so the document counts as modified
+    doc_->undoStack()->resetClean();  // Qt: no clean state, so the document counts as modified
     doc_->notify({DocumentChange::Everything, -1});
     QFile::remove(candidate.recoveryFile);
     QFile::remove(candidate.recoveryFile + QStringLiteral(".json"));

@@ -11,9 +11,9 @@ namespace parley::widgets {
 class ProjectDocument;
 
 struct RecoveryCandidate {
-    QString recoveryFile;   // the autosaved copy
-    QString originalPath;   // the project it was autosaved from (empty: untitled)
-    QString savedAt;        // ISO time of the autosave
+    QString recoveryFile;  // the autosaved copy
+    QString originalPath;  // the project it was autosaved from (empty: untitled)
+    QString savedAt;       // ISO time of the autosave
 };
 
 class Autosave : public QObject {
@@ -24,9 +24,9 @@ public:
 
     void setInterval(int milliseconds) { timer_.setInterval(milliseconds); }
     QString recoveryFile() const;
-    bool saveNow();                              // writes if modified; returns whether it wrote
-    void discard();                              // removes this session's copy
-    QList<RecoveryCandidate> candidates() const; // copies left by earlier sessions
+    bool saveNow();                               // writes if modified; returns whether it wrote
+    void discard();                               // removes this session's copy
+    QList<RecoveryCandidate> candidates() const;  // copies left by earlier sessions
     // Loads a candidate into the document as an unsaved edit of its original path.
     void recover(const RecoveryCandidate& candidate);
 

@@ -6,26 +6,26 @@ namespace parley::widgets {
 namespace {
 QString& pathOf(ProjectState& s, PathField f) {
     switch (f) {
-    case PathField::Checkpoint: return s.checkpointPath;
-    case PathField::Template: return s.templatePath;
-    case PathField::Audio: break;
+        case PathField::Checkpoint: return s.checkpointPath;
+        case PathField::Template: return s.templatePath;
+        case PathField::Audio: break;
     }
     return s.audioPath;
 }
 DocumentChange::Kind kindOf(PathField f) {
     switch (f) {
-    case PathField::Checkpoint: return DocumentChange::Checkpoint;
-    case PathField::Template: return DocumentChange::Template;
-    case PathField::Audio: break;
+        case PathField::Checkpoint: return DocumentChange::Checkpoint;
+        case PathField::Template: return DocumentChange::Template;
+        case PathField::Audio: break;
     }
     return DocumentChange::Audio;
 }
 // Translated by SetPathCommand::tr(); marked here for lupdate.
 const char* labelOf(PathField f) {
     switch (f) {
-    case PathField::Checkpoint: return QT_TRANSLATE_NOOP("SetPathCommand", "Set Model");
-    case PathField::Template: return QT_TRANSLATE_NOOP("SetPathCommand", "Set Template Mesh");
-    case PathField::Audio: break;
+        case PathField::Checkpoint: return QT_TRANSLATE_NOOP("SetPathCommand", "Set Model");
+        case PathField::Template: return QT_TRANSLATE_NOOP("SetPathCommand", "Set Template Mesh");
+        case PathField::Audio: break;
     }
     return QT_TRANSLATE_NOOP("SetPathCommand", "Set Audio");
 }
@@ -34,7 +34,8 @@ const char* labelOf(PathField f) {
 SetPathCommand::SetPathCommand(ProjectDocument* doc, PathField field, QString path)
     : doc_(doc), field_(field), before_(pathOf(doc->mutableState(), field)), after_(std::move(path)) {
     const QString name = QFileInfo(after_).fileName();
-    setText(name.isEmpty() ? tr(labelOf(field)) : tr("%1 %2", "an undo step: the edit, then the file").arg(tr(labelOf(field)), name));
+    setText(name.isEmpty() ? tr(labelOf(field))
+                           : tr("%1 %2", "an undo step: the edit, then the file").arg(tr(labelOf(field)), name));
 }
 
 void SetPathCommand::apply(const QString& value) {
@@ -46,7 +47,8 @@ AddStyleClipsCommand::AddStyleClipsCommand(ProjectDocument* doc, QVector<StyleEn
     : doc_(doc), clips_(std::move(clips)), row_(row) {
     const int size = doc->state().styleMix.size();
     if (row_ < 0 || row_ > size) row_ = size;
-    setText(clips_.size() == 1 ? tr("Add Style Clip %1").arg(clips_.front().name) : tr("Add %n Style Clips", nullptr, int(clips_.size())));
+    setText(clips_.size() == 1 ? tr("Add Style Clip %1").arg(clips_.front().name)
+                               : tr("Add %n Style Clips", nullptr, int(clips_.size())));
 }
 
 void AddStyleClipsCommand::redo() {
@@ -104,7 +106,8 @@ void SetStyleWeightsCommand::apply(const QVector<double>& w) {
     doc_->notify({DocumentChange::StyleWeight, -1});
 }
 
-AddRegionCommand::AddRegionCommand(ProjectDocument* doc, RegionAdjustment region) : doc_(doc), region_(std::move(region)) {
+AddRegionCommand::AddRegionCommand(ProjectDocument* doc, RegionAdjustment region)
+    : doc_(doc), region_(std::move(region)) {
     setText(tr("Add Region %1").arg(region_.name));
 }
 

@@ -10,7 +10,7 @@
 namespace parley::widgets {
 namespace {
 QString tr(const char* text) { return QCoreApplication::translate("InputFileCheck", text); }
-constexpr double kMinAudioSeconds = 0.1;   // loadAudio's own minimum: shorter clips animate nothing
+constexpr double kMinAudioSeconds = 0.1;  // loadAudio's own minimum: shorter clips animate nothing
 }  // namespace
 
 QString InputFileCheck::audioProblem(const QString& path) {
@@ -20,10 +20,13 @@ QString InputFileCheck::audioProblem(const QString& path) {
         const parley::AudioInfo info = parley::probeAudio(path.toStdString());
         if (info.sampleRate <= 0 || info.channels <= 0 || info.frames <= 0) return tr("it holds no audio samples");
         if (info.duration() < kMinAudioSeconds)
-            return tr("it is %1 s long; at least %2 s are needed").arg(info.duration(), 0, 'f', 3).arg(kMinAudioSeconds);
+            return tr("it is %1 s long; at least %2 s are needed")
+                .arg(info.duration(), 0, 'f', 3)
+                .arg(kMinAudioSeconds);
         // Float samples can be NaN or Inf, which would animate every frame as NaN: read them all
         // through loadAudio's finite check (integer PCM cannot hold either, so the header is enough).
-        if (QString::fromStdString(info.format).contains(QLatin1String("float"))) (void)parley::loadAudio(path.toStdString());
+        if (QString::fromStdString(info.format).contains(QLatin1String("float")))
+            (void)parley::loadAudio(path.toStdString());
         return {};
     } catch (const std::exception& e) {
         return QString::fromUtf8(e.what());

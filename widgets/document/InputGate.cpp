@@ -28,7 +28,8 @@ bool InputGate::setAudio(const QString& path) {
 }
 
 bool InputGate::setTemplate(const QString& path) {
-    const QString problem = InputFileCheck::templateProblem(path, modelVertices_ ? modelVertices_() : 0, fallbackVertices_);
+    const QString problem =
+        InputFileCheck::templateProblem(path, modelVertices_ ? modelVertices_() : 0, fallbackVertices_);
     if (!problem.isEmpty()) {
         refuse(path, tr("the template mesh"), problem);
         return false;
@@ -39,9 +40,10 @@ bool InputGate::setTemplate(const QString& path) {
 
 void InputGate::refuse(const QString& path, const QString& what, const QString& problem) {
     // Window-modal but not blocking (open(), not exec()): the app keeps animating behind it.
-    auto* box = new QMessageBox(QMessageBox::Warning, tr("File Not Used"),
-                                tr("%1 cannot be used as %2; the project keeps its current one.").arg(QFileInfo(path).fileName(), what),
-                                QMessageBox::Ok, dialogParent_);
+    auto* box = new QMessageBox(
+        QMessageBox::Warning, tr("File Not Used"),
+        tr("%1 cannot be used as %2; the project keeps its current one.").arg(QFileInfo(path).fileName(), what),
+        QMessageBox::Ok, dialogParent_);
     box->setInformativeText(tr("%1: %2").arg(QDir::toNativeSeparators(path), problem));
     box->setAttribute(Qt::WA_DeleteOnClose);
     box->open();

@@ -36,8 +36,8 @@ int ProjectDocument::styleRow(const QString& id) const {
 void ProjectDocument::addStyleClips(const QVector<StyleEntry>& clips, int row) {
     QVector<StyleEntry> fresh;
     for (const StyleEntry& e : clips) {
-        const bool duplicate = styleRow(e.id) >= 0 ||
-                               std::any_of(fresh.begin(), fresh.end(), [&](const StyleEntry& f) { return f.id == e.id; });
+        const bool duplicate = styleRow(e.id) >= 0 || std::any_of(fresh.begin(), fresh.end(),
+                                                                  [&](const StyleEntry& f) { return f.id == e.id; });
         if (!duplicate) fresh.append(e);
     }
     if (!fresh.isEmpty()) undo_.push(new AddStyleClipsCommand(this, fresh, row));
@@ -62,7 +62,8 @@ void ProjectDocument::soloStyleClip(int row) {
 
 void ProjectDocument::resetStyleWeights() {
     if (state_.styleMix.isEmpty()) return;
-    undo_.push(new SetStyleWeightsCommand(this, QVector<double>(state_.styleMix.size(), 1.0), tr("Reset Style Weights")));
+    undo_.push(
+        new SetStyleWeightsCommand(this, QVector<double>(state_.styleMix.size(), 1.0), tr("Reset Style Weights")));
 }
 
 void ProjectDocument::addRegion(const RegionAdjustment& region) { undo_.push(new AddRegionCommand(this, region)); }
@@ -101,7 +102,7 @@ void ProjectDocument::reset(const ProjectState& state, const QString& filePath) 
 }
 
 void ProjectDocument::load(const QString& path) {
-    ProjectState loaded = readProjectFile(path);   // throws before anything changes
+    ProjectState loaded = readProjectFile(path);  // throws before anything changes
     reset(loaded, QFileInfo(path).absoluteFilePath());
 }
 

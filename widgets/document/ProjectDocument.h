@@ -10,12 +10,21 @@
 namespace parley::widgets {
 
 struct DocumentChange {
-    enum Kind { Checkpoint, Template, Audio, StyleMix, StyleWeight, Regions, RegionGain, ExportSettings,
-                Character,            // the character's mesh, binding or use
-                CharacterLandmarks,   // only its landmarks
-                Everything };
+    enum Kind {
+        Checkpoint,
+        Template,
+        Audio,
+        StyleMix,
+        StyleWeight,
+        Regions,
+        RegionGain,
+        ExportSettings,
+        Character,           // the character's mesh, binding or use
+        CharacterLandmarks,  // only its landmarks
+        Everything
+    };
     Kind kind = Everything;
-    int index = -1;   // the row for StyleWeight / RegionGain, -1 otherwise
+    int index = -1;  // the row for StyleWeight / RegionGain, -1 otherwise
 };
 
 class ProjectDocument : public QObject {
@@ -37,8 +46,8 @@ public:
     void addStyleClips(const QVector<StyleEntry>& clips, int row = -1);  // skips ids already present
     void removeStyleClip(int row);
     void setStyleWeight(int row, double weight);
-    void soloStyleClip(int row);        // this clip weight 1, all others 0
-    void resetStyleWeights();           // every clip weight 1
+    void soloStyleClip(int row);  // this clip weight 1, all others 0
+    void resetStyleWeights();     // every clip weight 1
     void addRegion(const RegionAdjustment& region);
     void removeRegion(int row);
     void setRegionGain(int row, double gain);

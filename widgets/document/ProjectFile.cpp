@@ -63,7 +63,7 @@ QJsonObject characterObject(const CharacterState& c, const QDir& base) {
 
 CharacterState readCharacterState(const QJsonValue& value, const QDir& base, const std::string& file) {
     CharacterState c;
-    if (value.isUndefined()) return c;   // projects from before characters
+    if (value.isUndefined()) return c;  // projects from before characters
     if (!value.isObject()) throw Error(file, "\"character\" must be an object");
     const QJsonObject o = value.toObject();
     c.meshPath = loadPath(o.value(QStringLiteral("mesh")).toString(), base);
@@ -75,13 +75,17 @@ CharacterState readCharacterState(const QJsonValue& value, const QDir& base, con
         l.name = lo.value(QStringLiteral("name")).toString();
         if (l.name.isEmpty()) throw Error(file, "a character landmark has no \"name\"");
         const QJsonArray p = lo.value(QStringLiteral("position")).toArray();
-        if (p.size() != 3) throw Error(file, "character landmark \"" + l.name.toStdString() + "\" needs a position of three numbers");
+        if (p.size() != 3)
+            throw Error(file, "character landmark \"" + l.name.toStdString() + "\" needs a position of three numbers");
         for (int k = 0; k < 3; ++k) {
-            if (!p[k].isDouble()) throw Error(file, "character landmark \"" + l.name.toStdString() + "\" has a position that is not three numbers");
+            if (!p[k].isDouble())
+                throw Error(file, "character landmark \"" + l.name.toStdString() +
+                                      "\" has a position that is not three numbers");
             l.position[std::size_t(k)] = p[k].toDouble();
         }
         l.guessed = lo.value(QStringLiteral("guessed")).toBool(false);
-        const bool duplicate = std::any_of(c.landmarks.begin(), c.landmarks.end(), [&](const CharacterLandmark& o2) { return o2.name == l.name; });
+        const bool duplicate = std::any_of(c.landmarks.begin(), c.landmarks.end(),
+                                           [&](const CharacterLandmark& o2) { return o2.name == l.name; });
         if (duplicate) throw Error(file, "character landmark \"" + l.name.toStdString() + "\" appears twice");
         c.landmarks.append(l);
     }
@@ -147,8 +151,8 @@ ProjectState deserializeProject(const QByteArray& json, const QString& projectPa
         throw Error(file, "not a Parley project (missing \"format\": \"parley-project\")");
     const int version = root.value(QStringLiteral("version")).toInt(0);
     if (version < 1 || version > kProjectFormatVersion)
-        throw Error(file, "project format version " + std::to_string(version) + " is not supported (this Parley reads 1.." +
-                              std::to_string(kProjectFormatVersion) + ")");
+        throw Error(file, "project format version " + std::to_string(version) +
+                              " is not supported (this Parley reads 1.." + std::to_string(kProjectFormatVersion) + ")");
 
     const QDir base = QFileInfo(projectPath).absoluteDir();
     ProjectState s;

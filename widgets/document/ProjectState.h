@@ -13,8 +13,8 @@ struct StyleEntry {
     QString id;
     QString name;
     QString path;
-    double fps = 30.0;        // the rate of the file's frames
-    int stride = 1;           // take every stride-th frame (VOCASET ships 60 fps, used at 30)
+    double fps = 30.0;  // the rate of the file's frames
+    int stride = 1;     // take every stride-th frame (VOCASET ships 60 fps, used at 30)
     double weight = 1.0;
     bool operator==(const StyleEntry& o) const {
         return id == o.id && name == o.name && path == o.path && fps == o.fps && stride == o.stride &&
@@ -26,8 +26,8 @@ struct StyleEntry {
 // that drive a painted set of vertices, by `gain` (brows x1.5, lips x0.8).
 struct RegionAdjustment {
     QString name;
-    QVector<int> elements;    // explicit elements of W (inspector selection)
-    QVector<int> vertices;    // a painted region; its elements are found through W's magnitudes
+    QVector<int> elements;  // explicit elements of W (inspector selection)
+    QVector<int> vertices;  // a painted region; its elements are found through W's magnitudes
     double gain = 1.0;
     bool operator==(const RegionAdjustment& o) const {
         return name == o.name && elements == o.elements && vertices == o.vertices && gain == o.gain;
@@ -35,11 +35,11 @@ struct RegionAdjustment {
 };
 
 struct ExportSettings {
-    QString format = QStringLiteral("pc2");   // "obj", "pc2", "mdd", "npy"
+    QString format = QStringLiteral("pc2");  // "obj", "pc2", "mdd", "npy"
     QString path;
     int firstFrame = 0;
-    int lastFrame = 0;                        // 0 = to the end
-    double fps = 0;                           // 0 = the animation's
+    int lastFrame = 0;  // 0 = to the end
+    double fps = 0;     // 0 = the animation's
     bool operator==(const ExportSettings& o) const {
         return format == o.format && path == o.path && firstFrame == o.firstFrame && lastFrame == o.lastFrame &&
                fps == o.fps;
@@ -72,9 +72,9 @@ struct CharacterState {
 };
 
 struct ProjectState {
-    QString checkpointPath;   // empty: the bundled default model
-    QString templatePath;     // empty: the checkpoint's template (or the procedural head)
-    QString audioPath;        // empty: the bundled sample line
+    QString checkpointPath;  // empty: the bundled default model
+    QString templatePath;    // empty: the checkpoint's template (or the procedural head)
+    QString audioPath;       // empty: the bundled sample line
     QVector<StyleEntry> styleMix;
     QVector<RegionAdjustment> regions;
     ExportSettings exportSettings;

@@ -30,12 +30,13 @@ struct AnimationEngine::Worker {
     std::shared_ptr<parley::Mesh> templ;
     std::shared_ptr<parley::AudioClip> audio;
     std::shared_ptr<AudioFeatures> features;
-    bool featuresPending = false;   // the last audio encode was cancelled: encode again
+    bool featuresPending = false;  // the last audio encode was cancelled: encode again
     std::shared_ptr<std::vector<float>> magnitudes;
-    std::map<QString, StyleStats> styles;   // by clip id, for the current model
+    std::map<QString, StyleStats> styles;  // by clip id, for the current model
 };
 
-AnimationEngine::AnimationEngine(QObject* parent) : QObject(parent), job_(new CoreJob(this)), worker_(std::make_unique<Worker>()) {
+AnimationEngine::AnimationEngine(QObject* parent)
+    : QObject(parent), job_(new CoreJob(this)), worker_(std::make_unique<Worker>()) {
     clock_.start();
     connect(job_, &CoreJob::progressChanged, this, &AnimationEngine::progressChanged);
     // A pass that ends without being superseded leaves nothing to do. It reports its own
@@ -49,7 +50,7 @@ AnimationEngine::AnimationEngine(QObject* parent) : QObject(parent), job_(new Co
 
 AnimationEngine::~AnimationEngine() {
     stopping_ = true;
-    delete job_;   // cancels and waits: the pass uses this object's members
+    delete job_;  // cancels and waits: the pass uses this object's members
 }
 
 void AnimationEngine::reportFailure(const QString& message) {
@@ -68,15 +69,15 @@ void AnimationEngine::setInputs(const EngineInputs& inputs) {
     schedule(supersede);
 }
 
-#define PARLEY_ENGINE_SETTER(Name, field, Type)            \
-    void AnimationEngine::Name(const Type& value) {        \
-        EngineInputs in;                                   \
-        {                                                  \
-            QMutexLocker lock(&mutex_);                    \
-            in = wanted_;                                  \
-        }                                                  \
-        in.field = value;                                  \
-        setInputs(in);                                     \
+#define PARLEY_ENGINE_SETTER(Name, field, Type)     \
+    void AnimationEngine::Name(const Type& value) { \
+        EngineInputs in;                            \
+        {                                           \
+            QMutexLocker lock(&mutex_);             \
+            in = wanted_;                           \
+        }                                           \
+        in.field = value;                           \
+        setInputs(in);                              \
     }
 PARLEY_ENGINE_SETTER(setCheckpoint, checkpoint, QString)
 PARLEY_ENGINE_SETTER(setTemplate, templ, QString)
@@ -108,7 +109,7 @@ void AnimationEngine::schedule(bool supersede) {
     }
     job_->supersede([this](const parley::Progress& progress) -> CoreJob::Delivery {
         run(progress);
-        return {};   // everything went out as deliveries on the way
+        return {};  // everything went out as deliveries on the way
     });
 }
 
@@ -130,10 +131,10 @@ void AnimationEngine::run(const parley::Progress& progress) {
             int hubertGeneration;
             {
                 QMutexLocker lock(&mutex_);
-                progress.checkCancelled();   // superseded: the pass that replaces it reads wanted_
+                progress.checkCancelled();  // superseded: the pass that replaces it reads wanted_
                 if (!w.first && hubertGeneration_ == w.hubertGeneration && wanted_.checkpoint == w.have.checkpoint &&
-                    wanted_.templ == w.have.templ && wanted_.audio == w.have.audio && wanted_.styleMix == w.have.styleMix &&
-                    wanted_.regions == w.have.regions && !w.featuresPending) {
+                    wanted_.templ == w.have.templ && wanted_.audio == w.have.audio &&
+                    wanted_.styleMix == w.have.styleMix && wanted_.regions == w.have.regions && !w.featuresPending) {
                     scheduled_ = false;
                     requestedAtNs_ = -1;
                     return;
@@ -146,9 +147,10 @@ void AnimationEngine::run(const parley::Progress& progress) {
                 hubertWeights = hubertWeights_;
                 hubertGeneration = hubertGeneration_;
                 requestedAt = requestedAtNs_;
-                requestedAtNs_ = -1;   // requests from now on are timed from their own moment
+                requestedAtNs_ = -1;  // requests from now on are timed from their own moment
             }
-            const bool needModel = w.first || in.checkpoint != w.have.checkpoint || hubertGeneration != w.hubertGeneration;
+            const bool needModel =
+                w.first || in.checkpoint != w.have.checkpoint || hubertGeneration != w.hubertGeneration;
             w.hubertGeneration = hubertGeneration;
             const bool needTemplate = needModel || in.templ != w.have.templ;
             const bool needAudio = needModel || in.audio != w.have.audio || w.featuresPending;
@@ -157,13 +159,13 @@ void AnimationEngine::run(const parley::Progress& progress) {
             if (needTemplate) loadTemplate(in);
             if (needAudio && !loadAudio(in, progress)) {
                 w.have = in;
-                throw parley::Cancelled();   // a newer request superseded this one
+                throw parley::Cancelled();  // a newer request superseded this one
             }
             decode(in, requestedAt);
             w.have = in;
         }
     } catch (const parley::Cancelled&) {
-        throw;   // superseded: scheduled_ belongs to the pass that replaces this one
+        throw;  // superseded: scheduled_ belongs to the pass that replaces this one
     } catch (...) {
         QMutexLocker lock(&mutex_);
         scheduled_ = false;
@@ -171,7 +173,8 @@ void AnimationEngine::run(const parley::Progress& progress) {
     }
 }
 
-void AnimationEngine::loadModel(const EngineInputs& in, const QString& hubertWeights, const parley::Progress& progress) {
+void AnimationEngine::loadModel(const EngineInputs& in, const QString& hubertWeights,
+                                const parley::Progress& progress) {
     Worker& w = *worker_;
     w.animator.reset();
     w.magnitudes.reset();
@@ -182,7 +185,7 @@ void AnimationEngine::loadModel(const EngineInputs& in, const QString& hubertWei
             progress.report(0.0, "Loading model " + QFileInfo(in.checkpoint).fileName().toStdString());
             w.animator = std::make_shared<Animator>(in.checkpoint.toStdString(), hubertWeights.toStdString());
             w.magnitudes = std::make_shared<std::vector<float>>(w.animator->elementMagnitudes());
-        } catch (const parley::hubert::WeightsNotFound& e) {   // the checkpoint wants HuBERT
+        } catch (const parley::hubert::WeightsNotFound& e) {  // the checkpoint wants HuBERT
             const QString msg = QString::fromUtf8(e.what());
             job_->deliver([this, msg, checkpoint = in.checkpoint] {
                 emit failed(msg);
@@ -205,17 +208,15 @@ void AnimationEngine::loadTemplate(const EngineInputs& in) {
     Worker& w = *worker_;
     w.templ.reset();
     try {
-        if (!in.templ.isEmpty())
-            w.templ = std::make_shared<parley::Mesh>(parley::readMesh(in.templ.toStdString()));
-        else if (w.animator)
-            w.templ = std::make_shared<parley::Mesh>(w.animator->defaultTemplate());
-        else if (fallback_)
-            w.templ = std::make_shared<parley::Mesh>(fallback_());
+        if (!in.templ.isEmpty()) w.templ = std::make_shared<parley::Mesh>(parley::readMesh(in.templ.toStdString()));
+        else if (w.animator) w.templ = std::make_shared<parley::Mesh>(w.animator->defaultTemplate());
+        else if (fallback_) w.templ = std::make_shared<parley::Mesh>(fallback_());
         // A checkpoint may carry the template's positions only, or faces that cannot be drawn:
         // then the fallback (procedural) head lends its faces when it has the same vertex count,
         // else nothing is drawn.
         if (w.templ && w.templ->faceCount() > 0 && !parley::hasDrawableFaces(*w.templ)) {
-            reportFailure(tr("%1: the template's faces are unusable; drawing the procedural head's faces").arg(in.checkpoint));
+            reportFailure(
+                tr("%1: the template's faces are unusable; drawing the procedural head's faces").arg(in.checkpoint));
             parley::clearFaces(*w.templ);
         }
         if (w.templ && w.templ->faceCount() == 0 && fallback_) parley::borrowFaces(*w.templ, fallback_());
@@ -291,16 +292,19 @@ void AnimationEngine::decode(const EngineInputs& in, qint64 requestedAt) {
             std::vector<float> gains;
             if (!in.regions.isEmpty() && w.magnitudes)
                 gains = elementGainsFor(in.regions, *w.magnitudes, w.animator->info().channels, n);
-            auto decoded = std::make_shared<parley::VertexSequence>(w.animator->decode(*w.features, style, *w.templ, gains));
+            auto decoded =
+                std::make_shared<parley::VertexSequence>(w.animator->decode(*w.features, style, *w.templ, gains));
             // A broken checkpoint shows as non-finite vertices: say so rather than draw nothing.
-            const auto bad = std::count_if(decoded->data.begin(), decoded->data.end(), [](float v) { return !std::isfinite(v); });
+            const auto bad =
+                std::count_if(decoded->data.begin(), decoded->data.end(), [](float v) { return !std::isfinite(v); });
             if (bad > 0)
-                throw parley::Error(in.checkpoint.toStdString(), "the model produced " + std::to_string(bad) +
-                                                                    " non-finite vertex coordinates");
+                throw parley::Error(in.checkpoint.toStdString(),
+                                    "the model produced " + std::to_string(bad) + " non-finite vertex coordinates");
             // The mouth rests where the audio is silent, as animate() does (SilenceGate.h).
             if (w.audio) parley::model::restInSilence(*decoded, *w.templ, *w.audio);
             result = decoded;
-            inputs = std::make_shared<const DecodeInputs>(DecodeInputs{w.animator, w.features, w.audio, w.templ, style, gains});
+            inputs = std::make_shared<const DecodeInputs>(
+                DecodeInputs{w.animator, w.features, w.audio, w.templ, style, gains});
         } catch (const std::exception& e) {
             reportFailure(QString::fromUtf8(e.what()));
         }

@@ -65,13 +65,13 @@ public:
     bool isBusy() const { return busy_; }
     double lastLatencyMs() const { return lastLatencyMs_; }
 
-    bool waitForIdle(int timeoutMs = -1); // for tests and --screenshot
+    bool waitForIdle(int timeoutMs = -1);  // for tests and --screenshot
 
 signals:
     void modelChanged();
     void templateChanged();
     void audioChanged();
-    void animationChanged(double latencyMs);   // request -> new animation, milliseconds
+    void animationChanged(double latencyMs);  // request -> new animation, milliseconds
     void busyChanged(bool busy);
     void progressChanged(double fraction, const QString& message);
     void failed(const QString& message);
@@ -89,21 +89,21 @@ private:
     void run(const parley::Progress& progress);
     void loadModel(const EngineInputs& in, const QString& hubertWeights, const parley::Progress& progress);
     void loadTemplate(const EngineInputs& in);
-    bool loadAudio(const EngineInputs& in, const parley::Progress& progress);   // false: encode cancelled
+    bool loadAudio(const EngineInputs& in, const parley::Progress& progress);  // false: encode cancelled
     void decode(const EngineInputs& in, qint64 requestedAt);
-    void reportFailure(const QString& message);   // job thread: failed() on the GUI thread
+    void reportFailure(const QString& message);  // job thread: failed() on the GUI thread
 
     MeshProvider fallback_;
     CoreJob* job_;
     mutable QMutex mutex_;
-    EngineInputs wanted_;      // guarded by mutex_
-    QString hubertWeights_;    // guarded
-    int hubertGeneration_ = 0; // guarded: bumped by setHubertWeights
-    qint64 requestedAtNs_ = -1; // guarded: the oldest unserved request
-    bool scheduled_ = false;    // guarded: a pass runs or waits that will still read wanted_
+    EngineInputs wanted_;        // guarded by mutex_
+    QString hubertWeights_;      // guarded
+    int hubertGeneration_ = 0;   // guarded: bumped by setHubertWeights
+    qint64 requestedAtNs_ = -1;  // guarded: the oldest unserved request
+    bool scheduled_ = false;     // guarded: a pass runs or waits that will still read wanted_
     QElapsedTimer clock_;
     std::atomic<bool> stopping_{false};
-    std::unique_ptr<Worker> worker_;   // touched only by the passes, one at a time
+    std::unique_ptr<Worker> worker_;  // touched only by the passes, one at a time
 
     std::shared_ptr<const parley::model::Animator> animator_;
     std::shared_ptr<const parley::Mesh> template_;

@@ -14,7 +14,7 @@ namespace parley::widgets {
 struct DecodeInputs {
     std::shared_ptr<const parley::model::Animator> animator;
     std::shared_ptr<const parley::model::AudioFeatures> features;
-    std::shared_ptr<const parley::AudioClip> audio;   // null: no silence gate
+    std::shared_ptr<const parley::AudioClip> audio;  // null: no silence gate
     std::shared_ptr<const parley::Mesh> templ;
     parley::model::StyleStats style;
     parley::model::ElementGains gains;

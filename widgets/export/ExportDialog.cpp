@@ -1,8 +1,8 @@
 #include "export/ExportDialog.h"
 
 #include <QComboBox>
-#include <QDir>
 #include <QDialogButtonBox>
+#include <QDir>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -19,11 +19,11 @@
 
 #include "common/CoreJob.h"
 #include "parley/base/Error.h"
+#include "parley/base/SequenceIO.h"
+#include "parley/base/SequenceResampling.h"
 #include "parley/blendshape/ModelBlendShapes.h"
 #include "parley/blendshape/SilentWeights.h"
 #include "parley/character/MorphTransfer.h"
-#include "parley/base/SequenceIO.h"
-#include "parley/base/SequenceResampling.h"
 
 namespace parley::widgets {
 namespace {
@@ -46,16 +46,18 @@ constexpr FormatInfo kFormats[] = {
 #undef PARLEY_EXPORT_LABEL
 
 bool isBlendShapeFormat(const QString& key) {
-    return key == QLatin1String("glb") || key == QLatin1String("gltf") || key == QLatin1String("csv") || key == QLatin1String("json");
+    return key == QLatin1String("glb") || key == QLatin1String("gltf") || key == QLatin1String("csv") ||
+           key == QLatin1String("json");
 }
 
 // The blend shapes of the decode inputs, in the exported range and frame rate, carried onto the
 // character when there is one; written by core's blend-shape writer.
 void writeBlendShapes(const parley::widgets::DecodeInputs& in, const parley::character::CharacterBinding* character,
-                      const std::string& path, std::size_t first, std::size_t last, double fps, const parley::Progress& progress) {
+                      const std::string& path, std::size_t first, std::size_t last, double fps,
+                      const parley::Progress& progress) {
     auto shapes = parley::blendshape::modelBlendShapes(*in.animator, *in.templ);
-    auto weights = parley::blendshape::decodedWeights(*in.animator, *in.features, in.style, *in.templ, in.gains, shapes.names,
-                                                      progress.sub(0.0, 0.7));
+    auto weights = parley::blendshape::decodedWeights(*in.animator, *in.features, in.style, *in.templ, in.gains,
+                                                      shapes.names, progress.sub(0.0, 0.7));
     if (in.audio) parley::blendshape::restWeightsInSilence(weights, shapes, *in.templ, *in.audio);
     weights = parley::framesOf(weights, first, std::min(last, weights.frames));
     if (fps > 0 && fps != weights.fps) weights = parley::resampleInTime(weights, fps);
@@ -63,7 +65,8 @@ void writeBlendShapes(const parley::widgets::DecodeInputs& in, const parley::cha
     if (character) shapes = parley::character::transferBlendShapes(*character, shapes);
     parley::GltfExportOptions options;
     if (in.audio) options.audioName = std::filesystem::path(in.audio->path).filename().string();
-    parley::blendshape::writeBlendShapeAnimation(path, character ? character->target : *in.templ, shapes, weights, options);
+    parley::blendshape::writeBlendShapeAnimation(path, character ? character->target : *in.templ, shapes, weights,
+                                                 options);
     progress.report(1.0, "written");
 }
 // Frames [first, last) at `fps` (0: as animated) through core's sequence writers; an OBJ
@@ -88,7 +91,8 @@ void writeVertices(const parley::VertexSequence& animation, const parley::Mesh* 
 
 ExportDialog::ExportDialog(ProjectDocument* document, std::shared_ptr<const parley::VertexSequence> animation,
                            std::shared_ptr<const parley::Mesh> topology, QWidget* parent)
-    : QDialog(parent), doc_(document), animation_(std::move(animation)), topology_(std::move(topology)), job_(new CoreJob(this)) {
+    : QDialog(parent), doc_(document), animation_(std::move(animation)), topology_(std::move(topology)),
+      job_(new CoreJob(this)) {
     setWindowTitle(tr("Export Animation"));
     setMinimumWidth(560);
     auto* layout = new QVBoxLayout(this);
@@ -102,10 +106,10 @@ ExportDialog::ExportDialog(ProjectDocument* document, std::shared_ptr<const parl
     pathRow->addWidget(browse);
     const int frames = animation_ ? int(animation_->frames) : 0;
     first_ = new QSpinBox;
-    first_->setKeyboardTracking(false);   // typed values count once complete
+    first_->setKeyboardTracking(false);  // typed values count once complete
     first_->setRange(1, std::max(1, frames));
     last_ = new QSpinBox;
-    last_->setKeyboardTracking(false);   // typed values count once complete
+    last_->setKeyboardTracking(false);  // typed values count once complete
     last_->setRange(1, std::max(1, frames));
     last_->setValue(std::max(1, frames));
     auto* range = new QHBoxLayout;
@@ -115,7 +119,7 @@ ExportDialog::ExportDialog(ProjectDocument* document, std::shared_ptr<const parl
     range->addWidget(new QLabel(tr("of %1").arg(frames)));
     range->addStretch(1);
     fps_ = new QDoubleSpinBox;
-    fps_->setKeyboardTracking(false);   // typed values count once complete
+    fps_->setKeyboardTracking(false);  // typed values count once complete
     fps_->setRange(0, 240);
     fps_->setDecimals(3);
     fps_->setSpecialValueText(tr("as animated (%1)").arg(animation_ ? animation_->fps : 30.0));
@@ -126,7 +130,8 @@ ExportDialog::ExportDialog(ProjectDocument* document, std::shared_ptr<const parl
     topologyLabel_ = new QLabel;
     form->addRow(tr("Topology"), topologyLabel_);
     outputLabel_ = new QLabel;
-    outputLabel_->setToolTip(tr("Another frame rate resamples the motion in time: the duration stays, the frame count changes"));
+    outputLabel_->setToolTip(
+        tr("Another frame rate resamples the motion in time: the duration stays, the frame count changes"));
     form->addRow(tr("Output"), outputLabel_);
     layout->addLayout(form);
     progress_ = new QProgressBar;
@@ -157,9 +162,10 @@ ExportDialog::ExportDialog(ProjectDocument* document, std::shared_ptr<const parl
     connectJob();
     setSettings(doc_->state().exportSettings);
     if (path_->text().isEmpty()) {
-        const QString base = doc_->filePath().isEmpty() ? QDir::homePath() + QStringLiteral("/parley_animation")
-                                                        : QFileInfo(doc_->filePath()).absolutePath() + QLatin1Char('/') +
-                                                              QFileInfo(doc_->filePath()).completeBaseName();
+        const QString base = doc_->filePath().isEmpty()
+                                 ? QDir::homePath() + QStringLiteral("/parley_animation")
+                                 : QFileInfo(doc_->filePath()).absolutePath() + QLatin1Char('/') +
+                                       QFileInfo(doc_->filePath()).completeBaseName();
         path_->setText(base + QString::fromLatin1(kFormats[format_->currentIndex()].suffix));
     }
     updateUi();
@@ -213,11 +219,13 @@ void ExportDialog::setDecodeInputs(std::shared_ptr<const DecodeInputs> inputs) {
 void ExportDialog::browse() {
     QString p;
     if (format_->currentData().toString() == QLatin1String("obj"))
-        p = QFileDialog::getExistingDirectory(this, tr("Export OBJ Sequence Into"), QFileInfo(path_->text()).absolutePath());
+        p = QFileDialog::getExistingDirectory(this, tr("Export OBJ Sequence Into"),
+                                              QFileInfo(path_->text()).absolutePath());
     else
         p = QFileDialog::getSaveFileName(this, tr("Export Animation"), path_->text(),
                                          format_->currentText() + QStringLiteral(" (*") +
-                                             QString::fromLatin1(kFormats[format_->currentIndex()].suffix) + QLatin1Char(')'));
+                                             QString::fromLatin1(kFormats[format_->currentIndex()].suffix) +
+                                             QLatin1Char(')'));
     if (!p.isEmpty()) path_->setText(p);
 }
 
@@ -228,17 +236,18 @@ void ExportDialog::updateUi() {
     const bool running = job_->isRunning();
     const bool can = !running && animation_ && animation_->frames > 0 && !path_->text().isEmpty() &&
                      (key != QLatin1String("obj") || topology_ || character_) && (!blendShapes || haveInputs);
-    if (character_)
-        topologyLabel_->setText(tr("the character (%L1 vertices)").arg(character_->targetVertexCount()));
+    if (character_) topologyLabel_->setText(tr("the character (%L1 vertices)").arg(character_->targetVertexCount()));
     else
-        topologyLabel_->setText(tr("the model's (%L1 vertices)").arg(animation_ ? qulonglong(animation_->vertices) : 0ull));
+        topologyLabel_->setText(
+            tr("the model's (%L1 vertices)").arg(animation_ ? qulonglong(animation_->vertices) : 0ull));
     if (animation_) {
         const int first = first_->value() - 1, last = last_->value();
         const std::size_t range = std::size_t(std::max(0, last - first));
         const double fps = fps_->value() > 0 ? fps_->value() : animation_->fps;
         const std::size_t frames = parley::resampledFrameCount(range, animation_->fps, fps);
         QString text = tr("%1 frames at %2 fps (%3 s)").arg(frames).arg(fps, 0, 'g', 6).arg(frames / fps, 0, 'f', 2);
-        if (fps != animation_->fps) text += tr(", resampled from %1 frames at %2 fps").arg(range).arg(animation_->fps, 0, 'g', 6);
+        if (fps != animation_->fps)
+            text += tr(", resampled from %1 frames at %2 fps").arg(range).arg(animation_->fps, 0, 'g', 6);
         outputLabel_->setText(text);
     } else {
         outputLabel_->setText(tr("nothing to export"));
@@ -250,9 +259,11 @@ void ExportDialog::updateUi() {
         status_->setText(tr("There is no animation to export yet."));
     } else if (!running && blendShapes) {
         const std::size_t elements = haveInputs ? decodeInputs_->animator->info().channels : 0;
-        status_->setText(haveInputs ? tr("%1 blend shapes (one per element of W); the style mix, gains and rest in silence are "
-                                         "baked into their weights.").arg(elements)
-                                    : tr("Blend shapes need the model the animation was made with; none is loaded."));
+        status_->setText(
+            haveInputs ? tr("%1 blend shapes (one per element of W); the style mix, gains and rest in silence are "
+                            "baked into their weights.")
+                             .arg(elements)
+                       : tr("Blend shapes need the model the animation was made with; none is loaded."));
     }
 }
 
@@ -263,7 +274,7 @@ void ExportDialog::startExport() {
         status_->setText(tr("The first frame must come before the last."));
         return;
     }
-    doc_->setExportSettings(s, quintptr(this));   // every export of this dialog is one undo step
+    doc_->setExportSettings(s, quintptr(this));  // every export of this dialog is one undo step
     progress_->setValue(0);
     status_->setText(tr("Exporting…"));
     job_->start([s, animation = animation_, topology = topology_, character = character_, inputs = decodeInputs_,

@@ -40,20 +40,24 @@ QVariant ElementGridModel::data(const QModelIndex& index, int role) const {
     const int e = order_[std::size_t(index.row())];
     const ElementStat& s = stats_[std::size_t(e)];
     switch (role) {
-    case Qt::DisplayRole:   // short enough for the grid cell: "#105 7.8%", "#3 41%"
-        return QStringLiteral("#%1 %2%").arg(e).arg(s.concentration * 100.0, 0, 'f', s.concentration < 0.1f ? 1 : 0);
-    case Qt::ToolTipRole:
-        return tr("Element %1\n%2% of the vertices hold 90% of its magnitude\npeak %3").arg(e).arg(s.concentration * 100.0, 0, 'f', 1).arg(s.peak, 0, 'g', 3);
-    case Qt::DecorationRole: {
-        auto it = thumbnails_.find(e);
-        if (it != thumbnails_.end()) return *it;
-        QImage placeholder(64, 64, QImage::Format_RGB32);
-        placeholder.fill(QColor(30, 31, 35));
-        return placeholder;
-    }
-    case ElementRole: return e;
-    case ConcentrationRole: return s.concentration;
-    default: return {};
+        case Qt::DisplayRole:  // short enough for the grid cell: "#105 7.8%", "#3 41%"
+            return QStringLiteral("#%1 %2%").arg(e).arg(s.concentration * 100.0, 0, 'f',
+                                                        s.concentration < 0.1f ? 1 : 0);
+        case Qt::ToolTipRole:
+            return tr("Element %1\n%2% of the vertices hold 90% of its magnitude\npeak %3")
+                .arg(e)
+                .arg(s.concentration * 100.0, 0, 'f', 1)
+                .arg(s.peak, 0, 'g', 3);
+        case Qt::DecorationRole: {
+            auto it = thumbnails_.find(e);
+            if (it != thumbnails_.end()) return *it;
+            QImage placeholder(64, 64, QImage::Format_RGB32);
+            placeholder.fill(QColor(30, 31, 35));
+            return placeholder;
+        }
+        case ElementRole: return e;
+        case ConcentrationRole: return s.concentration;
+        default: return {};
     }
 }
 

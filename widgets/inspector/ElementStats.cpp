@@ -22,7 +22,8 @@ std::vector<ElementStat> elementStatistics(const std::vector<float>& m, std::siz
         for (std::size_t v = 0; v < vertices; ++v) {
             total += row[v];
             s.peak = std::max(s.peak, row[v]);
-            if (positions) centroid += double(row[v]) * glm::dvec3(positions[v * 3], positions[v * 3 + 1], positions[v * 3 + 2]);
+            if (positions)
+                centroid += double(row[v]) * glm::dvec3(positions[v * 3], positions[v * 3 + 1], positions[v * 3 + 2]);
         }
         s.mass = float(total);
         if (total > 0) s.centroid = glm::vec3(centroid / total);
@@ -35,9 +36,11 @@ std::vector<int> orderElements(const std::vector<ElementStat>& stats, ElementOrd
     std::vector<int> idx(stats.size());
     std::iota(idx.begin(), idx.end(), 0);
     if (order == ElementOrder::Locality)
-        std::stable_sort(idx.begin(), idx.end(), [&](int a, int b) { return stats[a].concentration < stats[b].concentration; });
+        std::stable_sort(idx.begin(), idx.end(),
+                         [&](int a, int b) { return stats[a].concentration < stats[b].concentration; });
     else if (order == ElementOrder::Position)
-        std::stable_sort(idx.begin(), idx.end(), [&](int a, int b) { return stats[a].centroid.y > stats[b].centroid.y; });
+        std::stable_sort(idx.begin(), idx.end(),
+                         [&](int a, int b) { return stats[a].centroid.y > stats[b].centroid.y; });
     for (int& i : idx) i = stats[i].element;
     return idx;
 }

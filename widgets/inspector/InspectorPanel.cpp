@@ -27,7 +27,7 @@
 
 namespace parley::widgets {
 namespace {
-constexpr int kThumb = 104;   // at 68 px an element's region was hard to make out
+constexpr int kThumb = 104;  // at 68 px an element's region was hard to make out
 constexpr int kThumbsPerTick = 12;
 constexpr float kThumbSaturation = 0.6f;
 
@@ -47,7 +47,8 @@ QListView* makeGrid(ElementGridModel* model) {
 }  // namespace
 
 InspectorPanel::InspectorPanel(ProjectDocument* document, QWidget* parent)
-    : QWidget(parent), doc_(document), gridA_(new ElementGridModel(this)), gridB_(new ElementGridModel(this)), compareJob_(new CoreJob(this)) {
+    : QWidget(parent), doc_(document), gridA_(new ElementGridModel(this)), gridB_(new ElementGridModel(this)),
+      compareJob_(new CoreJob(this)) {
     auto* outer = new QHBoxLayout(this);
     outer->setContentsMargins(4, 4, 4, 4);
     auto* split = new QSplitter(Qt::Horizontal);
@@ -88,7 +89,7 @@ InspectorPanel::InspectorPanel(ProjectDocument* document, QWidget* parent)
     auto* rightLayout = new QVBoxLayout(right);
     rightLayout->setContentsMargins(0, 0, 0, 0);
     large_ = new Viewport;
-    large_->setMinimumSize(260, 340);   // the one place an element is seen in detail
+    large_->setMinimumSize(260, 340);  // the one place an element is seen in detail
     large_->setDisplayMode(Viewport::DisplayMode::Scalars);
     large_->setPrimaryLabel(tr("W element"));
     largeLabel_ = new QLabel(tr("Click an element to see it large."));
@@ -164,8 +165,10 @@ InspectorPanel::InspectorPanel(ProjectDocument* document, QWidget* parent)
         gridA_->setOrder(o);
         gridB_->setOrder(o);
     });
-    connect(viewA_, &QListView::clicked, this, [this](const QModelIndex& i) { showElement(gridA_->elementAt(i.row()), false); });
-    connect(viewB_, &QListView::clicked, this, [this](const QModelIndex& i) { showElement(gridB_->elementAt(i.row()), true); });
+    connect(viewA_, &QListView::clicked, this,
+            [this](const QModelIndex& i) { showElement(gridA_->elementAt(i.row()), false); });
+    connect(viewB_, &QListView::clicked, this,
+            [this](const QModelIndex& i) { showElement(gridB_->elementAt(i.row()), true); });
     connect(compare, &QPushButton::clicked, this, [this] {
         const QString f = QFileDialog::getOpenFileName(this, tr("Compare with Checkpoint"), {},
                                                        tr("Parley models (*.parleymodel);;All files (*)"));
@@ -177,7 +180,8 @@ InspectorPanel::InspectorPanel(ProjectDocument* document, QWidget* parent)
         RegionAdjustment r;
         QStringList names;
         for (int i = 0; i < std::min<int>(4, elements.size()); ++i) names << QStringLiteral("#%1").arg(elements[i]);
-        r.name = tr("Elements %1%2").arg(names.join(QStringLiteral(", ")), elements.size() > 4 ? QStringLiteral("…") : QString());
+        r.name = tr("Elements %1%2")
+                     .arg(names.join(QStringLiteral(", ")), elements.size() > 4 ? QStringLiteral("…") : QString());
         r.elements = elements;
         r.gain = gain_->value();
         doc_->addRegion(r);
@@ -230,8 +234,7 @@ void InspectorPanel::setModel(std::shared_ptr<const std::vector<float>> magnitud
     const std::size_t n = templ_ ? templ_->vertexCount() : 0;
     if (magA_ && n > 0 && magA_->size() == channels_ * n)
         gridA_->setStatistics(elementStatistics(*magA_, channels_, n, templ_->positions.data()));
-    else
-        gridA_->setStatistics({});
+    else gridA_->setStatistics({});
     if (templ_) large_->setMesh(templ_);
     bakeCursorA_ = 0;
     if (gridA_->rowCount() > 0) {
@@ -260,7 +263,8 @@ void InspectorPanel::compareWith(const QString& path) {
     });
 }
 
-void InspectorPanel::showComparison(const QString& path, std::shared_ptr<const std::vector<float>> mags, std::size_t channels) {
+void InspectorPanel::showComparison(const QString& path, std::shared_ptr<const std::vector<float>> mags,
+                                    std::size_t channels) {
     const std::size_t n = templ_ ? templ_->vertexCount() : 0;
     if (!mags || n == 0 || mags->size() != channels * n) {
         emit failed(tr("%1: its topology differs from the current template").arg(path));
@@ -289,7 +293,8 @@ void InspectorPanel::updateSummary() {
     const std::size_t n = templ_ ? templ_->vertexCount() : 0;
     auto describe = [&](const std::vector<float>& mags, std::size_t channels) {
         const ElementLocality l = elementLocality(mags, channels, n, inside);
-        QString s = tr("a median element has 90% of its magnitude on %1% of the vertices").arg(l.median * 100.0, 0, 'f', 1);
+        QString s =
+            tr("a median element has 90% of its magnitude on %1% of the vertices").arg(l.median * 100.0, 0, 'f', 1);
         if (l.outsideShare >= 0) s += tr(", %1% of W lies outside the face").arg(l.outsideShare * 100.0, 0, 'f', 1);
         if (l.unused > 0) s += tr(", %n element(s) unused (zero)", nullptr, int(l.unused));
         return s;
@@ -304,12 +309,15 @@ void InspectorPanel::showElement(int element, bool compared) {
     const std::size_t c = compared ? channelsB_ : channels_;
     if (!mags || !templ_ || element < 0 || std::size_t(element) >= c) return;
     const std::size_t n = templ_->vertexCount();
-    std::vector<float> row(mags->begin() + long(std::size_t(element) * n), mags->begin() + long(std::size_t(element + 1) * n));
+    std::vector<float> row(mags->begin() + long(std::size_t(element) * n),
+                           mags->begin() + long(std::size_t(element + 1) * n));
     const ElementGridModel* grid = compared ? gridB_ : gridA_;
     const float conc = grid->statistics()[std::size_t(element)].concentration;
-    const QString label = tr("element #%1%2").arg(element).arg(compared ? QStringLiteral(" (") + nameB_ + QLatin1Char(')') : QString());
+    const QString label =
+        tr("element #%1%2").arg(element).arg(compared ? QStringLiteral(" (") + nameB_ + QLatin1Char(')') : QString());
     large_->setScalars(std::move(row), label);
-    largeLabel_->setText(tr("Element #%1: %2% of the vertices hold 90% of its magnitude.").arg(element).arg(conc * 100.0, 0, 'f', 1));
+    largeLabel_->setText(
+        tr("Element #%1: %2% of the vertices hold 90% of its magnitude.").arg(element).arg(conc * 100.0, 0, 'f', 1));
 }
 
 QVector<int> InspectorPanel::selectedElements() const {
@@ -342,7 +350,8 @@ void InspectorPanel::bakeSomeThumbnails() {
     auto bake = [&](ElementGridModel* grid, const std::shared_ptr<const std::vector<float>>& mags, int& cursor) {
         while (mags && done < kThumbsPerTick && cursor < grid->rowCount()) {
             const int e = grid->elementAt(cursor++);
-            std::vector<float> row(mags->begin() + long(std::size_t(e) * n), mags->begin() + long(std::size_t(e + 1) * n));
+            std::vector<float> row(mags->begin() + long(std::size_t(e) * n),
+                                   mags->begin() + long(std::size_t(e + 1) * n));
             RenderStyle style;
             style.shading = RenderStyle::Shading::Heat;
             // Saturate at 60% of the element's peak: scaled to the peak itself most of a region
@@ -363,7 +372,8 @@ void InspectorPanel::rebuildRegions() {
     for (int row = 0; row < regions.size(); ++row) {
         const RegionAdjustment& r = regions[row];
         regions_->setItem(row, 0, new QTableWidgetItem(r.name));
-        const QString scope = r.vertices.isEmpty() ? tr("%1 elements").arg(r.elements.size()) : tr("%1 vertices").arg(r.vertices.size());
+        const QString scope =
+            r.vertices.isEmpty() ? tr("%1 elements").arg(r.elements.size()) : tr("%1 vertices").arg(r.vertices.size());
         regions_->setItem(row, 1, new QTableWidgetItem(scope));
         auto* spin = new QDoubleSpinBox;
         spin->setRange(0.0, 3.0);

@@ -43,7 +43,7 @@ public:
     // Named vertex regions of the template (lips, upper face, ...) offered as one-click adjustments.
     void setRegionPresets(const QMap<QString, QVector<int>>& presets);
     ElementGridModel* gridModel() const { return gridA_; }
-    ElementGridModel* comparedGridModel() const { return gridB_; }   // empty until a comparison
+    ElementGridModel* comparedGridModel() const { return gridB_; }  // empty until a comparison
     CoreJob* compareJob() const { return compareJob_; }
     Viewport* largeView() const { return large_; }
 
@@ -54,7 +54,8 @@ protected:
     void resizeEvent(QResizeEvent* e) override;
 
 private:
-    void showComparison(const QString& path, std::shared_ptr<const std::vector<float>> magnitudes, std::size_t channels);
+    void showComparison(const QString& path, std::shared_ptr<const std::vector<float>> magnitudes,
+                        std::size_t channels);
     void rebuildRegions();
     void bakeSomeThumbnails();
     void updateSummary();

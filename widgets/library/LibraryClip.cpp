@@ -38,7 +38,8 @@ QVector<float> motionSparkline(const parley::VertexSequence& s, int points) {
     const double peak = *std::max_element(energy.begin(), energy.end());
     const int n = std::min<int>(points, int(s.frames));
     for (int p = 0; p < n; ++p) {
-        const std::size_t a = std::size_t(p) * s.frames / std::size_t(n), b = std::size_t(p + 1) * s.frames / std::size_t(n);
+        const std::size_t a = std::size_t(p) * s.frames / std::size_t(n),
+                          b = std::size_t(p + 1) * s.frames / std::size_t(n);
         double m = 0;
         for (std::size_t t = a; t < std::max(b, a + 1); ++t) m = std::max(m, energy[t]);
         out.append(peak > 0 ? float(m / peak) : 0.f);

@@ -11,17 +11,17 @@
 namespace parley::widgets {
 
 struct LibraryClip {
-    QString id;          // stable: "<vertex file>" or "<vertex file>#<subject>/<sentence>"
+    QString id;  // stable: "<vertex file>" or "<vertex file>#<subject>/<sentence>"
     QString name;
-    QString group;       // subject, or "Imported"
-    QString path;        // vertex sequence file
-    QString audioPath;   // the clip's own audio, when it has one
-    double fps = 30.0;   // of the file
+    QString group;      // subject, or "Imported"
+    QString path;       // vertex sequence file
+    QString audioPath;  // the clip's own audio, when it has one
+    double fps = 30.0;  // of the file
     int stride = 1;
-    int frames = 0;      // after the stride
+    int frames = 0;  // after the stride
     int vertices = 0;
     double duration = 0;
-    QVector<float> sparkline;   // motion energy over time, normalised to [0, 1]
+    QVector<float> sparkline;  // motion energy over time, normalised to [0, 1]
 
     StyleEntry toStyleEntry() const;
 };
@@ -34,7 +34,8 @@ QVector<float> motionSparkline(const parley::VertexSequence& sequence, int point
 QVector<LibraryClip> scanDataset(const QString& root, const parley::Progress& progress = {});
 // The training split of a dataset folder (the clips a model saw), grouped under `group`. Ids
 // are prefixed "training:" so they stay apart from the same clips opened as a dataset.
-QVector<LibraryClip> scanTrainingSplit(const QString& root, const QString& group, const parley::Progress& progress = {});
+QVector<LibraryClip> scanTrainingSplit(const QString& root, const QString& group,
+                                       const parley::Progress& progress = {});
 // One mesh sequence file (npy, pc2, mdd, OBJ folder).
 LibraryClip importSequence(const QString& path, double fps = 30.0);
 

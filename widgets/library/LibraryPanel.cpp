@@ -33,7 +33,9 @@ public:
         const bool selected = option.state & QStyle::State_Selected;
         p->setRenderHint(QPainter::Antialiasing);
         p->setPen(Qt::NoPen);
-        p->setBrush(selected ? QColor(52, 84, 130) : (option.state & QStyle::State_MouseOver) ? QColor(44, 46, 52) : QColor(36, 38, 43));
+        p->setBrush(selected                                   ? QColor(52, 84, 130)
+                    : (option.state & QStyle::State_MouseOver) ? QColor(44, 46, 52)
+                                                               : QColor(36, 38, 43));
         p->drawRoundedRect(r, 4, 4);
         const QPixmap thumb = index.data(Qt::DecorationRole).value<QPixmap>();
         const QRect thumbRect(r.left() + 4, r.top() + 2, 72, r.height() - 4);
@@ -43,15 +45,18 @@ public:
         // The name gets the whole first line and is cut at its end (the full name is the tooltip):
         // cut in the middle, "Speaker01_Sentence01" became "Speaker01...entence01". The duration
         // goes to the second line.
-        p->drawText(text, Qt::AlignTop | Qt::AlignLeft, elidedClipName(option.fontMetrics, index.data(Qt::DisplayRole).toString(), text.width()));
+        p->drawText(text, Qt::AlignTop | Qt::AlignLeft,
+                    elidedClipName(option.fontMetrics, index.data(Qt::DisplayRole).toString(), text.width()));
         p->setPen(QColor(140, 145, 155));
-        const QString duration = QStringLiteral("%1 s").arg(index.data(StyleLibraryModel::DurationRole).toDouble(), 0, 'f', 1);
+        const QString duration =
+            QStringLiteral("%1 s").arg(index.data(StyleLibraryModel::DurationRole).toDouble(), 0, 'f', 1);
         p->drawText(text, Qt::AlignBottom | Qt::AlignRight, duration);
         // The group and frame count share the line with the duration: cut at their end so they
         // never run under it ("Training set of default · 79 frames" did, in a narrow library).
         const int room = std::max(0, text.width() - option.fontMetrics.horizontalAdvance(duration) - 8);
-        const QString detail =
-            tr("%1 · %2 frames").arg(index.data(StyleLibraryModel::GroupRole).toString()).arg(index.data(StyleLibraryModel::FramesRole).toInt());
+        const QString detail = tr("%1 · %2 frames")
+                                   .arg(index.data(StyleLibraryModel::GroupRole).toString())
+                                   .arg(index.data(StyleLibraryModel::FramesRole).toInt());
         p->drawText(text, Qt::AlignBottom | Qt::AlignLeft, option.fontMetrics.elidedText(detail, Qt::ElideRight, room));
         p->restore();
     }
@@ -60,8 +65,8 @@ public:
 }  // namespace
 
 LibraryPanel::LibraryPanel(QWidget* parent)
-    : QWidget(parent), model_(new StyleLibraryModel(this)), proxy_(new QSortFilterProxyModel(this)), datasetJob_(new CoreJob(this)),
-      trainingJob_(new CoreJob(this)) {
+    : QWidget(parent), model_(new StyleLibraryModel(this)), proxy_(new QSortFilterProxyModel(this)),
+      datasetJob_(new CoreJob(this)), trainingJob_(new CoreJob(this)) {
     proxy_->setSourceModel(model_);
     proxy_->setFilterCaseSensitivity(Qt::CaseInsensitive);
     auto* layout = new QVBoxLayout(this);
@@ -120,9 +125,8 @@ LibraryPanel::LibraryPanel(QWidget* parent)
         trainingJob_->cancel();
     });
     connectJobs();
-    connect(view_, &QListView::doubleClicked, this, [this](const QModelIndex& i) {
-        emit previewRequested(model_->clip(proxy_->mapToSource(i).row()));
-    });
+    connect(view_, &QListView::doubleClicked, this,
+            [this](const QModelIndex& i) { emit previewRequested(model_->clip(proxy_->mapToSource(i).row())); });
     connect(add, &QPushButton::clicked, this, [this] {
         QVector<StyleEntry> entries;
         for (const QModelIndex& i : view_->selectionModel()->selectedIndexes())
@@ -197,9 +201,10 @@ void LibraryPanel::openDataset(const QString& folder) {
 
 void LibraryPanel::showTrainingSet(const QString& modelName, const QString& datasetDir) {
     const QString source = modelName + QLatin1Char('\n') + datasetDir;
-    if (source == trainingSource_ && (trainingJob_->isRunning() || !trainingGroup_.isEmpty())) return;   // listed or being read
+    if (source == trainingSource_ && (trainingJob_->isRunning() || !trainingGroup_.isEmpty()))
+        return;  // listed or being read
     trainingSource_ = source;
-    trainingJob_->abandon();   // another model's: nobody wants it any more
+    trainingJob_->abandon();  // another model's: nobody wants it any more
     if (!trainingGroup_.isEmpty()) model_->removeGroup(trainingGroup_);
     trainingGroup_.clear();
     trainingClips_.clear();
@@ -211,10 +216,13 @@ void LibraryPanel::showTrainingSet(const QString& modelName, const QString& data
         // Usual for a model trained elsewhere (the bundled one): list nothing, and say what the
         // user can do here. The folder is on the machine the model was trained on and means
         // nothing on this one, so it is only in the tooltip.
-        status_->setText(tr("No clips yet: %1's training data is not on this machine. Open a dataset folder (Dataset…), "
-                            "import sequences, or make a synthetic corpus with Generate… (the bundled model's, with the "
-                            "dialog's defaults).").arg(modelName));
-        status_->setToolTip(tr("The training data of %1 was looked for at %2 and not found.").arg(modelName, datasetDir));
+        status_->setText(
+            tr("No clips yet: %1's training data is not on this machine. Open a dataset folder (Dataset…), "
+               "import sequences, or make a synthetic corpus with Generate… (the bundled model's, with the "
+               "dialog's defaults).")
+                .arg(modelName));
+        status_->setToolTip(
+            tr("The training data of %1 was looked for at %2 and not found.").arg(modelName, datasetDir));
         emit trainingSetMissing(datasetDir);
         return;
     }

@@ -32,7 +32,7 @@ public:
     QListView* view() const { return view_; }
     QString statusText() const;
     QString statusToolTip() const;
-    QString trainingSetGroup() const { return trainingGroup_; }   // empty: none listed
+    QString trainingSetGroup() const { return trainingGroup_; }  // empty: none listed
 
 public slots:
     void openDataset(const QString& folder);
@@ -50,7 +50,7 @@ signals:
     void failed(const QString& message);
     void trainingSetShown(const QString& group, int clips);
     void trainingSetMissing(const QString& datasetDir);
-    void generateCorpusRequested();   // the Generate… button; the window owns the generator
+    void generateCorpusRequested();  // the Generate… button; the window owns the generator
 
 private:
     void setBusy(bool busy, const QString& message = {});
@@ -62,12 +62,12 @@ private:
     QLabel* status_;
     QProgressBar* progress_;
     QToolButton* cancel_;
-    CoreJob* datasetJob_;    // reads a dataset folder
-    CoreJob* trainingJob_;   // reads the loaded model's training split
+    CoreJob* datasetJob_;   // reads a dataset folder
+    CoreJob* trainingJob_;  // reads the loaded model's training split
     QString trainingGroup_;
-    QString trainingModel_;    // whose training set is read or listed
-    QString trainingSource_;   // model name and folder last asked for
-    QVector<LibraryClip> trainingClips_;   // kept across openDataset(), which replaces the rest
+    QString trainingModel_;               // whose training set is read or listed
+    QString trainingSource_;              // model name and folder last asked for
+    QVector<LibraryClip> trainingClips_;  // kept across openDataset(), which replaces the rest
 };
 
 }  // namespace parley::widgets

@@ -130,28 +130,29 @@ QVariant StyleLibraryModel::data(const QModelIndex& index, int role) const {
     if (!index.isValid() || index.row() >= clips_.size()) return {};
     const LibraryClip& c = clips_[index.row()];
     switch (role) {
-    case Qt::DisplayRole: return c.name;
-    case Qt::ToolTipRole:
-        return tr("%1\n%2 frames at %3 fps (%4 s), %5 vertices\n%6")
-            .arg(c.name)
-            .arg(c.frames)
-            .arg(c.fps / c.stride, 0, 'g', 4)
-            .arg(c.duration, 0, 'f', 2)
-            .arg(c.vertices)
-            .arg(c.path);
-    case Qt::DecorationRole: {
-        auto it = thumbnails_.find(c.id);
-        if (it == thumbnails_.end()) it = thumbnails_.insert(c.id, sparklinePixmap(c.sparkline, {72, 36}, QColor(110, 190, 160)));
-        return *it;
-    }
-    case IdRole: return c.id;
-    case PathRole: return c.path;
-    case DurationRole: return c.duration;
-    case FramesRole: return c.frames;
-    case SparklineRole: return QVariant::fromValue(c.sparkline);
-    case GroupRole: return c.group;
-    case AudioRole: return c.audioPath;
-    default: return {};
+        case Qt::DisplayRole: return c.name;
+        case Qt::ToolTipRole:
+            return tr("%1\n%2 frames at %3 fps (%4 s), %5 vertices\n%6")
+                .arg(c.name)
+                .arg(c.frames)
+                .arg(c.fps / c.stride, 0, 'g', 4)
+                .arg(c.duration, 0, 'f', 2)
+                .arg(c.vertices)
+                .arg(c.path);
+        case Qt::DecorationRole: {
+            auto it = thumbnails_.find(c.id);
+            if (it == thumbnails_.end())
+                it = thumbnails_.insert(c.id, sparklinePixmap(c.sparkline, {72, 36}, QColor(110, 190, 160)));
+            return *it;
+        }
+        case IdRole: return c.id;
+        case PathRole: return c.path;
+        case DurationRole: return c.duration;
+        case FramesRole: return c.frames;
+        case SparklineRole: return QVariant::fromValue(c.sparkline);
+        case GroupRole: return c.group;
+        case AudioRole: return c.audioPath;
+        default: return {};
     }
 }
 

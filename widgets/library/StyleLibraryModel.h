@@ -12,7 +12,7 @@ namespace parley::widgets {
 inline constexpr const char* kStyleClipsMimeType = "application/x-parley-style-clips";
 
 QMimeData* encodeStyleEntries(const QVector<StyleEntry>& entries);
-QVector<StyleEntry> decodeStyleEntries(const QMimeData* data);   // empty when not ours / malformed
+QVector<StyleEntry> decodeStyleEntries(const QMimeData* data);  // empty when not ours / malformed
 
 class StyleLibraryModel : public QAbstractListModel {
     Q_OBJECT
@@ -21,7 +21,7 @@ public:
 
     explicit StyleLibraryModel(QObject* parent = nullptr);
     void setClips(const QVector<LibraryClip>& clips);
-    void addClips(const QVector<LibraryClip>& clips);   // replaces clips with the same id
+    void addClips(const QVector<LibraryClip>& clips);  // replaces clips with the same id
     void clear();
     void removeGroup(const QString& group);
     const LibraryClip& clip(int row) const { return clips_.at(row); }

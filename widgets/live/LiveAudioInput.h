@@ -13,14 +13,14 @@ class LiveAudioInput : public QObject {
 public:
     using QObject::QObject;
     ~LiveAudioInput() override = default;
-    virtual void start() = 0;   // emits failed() when it cannot
+    virtual void start() = 0;  // emits failed() when it cannot
     virtual void stop() = 0;
     virtual QString description() const = 0;
 
 signals:
     void samples(const std::vector<float>& mono16k);
-    void ended();                        // a file's end; a device never ends by itself
-    void failed(const QString& message); // could not start, or the device went away
+    void ended();                         // a file's end; a device never ends by itself
+    void failed(const QString& message);  // could not start, or the device went away
 };
 
 }  // namespace parley::widgets

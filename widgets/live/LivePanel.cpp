@@ -1,12 +1,12 @@
 #include "live/LivePanel.h"
 
+#include <QAudioDevice>
 #include <QComboBox>
 #include <QDateTime>
 #include <QDir>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QLabel>
-#include <QAudioDevice>
 #include <QMediaDevices>
 #include <QProgressBar>
 #include <QPushButton>
@@ -81,7 +81,8 @@ LivePanel::~LivePanel() {
 void LivePanel::refreshSources() {
     const QString current = source_->currentData().toString();
     source_->clear();
-    for (const QAudioDevice& d : QMediaDevices::audioInputs()) source_->addItem(d.description(), QString::fromUtf8(d.id()));
+    for (const QAudioDevice& d : QMediaDevices::audioInputs())
+        source_->addItem(d.description(), QString::fromUtf8(d.id()));
     if (QMediaDevices::audioInputs().isEmpty()) source_->addItem(tr("No input device found"), QString());
     source_->addItem(tr("Audio file… (live from file)"), kFileSource);
     const int again = source_->findData(current);
@@ -100,8 +101,9 @@ void LivePanel::goLive() {
         return goLiveFromFile(path);
     }
     if (QMediaDevices::audioInputs().isEmpty())
-        return showProblem(tr("No audio input device was found. Choose \"Audio file…\" to play a recording through the "
-                              "live path instead."));
+        return showProblem(
+            tr("No audio input device was found. Choose \"Audio file…\" to play a recording through the "
+               "live path instead."));
     QAudioDevice device = QMediaDevices::defaultAudioInput();
     for (const QAudioDevice& d : QMediaDevices::audioInputs())
         if (QString::fromUtf8(d.id()) == source_->currentData().toString()) device = d;
@@ -148,10 +150,11 @@ void LivePanel::goLive(std::unique_ptr<LiveAudioInput> input) {
     // The input runs on its own thread and hands its chunks straight to the session: a window
     // busy painting cannot delay or enlarge them.
     LiveSession* session = session_.get();
-    connect(input_.get(), &LiveAudioInput::samples, session, [session](const std::vector<float>& s) { session->push(s); },
-            Qt::DirectConnection);
+    connect(
+        input_.get(), &LiveAudioInput::samples, session, [session](const std::vector<float>& s) { session->push(s); },
+        Qt::DirectConnection);
     connect(input_.get(), &LiveAudioInput::failed, this, [this](const QString& m) {
-        stopLive();   // a recording so far is kept as a take
+        stopLive();  // a recording so far is kept as a take
         showProblem(m);
     });
     status_->setStyleSheet({});
@@ -211,7 +214,9 @@ void LivePanel::saveTake() {
     recordButton_->setText(tr("Record"));
     if (audio.empty()) return;
     QDir().mkpath(takesFolder());
-    const QString path = takesFolder() + QStringLiteral("/take-%1.wav").arg(QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss-zzz")));
+    const QString path =
+        takesFolder() + QStringLiteral("/take-%1.wav")
+                            .arg(QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss-zzz")));
     try {
         parley::writeWav(path.toStdString(), audio, parley::kModelSampleRate);
     } catch (const parley::Error& e) {
@@ -235,7 +240,7 @@ void LivePanel::showProblem(const QString& message) {
 void LivePanel::poll() {
     if (!session_) return;
     if (auto f = session_->takeLatestFrame()) emit frame(std::move(f));
-    if (++polls_ % 6) return;   // the numbers at ~10 Hz, readable
+    if (++polls_ % 6) return;  // the numbers at ~10 Hz, readable
     const LiveStatus s = session_->status();
     meter_->setValue(int(std::clamp(s.levelDb, -60.0, 0.0)));
     meter_->setFormat(s.levelDb <= -60 ? tr("silent") : tr("%1 dBFS").arg(s.levelDb, 0, 'f', 0));

@@ -31,7 +31,7 @@ public:
     // Go live from the source chosen in the panel; from a file (the "live from file" mode).
     void goLive();
     void goLiveFromFile(const QString& path);
-    void goLive(std::unique_ptr<LiveAudioInput> input);   // any source (tests use a fake device)
+    void goLive(std::unique_ptr<LiveAudioInput> input);  // any source (tests use a fake device)
     void stopLive();
     void setRecording(bool on);
     LiveSession* session() const { return session_.get(); }
@@ -41,7 +41,7 @@ public:
 signals:
     void frame(std::shared_ptr<const parley::VertexSequence> frame);
     void liveChanged(bool live);
-    void latencyChanged(double milliseconds);   // while live, ~10 times a second
+    void latencyChanged(double milliseconds);  // while live, ~10 times a second
     void takeRecorded(const QString& wavPath);
 
 private:
@@ -56,7 +56,7 @@ private:
     QProgressBar* meter_;
     QLabel *latency_, *status_;
     QTimer poll_;
-    QThread audioThread_;   // the input lives here while live
+    QThread audioThread_;  // the input lives here while live
     int polls_ = 0;
     std::unique_ptr<LiveAudioInput> input_;
     std::unique_ptr<LiveSession> session_;

@@ -20,7 +20,8 @@ constexpr std::size_t kComputeWindow = 200;
 LiveSession::LiveSession(std::shared_ptr<const parley::model::Animator> animator, const parley::Mesh& templ,
                          const parley::model::StyleStats& style, const parley::model::ElementGains& gains,
                          const parley::model::LiveOptions& options, QObject* parent)
-    : QObject(parent), animator_(std::move(animator)), templ_(templ), fps_(animator_->info().fps), style_(style), gains_(gains) {
+    : QObject(parent), animator_(std::move(animator)), templ_(templ), fps_(animator_->info().fps), style_(style),
+      gains_(gains) {
     live_ = std::make_unique<parley::model::LiveAnimator>(*animator_, templ_, style, options);
     // OpenBLAS's spare threads would spin between the stream's small products, a core's worth.
     blasThreads_ = parley::model::setBlasThreads(1);
@@ -157,7 +158,8 @@ void LiveSession::work() {
             if (compute_.size() > kComputeWindow) compute_.erase(compute_.begin());
         }
     } catch (const std::exception& e) {
-        QMetaObject::invokeMethod(this, [this, what = QString::fromStdString(e.what())] { emit failed(what); }, Qt::QueuedConnection);
+        QMetaObject::invokeMethod(
+            this, [this, what = QString::fromStdString(e.what())] { emit failed(what); }, Qt::QueuedConnection);
     }
 }
 

@@ -21,8 +21,8 @@
 namespace parley::widgets {
 
 struct LiveStatus {
-    double lookaheadMs = 0, chunkMs = 0, computeMs = 0;   // compute: 99th percentile of recent chunks
-    double levelDb = -120;                                 // of the last chunk
+    double lookaheadMs = 0, chunkMs = 0, computeMs = 0;  // compute: 99th percentile of recent chunks
+    double levelDb = -120;                               // of the last chunk
     std::size_t frames = 0, droppedFrames = 0, droppedAudioMs = 0;
     double latencyMs() const { return lookaheadMs + chunkMs + computeMs; }
 };
@@ -34,11 +34,11 @@ public:
     LiveSession(std::shared_ptr<const parley::model::Animator> animator, const parley::Mesh& templ,
                 const parley::model::StyleStats& style, const parley::model::ElementGains& gains,
                 const parley::model::LiveOptions& options = {}, QObject* parent = nullptr);
-    ~LiveSession() override;   // stops the worker; frames not yet taken are dropped
+    ~LiveSession() override;  // stops the worker; frames not yet taken are dropped
 
-    void push(const std::vector<float>& mono16k);   // any one thread (the audio input's)
+    void push(const std::vector<float>& mono16k);  // any one thread (the audio input's)
     void setStyle(const parley::model::StyleStats& style, const parley::model::ElementGains& gains);
-    void finish();                                   // the audio has ended: flush the last frames
+    void finish();  // the audio has ended: flush the last frames
 
     // The newest frame made since the last call (older ones are skipped), or null.
     std::shared_ptr<const parley::VertexSequence> takeLatestFrame();
@@ -46,11 +46,11 @@ public:
 
     void setRecording(bool on);
     bool isRecording() const { return recording_; }
-    std::vector<float> recorded() const;   // 16 kHz mono, a copy
+    std::vector<float> recorded() const;  // 16 kHz mono, a copy
     double recordedSeconds() const;
 
 signals:
-    void failed(const QString& message);   // from the worker, queued to the GUI thread
+    void failed(const QString& message);  // from the worker, queued to the GUI thread
 
 private:
     void work();
@@ -59,7 +59,7 @@ private:
     double fps_ = 30;
     std::unique_ptr<parley::model::LiveAnimator> live_;
 
-    mutable std::mutex mutex_;   // guards everything up to frames_
+    mutable std::mutex mutex_;  // guards everything up to frames_
     std::condition_variable wake_;
     std::deque<std::vector<float>> audio_;
     std::size_t pendingSamples_ = 0, droppedSamples_ = 0;
@@ -67,14 +67,14 @@ private:
     bool styleChanged_ = false;
     parley::model::StyleStats style_;
     parley::model::ElementGains gains_;
-    std::vector<double> compute_;   // recent chunk compute times, seconds
+    std::vector<double> compute_;  // recent chunk compute times, seconds
     double chunkSeconds_ = 0, levelDb_ = -120;
 
     parley::BoundedQueue<std::shared_ptr<const parley::VertexSequence>> frames_{8};
     std::atomic<std::size_t> made_{0};
     std::atomic<bool> recording_{false};
-    std::vector<float> recorded_;   // guarded by mutex_
-    int blasThreads_ = 0;   // to restore
+    std::vector<float> recorded_;  // guarded by mutex_
+    int blasThreads_ = 0;          // to restore
     std::thread worker_;
 };
 

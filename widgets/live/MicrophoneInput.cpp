@@ -9,8 +9,9 @@
 
 namespace parley::widgets {
 
-MicrophoneInput::MicrophoneInput(const QAudioDevice& device, QObject* parent) : LiveAudioInput(parent), device_(device) {
-    devices_.setParent(this);   // moves with the input to its thread
+MicrophoneInput::MicrophoneInput(const QAudioDevice& device, QObject* parent)
+    : LiveAudioInput(parent), device_(device) {
+    devices_.setParent(this);  // moves with the input to its thread
     connect(&devices_, &QMediaDevices::audioInputsChanged, this, [this] {
         if (!source_) return;
         for (const QAudioDevice& d : QMediaDevices::audioInputs())
@@ -42,7 +43,7 @@ void MicrophoneInput::start() {
         return fail(QString::fromStdString(e.what()));
     }
     source_ = std::make_unique<QAudioSource>(device_, format);
-    source_->setBufferSize(format.bytesForDuration(100000));   // 100 ms of slack for the GUI thread
+    source_->setBufferSize(format.bytesForDuration(100000));  // 100 ms of slack for the GUI thread
     connect(source_.get(), &QAudioSource::stateChanged, this, [this](QAudio::State state) {
         if (state == QAudio::StoppedState && source_ && source_->error() != QAudio::NoError)
             fail(source_->error() == QAudio::OpenError ? tr("the input device could not be opened")
@@ -72,7 +73,8 @@ void MicrophoneInput::read() {
     std::vector<float> mono(std::size_t(frames), 0.f);
     for (qsizetype f = 0; f < frames; ++f) {
         float sum = 0;
-        for (int c = 0; c < channels_; ++c) sum += format.normalizedSampleValue(bytes.constData() + f * frameBytes + c * format.bytesPerSample());
+        for (int c = 0; c < channels_; ++c)
+            sum += format.normalizedSampleValue(bytes.constData() + f * frameBytes + c * format.bytesPerSample());
         mono[std::size_t(f)] = sum / float(channels_);
     }
     std::vector<float> out;

@@ -15,8 +15,8 @@
 
 namespace parley::widgets {
 namespace {
-constexpr int kSliderScale = 100;   // slider units per weight 1.0
-constexpr int kSliderMax = 200;     // weights 0..2
+constexpr int kSliderScale = 100;  // slider units per weight 1.0
+constexpr int kSliderMax = 200;    // weights 0..2
 }  // namespace
 
 MixerPanel::MixerPanel(ProjectDocument* document, QWidget* parent)
@@ -33,11 +33,13 @@ MixerPanel::MixerPanel(ProjectDocument* document, QWidget* parent)
     rows_->setSpacing(4);
     rows_->addStretch(1);
     scroll->setWidget(rowsHost_);
-    hint_ = new QLabel(tr("Drag reference clips here from the Style Library.\nWith no clips the model's neutral style is used."));
+    hint_ = new QLabel(
+        tr("Drag reference clips here from the Style Library.\nWith no clips the model's neutral style is used."));
     hint_->setAlignment(Qt::AlignCenter);
     hint_->setWordWrap(true);
     hint_->setObjectName(QStringLiteral("hint"));
-    hint_->setStyleSheet(QStringLiteral("QLabel#hint { color: #8a8f99; border: 1px dashed #4a4e57; border-radius: 6px; padding: 14px; }"));
+    hint_->setStyleSheet(QStringLiteral(
+        "QLabel#hint { color: #8a8f99; border: 1px dashed #4a4e57; border-radius: 6px; padding: 14px; }"));
     auto* bottom = new QHBoxLayout;
     auto* reset = new QPushButton(tr("Reset Weights"));
     reset->setToolTip(tr("Set every clip's weight back to 1"));
@@ -113,9 +115,12 @@ void MixerPanel::refreshValues() {
     for (const StyleEntry& e : mix) total += e.weight;
     for (int row = 0; row < mix.size() && row < rows_->count() - 1; ++row) {
         QWidget* w = rows_->itemAt(row)->widget();
-        if (auto* s = w->findChild<QSlider*>(QStringLiteral("weight"))) s->setValue(int(std::lround(mix[row].weight * kSliderScale)));
+        if (auto* s = w->findChild<QSlider*>(QStringLiteral("weight")))
+            s->setValue(int(std::lround(mix[row].weight * kSliderScale)));
         if (auto* l = w->findChild<QLabel*>(QStringLiteral("share")))
-            l->setText(tr("%1 · %2%").arg(mix[row].weight, 0, 'f', 2).arg(total > 0 ? 100.0 * mix[row].weight / total : 0.0, 0, 'f', 0));
+            l->setText(tr("%1 · %2%")
+                           .arg(mix[row].weight, 0, 'f', 2)
+                           .arg(total > 0 ? 100.0 * mix[row].weight / total : 0.0, 0, 'f', 0));
     }
     updating_ = false;
 }

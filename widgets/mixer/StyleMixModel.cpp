@@ -34,7 +34,8 @@ void StyleMixModel::followMix() {
     int head = 0;
     while (head < before && head < after && mix_[head].id == now[head].id) ++head;
     int tail = 0;
-    while (tail < before - head && tail < after - head && mix_[before - 1 - tail].id == now[after - 1 - tail].id) ++tail;
+    while (tail < before - head && tail < after - head && mix_[before - 1 - tail].id == now[after - 1 - tail].id)
+        ++tail;
     if (before - tail > head) {
         beginRemoveRows({}, head, before - tail - 1);
         mix_.remove(head, before - tail - head);
@@ -57,16 +58,16 @@ QVariant StyleMixModel::data(const QModelIndex& index, int role) const {
     if (!index.isValid() || index.row() >= mix.size()) return {};
     const StyleEntry& e = mix[index.row()];
     switch (role) {
-    case Qt::DisplayRole: return e.name;
-    case Qt::ToolTipRole: return e.path;
-    case WeightRole: return e.weight;
-    case IdRole: return e.id;
-    case NormalizedWeightRole: {
-        double total = 0;
-        for (const StyleEntry& o : mix) total += o.weight;
-        return total > 0 ? e.weight / total : 0.0;
-    }
-    default: return {};
+        case Qt::DisplayRole: return e.name;
+        case Qt::ToolTipRole: return e.path;
+        case WeightRole: return e.weight;
+        case IdRole: return e.id;
+        case NormalizedWeightRole: {
+            double total = 0;
+            for (const StyleEntry& o : mix) total += o.weight;
+            return total > 0 ? e.weight / total : 0.0;
+        }
+        default: return {};
     }
 }
 

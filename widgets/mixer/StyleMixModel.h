@@ -24,11 +24,12 @@ public:
     Qt::DropActions supportedDropActions() const override { return Qt::CopyAction | Qt::MoveAction; }
     bool canDropMimeData(const QMimeData* data, Qt::DropAction action, int row, int column,
                          const QModelIndex& parent) const override;
-    bool dropMimeData(const QMimeData* data, Qt::DropAction action, int row, int column, const QModelIndex& parent) override;
+    bool dropMimeData(const QMimeData* data, Qt::DropAction action, int row, int column,
+                      const QModelIndex& parent) override;
 
 private:
     void onChanged(const DocumentChange& change);
-    void followMix();   // from mix_ to the document's, as removed and inserted rows
+    void followMix();  // from mix_ to the document's, as removed and inserted rows
     ProjectDocument* doc_;
     // What the rows show. The document changes before it says so; the rows change only between
     // the begin/end calls that tell views.

@@ -10,7 +10,8 @@
 namespace parley::widgets {
 namespace {
 const QString kKey = QStringLiteral("hubert/weights");
-const QStringList kStateDicts = {QStringLiteral("pytorch_model.bin"), QStringLiteral("model.pt"), QStringLiteral("model.pth")};
+const QStringList kStateDicts = {QStringLiteral("pytorch_model.bin"), QStringLiteral("model.pt"),
+                                 QStringLiteral("model.pth")};
 
 // What parley::hubert::loadHubert would miss in `path`, or empty. resolveWeights only checks
 // that an explicit path exists; checking the files here turns a failure at load time (minutes
@@ -20,11 +21,14 @@ QString missingFiles(const QString& path) {
     if (info.isDir()) {
         const QDir d(path);
         if (d.exists(QStringLiteral("model.safetensors")))
-            return d.exists(QStringLiteral("config.json")) ? QString()
-                                                           : QObject::tr("%1 has model.safetensors but no config.json beside it").arg(path);
+            return d.exists(QStringLiteral("config.json"))
+                       ? QString()
+                       : QObject::tr("%1 has model.safetensors but no config.json beside it").arg(path);
         for (const QString& f : kStateDicts)
             if (d.exists(f)) return {};
-        return QObject::tr("%1 holds neither model.safetensors (with config.json) nor a pytorch_model.bin / model.pt state dict").arg(path);
+        return QObject::
+            tr("%1 holds neither model.safetensors (with config.json) nor a pytorch_model.bin / model.pt state dict")
+                .arg(path);
     }
     const QString suffix = info.suffix().toLower();
     if (suffix == QLatin1String("safetensors"))
@@ -32,7 +36,8 @@ QString missingFiles(const QString& path) {
                    ? QString()
                    : QObject::tr("%1 needs its config.json beside it").arg(path);
     if (suffix == QLatin1String("pt") || suffix == QLatin1String("pth") || suffix == QLatin1String("bin")) return {};
-    return QObject::tr("%1 is not a HuBERT weights file (expected a folder, .safetensors, .pt, .pth or .bin)").arg(path);
+    return QObject::tr("%1 is not a HuBERT weights file (expected a folder, .safetensors, .pt, .pth or .bin)")
+        .arg(path);
 }
 }  // namespace
 
@@ -52,7 +57,8 @@ HubertWeightsCheck HubertWeightsSetting::check(const QString& path) {
     HubertWeightsCheck c;
     const QString requested = path.trimmed();
     try {
-        const std::optional<std::string> want = requested.isEmpty() ? std::nullopt : std::optional(requested.toStdString());
+        const std::optional<std::string> want =
+            requested.isEmpty() ? std::nullopt : std::optional(requested.toStdString());
         c.resolved = QString::fromStdString(parley::hubert::resolveWeights(want));
     } catch (const std::exception& e) {
         c.message = QString::fromUtf8(e.what());

@@ -9,8 +9,8 @@ namespace parley::widgets {
 
 struct HubertWeightsCheck {
     bool found = false;
-    QString resolved;   // the folder or file that would be loaded (found only)
-    QString message;    // what was found, or what is wrong / the download instructions
+    QString resolved;  // the folder or file that would be loaded (found only)
+    QString message;   // what was found, or what is wrong / the download instructions
 };
 
 class HubertWeightsSetting {

@@ -19,11 +19,13 @@ PreferencesDialog::PreferencesDialog(QWidget* parent) : QDialog(parent) {
 
     auto* group = new QGroupBox(tr("HuBERT weights"));
     auto* g = new QVBoxLayout(group);
-    auto* about = new QLabel(tr("Models with the HuBERT audio encoder (a model config with \"encoder\": \"hubert\") load these "
-                                "weights to train and to animate. A folder with model.safetensors and config.json (from %1 on Hugging Face), or a "
-                                ".pt / .pth state dict. Empty: look in %2.")
-                                 .arg(QString::fromLatin1(parley::hubert::kDefaultHubertRepo),
-                                      QString::fromStdString(parley::hubert::defaultWeightsRoot())));
+    auto* about =
+        new QLabel(tr("Models with the HuBERT audio encoder (a model config with \"encoder\": \"hubert\") load these "
+                      "weights to train and to animate. A folder with model.safetensors and config.json (from %1 on "
+                      "Hugging Face), or a "
+                      ".pt / .pth state dict. Empty: look in %2.")
+                       .arg(QString::fromLatin1(parley::hubert::kDefaultHubertRepo),
+                            QString::fromStdString(parley::hubert::defaultWeightsRoot())));
     about->setWordWrap(true);
     about->setStyleSheet(QStringLiteral("color: #9aa0aa;"));
     g->addWidget(about);
@@ -42,7 +44,7 @@ PreferencesDialog::PreferencesDialog(QWidget* parent) : QDialog(parent) {
     g->addLayout(row);
     result_ = new QLabel;
     result_->setWordWrap(true);
-    result_->setTextInteractionFlags(Qt::TextSelectableByMouse);   // the instructions hold a URL and a path to copy
+    result_->setTextInteractionFlags(Qt::TextSelectableByMouse);  // the instructions hold a URL and a path to copy
     result_->setMinimumHeight(60);
     result_->setAlignment(Qt::AlignTop | Qt::AlignLeft);
     g->addWidget(result_);

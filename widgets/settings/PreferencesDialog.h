@@ -18,11 +18,11 @@ public:
 
     QString hubertWeights() const;
     void setHubertWeights(const QString& path);
-    HubertWeightsCheck checkHubertWeights();   // runs the check and shows its result
+    HubertWeightsCheck checkHubertWeights();  // runs the check and shows its result
     QString checkResultText() const;
 
 public slots:
-    void accept() override;   // stores the settings
+    void accept() override;  // stores the settings
 
 signals:
     void hubertWeightsChanged(const QString& path);

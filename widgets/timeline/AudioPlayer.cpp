@@ -11,7 +11,7 @@
 namespace parley::widgets {
 
 AudioPlayer::AudioPlayer(QObject* parent) : QObject(parent) {
-    ticker_.setInterval(8);   // finer than a 60 Hz display frame
+    ticker_.setInterval(8);  // finer than a 60 Hz display frame
     ticker_.setTimerType(Qt::PreciseTimer);
     connect(&ticker_, &QTimer::timeout, this, &AudioPlayer::tick);
 }
@@ -57,7 +57,7 @@ bool AudioPlayer::startSink(double from) {
     if (!device.isFormatSupported(format)) return false;
     source_ = std::make_unique<PcmSource>(clip_, (long long)std::llround(from * clip_->originalRate), loop_);
     sink_ = std::make_unique<QAudioSink>(device, format);
-    sink_->setBufferSize(clip_->originalRate * clip_->channels * 2 / 10);   // 100 ms: low latency, no underruns
+    sink_->setBufferSize(clip_->originalRate * clip_->channels * 2 / 10);  // 100 ms: low latency, no underruns
     sink_->start(source_.get());
     if (sink_->error() != QAudio::NoError || sink_->state() == QAudio::StoppedState) {
         stopSink();
@@ -81,8 +81,9 @@ void AudioPlayer::play() {
         silentClock_.start();
         if (!warned_) {
             warned_ = true;
-            emit notice(forceSilent_ ? tr("Playing silently.")
-                                     : tr("No audio output device: playing silently, the animation still follows the clock."));
+            emit notice(forceSilent_
+                            ? tr("Playing silently.")
+                            : tr("No audio output device: playing silently, the animation still follows the clock."));
         }
     }
     playing_ = true;
@@ -117,7 +118,7 @@ void AudioPlayer::setLoop(bool loop) {
     if (loop == loop_) return;
     const double t = position();
     loop_ = loop;
-    if (playing_) seek(t);   // restart the stream with the new end behaviour
+    if (playing_) seek(t);  // restart the stream with the new end behaviour
 }
 
 void AudioPlayer::tick() {

@@ -28,7 +28,7 @@ public:
     bool isPlaying() const { return playing_; }
     bool isLooping() const { return loop_; }
     bool isSilent() const { return silent_; }
-    void setForceSilent(bool silent) { forceSilent_ = silent; }   // tests, --screenshot
+    void setForceSilent(bool silent) { forceSilent_ = silent; }  // tests, --screenshot
 
 public slots:
     void play();

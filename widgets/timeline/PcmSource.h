@@ -12,9 +12,10 @@ namespace parley::widgets {
 class PcmSource : public QIODevice {
     Q_OBJECT
 public:
-    PcmSource(std::shared_ptr<const parley::AudioClip> clip, long long startFrame, bool loop, QObject* parent = nullptr);
+    PcmSource(std::shared_ptr<const parley::AudioClip> clip, long long startFrame, bool loop,
+              QObject* parent = nullptr);
     void setLoop(bool loop) { loop_ = loop; }
-    long long framesDelivered() const { return delivered_; }   // since start, including loops
+    long long framesDelivered() const { return delivered_; }  // since start, including loops
     long long startFrame() const { return start_; }
     long long totalFrames() const;
     bool atEnd() const override;

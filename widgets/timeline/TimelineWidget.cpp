@@ -96,11 +96,13 @@ int TimelineWidget::xAt(double seconds) const {
 void TimelineWidget::setPosition(double seconds) {
     position_ = seconds;
     if (follow_ && !scrubbing_ && (seconds > viewStart_ + viewSpan_ || seconds < viewStart_))
-        setView(seconds - viewSpan_ * 0.1, viewSpan_);   // page along while playing
+        setView(seconds - viewSpan_ * 0.1, viewSpan_);  // page along while playing
     update();
 }
 
-void TimelineWidget::resizeEvent(QResizeEvent*) { scroll_->setGeometry(0, height() - kScrollHeight, width(), kScrollHeight); }
+void TimelineWidget::resizeEvent(QResizeEvent*) {
+    scroll_->setGeometry(0, height() - kScrollHeight, width(), kScrollHeight);
+}
 
 void TimelineWidget::paintEvent(QPaintEvent*) {
     QPainter p(this);
@@ -168,7 +170,8 @@ void TimelineWidget::paintRuler(QPainter& p, const QRect& r) {
         const int x = xAt(t);
         p.setPen(QColor(150, 154, 162));
         p.drawLine(x, r.top() + 4, x, r.bottom());
-        const QString text = step >= 1.0 ? QStringLiteral("%1 s").arg(t, 0, 'f', 0) : QStringLiteral("%1").arg(t, 0, 'f', step >= 0.1 ? 1 : 2);
+        const QString text = step >= 1.0 ? QStringLiteral("%1 s").arg(t, 0, 'f', 0)
+                                         : QStringLiteral("%1").arg(t, 0, 'f', step >= 0.1 ? 1 : 2);
         p.setPen(QColor(190, 193, 200));
         p.drawText(x + 4, r.top() + 13, text);
     }

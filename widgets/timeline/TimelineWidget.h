@@ -18,7 +18,7 @@ public:
     explicit TimelineWidget(QWidget* parent = nullptr);
 
     void setAudio(std::shared_ptr<const parley::AudioClip> clip);
-    void setDuration(double seconds);   // the longer of audio and animation
+    void setDuration(double seconds);  // the longer of audio and animation
     void setFps(double fps);
     void setFollowPlayhead(bool follow) { follow_ = follow; }
     double position() const { return position_; }
@@ -34,7 +34,7 @@ public slots:
     void setPosition(double seconds);
 
 signals:
-    void scrubbed(double seconds);    // the user moved the playhead
+    void scrubbed(double seconds);  // the user moved the playhead
     void scrubStarted();
     void scrubFinished();
 

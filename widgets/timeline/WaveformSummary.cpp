@@ -36,7 +36,7 @@ int WaveformSummary::levelFor(double samplesPerColumn) const {
 }
 
 std::vector<WaveformSummary::Span> WaveformSummary::columns(double t0, double t1, int count) const {
-    std::vector<Span> out(std::size_t(std::max(0, count)), Span{1.f, -1.f});   // lo > hi: nothing there
+    std::vector<Span> out(std::size_t(std::max(0, count)), Span{1.f, -1.f});  // lo > hi: nothing there
     if (samples_.empty() || count <= 0 || t1 <= t0) return out;
     const double samplesPerColumn = (t1 - t0) * rate_ / count;
     const int l = levelFor(samplesPerColumn);
@@ -51,7 +51,8 @@ std::vector<WaveformSummary::Span> WaveformSummary::columns(double t0, double t1
         if (b0 >= b1) continue;
         Span span{1.f, -1.f};
         for (long long b = b0; b < b1; ++b) {
-            const Span v = l < 0 ? Span{samples_[std::size_t(b)], samples_[std::size_t(b)]} : levels_[std::size_t(l)][std::size_t(b)];
+            const Span v = l < 0 ? Span{samples_[std::size_t(b)], samples_[std::size_t(b)]}
+                                 : levels_[std::size_t(l)][std::size_t(b)];
             span.lo = std::min(span.lo, v.lo);
             span.hi = std::max(span.hi, v.hi);
         }

@@ -51,15 +51,17 @@ std::vector<std::string> languageOrder() {
 }  // namespace
 
 QString CorpusGeneratorDialog::defaultOutputFolder() {
-    return QStandardPaths::writableLocation(QStandardPaths::AppLocalDataLocation) + QStringLiteral("/corpora/synthetic");
+    return QStandardPaths::writableLocation(QStandardPaths::AppLocalDataLocation) +
+           QStringLiteral("/corpora/synthetic");
 }
 
 CorpusGeneratorDialog::CorpusGeneratorDialog(QWidget* parent) : QDialog(parent), job_(new CorpusJob(this)) {
     setWindowTitle(tr("Generate Synthetic Corpus"));
     auto* layout = new QVBoxLayout(this);
-    auto* intro = new QLabel(tr("Speakers with their own heads, voices (espeak-ng) and talking styles, in the FaceFormer "
-                                "layout the trainer reads. Some speakers and the last fifth of the sentences are held "
-                                "out for validation and test."));
+    auto* intro =
+        new QLabel(tr("Speakers with their own heads, voices (espeak-ng) and talking styles, in the FaceFormer "
+                      "layout the trainer reads. Some speakers and the last fifth of the sentences are held "
+                      "out for validation and test."));
     intro->setWordWrap(true);
     intro->setStyleSheet(QStringLiteral("color: #9aa0aa;"));
     layout->addWidget(intro);
@@ -72,13 +74,13 @@ CorpusGeneratorDialog::CorpusGeneratorDialog(QWidget* parent) : QDialog(parent),
     folderRow->addWidget(browse_);
     form->addRow(tr("Output folder"), folderRow);
     speakers_ = new QSpinBox;
-    speakers_->setKeyboardTracking(false);   // typed values count once complete
+    speakers_->setKeyboardTracking(false);  // typed values count once complete
     speakers_->setRange(1, 500);
     sentences_ = new QSpinBox;
-    sentences_->setKeyboardTracking(false);   // typed values count once complete
+    sentences_->setKeyboardTracking(false);  // typed values count once complete
     sentences_->setRange(1, 1000);
     seed_ = new QSpinBox;
-    seed_->setKeyboardTracking(false);   // typed values count once complete
+    seed_->setKeyboardTracking(false);  // typed values count once complete
     seed_->setRange(0, INT_MAX);
     seed_->setToolTip(tr("The same options and seed give byte-identical files"));
     form->addRow(tr("Speakers"), speakers_);
@@ -87,8 +89,9 @@ CorpusGeneratorDialog::CorpusGeneratorDialog(QWidget* parent) : QDialog(parent),
     text_ = new QComboBox;
     text_->addItem(tr("composed sentences (English)"), int(CorpusOptions::Text::Composed));
     text_->addItem(tr("sentence bank"), int(CorpusOptions::Text::Bank));
-    text_->setToolTip(tr("Composed: every clip says its own new sentence, so held-out sentences are unseen.\n"
-                         "Sentence bank: every speaker says the same list (like VOCASET), in the chosen languages."));
+    text_->setToolTip(
+        tr("Composed: every clip says its own new sentence, so held-out sentences are unseen.\n"
+           "Sentence bank: every speaker says the same list (like VOCASET), in the chosen languages."));
     form->addRow(tr("Text"), text_);
     languageRow_ = new QWidget;
     auto* langs = new QHBoxLayout(languageRow_);
@@ -159,7 +162,8 @@ void CorpusGeneratorDialog::setOptions(const CorpusOptions& o) {
     seed_->setValue(int(std::min<std::uint64_t>(o.seed, INT_MAX)));
     text_->setCurrentIndex(text_->findData(int(o.text)));
     for (auto it = languages_.begin(); it != languages_.end(); ++it)
-        it.value()->setChecked(std::find(o.languages.begin(), o.languages.end(), it.key().toStdString()) != o.languages.end());
+        it.value()->setChecked(std::find(o.languages.begin(), o.languages.end(), it.key().toStdString()) !=
+                               o.languages.end());
     updateLanguageChoice();
 }
 
@@ -173,9 +177,9 @@ CorpusOptions CorpusGeneratorDialog::options() const {
     o.text = CorpusOptions::Text(text_->currentData().toInt());
     o.languages.clear();
     if (o.text == CorpusOptions::Text::Composed) {
-        o.languages = {"en"};   // the grammar is English
+        o.languages = {"en"};  // the grammar is English
     } else {
-        for (const std::string& l : languageOrder())   // speakers take them in this order
+        for (const std::string& l : languageOrder())  // speakers take them in this order
             if (languages_.value(QString::fromStdString(l))->isChecked()) o.languages.push_back(l);
     }
     // espeak-ng speaks on the calling thread; the other cores animate and write clips.
@@ -237,10 +241,11 @@ void CorpusGeneratorDialog::fail(const QString& folder, const QString& message) 
     lastError_ = folder.isEmpty() ? message : tr("%1: %2").arg(folder, message);
     status_->setText(tr("Failed: %1").arg(lastError_));
     progress_->setValue(0);
-    auto* box = new QMessageBox(QMessageBox::Warning, tr("Cannot Generate Corpus"),
-                                folder.isEmpty() ? tr("Could not generate the corpus: %1").arg(message)
-                                                 : tr("Could not generate the corpus in\n%1\n\n%2").arg(folder, message),
-                                QMessageBox::Ok, this);
+    auto* box =
+        new QMessageBox(QMessageBox::Warning, tr("Cannot Generate Corpus"),
+                        folder.isEmpty() ? tr("Could not generate the corpus: %1").arg(message)
+                                         : tr("Could not generate the corpus in\n%1\n\n%2").arg(folder, message),
+                        QMessageBox::Ok, this);
     box->setAttribute(Qt::WA_DeleteOnClose);
     box->setObjectName(QStringLiteral("corpusError"));
     box->open();

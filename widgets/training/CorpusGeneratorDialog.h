@@ -40,7 +40,7 @@ signals:
     void corpusGenerated(const QString& folder);
 
 public slots:
-    void reject() override;   // while generating: cancels instead of closing
+    void reject() override;  // while generating: cancels instead of closing
 
 private:
     void setRunning(bool running);

@@ -13,7 +13,7 @@ CorpusJob::CorpusJob(QObject* parent) : QObject(parent), job_(new CoreJob(this))
 }
 
 CorpusJob::~CorpusJob() {
-    delete job_;   // cancels and waits for the worker
+    delete job_;  // cancels and waits for the worker
 }
 
 bool CorpusJob::isRunning() const { return job_->isRunning(); }

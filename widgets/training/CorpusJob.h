@@ -14,14 +14,14 @@ class CorpusJob : public QObject {
     Q_OBJECT
 public:
     explicit CorpusJob(QObject* parent = nullptr);
-    ~CorpusJob() override;   // cancels and waits
+    ~CorpusJob() override;  // cancels and waits
 
     bool isRunning() const;
     const parley::synth::CorpusOptions& options() const { return options_; }
 
     void start(const parley::synth::CorpusOptions& options);
     void cancel();
-    bool wait(int timeoutMs = -1);   // then delivers the queued results
+    bool wait(int timeoutMs = -1);  // then delivers the queued results
 
 signals:
     void progressChanged(double fraction, const QString& message);
@@ -35,7 +35,7 @@ private:
 
     parley::synth::CorpusOptions options_;
     CoreJob* job_;
-    QString summary_;   // of the last corpus made
+    QString summary_;  // of the last corpus made
 };
 
 }  // namespace parley::widgets

@@ -6,7 +6,8 @@ namespace parley::widgets {
 
 RankThroughputTable::RankThroughputTable(QWidget* parent) : QTableWidget(0, ColumnCount, parent) {
     setHorizontalHeaderLabels({tr("Rank"), tr("PID"), tr("steps/s"), tr("samples/s"), tr("waiting")});
-    horizontalHeaderItem(Waiting)->setToolTip(tr("Share of the rank's step time spent in collectives, waiting for the other ranks"));
+    horizontalHeaderItem(Waiting)->setToolTip(
+        tr("Share of the rank's step time spent in collectives, waiting for the other ranks"));
     horizontalHeaderItem(Process)->setToolTip(tr("The rank's process id"));
     verticalHeader()->hide();
     // Every column shares the table's width: the whole row stays visible, with no scroll bar.
@@ -16,7 +17,8 @@ RankThroughputTable::RankThroughputTable(QWidget* parent) : QTableWidget(0, Colu
     setEditTriggers(QAbstractItemView::NoEditTriggers);
     setSelectionMode(QAbstractItemView::NoSelection);
     setFocusPolicy(Qt::NoFocus);
-    setToolTip(tr("Each training process and its pace, updated every %1 steps").arg(parley::model::kRankThroughputInterval));
+    setToolTip(
+        tr("Each training process and its pace, updated every %1 steps").arg(parley::model::kRankThroughputInterval));
 }
 
 void RankThroughputTable::clearRanks() { setRowCount(0); }
@@ -35,7 +37,8 @@ void RankThroughputTable::setText(int rank, Column column, const QString& text) 
     auto* cell = item(rank, column);
     if (!cell) {
         cell = new QTableWidgetItem;
-        cell->setTextAlignment(column == Process || column == Rank ? Qt::AlignLeft | Qt::AlignVCenter : Qt::AlignRight | Qt::AlignVCenter);
+        cell->setTextAlignment(column == Process || column == Rank ? Qt::AlignLeft | Qt::AlignVCenter
+                                                                   : Qt::AlignRight | Qt::AlignVCenter);
         setItem(rank, column, cell);
     }
     cell->setText(text);

@@ -15,15 +15,15 @@
 #include <QLineSeries>
 #include <QLogValueAxis>
 #include <QMessageBox>
-#include <QThread>
-#include <QTimer>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QRegularExpression>
 #include <QSpinBox>
 #include <QStandardPaths>
-#include <QRegularExpression>
-#include <QValueAxis>
+#include <QThread>
+#include <QTimer>
 #include <QVBoxLayout>
+#include <QValueAxis>
 #include <cmath>
 
 #include "parley/base/Error.h"
@@ -93,7 +93,8 @@ TrainingMonitor::TrainingMonitor(QWidget* parent) : QWidget(parent, Qt::Window),
     dataRow->addWidget(generate_);
     form->addRow(tr("Dataset folder"), dataRow);
     form->addRow(tr("Run folder"), folderRow(runDir_, tr("where checkpoints and logs go")));
-    runDir_->setText(QStandardPaths::writableLocation(QStandardPaths::AppLocalDataLocation) + QStringLiteral("/runs/run1"));
+    runDir_->setText(QStandardPaths::writableLocation(QStandardPaths::AppLocalDataLocation) +
+                     QStringLiteral("/runs/run1"));
     auto* opts = new QHBoxLayout;
     preset_ = new QComboBox;
     preset_->addItem(tr("tiny — minutes on a laptop"), QStringLiteral("tiny"));
@@ -102,9 +103,10 @@ TrainingMonitor::TrainingMonitor(QWidget* parent) : QWidget(parent, Qt::Window),
     preset_->addItem(tr("paper — the paper's sizes, mel encoder, 120 epochs"), QStringLiteral("paper"));
     preset_->addItem(tr("paper + HuBERT — the paper's method (needs HuBERT weights)"), QStringLiteral("paper-hubert"));
     preset_->addItem(tr("config file…"), QString());
-    preset_->setToolTip(tr("A JSON config (see docs) may set \"encoder\": \"hubert\"; its weights are set in Preferences"));
+    preset_->setToolTip(
+        tr("A JSON config (see docs) may set \"encoder\": \"hubert\"; its weights are set in Preferences"));
     epochs_ = new QSpinBox;
-    epochs_->setKeyboardTracking(false);   // typed values count once complete
+    epochs_->setKeyboardTracking(false);  // typed values count once complete
     epochs_->setRange(-1, 10000);
     epochs_->setValue(-1);
     epochs_->setSpecialValueText(tr("preset's"));
@@ -121,8 +123,9 @@ TrainingMonitor::TrainingMonitor(QWidget* parent) : QWidget(parent, Qt::Window),
     processes_->setObjectName(QStringLiteral("processes"));
     processes_->setKeyboardTracking(false);
     processes_->setRange(1, std::max(1, QThread::idealThreadCount()));
-    processes_->setToolTip(tr("1: train in this process. More: a data-parallel run of that many parley-cli processes on "
-                              "this machine, each with its share of the cores and of the batch"));
+    processes_->setToolTip(
+        tr("1: train in this process. More: a data-parallel run of that many parley-cli processes on "
+           "this machine, each with its share of the cores and of the batch"));
     opts->addWidget(new QLabel(tr("Processes")));
     opts->addWidget(processes_);
     opts->addStretch(1);
@@ -155,7 +158,8 @@ TrainingMonitor::TrainingMonitor(QWidget* parent) : QWidget(parent, Qt::Window),
     QChart* lossChart = darkChart(tr("Training loss"));
     rec_ = series(lossChart, tr("reconstruction"), QColor(100, 170, 240));
     l1_ = series(lossChart, tr("L1 (β·|W|)"), QColor(120, 210, 140));
-    total_ = series(lossChart, tr("total"), QColor(240, 160, 70));   // last: drawn on top of the nearly equal reconstruction
+    total_ =
+        series(lossChart, tr("total"), QColor(240, 160, 70));  // last: drawn on top of the nearly equal reconstruction
     {
         QPen pen = total_->pen();
         pen.setStyle(Qt::DashLine);
@@ -207,14 +211,16 @@ TrainingMonitor::TrainingMonitor(QWidget* parent) : QWidget(parent, Qt::Window),
     connect(generate_, &QPushButton::clicked, this, &TrainingMonitor::openCorpusGenerator);
     connect(preset_, &QComboBox::activated, this, [this](int index) {
         if (!preset_->itemData(index).toString().isEmpty()) return;
-        const QString f = QFileDialog::getOpenFileName(this, tr("Model Config"), {}, tr("Model configs (*.json);;All files (*)"));
+        const QString f =
+            QFileDialog::getOpenFileName(this, tr("Model Config"), {}, tr("Model configs (*.json);;All files (*)"));
         if (f.isEmpty()) preset_->setCurrentIndex(0);
         else setPreset(f);
     });
     connect(preset_, &QComboBox::currentIndexChanged, this, [this] {
         if (!presetNeedsHubert() || session_->isActive()) return;
         const HubertWeightsCheck c = HubertWeightsSetting::check();
-        status_->setText(c.found ? c.message : tr("This config uses the HuBERT encoder and needs its weights: %1").arg(c.message));
+        status_->setText(c.found ? c.message
+                                 : tr("This config uses the HuBERT encoder and needs its weights: %1").arg(c.message));
     });
     connect(start_, &QPushButton::clicked, this, &TrainingMonitor::startTraining);
     connect(pause_, &QPushButton::clicked, this, [this] {
@@ -237,9 +243,11 @@ TrainingMonitor::TrainingMonitor(QWidget* parent) : QWidget(parent, Qt::Window),
         eta_->setText(formatEta(eta));
         // One ETA on screen: the label's, from the whole run's pace (loading and validation
         // included). Core's progress line carries its own, from the step rate alone.
-        if (!m.isEmpty()) status_->setText(QString(m).remove(QRegularExpression(QStringLiteral("\\s+ETA\\s+\\S+\\s*$"))));
+        if (!m.isEmpty())
+            status_->setText(QString(m).remove(QRegularExpression(QStringLiteral("\\s+ETA\\s+\\S+\\s*$"))));
     });
-    connect(session_, &TrainingSession::failed, this, [this](const QString& m) { status_->setText(tr("Failed: %1").arg(m)); });
+    connect(session_, &TrainingSession::failed, this,
+            [this](const QString& m) { status_->setText(tr("Failed: %1").arg(m)); });
     connect(session_, &TrainingSession::rankStarted, ranks_, &RankThroughputTable::setRankStarted);
     connect(session_, &TrainingSession::rankThroughput, ranks_, &RankThroughputTable::setThroughput);
     connect(session_, &TrainingSession::hubertWeightsMissing, this, &TrainingMonitor::showHubertInstructions);
@@ -264,7 +272,8 @@ CorpusGeneratorDialog* TrainingMonitor::openCorpusGenerator() {
         });
         // No training while the corpus is written, and no new corpus while training reads one.
         connect(generator_->job(), &CorpusJob::runningChanged, this, [this](bool running) {
-            start_->setEnabled(!running && !session_->isActive() && session_->state() != TrainingSession::State::Paused);
+            start_->setEnabled(!running && !session_->isActive() &&
+                               session_->state() != TrainingSession::State::Paused);
         });
     }
     generator_->show();
@@ -277,15 +286,16 @@ bool TrainingMonitor::presetNeedsHubert() const {
     try {
         return parley::model::configUsesHubert(preset_->currentData().toString().toStdString());
     } catch (const parley::Error&) {
-        return false;   // training names the unreadable or invalid file when it starts
+        return false;  // training names the unreadable or invalid file when it starts
     }
 }
 
 void TrainingMonitor::showHubertInstructions(const QString& problem) {
     status_->setText(tr("HuBERT weights needed: %1").arg(problem));
-    auto* box = new QMessageBox(QMessageBox::Information, tr("HuBERT Weights Needed"),
-                                tr("This model config trains with the HuBERT audio encoder, and no usable weights were found."),
-                                QMessageBox::Close, this);
+    auto* box =
+        new QMessageBox(QMessageBox::Information, tr("HuBERT Weights Needed"),
+                        tr("This model config trains with the HuBERT audio encoder, and no usable weights were found."),
+                        QMessageBox::Close, this);
     box->setInformativeText(problem);
     box->setTextInteractionFlags(Qt::TextSelectableByMouse);
     QPushButton* prefs = box->addButton(tr("Preferences…"), QMessageBox::ActionRole);
@@ -298,7 +308,7 @@ void TrainingMonitor::showHubertInstructions(const QString& problem) {
 void TrainingMonitor::setPreset(const QString& preset) {
     int i = preset_->findData(preset);
     if (i < 0 && preset.endsWith(QLatin1String(".json"), Qt::CaseInsensitive)) {
-        i = preset_->count() - 1;   // before "config file…"
+        i = preset_->count() - 1;  // before "config file…"
         preset_->insertItem(i, QFileInfo(preset).fileName(), QFileInfo(preset).absoluteFilePath());
         preset_->setItemData(i, QFileInfo(preset).absoluteFilePath(), Qt::ToolTipRole);
     }
@@ -337,11 +347,14 @@ void TrainingMonitor::startTraining() {
     session_->setProcesses(processes_->value());
     session_->start(options());
     if (fresh != asked)
-        status_->setText(tr("%1 holds an earlier run; this run goes to %2.").arg(QDir::toNativeSeparators(asked), QDir::toNativeSeparators(fresh)));
+        status_->setText(tr("%1 holds an earlier run; this run goes to %2.")
+                             .arg(QDir::toNativeSeparators(asked), QDir::toNativeSeparators(fresh)));
 }
 
 QString TrainingMonitor::freshRunFolder(const QString& folder) {
-    auto used = [](const QString& f) { return !QDir(f).isEmpty(QDir::AllEntries | QDir::NoDotAndDotDot | QDir::Hidden); };
+    auto used = [](const QString& f) {
+        return !QDir(f).isEmpty(QDir::AllEntries | QDir::NoDotAndDotDot | QDir::Hidden);
+    };
     if (!QFileInfo(folder).exists() || !used(folder)) return folder;
     // run1 -> run2, runs/voca -> runs/voca-2
     QString stem = QDir::cleanPath(folder);
@@ -365,7 +378,7 @@ parley::model::TrainOptions TrainingMonitor::options() const {
     o.epochs = epochs_->value();
     o.noComposite = noComposite_->isChecked();
     o.noRegional = noRegional_->isChecked();
-    o.hubertWeights = HubertWeightsSetting::path().toStdString();   // empty: the default place
+    o.hubertWeights = HubertWeightsSetting::path().toStdString();  // empty: the default place
     return o;
 }
 
@@ -375,7 +388,7 @@ void TrainingMonitor::resetCharts() {
     lossMax_ = 0;
     valMax_ = 0;
     lossX_->setRange(0, 10);
-    lossX_->setTickCount(6);   // whole steps (0, 2, ... 10); five ticks read "0 2 5 7 10" under %d
+    lossX_->setTickCount(6);  // whole steps (0, 2, ... 10); five ticks read "0 2 5 7 10" under %d
     lossY_->setRange(1e-3, 1);
     valX_->setRange(0, 1);
     valY_->setRange(0, 1);
@@ -386,7 +399,7 @@ void TrainingMonitor::addLoss(const QVector<parley::model::LossPoint>& points) {
         const double x = double(p.step);
         const std::pair<QLineSeries*, double> values[] = {{total_, p.total}, {rec_, p.reconstruction}, {l1_, p.l1}};
         for (const auto& [s, v] : values) {
-            if (!(v > 0) || !std::isfinite(v)) continue;   // a log axis shows positive values only
+            if (!(v > 0) || !std::isfinite(v)) continue;  // a log axis shows positive values only
             s->append(x, v);
             lossMin_ = std::min(lossMin_, v);
             lossMax_ = std::max(lossMax_, v);
@@ -394,8 +407,10 @@ void TrainingMonitor::addLoss(const QVector<parley::model::LossPoint>& points) {
     }
     if (!points.isEmpty()) {
         lossX_->setRange(0, std::max(10.0, double(points.back().step) * 1.05));
-        lossX_->applyNiceNumbers();   // ticks at round steps, not at 1.05 x the last one
-        if (lossMax_ > 0) lossY_->setRange(std::pow(10.0, std::floor(std::log10(lossMin_))), std::pow(10.0, std::ceil(std::log10(lossMax_))));
+        lossX_->applyNiceNumbers();  // ticks at round steps, not at 1.05 x the last one
+        if (lossMax_ > 0)
+            lossY_->setRange(std::pow(10.0, std::floor(std::log10(lossMin_))),
+                             std::pow(10.0, std::ceil(std::log10(lossMax_))));
     }
 }
 
@@ -420,7 +435,7 @@ void TrainingMonitor::onState(TrainingSession::State s) {
     }
     if (closeWhenStopped_ && !session_->isActive()) {
         closeWhenStopped_ = false;
-        if (s == S::Paused) session_->cancel();   // stopped for good: Idle, the checkpoint kept
+        if (s == S::Paused) session_->cancel();  // stopped for good: Idle, the checkpoint kept
         // Later: this may run inside closeEvent, where a nested close() is ignored.
         QTimer::singleShot(0, this, [this] {
             close();
@@ -434,21 +449,25 @@ void TrainingMonitor::onState(TrainingSession::State s) {
     pause_->setText(s == S::Paused ? tr("Resume") : tr("Pause"));
     cancel_->setEnabled(s == S::Running || s == S::Paused);
     load_->setEnabled(!session_->latestCheckpoint().isEmpty());
-    for (QWidget* w : std::initializer_list<QWidget*>{dataDir_, runDir_, preset_, epochs_, noComposite_, noRegional_, generate_, processes_})
+    for (QWidget* w : std::initializer_list<QWidget*>{dataDir_, runDir_, preset_, epochs_, noComposite_, noRegional_,
+                                                      generate_, processes_})
         w->setEnabled(!active && s != S::Paused);
     // An ETA means something only while training runs; idle, paused or stopping it was stale.
     if (s != S::Running) eta_->setText(formatEta(-1));
     switch (s) {
-    case S::Idle: status_->setText(tr("Idle.")); break;
-    case S::Running: status_->setText(tr("Training…")); break;
-    case S::Pausing:
-        status_->setText(closeWhenStopped_ ? tr("Stopping: saving a checkpoint; the window closes when it is written…")
-                                           : tr("Pausing: finishing the batch and saving a checkpoint…"));
-        break;
-    case S::Paused: status_->setText(tr("Paused. Resume continues from the last checkpoint.")); break;
-    case S::Cancelling: status_->setText(tr("Stopping: finishing the batch and saving a checkpoint…")); break;
-    case S::Finished: status_->setText(tr("Finished. Last checkpoint: %1").arg(session_->latestCheckpoint())); break;
-    case S::Failed: break;
+        case S::Idle: status_->setText(tr("Idle.")); break;
+        case S::Running: status_->setText(tr("Training…")); break;
+        case S::Pausing:
+            status_->setText(closeWhenStopped_
+                                 ? tr("Stopping: saving a checkpoint; the window closes when it is written…")
+                                 : tr("Pausing: finishing the batch and saving a checkpoint…"));
+            break;
+        case S::Paused: status_->setText(tr("Paused. Resume continues from the last checkpoint.")); break;
+        case S::Cancelling: status_->setText(tr("Stopping: finishing the batch and saving a checkpoint…")); break;
+        case S::Finished:
+            status_->setText(tr("Finished. Last checkpoint: %1").arg(session_->latestCheckpoint()));
+            break;
+        case S::Failed: break;
     }
 }
 
@@ -471,13 +490,13 @@ void TrainingMonitor::closeEvent(QCloseEvent* e) {
     if (answer != QMessageBox::Yes) {
         if (wasRunning) {
             resumeWhenPaused_ = true;
-            onState(session_->state());   // already paused: resume now
+            onState(session_->state());  // already paused: resume now
         }
         return;
     }
     closeWhenStopped_ = true;
     status_->setText(tr("Stopping: saving a checkpoint; the window closes when it is written…"));
-    onState(session_->state());   // already stopped: close now
+    onState(session_->state());  // already stopped: close now
 }
 
 }  // namespace parley::widgets

@@ -38,22 +38,22 @@ public:
     static QString freshRunFolder(const QString& folder);
     TrainingSession* session() const { return session_; }
     void setDatasetFolder(const QString& folder);
-    void setRunFolder(const QString& folder);   // where the next run goes (or the next free one beside it)
+    void setRunFolder(const QString& folder);  // where the next run goes (or the next free one beside it)
     QString datasetFolder() const;
-    CorpusGeneratorDialog* openCorpusGenerator();   // shows the dialog (non-modal) and returns it
+    CorpusGeneratorDialog* openCorpusGenerator();  // shows the dialog (non-modal) and returns it
     QString statusText() const;
     void setPreset(const QString& preset);
-    void setEpochs(int epochs);   // -1: the preset's
-    void setProcesses(int processes);   // 1 .. the hardware's threads
+    void setEpochs(int epochs);        // -1: the preset's
+    void setProcesses(int processes);  // 1 .. the hardware's threads
     RankThroughputTable* rankTable() const { return ranks_; }
     void startTraining();
-    bool isStopping() const { return closeWhenStopped_; }   // closed while training, stopping now
+    bool isStopping() const { return closeWhenStopped_; }  // closed while training, stopping now
     parley::model::TrainOptions options() const;
 
 signals:
     void loadCheckpointRequested(const QString& path);
-    void preferencesRequested();   // the instructions box's "Preferences…" button
-    void corpusGenerated(const QString& folder);   // its corpus generator finished a corpus
+    void preferencesRequested();                  // the instructions box's "Preferences…" button
+    void corpusGenerated(const QString& folder);  // its corpus generator finished a corpus
     // Closing while training asked to stop; the run has now stopped and the window closed.
     void closedAfterStopping();
 
@@ -69,8 +69,8 @@ private:
     void showHubertInstructions(const QString& problem);
 
     TrainingSession* session_;
-    bool closeWhenStopped_ = false;   // the window was closed while training: close once stopped
-    bool resumeWhenPaused_ = false;   // "No, continue": resume once the pause for the question is done
+    bool closeWhenStopped_ = false;  // the window was closed while training: close once stopped
+    bool resumeWhenPaused_ = false;  // "No, continue": resume once the pause for the question is done
     QLineEdit *dataDir_, *runDir_;
     QComboBox* preset_;
     QSpinBox *epochs_, *processes_;

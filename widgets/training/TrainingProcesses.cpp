@@ -88,8 +88,10 @@ QString lastLine(const QByteArray& text) {
 }  // namespace
 
 QStringList trainCommandArguments(const parley::model::TrainOptions& o, int processes) {
-    QStringList a{QStringLiteral("train"), QStringLiteral("--progress-json"), QStringLiteral("--data"), q(o.dataDir),
-                  QStringLiteral("--out"), q(o.runDir), QStringLiteral("--config"), q(o.config)};
+    QStringList a{QStringLiteral("train"),    QStringLiteral("--progress-json"),
+                  QStringLiteral("--data"),   q(o.dataDir),
+                  QStringLiteral("--out"),    q(o.runDir),
+                  QStringLiteral("--config"), q(o.config)};
     if (processes > 1) a << QStringLiteral("--nproc") << QString::number(processes);
     auto number = [&a](const char* name, long value) { a << QLatin1String(name) << QString::number(value); };
     if (o.epochs >= 0) number("--epochs", o.epochs);
@@ -119,7 +121,8 @@ std::string trainInProcesses(const TrainingProcesses& run, const parley::model::
     process.setChildProcessModifier([] { ::prctl(PR_SET_PDEATHSIG, SIGTERM); });
     process.start();
     if (!process.waitForStarted(30000))
-        throw Error(run.cli.toStdString(), "cannot start the training processes: " + process.errorString().toStdString());
+        throw Error(run.cli.toStdString(),
+                    "cannot start the training processes: " + process.errorString().toStdString());
 
     JobReport report;
     QByteArray stderrTail;
@@ -127,7 +130,7 @@ std::string trainInProcesses(const TrainingProcesses& run, const parley::model::
     auto drain = [&] {
         while (process.canReadLine()) {
             const QByteArray line = process.readLine().trimmed();
-            if (!line.startsWith('{')) continue;   // not a record (nothing else is written there)
+            if (!line.startsWith('{')) continue;  // not a record (nothing else is written there)
             const QJsonDocument doc = QJsonDocument::fromJson(line);
             if (doc.isObject()) handle(doc.object(), run, events, progress, report);
         }
@@ -139,7 +142,7 @@ std::string trainInProcesses(const TrainingProcesses& run, const parley::model::
         if (!done && process.state() == QProcess::NotRunning) done = true;
         drain();
         if (!done && !stopSent && progress.cancelled()) {
-            process.terminate();   // SIGTERM: the launcher stops its ranks after the same step
+            process.terminate();  // SIGTERM: the launcher stops its ranks after the same step
             stopSent = true;
         }
     }
@@ -156,8 +159,10 @@ std::string trainInProcesses(const TrainingProcesses& run, const parley::model::
         message += QStringLiteral(" (rank %1: %2)").arg(report.failedRank).arg(report.firstRankError);
     if (message.isEmpty()) message = lastLine(stderrTail);
     if (message.isEmpty())
-        message = crashed ? QStringLiteral("%1 crashed").arg(run.cli) : QStringLiteral("%1 exited with status %2").arg(run.cli).arg(code);
-    if (report.errorKind == QLatin1String("hubert-weights-missing")) throw parley::hubert::WeightsNotFound(message.toStdString());
+        message = crashed ? QStringLiteral("%1 crashed").arg(run.cli)
+                          : QStringLiteral("%1 exited with status %2").arg(run.cli).arg(code);
+    if (report.errorKind == QLatin1String("hubert-weights-missing"))
+        throw parley::hubert::WeightsNotFound(message.toStdString());
     throw Error(message.toStdString());
 }
 

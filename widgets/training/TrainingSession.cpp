@@ -20,7 +20,7 @@ TrainingSession::TrainingSession(QObject* parent) : QObject(parent), job_(std::m
     connect(job_.get(), &CoreJob::failed, this, [this](const QString& m) { onStopped(true, m); });
 }
 
-TrainingSession::~TrainingSession() = default;   // job_ goes first: it cancels and waits
+TrainingSession::~TrainingSession() = default;  // job_ goes first: it cancels and waits
 
 void TrainingSession::setState(State s) {
     if (s == state_) return;
@@ -33,7 +33,7 @@ void TrainingSession::setProcesses(int processes) { processes_ = std::max(1, pro
 void TrainingSession::start(const parley::model::TrainOptions& options) {
     if (isActive()) return;
     options_ = options;
-    lastFraction_ = -1;   // a new run starts at zero, whatever the last one reached
+    lastFraction_ = -1;  // a new run starts at zero, whatever the last one reached
     launch();
 }
 
@@ -107,7 +107,7 @@ void TrainingSession::onStopped(bool failedRun, const QString& error) {
 }
 
 void TrainingSession::launch() {
-    job_->wait();   // the last run's worker has delivered everything (it ended before this)
+    job_->wait();  // the last run's worker has delivered everything (it ended before this)
     pauseRequested_ = cancelRequested_ = false;
     weightsMissing_ = false;
     {
@@ -136,7 +136,9 @@ void TrainingSession::launch() {
     // its outcome (and are dropped with it).
     CoreJob* job = job_.get();
     auto post = [job](CoreJob::Delivery f) { job->deliver(std::move(f)); };
-    processes.onRankStarted = [this, post](int rank, qint64 pid) { post([this, rank, pid] { emit rankStarted(rank, pid); }); };
+    processes.onRankStarted = [this, post](int rank, qint64 pid) {
+        post([this, rank, pid] { emit rankStarted(rank, pid); });
+    };
     parley::model::TrainEvents events;
     events.onLoss = [this](const parley::model::LossPoint& p) {
         QMutexLocker lock(&mutex_);
@@ -144,7 +146,7 @@ void TrainingSession::launch() {
     };
     events.onValidation = [this, post](const parley::model::ValidationPoint& p) {
         post([this, p] {
-            emitPendingLoss();   // keep the loss curve ahead of the validation marker
+            emitPendingLoss();  // keep the loss curve ahead of the validation marker
             emit validationPoint(p);
         });
     };

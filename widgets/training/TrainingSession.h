@@ -27,10 +27,12 @@ public:
     Q_ENUM(State)
 
     explicit TrainingSession(QObject* parent = nullptr);
-    ~TrainingSession() override;   // cancels and waits
+    ~TrainingSession() override;  // cancels and waits
 
     State state() const { return state_; }
-    bool isActive() const { return state_ == State::Running || state_ == State::Pausing || state_ == State::Cancelling; }
+    bool isActive() const {
+        return state_ == State::Running || state_ == State::Pausing || state_ == State::Cancelling;
+    }
     QString latestCheckpoint() const { return latestCheckpoint_; }
     const parley::model::TrainOptions& options() const { return options_; }
 
@@ -77,7 +79,7 @@ private:
     QElapsedTimer runClock_;
     double runStartFraction_ = 0, lastFraction_ = -1;
 
-    QMutex mutex_;   // guards the loss points the worker has reported and the GUI not yet shown
+    QMutex mutex_;  // guards the loss points the worker has reported and the GUI not yet shown
     QVector<parley::model::LossPoint> pendingLoss_;
     // Last: destroyed first, so its worker (cancelled and waited for) never outlives the above.
     std::unique_ptr<CoreJob> job_;

@@ -8,7 +8,7 @@ namespace parley::widgets {
 
 namespace {
 constexpr float kOrbitRadiansPerPixel = 0.008f;
-constexpr float kPitchLimit = 1.55f;   // just short of straight up/down, where yaw degenerates
+constexpr float kPitchLimit = 1.55f;  // just short of straight up/down, where yaw degenerates
 }  // namespace
 
 void Camera::orbit(float dx, float dy) {
@@ -37,10 +37,10 @@ void Camera::frame(const glm::vec3& center, float radius) {
 
 void Camera::setView(View view) {
     switch (view) {
-    case View::Front: setOrientation(0.f, 0.f); break;
-    case View::Left: setOrientation(-1.5707963f, 0.f); break;
-    case View::Right: setOrientation(1.5707963f, 0.f); break;
-    case View::Top: setOrientation(0.f, 1.2f); break;
+        case View::Front: setOrientation(0.f, 0.f); break;
+        case View::Left: setOrientation(-1.5707963f, 0.f); break;
+        case View::Right: setOrientation(1.5707963f, 0.f); break;
+        case View::Top: setOrientation(0.f, 1.2f); break;
     }
 }
 

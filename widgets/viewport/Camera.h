@@ -11,9 +11,9 @@ public:
 
     void orbit(float dxPixels, float dyPixels);
     void pan(float dxPixels, float dyPixels, float viewportHeight);
-    void zoom(float steps);                        // > 0 moves closer
-    void frame(const glm::vec3& center, float radius);   // fit a bounding sphere
-    void setView(View view);                       // keeps target and distance
+    void zoom(float steps);                             // > 0 moves closer
+    void frame(const glm::vec3& center, float radius);  // fit a bounding sphere
+    void setView(View view);                            // keeps target and distance
 
     glm::mat4 view() const;
     glm::mat4 projection(float aspect) const;
@@ -27,10 +27,10 @@ public:
 private:
     glm::vec3 target_{0.f};
     float distance_ = 1.f;
-    float radius_ = 0.5f;    // of the framed object, sets clip planes
-    float yaw_ = 0.f;        // around +Y; 0 = looking from +Z
-    float pitch_ = 0.f;      // elevation, radians
-    float fovY_ = 0.5236f;   // 30 degrees: little perspective distortion on faces
+    float radius_ = 0.5f;   // of the framed object, sets clip planes
+    float yaw_ = 0.f;       // around +Y; 0 = looking from +Z
+    float pitch_ = 0.f;     // elevation, radians
+    float fovY_ = 0.5236f;  // 30 degrees: little perspective distortion on faces
 };
 
 }  // namespace parley::widgets

@@ -8,7 +8,7 @@
 
 namespace parley::widgets {
 
-QColor heatColor(float t);                      // t clamped to [0, 1]
+QColor heatColor(float t);  // t clamped to [0, 1]
 std::vector<unsigned char> heatColormapRgba(int size = 256);
 
 }  // namespace parley::widgets

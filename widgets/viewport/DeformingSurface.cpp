@@ -35,7 +35,7 @@ void DeformingSurface::setTopology(std::size_t vertexCount, const std::vector<st
     cornerFaces_.resize(faces * 3);
     std::vector<std::uint32_t> fill(cornerStart_.begin(), cornerStart_.end() - 1);
     for (std::size_t i = 0; i < faces * 3; ++i) cornerFaces_[fill[triangles_[i]]++] = std::uint32_t(i / 3);
-    positions_.clear();   // until the first frame
+    positions_.clear();  // until the first frame
     normals_.clear();
     faceNormals_.assign(faces * 3, 0.f);
     faceStamp_.assign(faces, 0);
@@ -65,8 +65,10 @@ void DeformingSurface::gatherNormals(const std::vector<std::uint32_t>& vertices)
                 faceNormalStamp_[f] = stamp_;
                 const std::uint32_t* t = &triangles_[std::size_t(f) * 3];
                 const std::uint32_t a = t[0], b = t[1], c = t[2];
-                const float ux = p[b * 3] - p[a * 3], uy = p[b * 3 + 1] - p[a * 3 + 1], uz = p[b * 3 + 2] - p[a * 3 + 2];
-                const float vx = p[c * 3] - p[a * 3], vy = p[c * 3 + 1] - p[a * 3 + 1], vz = p[c * 3 + 2] - p[a * 3 + 2];
+                const float ux = p[b * 3] - p[a * 3], uy = p[b * 3 + 1] - p[a * 3 + 1],
+                            uz = p[b * 3 + 2] - p[a * 3 + 2];
+                const float vx = p[c * 3] - p[a * 3], vy = p[c * 3 + 1] - p[a * 3 + 1],
+                            vz = p[c * 3 + 2] - p[a * 3 + 2];
                 n[0] = uy * vz - uz * vy;
                 n[1] = uz * vx - ux * vz;
                 n[2] = ux * vy - uy * vx;
@@ -87,7 +89,7 @@ const std::vector<VertexRange>& DeformingSurface::update(const float* positions)
     const std::size_t n = vertexCount_;
     moved_.clear();
     bool full = fresh_ || !incremental_;
-    for (std::uint32_t v = 0; v < n && !full; ++v) {   // bitwise: a NaN that stays NaN has not moved
+    for (std::uint32_t v = 0; v < n && !full; ++v) {  // bitwise: a NaN that stays NaN has not moved
         const float* a = &positions_[std::size_t(v) * 3];
         const float* b = positions + std::size_t(v) * 3;
         if ((bits(a[0]) ^ bits(b[0])) | (bits(a[1]) ^ bits(b[1])) | (bits(a[2]) ^ bits(b[2]))) {
@@ -106,7 +108,7 @@ const std::vector<VertexRange>& DeformingSurface::update(const float* positions)
     if (moved_.empty()) return changed_;
     for (std::uint32_t v : moved_)
         std::memcpy(&positions_[std::size_t(v) * 3], positions + std::size_t(v) * 3, 3 * sizeof(float));
-    if (++stamp_ == 0) {   // wrapped: forget the old marks
+    if (++stamp_ == 0) {  // wrapped: forget the old marks
         for (auto* marks : {&faceStamp_, &faceNormalStamp_, &vertexStamp_}) std::fill(marks->begin(), marks->end(), 0);
         stamp_ = 1;
     }
@@ -119,7 +121,7 @@ const std::vector<VertexRange>& DeformingSurface::update(const float* positions)
             faceStamp_[f] = stamp_;
             for (int c = 0; c < 3; ++c) vertexStamp_[triangles_[std::size_t(f) * 3 + c]] = stamp_;
         }
-    for (std::uint32_t v = 0; v < n; ++v)   // in order, without sorting
+    for (std::uint32_t v = 0; v < n; ++v)  // in order, without sorting
         if (vertexStamp_[v] == stamp_) touched_.push_back(v);
     gatherNormals(touched_);
     changed_ = mergeVertexRanges(touched_, kMergeGap, kMaxRanges);
@@ -132,10 +134,8 @@ std::vector<VertexRange> mergeVertexRanges(const std::vector<std::uint32_t>& sor
     for (gap = std::max<std::uint32_t>(gap, 1);; gap *= 2) {
         ranges.clear();
         for (std::uint32_t v : sorted) {
-            if (!ranges.empty() && v < ranges.back().end + gap)
-                ranges.back().end = std::max(ranges.back().end, v + 1);
-            else
-                ranges.push_back({v, v + 1});
+            if (!ranges.empty() && v < ranges.back().end + gap) ranges.back().end = std::max(ranges.back().end, v + 1);
+            else ranges.push_back({v, v + 1});
         }
         if (ranges.size() <= std::max<std::size_t>(maxRanges, 1)) return ranges;
     }

@@ -11,7 +11,7 @@
 namespace parley::widgets {
 
 struct VertexRange {
-    std::uint32_t begin = 0, end = 0;   // half-open
+    std::uint32_t begin = 0, end = 0;  // half-open
     bool operator==(const VertexRange& o) const { return begin == o.begin && end == o.end; }
 };
 
@@ -37,9 +37,9 @@ private:
     std::size_t vertexCount_ = 0;
     bool incremental_ = true, fresh_ = true;
     std::vector<std::uint32_t> triangles_;
-    std::vector<std::uint32_t> cornerStart_, cornerFaces_;   // vertex -> incident triangles, ascending
-    std::vector<float> positions_, normals_, faceNormals_;   // face normals: scratch, valid where stamped
-    std::vector<std::uint32_t> faceStamp_, faceNormalStamp_, vertexStamp_;   // == stamp_: this frame's
+    std::vector<std::uint32_t> cornerStart_, cornerFaces_;  // vertex -> incident triangles, ascending
+    std::vector<float> positions_, normals_, faceNormals_;  // face normals: scratch, valid where stamped
+    std::vector<std::uint32_t> faceStamp_, faceNormalStamp_, vertexStamp_;  // == stamp_: this frame's
     std::uint32_t stamp_ = 0;
     std::vector<std::uint32_t> moved_, touched_;
     std::vector<VertexRange> changed_;

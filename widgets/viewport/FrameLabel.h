@@ -10,7 +10,9 @@ namespace parley::widgets {
 
 inline QString frameLabel(int frameIndex, int frames) {
     frames = std::max(frames, 1);
-    return QCoreApplication::translate("FrameLabel", "frame %1 / %2").arg(std::clamp(frameIndex + 1, 1, frames)).arg(frames);
+    return QCoreApplication::translate("FrameLabel", "frame %1 / %2")
+        .arg(std::clamp(frameIndex + 1, 1, frames))
+        .arg(frames);
 }
 
 }  // namespace parley::widgets

@@ -22,7 +22,8 @@ RenderTopology::Cull facingSide(const std::vector<float>& positions, const std::
     if (directed.empty() || std::adjacent_find(directed.begin(), directed.end()) != directed.end())
         return RenderTopology::Cull::None;
     for (std::uint64_t e : directed)
-        if (!std::binary_search(directed.begin(), directed.end(), (e << 32) | (e >> 32))) return RenderTopology::Cull::None;
+        if (!std::binary_search(directed.begin(), directed.end(), (e << 32) | (e >> 32)))
+            return RenderTopology::Cull::None;
     double volume = 0;
     for (std::size_t i = 0; i < triangles.size(); i += 3) {
         const float* a = &positions[3 * triangles[i]];
@@ -113,7 +114,8 @@ std::vector<float> motionMagnitude(const parley::VertexSequence& s) {
     for (std::size_t t = 0; t < s.frames; ++t) {
         const float* f = s.frame(t);
         for (std::size_t v = 0; v < s.vertices; ++v) {
-            const double dx = f[v * 3] - mean[v * 3], dy = f[v * 3 + 1] - mean[v * 3 + 1], dz = f[v * 3 + 2] - mean[v * 3 + 2];
+            const double dx = f[v * 3] - mean[v * 3], dy = f[v * 3 + 1] - mean[v * 3 + 1],
+                         dz = f[v * 3 + 2] - mean[v * 3 + 2];
             sq[v] += dx * dx + dy * dy + dz * dz;
         }
     }
@@ -131,7 +133,9 @@ parley::Mesh subdivideMidpoint(const parley::Mesh& mesh, std::vector<char> refin
     const std::vector<std::uint32_t>& tri = topo.triangles;
     const std::size_t faces = tri.size() / 3;
     refine.resize(faces, 0);
-    auto edgeKey = [](std::uint32_t a, std::uint32_t b) { return (std::uint64_t(std::min(a, b)) << 32) | std::max(a, b); };
+    auto edgeKey = [](std::uint32_t a, std::uint32_t b) {
+        return (std::uint64_t(std::min(a, b)) << 32) | std::max(a, b);
+    };
     // Close the refined set: a triangle with two or three split edges is refined too.
     std::unordered_set<std::uint64_t> split;
     for (bool grew = true; grew;) {
@@ -154,7 +158,8 @@ parley::Mesh subdivideMidpoint(const parley::Mesh& mesh, std::vector<char> refin
         auto it = midpoints.find(key);
         if (it != midpoints.end()) return it->second;
         const std::uint32_t index = std::uint32_t(out.positions.size() / 3);
-        for (int k = 0; k < 3; ++k) out.positions.push_back(0.5f * (mesh.positions[a * 3 + k] + mesh.positions[b * 3 + k]));
+        for (int k = 0; k < 3; ++k)
+            out.positions.push_back(0.5f * (mesh.positions[a * 3 + k] + mesh.positions[b * 3 + k]));
         midpoints.emplace(key, index);
         return index;
     };

@@ -12,8 +12,8 @@ glm::vec3 rgb(const QColor& c) { return {float(c.redF()), float(c.greenF()), flo
 
 std::unique_ptr<QOpenGLShaderProgram> buildProgram(const QByteArray& vs, const QByteArray& fs) {
     auto p = std::make_unique<QOpenGLShaderProgram>();
-    if (!p->addShaderFromSourceCode(QOpenGLShader::Vertex, vs) || !p->addShaderFromSourceCode(QOpenGLShader::Fragment, fs) ||
-        !p->link())
+    if (!p->addShaderFromSourceCode(QOpenGLShader::Vertex, vs) ||
+        !p->addShaderFromSourceCode(QOpenGLShader::Fragment, fs) || !p->link())
         qWarning("Parley viewport: shader build failed: %s", qPrintable(p->log()));
     return p;
 }
@@ -175,7 +175,7 @@ void MeshRenderer::draw(const glm::mat4& view, const glm::mat4& projection, cons
     gl_->glUniform1i(surface.uniformLocation("uRamp"), 0);
 
     gl_->glBindVertexArray(vao_);
-    if (style.wireframe) {   // push the surface back so the edges drawn on it win the depth test
+    if (style.wireframe) {  // push the surface back so the edges drawn on it win the depth test
         gl_->glEnable(GL_POLYGON_OFFSET_FILL);
         gl_->glPolygonOffset(1.f, 1.f);
     }
@@ -189,7 +189,7 @@ void MeshRenderer::draw(const glm::mat4& view, const glm::mat4& projection, cons
     if (style.wireframe) {
         gl_->glDisable(GL_POLYGON_OFFSET_FILL);
         const glm::vec3 wire = style.shading == RenderStyle::Shading::Heat ? glm::vec3(0.05f, 0.05f, 0.07f)
-                                                                          : glm::vec3(0.16f, 0.18f, 0.22f);
+                                                                           : glm::vec3(0.16f, 0.18f, 0.22f);
         QOpenGLShaderProgram& flat = program(Surface::Flat);
         if (&flat != &surface) setCamera(flat, view, projection);
         gl_->glUniform1i(flat.uniformLocation("uMode"), 3);

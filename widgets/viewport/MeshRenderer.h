@@ -22,7 +22,7 @@ struct RenderStyle {
     enum class Shading { Lit, Heat, Highlight };
     Shading shading = Shading::Lit;
     bool wireframe = false;
-    float scalarMax = 1.f;     // scalar mapped to the top of the ramp
+    float scalarMax = 1.f;  // scalar mapped to the top of the ramp
     QColor base{206, 176, 160};
     QColor highlight{90, 170, 255};
     bool vertexColors = true;  // use per-vertex colours when the mesh has them (lit shading)
@@ -41,9 +41,9 @@ public:
     void setLegacyPath(bool legacy);
 
     void setTopology(const RenderTopology& topology);
-    void setPositions(const float* positions);   // 3N floats; normals are updated here
-    void setScalars(const std::vector<float>& scalars);   // N floats (empty = zeros)
-    void setColors(const std::vector<float>& colors);     // 3N sRGB floats (empty = none)
+    void setPositions(const float* positions);           // 3N floats; normals are updated here
+    void setScalars(const std::vector<float>& scalars);  // N floats (empty = zeros)
+    void setColors(const std::vector<float>& colors);    // 3N sRGB floats (empty = none)
     bool hasGeometry() const { return vertexCount_ > 0 && triangleIndexCount_ > 0; }
     std::size_t vertexCount() const { return vertexCount_; }
     const std::vector<float>& positions() const { return surface_.positions(); }

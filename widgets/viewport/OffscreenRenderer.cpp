@@ -65,8 +65,8 @@ QImage OffscreenRenderer::render(const float* positions, const std::vector<float
     return fbo_->toImage(true).convertToFormat(QImage::Format_RGB32);
 }
 
-void OffscreenRenderer::draw(const float* positions, const std::vector<float>& scalars, const Camera& camera, QSize size,
-                             const RenderStyle& style, bool background) {
+void OffscreenRenderer::draw(const float* positions, const std::vector<float>& scalars, const Camera& camera,
+                             QSize size, const RenderStyle& style, bool background) {
     if (!isValid() || !makeCurrent()) return;
     if (!fbo_ || fbo_->size() != size) {
         QOpenGLFramebufferObjectFormat f;

@@ -19,21 +19,21 @@ namespace parley::widgets {
 
 class OffscreenRenderer {
 public:
-    explicit OffscreenRenderer(int samples = 4);   // multisampling of the framebuffer
+    explicit OffscreenRenderer(int samples = 4);  // multisampling of the framebuffer
     ~OffscreenRenderer();
     bool isValid() const { return renderer_ != nullptr; }
     QString error() const { return error_; }
-    QString rendererName();   // GL_RENDERER, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"
+    QString rendererName();  // GL_RENDERER, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"
 
     void setMesh(const parley::Mesh& mesh);
-    void setLegacyPath(bool legacy);   // MeshRenderer::setLegacyPath (the viewport benchmark's baseline)
+    void setLegacyPath(bool legacy);  // MeshRenderer::setLegacyPath (the viewport benchmark's baseline)
     // One frame. `positions` null = the mesh's rest pose; scalars only used by heat shading.
     QImage render(const float* positions, const std::vector<float>& scalars, const Camera& camera, QSize size,
                   const RenderStyle& style, bool background = true);
     // The same without reading the image back (benchmarks measure what a window would pay).
     void draw(const float* positions, const std::vector<float>& scalars, const Camera& camera, QSize size,
               const RenderStyle& style, bool background = true);
-    void finish();   // waits for the GPU (benchmarks)
+    void finish();  // waits for the GPU (benchmarks)
 
 private:
     bool makeCurrent();

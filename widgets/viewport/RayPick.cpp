@@ -23,7 +23,9 @@ std::optional<SurfaceHit> pickSurface(const Ray& ray, const float* positions, st
                                       const std::vector<std::uint32_t>& triangles) {
     std::optional<SurfaceHit> best;
     float bestT = std::numeric_limits<float>::infinity();
-    auto at = [positions](std::uint32_t v) { return glm::vec3(positions[3 * v], positions[3 * v + 1], positions[3 * v + 2]); };
+    auto at = [positions](std::uint32_t v) {
+        return glm::vec3(positions[3 * v], positions[3 * v + 1], positions[3 * v + 2]);
+    };
     for (std::size_t i = 0; i + 2 < triangles.size(); i += 3) {
         const std::uint32_t a = triangles[i], b = triangles[i + 1], c = triangles[i + 2];
         if (a >= vertexCount || b >= vertexCount || c >= vertexCount) continue;

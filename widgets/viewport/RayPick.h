@@ -11,13 +11,13 @@ namespace parley::widgets {
 
 struct Ray {
     glm::vec3 origin{0.f};
-    glm::vec3 direction{0.f, 0.f, -1.f};   // unit length
+    glm::vec3 direction{0.f, 0.f, -1.f};  // unit length
 };
 
 struct SurfaceHit {
     glm::vec3 point{0.f};
-    std::uint32_t triangle = 0;   // index into the triangle list / 3
-    float distance = 0.f;         // along the ray
+    std::uint32_t triangle = 0;  // index into the triangle list / 3
+    float distance = 0.f;        // along the ray
 };
 
 // x, y in widget pixels (origin top left) of a view `width` x `height` drawn with view and projection.

@@ -4,8 +4,8 @@ namespace parley::widgets::shaders {
 
 namespace {
 
-const char* kDefines[kSurfaceVariants] = {
-    "#define LIT\n", "#define LIT\n#define COLORS\n", "#define HEAT\n", "#define HIGHLIGHT\n", "#define FLAT\n"};
+const char* kDefines[kSurfaceVariants] = {"#define LIT\n", "#define LIT\n#define COLORS\n", "#define HEAT\n",
+                                          "#define HIGHLIGHT\n", "#define FLAT\n"};
 
 const char* kVertex = R"(
 #if defined(HEAT) || defined(HIGHLIGHT)

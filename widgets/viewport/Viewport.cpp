@@ -96,7 +96,8 @@ void Viewport::setFrameMapper(std::shared_ptr<const FrameMapper> mapper) {
 
 bool Viewport::shows(const parley::VertexSequence* seq) const {
     if (!seq || !mesh_ || seq->frames == 0) return false;
-    return seq->vertices == mesh_->vertexCount() || (mapper_ && mapper_->map && seq->vertices == mapper_->sourceVertices);
+    return seq->vertices == mesh_->vertexCount() ||
+           (mapper_ && mapper_->map && seq->vertices == mapper_->sourceVertices);
 }
 
 std::vector<float> Viewport::motionOf(const parley::VertexSequence& seq) const {
@@ -112,7 +113,8 @@ void Viewport::updateMotion() {
     motion_.clear();
     motionStale_ = false;
     if (!animation_ || !shows(animation_.get())) return;
-    if (animation_->vertices == mesh_->vertexCount() || mode_ == DisplayMode::MotionHeat) motion_ = motionOf(*animation_);
+    if (animation_->vertices == mesh_->vertexCount() || mode_ == DisplayMode::MotionHeat)
+        motion_ = motionOf(*animation_);
     else motionStale_ = true;
 }
 
@@ -275,7 +277,8 @@ void Viewport::paintGL() {
         if (split) {
             // The reference is shown at the same time, not the same frame index: rates may differ.
             const double t = animation_ ? frame_ / animation_->fps : frame_ / 30.0;
-            secondary_->setPositions(positionsFor(reference_.get(), int(std::floor(t * reference_->fps)), secondaryScratch_));
+            secondary_->setPositions(
+                positionsFor(reference_.get(), int(std::floor(t * reference_->fps)), secondaryScratch_));
         }
         uploadedFrame_ = frame_;
         positionsDirty_ = false;
@@ -296,7 +299,8 @@ void Viewport::paintGL() {
     }
     if (paintMode_) {
         style.shading = RenderStyle::Shading::Highlight;
-    } else if ((mode_ == DisplayMode::MotionHeat && !motion_.empty()) || (mode_ == DisplayMode::Scalars && !scalars_.empty())) {
+    } else if ((mode_ == DisplayMode::MotionHeat && !motion_.empty()) ||
+               (mode_ == DisplayMode::Scalars && !scalars_.empty())) {
         style.shading = RenderStyle::Shading::Heat;
         style.scalarMax = scalarMax();
     }
@@ -360,8 +364,9 @@ void Viewport::drawOverlay(int halfWidth, bool split) {
     else if (animation_) info += QStringLiteral(" · ") + frameLabel(frame_, int(animation_->frames));
     label({10, height() - 32}, info);
 
-    const bool heat = (mode_ == DisplayMode::MotionHeat && !motion_.empty()) || (mode_ == DisplayMode::Scalars && !scalars_.empty());
-    if (heat && !paintMode_) {   // a legend for the heat map
+    const bool heat =
+        (mode_ == DisplayMode::MotionHeat && !motion_.empty()) || (mode_ == DisplayMode::Scalars && !scalars_.empty());
+    if (heat && !paintMode_) {  // a legend for the heat map
         const QRect bar(width() - 36, 44, 14, std::min(220, height() - 100));
         QLinearGradient g(bar.bottomLeft(), bar.topLeft());
         for (int i = 0; i <= 10; ++i) g.setColorAt(i / 10.0, heatColor(i / 10.f));
@@ -374,7 +379,8 @@ void Viewport::drawOverlay(int halfWidth, bool split) {
                                                            : QString::number(top, 'g', 3);
         if (mode_ == DisplayMode::MotionHeat && fixedMotionMax_ > 0) topText = tr("fixed ") + topText;
         p.drawText(QRect(width() - 140, bar.top() - 22, 122, 18), Qt::AlignRight | Qt::AlignVCenter, topText);
-        p.drawText(QRect(width() - 140, bar.bottom() + 4, 122, 18), Qt::AlignRight | Qt::AlignVCenter, QStringLiteral("0"));
+        p.drawText(QRect(width() - 140, bar.bottom() + 4, 122, 18), Qt::AlignRight | Qt::AlignVCenter,
+                   QStringLiteral("0"));
     }
 }
 
@@ -384,14 +390,14 @@ void Viewport::paintAt(const QPointF& pos, bool erase) {
     const float w = float(split ? width() / 2 : width()), h = float(height());
     if (pos.x() > w) return;
     const glm::mat4 mvp = camera_.projection(w / std::max(1.f, h)) * modelView();
-    const glm::vec3 eye = glm::transpose(modelRotation_) * camera_.eye();   // in the mesh's coordinates
+    const glm::vec3 eye = glm::transpose(modelRotation_) * camera_.eye();  // in the mesh's coordinates
     const std::vector<float>& p = primary_->positions();
     const std::vector<float>& n = primary_->normals();
     bool changed = false;
     for (std::size_t v = 0; v < painted_.size() && v * 3 + 2 < p.size(); ++v) {
         const glm::vec3 x(p[v * 3], p[v * 3 + 1], p[v * 3 + 2]);
         const glm::vec3 normal(n[v * 3], n[v * 3 + 1], n[v * 3 + 2]);
-        if (glm::dot(normal, eye - x) <= 0.f) continue;   // back-facing: hidden from the brush
+        if (glm::dot(normal, eye - x) <= 0.f) continue;  // back-facing: hidden from the brush
         const glm::vec4 c = mvp * glm::vec4(x, 1.f);
         if (c.w <= 0.f) continue;
         const float sx = (c.x / c.w * 0.5f + 0.5f) * w, sy = (0.5f - c.y / c.w * 0.5f) * h;
@@ -423,12 +429,9 @@ void Viewport::mouseMoveEvent(QMouseEvent* e) {
     }
     if ((b & Qt::MiddleButton) || ((b & Qt::LeftButton) && (e->modifiers() & Qt::ShiftModifier)))
         camera_.pan(float(d.x()), float(d.y()), float(height()));
-    else if ((b & Qt::LeftButton) || (paintMode_ && (b & Qt::RightButton)))
-        camera_.orbit(float(d.x()), float(d.y()));
-    else if (b & Qt::RightButton)
-        camera_.zoom(-float(d.y()) / 40.f);
-    else
-        return;
+    else if ((b & Qt::LeftButton) || (paintMode_ && (b & Qt::RightButton))) camera_.orbit(float(d.x()), float(d.y()));
+    else if (b & Qt::RightButton) camera_.zoom(-float(d.y()) / 40.f);
+    else return;
     update();
 }
 
@@ -446,11 +449,11 @@ void Viewport::wheelEvent(QWheelEvent* e) {
 
 void Viewport::keyPressEvent(QKeyEvent* e) {
     switch (e->key()) {
-    case Qt::Key_F: frameAll(); break;
-    case Qt::Key_1: setView(Camera::View::Front); break;
-    case Qt::Key_3: setView(Camera::View::Right); break;
-    case Qt::Key_7: setView(Camera::View::Top); break;
-    default: QOpenGLWidget::keyPressEvent(e); return;
+        case Qt::Key_F: frameAll(); break;
+        case Qt::Key_1: setView(Camera::View::Front); break;
+        case Qt::Key_3: setView(Camera::View::Right); break;
+        case Qt::Key_7: setView(Camera::View::Top); break;
+        default: QOpenGLWidget::keyPressEvent(e); return;
     }
 }
 

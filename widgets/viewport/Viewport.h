@@ -38,19 +38,19 @@ public:
     // Multisampling for viewports created from now on (-1: the default surface format's).
     static void setPreferredSamples(int samples);
 
-    void setMesh(std::shared_ptr<const parley::Mesh> mesh);              // topology + rest pose
+    void setMesh(std::shared_ptr<const parley::Mesh> mesh);  // topology + rest pose
     void setAnimation(std::shared_ptr<const parley::VertexSequence> animation);
     void setReference(std::shared_ptr<const parley::VertexSequence> reference, const QString& label);
     // Null: animation and reference must have the mesh's topology (frames of another are not shown).
     void setFrameMapper(std::shared_ptr<const FrameMapper> mapper);
-    void setVertexColors(std::vector<float> colors);                     // 3N sRGB, empty = plain skin
+    void setVertexColors(std::vector<float> colors);  // 3N sRGB, empty = plain skin
     void setFrame(int frame);
     int frame() const { return frame_; }
-    void setTime(double seconds);                                         // frame from the animation's fps
+    void setTime(double seconds);  // frame from the animation's fps
 
     void setDisplayMode(DisplayMode mode);
     DisplayMode displayMode() const { return mode_; }
-    void setScalars(std::vector<float> scalars, const QString& label);   // for DisplayMode::Scalars
+    void setScalars(std::vector<float> scalars, const QString& label);  // for DisplayMode::Scalars
     void setWireframe(bool on);
     bool wireframe() const { return wireframe_; }
     void setSideBySide(bool on);
@@ -60,12 +60,24 @@ public:
     // percentile) maximum; a fixed top lets two styles be compared on one scale.
     void setFixedMotionScale(float maximum);
     float fixedMotionScale() const { return fixedMotionMax_; }
-    float currentMotionScale() const;   // the top the heat map uses now (0 without motion)
-    void setOverlayVisible(bool on) { overlay_ = on; update(); }
-    void setPrimaryLabel(const QString& label) { primaryLabel_ = label; update(); }
-    void setPlaceholderText(const QString& text) { placeholder_ = text; update(); }   // shown without a mesh
+    float currentMotionScale() const;  // the top the heat map uses now (0 without motion)
+    void setOverlayVisible(bool on) {
+        overlay_ = on;
+        update();
+    }
+    void setPrimaryLabel(const QString& label) {
+        primaryLabel_ = label;
+        update();
+    }
+    void setPlaceholderText(const QString& text) {
+        placeholder_ = text;
+        update();
+    }  // shown without a mesh
     // Replaces "frame i / n" in the overlay (a live stream has no frame count); empty = normal.
-    void setFrameText(const QString& text) { frameText_ = text; update(); }
+    void setFrameText(const QString& text) {
+        frameText_ = text;
+        update();
+    }
 
     void setPaintMode(bool on);
     bool paintMode() const { return paintMode_; }
@@ -87,7 +99,7 @@ public:
     bool hasDrawnMesh() const { return drawnMesh_; }
 
 signals:
-    void frameDrawn();                       // after a paint that showed the mesh
+    void frameDrawn();  // after a paint that showed the mesh
     void paintedChanged(int vertexCount);
     void displayFpsChanged(double fps);
 
@@ -104,8 +116,8 @@ protected:
 private:
     void releaseGL();
     const float* positionsFor(const parley::VertexSequence* seq, int frame, std::vector<float>& scratch) const;
-    static float robustMax(const std::vector<float>& values);   // the 99th percentile
-    bool shows(const parley::VertexSequence* seq) const;   // in the mesh's topology, or mapped to it
+    static float robustMax(const std::vector<float>& values);  // the 99th percentile
+    bool shows(const parley::VertexSequence* seq) const;       // in the mesh's topology, or mapped to it
     std::vector<float> motionOf(const parley::VertexSequence& seq) const;
     void updateMotion();
     void paintAt(const QPointF& pos, bool erase);
@@ -119,8 +131,8 @@ private:
     std::shared_ptr<const parley::Mesh> mesh_;
     std::shared_ptr<const parley::VertexSequence> animation_, reference_;
     std::shared_ptr<const FrameMapper> mapper_;
-    std::vector<float> primaryScratch_, secondaryScratch_;   // mapped frames
-    bool motionStale_ = false;   // motion_ of a mapped animation, computed when first shown
+    std::vector<float> primaryScratch_, secondaryScratch_;  // mapped frames
+    bool motionStale_ = false;                              // motion_ of a mapped animation, computed when first shown
     QString referenceLabel_, primaryLabel_, scalarLabel_, placeholder_;
     QString frameText_;
     std::vector<float> motion_, scalars_, colors_;
@@ -129,7 +141,8 @@ private:
     DisplayMode mode_ = DisplayMode::Shaded;
     float fixedMotionMax_ = 0.f;
     bool wireframe_ = false, sideBySide_ = false, paintMode_ = false, overlay_ = true;
-    bool colorsDirty_ = true, topologyDirty_ = true, positionsDirty_ = true, scalarsDirty_ = true, framed_ = false, drawnMesh_ = false;
+    bool colorsDirty_ = true, topologyDirty_ = true, positionsDirty_ = true, scalarsDirty_ = true, framed_ = false,
+         drawnMesh_ = false;
     int uploadedFrame_ = -1;
     QPoint lastMouse_;
     Qt::MouseButtons dragButtons_;

@@ -3,8 +3,8 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <optional>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "CommandRegistry.h"
@@ -45,7 +45,8 @@ int runAnimate(parley::cli::Arguments& args) {
     args.finish();
     if (!(sparseThreshold >= 0) || sparseThreshold >= 1) throw parley::Error("--sparse-threshold must be in [0, 1)");
     if (!templatePath.empty() && !characterPath.empty())
-        throw parley::Error("give --template or --character, not both (a character carries the template it was fitted to)");
+        throw parley::Error(
+            "give --template or --character, not both (a character carries the template it was fitted to)");
 
     parley::model::setComputeThreads(threads);
     const std::string checkpoint = modelPath.empty() ? parley::cli::defaultModelPath() : modelPath;
@@ -56,23 +57,25 @@ int runAnimate(parley::cli::Arguments& args) {
     parley::Mesh templ = templatePath.empty() ? animator.defaultTemplate() : parley::readMesh(templatePath);
     // A point cloud has the right vertices but exports faceless OBJ frames and renders blank.
     if (!templatePath.empty() && templ.faceCount() == 0)
-        throw parley::Error(templatePath, "has no faces; a template must be a surface mesh (its faces are what "
-                                          "OBJ frames, the GUI and renders draw)");
+        throw parley::Error(templatePath,
+                            "has no faces; a template must be a surface mesh (its faces are what "
+                            "OBJ frames, the GUI and renders draw)");
     if (!characterPath.empty()) {
         character = parley::character::readCharacter(characterPath);
         if (!character->modelFingerprint.empty() && character->modelFingerprint != animator.info().topologyFingerprint)
             throw parley::Error(characterPath, "was fitted to another model's topology than " + checkpoint + "'s");
         if (character->sourceVertexCount() != animator.info().vertexCount)
-            throw parley::Error(characterPath, "was fitted to a template of " + std::to_string(character->sourceVertexCount()) +
-                                                   " vertices; " + checkpoint + " has " +
-                                                   std::to_string(animator.info().vertexCount));
+            throw parley::Error(characterPath, "was fitted to a template of " +
+                                                   std::to_string(character->sourceVertexCount()) + " vertices; " +
+                                                   checkpoint + " has " + std::to_string(animator.info().vertexCount));
         // The model animates the template the character was fitted to; the binding carries it over.
         templ.positions = character->sourceRest;
     }
     animator.checkTopology(templ);
 
     const parley::model::StyleStats style = parley::cli::styleMix(animator, styles, templ);
-    const auto gains = gainsPath.empty() ? parley::model::ElementGains{} : parley::cli::readGains(gainsPath, animator.info().channels);
+    const auto gains =
+        gainsPath.empty() ? parley::model::ElementGains{} : parley::cli::readGains(gainsPath, animator.info().channels);
 
     const parley::AudioClip audio = parley::loadAudio(audioPath, 0.1, parley::AudioKeep::ModelInputOnly);
     if (parley::blendshape::isBlendShapePath(outPath)) {
@@ -87,14 +90,14 @@ int runAnimate(parley::cli::Arguments& args) {
         options.sparse = !dense;
         options.sparseThreshold = float(sparseThreshold);
         options.audioName = std::filesystem::path(audioPath).filename().string();
-        const auto written = parley::blendshape::writeBlendShapeAnimation(outPath, character ? character->target : templ,
-                                                                         shapes, weights, options);
+        const auto written = parley::blendshape::writeBlendShapeAnimation(
+            outPath, character ? character->target : templ, shapes, weights, options);
         std::cout << "wrote " << outPath << ": " << weights.frames << " frames at " << weights.fps << " fps, "
                   << shapes.count() << " blend shapes";
         if (!written.table)
             std::cout << " on " << shapes.vertices << " vertices (" << written.gltf.sparseTargets << " sparse, "
-                      << written.gltf.denseTargets << " dense; morph data " << written.gltf.targetBytes / 1024 << " KiB of "
-                      << written.gltf.denseTargetBytes / 1024 << " KiB dense)";
+                      << written.gltf.denseTargets << " dense; morph data " << written.gltf.targetBytes / 1024
+                      << " KiB of " << written.gltf.denseTargetBytes / 1024 << " KiB dense)";
         std::cout << " (model " << checkpoint << ")\n";
         return 0;
     }
@@ -104,55 +107,55 @@ int runAnimate(parley::cli::Arguments& args) {
     const parley::Mesh& outMesh = character ? character->target : templ;
     const double fps = animator.info().fps;
     parley::SequenceStream stream(outPath, features.frames(), outMesh.vertexCount(), fps, &outMesh);
-    animator.animateStreaming(audio, features, style, templ, gains, [&](const float* rows, std::size_t, std::size_t count) {
-        if (!character) return stream.append(rows, count);
-        parley::VertexSequence chunk(count, templ.vertexCount(), fps);
-        std::copy(rows, rows + chunk.data.size(), chunk.data.begin());
-        stream.append(character->transfer(chunk).data.data(), count);
-    });
+    animator.animateStreaming(audio, features, style, templ, gains,
+                              [&](const float* rows, std::size_t, std::size_t count) {
+                                  if (!character) return stream.append(rows, count);
+                                  parley::VertexSequence chunk(count, templ.vertexCount(), fps);
+                                  std::copy(rows, rows + chunk.data.size(), chunk.data.begin());
+                                  stream.append(character->transfer(chunk).data.data(), count);
+                              });
     stream.commit();
     std::cout << "wrote " << outPath << ": " << stream.frames() << " frames at " << fps << " fps, " << stream.vertices()
               << " vertices (model " << checkpoint << ")\n";
     return 0;
 }
 
-const parley::cli::RegisterCommand reg{{
-    "animate",
-    "animate a face mesh from speech",
-    "usage: parley-cli animate --audio WAV --out FILE [options]\n"
-    "\n"
-    "Runs a trained model on speech and writes the vertex animation. The output format follows the\n"
-    "extension: .npy (T x 3N float32), .pc2, .mdd, or anything else as a folder of OBJ frames.\n"
-    "Blend shapes instead: .glb / .gltf writes the mesh with one morph target per element of W\n"
-    "(named e<index>_<region>) and the animation of their weights; .csv / .json writes only the\n"
-    "weights table (time, one column per element). Style mix and gains are baked into the weights.\n"
-    "Any audio libsndfile reads, at any rate; long audio runs in overlapping windows.\n"
-    "\n"
-    "options:\n"
-    "  --audio FILE          speech to animate (required)\n"
-    "  --out FILE            output sequence (required)\n"
-    "  --model CKPT          checkpoint (default: the bundled resources/models/default.parleymodel,\n"
-    "                        searched in $PARLEY_RESOURCE_DIR, the build's and the installed share dir,\n"
-    "                        and beside the executable)\n"
-    "  --template MESH       the face to animate (default: the checkpoint's template); same vertex\n"
-    "                        count and order as the training data\n"
-    "  --character CHAR      a .parleychar binding (parley-cli character fit): writes the animation in\n"
-    "                        the character's own topology, OBJ frames with its UVs, groups and materials\n"
-    "  --style CLIP[:W]      a reference clip (.npy/.pc2/.mdd/OBJ sequence) whose talking style to use,\n"
-    "                        repeatable: styles mix by weight W (default 1). Without one: the\n"
-    "                        checkpoint's neutral style (the mean over its training set)\n"
-    "  --gains FILE          one gain per motion element (C numbers; JSON array or plain list)\n"
-    "  --hubert DIR|FILE     HuBERT weights, for checkpoints with the hubert audio encoder\n"
-    "  --keep-silence-motion leave the mouth as the model has it where the audio is silent (by\n"
-    "                        default it returns to the template's rest pose there)\n"
-    "  --threads N           compute threads (default: all cores)\n"
-    "  --device D            auto | cpu | cuda | cuda:N (default auto: CUDA when libtorch has it)\n"
-    "  --precision P         fp32 (default) | bf16: the audio encoder's and decoder's convolutions in\n"
-    "                        bf16 (faster on CPUs with AVX-512 BF16; vertices within about 1% of\n"
-    "                        the largest fp32 motion, see parley-cli bench)\n"
-    "  --dense               glTF: store every morph target densely (default: sparse where smaller)\n"
-    "  --sparse-threshold F  glTF: leave out of sparse targets the vertices that move less than F x\n"
-    "                        the element's largest displacement (default 0: only exact zeros)\n",
-    runAnimate}};
+const parley::cli::RegisterCommand reg{
+    {"animate", "animate a face mesh from speech",
+     "usage: parley-cli animate --audio WAV --out FILE [options]\n"
+     "\n"
+     "Runs a trained model on speech and writes the vertex animation. The output format follows the\n"
+     "extension: .npy (T x 3N float32), .pc2, .mdd, or anything else as a folder of OBJ frames.\n"
+     "Blend shapes instead: .glb / .gltf writes the mesh with one morph target per element of W\n"
+     "(named e<index>_<region>) and the animation of their weights; .csv / .json writes only the\n"
+     "weights table (time, one column per element). Style mix and gains are baked into the weights.\n"
+     "Any audio libsndfile reads, at any rate; long audio runs in overlapping windows.\n"
+     "\n"
+     "options:\n"
+     "  --audio FILE          speech to animate (required)\n"
+     "  --out FILE            output sequence (required)\n"
+     "  --model CKPT          checkpoint (default: the bundled resources/models/default.parleymodel,\n"
+     "                        searched in $PARLEY_RESOURCE_DIR, the build's and the installed share dir,\n"
+     "                        and beside the executable)\n"
+     "  --template MESH       the face to animate (default: the checkpoint's template); same vertex\n"
+     "                        count and order as the training data\n"
+     "  --character CHAR      a .parleychar binding (parley-cli character fit): writes the animation in\n"
+     "                        the character's own topology, OBJ frames with its UVs, groups and materials\n"
+     "  --style CLIP[:W]      a reference clip (.npy/.pc2/.mdd/OBJ sequence) whose talking style to use,\n"
+     "                        repeatable: styles mix by weight W (default 1). Without one: the\n"
+     "                        checkpoint's neutral style (the mean over its training set)\n"
+     "  --gains FILE          one gain per motion element (C numbers; JSON array or plain list)\n"
+     "  --hubert DIR|FILE     HuBERT weights, for checkpoints with the hubert audio encoder\n"
+     "  --keep-silence-motion leave the mouth as the model has it where the audio is silent (by\n"
+     "                        default it returns to the template's rest pose there)\n"
+     "  --threads N           compute threads (default: all cores)\n"
+     "  --device D            auto | cpu | cuda | cuda:N (default auto: CUDA when libtorch has it)\n"
+     "  --precision P         fp32 (default) | bf16: the audio encoder's and decoder's convolutions in\n"
+     "                        bf16 (faster on CPUs with AVX-512 BF16; vertices within about 1% of\n"
+     "                        the largest fp32 motion, see parley-cli bench)\n"
+     "  --dense               glTF: store every morph target densely (default: sparse where smaller)\n"
+     "  --sparse-threshold F  glTF: leave out of sparse targets the vertices that move less than F x\n"
+     "                        the element's largest displacement (default 0: only exact zeros)\n",
+     runAnimate}};
 
 }  // namespace

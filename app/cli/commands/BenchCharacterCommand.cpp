@@ -29,7 +29,8 @@ Mesh largeCharacter(const Mesh& templ, std::size_t vertices, const character::Si
     while (dense.vertexCount() < vertices) dense = character::subdivideMidpoints(dense).mesh;
     Mesh mesh = dense.vertexCount() > vertices ? character::decimateMesh(dense, vertices).mesh : dense;
     for (std::size_t v = 0; v < mesh.vertexCount(); ++v) {
-        const Eigen::Vector3d p = frame.apply({mesh.positions[3 * v], mesh.positions[3 * v + 1], mesh.positions[3 * v + 2]});
+        const Eigen::Vector3d p =
+            frame.apply({mesh.positions[3 * v], mesh.positions[3 * v + 1], mesh.positions[3 * v + 2]});
         for (int k = 0; k < 3; ++k) mesh.positions[3 * v + k] = float(p[k]);
     }
     return mesh;
@@ -89,22 +90,22 @@ int run(cli::Arguments& args) {
                   "character: %zu vertices, %zu faces; template %zu vertices\n"
                   "  fit:        %.2f s (%d iterations; goal under 30 s)\n"
                   "  animation:  %.3f s for %.0f s of audio (%zu frames at 30 fps, encoder + decoder)\n"
-                  "  retarget:   %.3f s for the same frames, %.3f ms per frame = %.1f%% of the animation's compute (goal under 5%%)\n",
+                  "  retarget:   %.3f s for the same frames, %.3f ms per frame = %.1f%% of the animation's compute "
+                  "(goal under 5%%)\n",
                   target.vertexCount(), target.faceCount(), templ.vertexCount(), fitSeconds, binding.report.iterations,
-                  animateSeconds, seconds, animation.frames, transferSeconds, 1000 * transferSeconds / double(retargeted.frames),
-                  100 * transferSeconds / animateSeconds);
+                  animateSeconds, seconds, animation.frames, transferSeconds,
+                  1000 * transferSeconds / double(retargeted.frames), 100 * transferSeconds / animateSeconds);
     std::cout << line;
     return 0;
 }
 
-const cli::RegisterCommand reg{{
-    "bench-character",
-    "time fitting a large character and retargeting onto it",
-    "usage: parley-cli bench-character [--vertices N] [--seconds S] [--model CKPT] [--threads N]\n"
-    "\n"
-    "Makes a character of N vertices (default 50000) from the model's template (subdivided, then\n"
-    "decimated; in centimetres and Z-up), fits it, and reports the fit's time and the cost of\n"
-    "retargeting S seconds (default 10) of 30 fps animation against the animation's own compute.\n",
-    run}};
+const cli::RegisterCommand reg{
+    {"bench-character", "time fitting a large character and retargeting onto it",
+     "usage: parley-cli bench-character [--vertices N] [--seconds S] [--model CKPT] [--threads N]\n"
+     "\n"
+     "Makes a character of N vertices (default 50000) from the model's template (subdivided, then\n"
+     "decimated; in centimetres and Z-up), fits it, and reports the fit's time and the cost of\n"
+     "retargeting S seconds (default 10) of 30 fps animation against the animation's own compute.\n",
+     run}};
 
 }  // namespace

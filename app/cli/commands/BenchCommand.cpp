@@ -1,13 +1,13 @@
 // parley-cli bench: seconds of compute per second of 30 fps animation on this CPU, against the
 // paper's 0.007 s on an RTX 3090, plus training speed.
 #include <algorithm>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <thread>
 #include <sys/wait.h>
+#include <thread>
 #include <unistd.h>
 
 #include "CommandRegistry.h"
@@ -51,9 +51,10 @@ nlohmann::json runTwin(const std::string& python, const std::string& script, con
     };
     char limit[32];
     std::snprintf(limit, sizeof limit, "%.3f", timeoutSeconds);
-    const std::string command = "timeout -k 10 " + std::string(limit) + " " + quote(python) + " " + quote(script) + " --json --preset " + quote(o.preset) +
-                                " --seconds " + std::to_string(o.seconds) + " --vertices " + std::to_string(o.vertices) +
-                                " --train-steps " + std::to_string(o.trainSteps) +
+    const std::string command = "timeout -k 10 " + std::string(limit) + " " + quote(python) + " " + quote(script) +
+                                " --json --preset " + quote(o.preset) + " --seconds " + std::to_string(o.seconds) +
+                                " --vertices " + std::to_string(o.vertices) + " --train-steps " +
+                                std::to_string(o.trainSteps) +
                                 (o.threads > 0 ? " --threads " + std::to_string(o.threads) : std::string()) + " 2>&1";
     FILE* pipe = ::popen(command.c_str(), "r");
     if (!pipe) throw parley::Error(script, "cannot start " + python);
@@ -69,8 +70,8 @@ nlohmann::json runTwin(const std::string& python, const std::string& script, con
     nlohmann::json j;
     if (status == 0 && start != std::string::npos) j = nlohmann::json::parse(output.substr(start), nullptr, false);
     if (status != 0 || j.is_discarded() || !j.contains("decoder_per_second") || !j.contains("train_steps_per_second"))
-        throw parley::Error(script, "the twin failed (exit " + std::to_string(status) + "): " +
-                                        output.substr(output.size() > 400 ? output.size() - 400 : 0));
+        throw parley::Error(script, "the twin failed (exit " + std::to_string(status) +
+                                        "): " + output.substr(output.size() > 400 ? output.size() - 400 : 0));
     return j;
 }
 
@@ -98,10 +99,13 @@ DataParallelBenchResult readReport(const std::string& path) {
 // bench --nproc N: one process with every core, then N ranks sharing them, on the same preset.
 void benchDataParallel(const parley::model::BenchOptions& o, int nproc) {
     const DataParallelBenchResult one = parley::model::benchmarkDataParallel(o, {});
-    const std::string report = (std::filesystem::temp_directory_path() /
-                                ("parley-bench-" + std::to_string(::getpid()) + ".txt")).string();
-    std::vector<std::string> rankArgs{"--preset", o.preset, "--train-steps", std::to_string(o.trainSteps),
-                                      "--vertices", std::to_string(o.vertices), "--device", o.device, "--report", report};
+    const std::string report =
+        (std::filesystem::temp_directory_path() / ("parley-bench-" + std::to_string(::getpid()) + ".txt")).string();
+    std::vector<std::string> rankArgs{"--preset",      o.preset,
+                                      "--train-steps", std::to_string(o.trainSteps),
+                                      "--vertices",    std::to_string(o.vertices),
+                                      "--device",      o.device,
+                                      "--report",      report};
     if (o.threads > 0) rankArgs.insert(rankArgs.end(), {"--threads", std::to_string(o.threads)});
     parley::cli::runLocalRanks("bench", rankArgs, nproc);
     const DataParallelBenchResult n = readReport(report);
@@ -173,17 +177,19 @@ int runBench(parley::cli::Arguments& args) {
         o.preset = preset;
         const auto r = parley::model::benchmark(o);
         char buf[768];
-        std::snprintf(buf, sizeof buf,
-                      "preset %s: %s, %d threads, %zu vertices, %ld parameters, %.1f s clip\n"
-                      "  decoder alone: %.5f s per second of 30 fps animation (%.2fx the paper's 0.007 s on an RTX 3090: %s)\n"
-                      "  decoder bf16:  %.5f s per second (%.2fx fp32's speed; largest difference %.2g of the largest motion)\n"
-                      "  end to end:    %.5f s per second (audio encoder + decoder; %.2fx the paper's figure; bf16 %.5f)\n"
-                      "  training:      %.2f steps/s (batch %d x %ld frames)\n",
-                      preset.c_str(), r.device.c_str(), r.threads, r.vertices, r.parameters, r.seconds, r.decoderPerSecond,
-                      r.decoderPerSecond / kPaperSecondsPerSecond,
-                      r.decoderPerSecond < kPaperSecondsPerSecond ? "faster" : "slower", r.decoderBf16PerSecond,
-                      r.decoderPerSecond / std::max(1e-12, r.decoderBf16PerSecond), r.bf16RelativeError, r.endToEndPerSecond,
-                      r.endToEndPerSecond / kPaperSecondsPerSecond, r.endToEndBf16PerSecond, r.trainStepsPerSecond, r.batch, r.cropFrames);
+        std::snprintf(
+            buf, sizeof buf,
+            "preset %s: %s, %d threads, %zu vertices, %ld parameters, %.1f s clip\n"
+            "  decoder alone: %.5f s per second of 30 fps animation (%.2fx the paper's 0.007 s on an RTX 3090: %s)\n"
+            "  decoder bf16:  %.5f s per second (%.2fx fp32's speed; largest difference %.2g of the largest motion)\n"
+            "  end to end:    %.5f s per second (audio encoder + decoder; %.2fx the paper's figure; bf16 %.5f)\n"
+            "  training:      %.2f steps/s (batch %d x %ld frames)\n",
+            preset.c_str(), r.device.c_str(), r.threads, r.vertices, r.parameters, r.seconds, r.decoderPerSecond,
+            r.decoderPerSecond / kPaperSecondsPerSecond,
+            r.decoderPerSecond < kPaperSecondsPerSecond ? "faster" : "slower", r.decoderBf16PerSecond,
+            r.decoderPerSecond / std::max(1e-12, r.decoderBf16PerSecond), r.bf16RelativeError, r.endToEndPerSecond,
+            r.endToEndPerSecond / kPaperSecondsPerSecond, r.endToEndBf16PerSecond, r.trainStepsPerSecond, r.batch,
+            r.cropFrames);
         std::cout << buf << std::flush;
         if (!twin) continue;
         const auto t = runTwin(python, *twin, o, twinTimeout);
@@ -201,31 +207,31 @@ int runBench(parley::cli::Arguments& args) {
     return 0;
 }
 
-const parley::cli::RegisterCommand reg{{
-    "bench",
-    "measure inference and training speed of the network on this CPU",
-    "usage: parley-cli bench [--preset default|paper ...] [--seconds S] [options]\n"
-    "\n"
-    "Times a randomly initialised network of each preset (default: both default and paper) on a\n"
-    "synthetic clip of S seconds (default 10), best of repeated runs after a warm-up: compute seconds per second of 30 fps animation for the\n"
-    "decoder alone (modulation, residual decoder and the W^T output layer, from audio features) and end\n"
-    "to end (16 kHz audio to vertices with the mel encoder), and training steps per second at the\n"
-    "preset's batch size. Ratios are against the paper's 0.007 s per second on an RTX 3090\n"
-    "(below 1 = faster). The thread count and the CPU model are printed.\n"
-    "\n"
-    "options:\n"
-    "  --preset NAME      default | paper | tiny (repeatable)\n"
-    "  --seconds S        clip length (default 10)\n"
-    "  --vertices N       mesh size (default 5023, FLAME/VOCASET)\n"
-    "  --train-steps K    timed training steps (default 4)\n"
-    "  --threads N        compute threads (default: all cores)\n"
-    "  --device D         auto | cpu | cuda | cuda:N (default auto)\n"
-    "  --twin FILE        also run Python's twin of the network (../shared/bench/pytorch_twin.py)\n"
-    "                     with the same settings after each preset and print Parley's speed-ups\n"
-    "  --python EXE       the Python that runs it (default /usr/bin/python3, Debian's python3-torch)\n"
-    "  --twin-timeout S   stop a twin that runs longer than S seconds, as an error (default 1800)\n"
-    "  --nproc N          data-parallel training speed: 1 process, then N ranks on this machine\n"
-    "                     (c10d Gloo): steps/s, scaling efficiency, the all-reduce's share of a step\n",
-    runBench}};
+const parley::cli::RegisterCommand reg{
+    {"bench", "measure inference and training speed of the network on this CPU",
+     "usage: parley-cli bench [--preset default|paper ...] [--seconds S] [options]\n"
+     "\n"
+     "Times a randomly initialised network of each preset (default: both default and paper) on a\n"
+     "synthetic clip of S seconds (default 10), best of repeated runs after a warm-up: compute seconds per second of "
+     "30 fps animation for the\n"
+     "decoder alone (modulation, residual decoder and the W^T output layer, from audio features) and end\n"
+     "to end (16 kHz audio to vertices with the mel encoder), and training steps per second at the\n"
+     "preset's batch size. Ratios are against the paper's 0.007 s per second on an RTX 3090\n"
+     "(below 1 = faster). The thread count and the CPU model are printed.\n"
+     "\n"
+     "options:\n"
+     "  --preset NAME      default | paper | tiny (repeatable)\n"
+     "  --seconds S        clip length (default 10)\n"
+     "  --vertices N       mesh size (default 5023, FLAME/VOCASET)\n"
+     "  --train-steps K    timed training steps (default 4)\n"
+     "  --threads N        compute threads (default: all cores)\n"
+     "  --device D         auto | cpu | cuda | cuda:N (default auto)\n"
+     "  --twin FILE        also run Python's twin of the network (../shared/bench/pytorch_twin.py)\n"
+     "                     with the same settings after each preset and print Parley's speed-ups\n"
+     "  --python EXE       the Python that runs it (default /usr/bin/python3, Debian's python3-torch)\n"
+     "  --twin-timeout S   stop a twin that runs longer than S seconds, as an error (default 1800)\n"
+     "  --nproc N          data-parallel training speed: 1 process, then N ranks on this machine\n"
+     "                     (c10d Gloo): steps/s, scaling efficiency, the all-reduce's share of a step\n",
+     runBench}};
 
 }  // namespace

@@ -56,10 +56,12 @@ PythonRun runTorchaudio(double seconds, int threads, bool large, int repeats, bo
         return run;
     }
     std::random_device rd;
-    const auto script = std::filesystem::temp_directory_path() / ("parley-bench-hubert-" + std::to_string(rd()) + ".py");
+    const auto script =
+        std::filesystem::temp_directory_path() / ("parley-bench-hubert-" + std::to_string(rd()) + ".py");
     std::ofstream(script) << kTorchaudioScript;
-    const std::string command = std::string(heapTuned ? kHeapTuningEnv : "") + kPython + " '" + script.string() + "' " + std::to_string(seconds) + " " +
-                                std::to_string(threads) + (large ? " large " : " base ") + std::to_string(repeats) + " 2>&1";
+    const std::string command = std::string(heapTuned ? kHeapTuningEnv : "") + kPython + " '" + script.string() + "' " +
+                                std::to_string(seconds) + " " + std::to_string(threads) +
+                                (large ? " large " : " base ") + std::to_string(repeats) + " 2>&1";
     if (FILE* pipe = popen(command.c_str(), "r")) {
         char buffer[4096];
         std::size_t n;
@@ -114,15 +116,16 @@ int runBenchHubert(Arguments& args) {
     std::cout << "running torchaudio fp32 (" << kPython << ") on the same shape...\n" << std::flush;
     const auto ta = runTorchaudio(o.seconds, r.threads, shape == "large", o.repeats, false);
     if (!ta.ran) {
-        std::cout << "torchaudio: not measured (" << kPython << " with torch and torchaudio is needed): "
-                  << ta.output.substr(0, 400) << "\n";
+        std::cout << "torchaudio: not measured (" << kPython
+                  << " with torch and torchaudio is needed): " << ta.output.substr(0, 400) << "\n";
         return 0;
     }
     const auto tuned = runTorchaudio(o.seconds, r.threads, shape == "large", o.repeats, true);
     std::snprintf(buf, sizeof buf, "torchaudio fp32: %.3f s per second of audio (default allocator)\n", ta.perSecond);
     std::cout << buf;
     if (tuned.ran) {
-        std::snprintf(buf, sizeof buf, "torchaudio fp32: %.3f s per second of audio (with Parley's allocator settings)\n",
+        std::snprintf(buf, sizeof buf,
+                      "torchaudio fp32: %.3f s per second of audio (with Parley's allocator settings)\n",
                       tuned.perSecond);
         std::cout << buf;
     }
@@ -137,31 +140,30 @@ int runBenchHubert(Arguments& args) {
     return 0;
 }
 
-const RegisterCommand reg{{
-    "bench-hubert",
-    "time the HuBERT encoder (fp32, bf16) against torchaudio on this CPU",
-    "usage: parley-cli bench-hubert [--shape large|base] [--seconds S] [--weights PATH] [options]\n"
-    "\n"
-    "Runs the HuBERT encoder with random weights of the given shape (default large: 24 layers, 1024\n"
-    "channels; random weights cost what real ones do) on S seconds (default 10) of audio, all layers\n"
-    "out, and prints compute seconds per second of audio for fp32 and bf16, bf16's error against\n"
-    "fp32 (max and mean absolute difference of the last layer, and the max per layer), then the same\n"
-    "timing for torchaudio's fp32 model of the same shape, run by /usr/bin/python3 in this run with\n"
-    "the same thread count: once as it comes, once with the glibc allocator settings Parley makes\n"
-    "(parley/base/HeapTuning.h). Without python3/torchaudio it says so and prints only Parley's\n"
-    "numbers.\n"
-    "Threads come from the hardware (PARLEY_THREADS overrides).\n"
-    "\n"
-    "options:\n"
-    "  --shape NAME     large (default) or base\n"
-    "  --seconds S      clip length (default 10)\n"
-    "  --weights PATH   time a real checkpoint instead of random weights\n"
-    "  --repeats N      timed runs per precision, fastest reported (default 1)\n"
-    "  --window S       window length for long audio (default 20)\n"
-    "  --overlap S      window overlap (default 2)\n"
-    "  --no-bf16        skip bf16\n"
-    "  --no-torchaudio  skip the torchaudio comparison",
-    runBenchHubert}};
+const RegisterCommand reg{
+    {"bench-hubert", "time the HuBERT encoder (fp32, bf16) against torchaudio on this CPU",
+     "usage: parley-cli bench-hubert [--shape large|base] [--seconds S] [--weights PATH] [options]\n"
+     "\n"
+     "Runs the HuBERT encoder with random weights of the given shape (default large: 24 layers, 1024\n"
+     "channels; random weights cost what real ones do) on S seconds (default 10) of audio, all layers\n"
+     "out, and prints compute seconds per second of audio for fp32 and bf16, bf16's error against\n"
+     "fp32 (max and mean absolute difference of the last layer, and the max per layer), then the same\n"
+     "timing for torchaudio's fp32 model of the same shape, run by /usr/bin/python3 in this run with\n"
+     "the same thread count: once as it comes, once with the glibc allocator settings Parley makes\n"
+     "(parley/base/HeapTuning.h). Without python3/torchaudio it says so and prints only Parley's\n"
+     "numbers.\n"
+     "Threads come from the hardware (PARLEY_THREADS overrides).\n"
+     "\n"
+     "options:\n"
+     "  --shape NAME     large (default) or base\n"
+     "  --seconds S      clip length (default 10)\n"
+     "  --weights PATH   time a real checkpoint instead of random weights\n"
+     "  --repeats N      timed runs per precision, fastest reported (default 1)\n"
+     "  --window S       window length for long audio (default 20)\n"
+     "  --overlap S      window overlap (default 2)\n"
+     "  --no-bf16        skip bf16\n"
+     "  --no-torchaudio  skip the torchaudio comparison",
+     runBenchHubert}};
 
 }  // namespace
 }  // namespace parley::cli

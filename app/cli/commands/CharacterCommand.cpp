@@ -67,7 +67,8 @@ ModelTemplate loadTemplate(cli::Arguments& args) {
 }
 
 character::SourceRig loadRig(const Mesh& templ, const std::optional<std::string>& sourceLandmarks) {
-    if (sourceLandmarks) return character::sourceRigFromLandmarks(templ, character::readLandmarks(*sourceLandmarks), *sourceLandmarks);
+    if (sourceLandmarks)
+        return character::sourceRigFromLandmarks(templ, character::readLandmarks(*sourceLandmarks), *sourceLandmarks);
     return character::sourceRigFor(templ);
 }
 
@@ -77,17 +78,17 @@ void printReport(const character::CharacterBinding& b) {
               << " s; face size " << std::setprecision(4) << r.headSize << " (character units)\n";
     std::cout << "residual (template to character surface):\n";
     for (const auto& g : r.regions)
-        std::cout << "  " << std::left << std::setw(14) << g.region << std::right << " rms " << std::setw(9) << g.rms << "  max "
-                  << std::setw(9) << g.max << "  (" << std::setprecision(2) << 100 * g.rms / r.headSize << "% rms)"
-                  << std::setprecision(4) << "\n";
+        std::cout << "  " << std::left << std::setw(14) << g.region << std::right << " rms " << std::setw(9) << g.rms
+                  << "  max " << std::setw(9) << g.max << "  (" << std::setprecision(2) << 100 * g.rms / r.headSize
+                  << "% rms)" << std::setprecision(4) << "\n";
     std::cout << "landmarks: rms " << r.landmarkRms << "\n";
     if (r.unmatched > 0)
         std::cout << "template vertices with nothing to fit on the character: " << r.unmatched
                   << " (they follow their neighbours; the back of the head of a face mask, say)\n";
     std::cout << "parts:\n";
     for (const auto& p : b.parts)
-        std::cout << "  " << p.name << " (" << p.vertices << " vertices): " << character::partMotionName(p.motion) << ", "
-                  << p.reason << "\n";
+        std::cout << "  " << p.name << " (" << p.vertices << " vertices): " << character::partMotionName(p.motion)
+                  << ", " << p.reason << "\n";
     std::cout << std::defaultfloat;
 }
 
@@ -100,11 +101,13 @@ int runLandmarks(cli::Arguments& args) {
     args.finish();
     const auto rig = loadRig(model.templ, sourceLandmarks);
     character::writeLandmarks(out, rig.landmarks);
-    std::cout << "wrote " << out << ": " << rig.landmarks.landmarks.size() << " landmarks of " << rig.description << "\n";
+    std::cout << "wrote " << out << ": " << rig.landmarks.landmarks.size() << " landmarks of " << rig.description
+              << "\n";
     for (const auto& l : rig.landmarks.landmarks) {
         const auto* d = character::findLandmarkDefinition(l.name);
-        std::cout << "  " << std::left << std::setw(20) << l.name << std::right << " vertex " << std::setw(5) << l.vertex << "  "
-                  << (d ? d->description : "") << (d && d->guessSeed ? "  [place first]" : "") << "\n";
+        std::cout << "  " << std::left << std::setw(20) << l.name << std::right << " vertex " << std::setw(5)
+                  << l.vertex << "  " << (d ? d->description : "") << (d && d->guessSeed ? "  [place first]" : "")
+                  << "\n";
     }
     if (picture) {
         render::writePng(*picture, character::renderLandmarks(model.templ, rig.landmarks, {}, 640, 720));
@@ -152,7 +155,8 @@ int runGuess(cli::Arguments& args) {
         throw Error(targetPath, e.what());
     }
     character::writeLandmarks(out, guessed);
-    std::cout << "wrote " << out << ": " << guessed.landmarks.size() << " landmarks (check the guessed ones before fitting)\n";
+    std::cout << "wrote " << out << ": " << guessed.landmarks.size()
+              << " landmarks (check the guessed ones before fitting)\n";
     if (picture) {
         // Frontal through a similarity from the seeds.
         std::vector<Eigen::Vector3d> src, dst;
@@ -161,7 +165,8 @@ int runGuess(cli::Arguments& args) {
                 src.push_back({l.position[0], l.position[1], l.position[2]});
                 dst.push_back({s->position[0], s->position[1], s->position[2]});
             }
-        render::writePng(*picture, character::renderLandmarks(target, guessed, character::fitSimilarity(src, dst), 640, 720));
+        render::writePng(*picture,
+                         character::renderLandmarks(target, guessed, character::fitSimilarity(src, dst), 640, 720));
         std::cout << "wrote " << *picture << "\n";
     }
     return 0;
@@ -217,6 +222,7 @@ int run(cli::Arguments& args) {
                             : "unknown sub-verb '" + sub + "' (use landmarks, guess, fit or info)");
 }
 
-const cli::RegisterCommand reg{{"character", "fit your own head mesh to the model (landmarks, guess, fit, info)", kUsage, run}};
+const cli::RegisterCommand reg{
+    {"character", "fit your own head mesh to the model (landmarks, guess, fit, info)", kUsage, run}};
 
 }  // namespace

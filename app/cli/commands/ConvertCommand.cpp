@@ -20,10 +20,10 @@ void onInterrupt(int) { interrupted.store(true); }
 
 const char* formatName(SequenceFormat f) {
     switch (f) {
-    case SequenceFormat::Npy: return "npy";
-    case SequenceFormat::Pc2: return "pc2";
-    case SequenceFormat::Mdd: return "mdd";
-    case SequenceFormat::ObjSequence: return "OBJ sequence";
+        case SequenceFormat::Npy: return "npy";
+        case SequenceFormat::Pc2: return "pc2";
+        case SequenceFormat::Mdd: return "mdd";
+        case SequenceFormat::ObjSequence: return "OBJ sequence";
     }
     return "?";
 }
@@ -32,7 +32,8 @@ std::size_t parseBound(const std::string& text, const std::string& spec) {
     if (text.empty()) return 0;
     std::size_t value = 0;
     for (char c : text) {
-        if (c < '0' || c > '9' || value > 100000000) throw Error("option --frames expects A:B with frame numbers, got '" + spec + "'");
+        if (c < '0' || c > '9' || value > 100000000)
+            throw Error("option --frames expects A:B with frame numbers, got '" + spec + "'");
         value = value * 10 + std::size_t(c - '0');
     }
     return value;
@@ -47,7 +48,8 @@ void parseFrames(const std::string& spec, std::size_t frames, SequenceWriteOptio
     const std::size_t last = openEnd ? frames : parseBound(spec.substr(colon + 1), spec);
     if (last > frames)
         throw Error("option --frames " + spec + " reaches past the end: the input has " + std::to_string(frames) +
-                    " frames (0 to " + std::to_string(frames ? frames - 1 : 0) + "; A:B takes A up to, not including, B)");
+                    " frames (0 to " + std::to_string(frames ? frames - 1 : 0) +
+                    "; A:B takes A up to, not including, B)");
     if (last <= first)
         throw Error("option --frames " + spec + " selects no frames (A:B needs A < B; the input has " +
                     std::to_string(frames) + " frames)");
@@ -59,7 +61,8 @@ int runConvert(Arguments& args) {
     {
         // Weights tables and glTF go through a model's W (BlendShapeConvert).
         Arguments peek = args;
-        for (const char* name : {"template", "fps", "frames", "start-frame", "model", "character", "hubert"}) peek.option(name);
+        for (const char* name : {"template", "fps", "frames", "start-frame", "model", "character", "hubert"})
+            peek.option(name);
         for (const char* name : {"quiet", "dense"}) peek.flag(name);
         const auto p = peek.positionals();
         if (p.size() == 2 && isBlendShapeConversion(p[0], p[1])) return runBlendShapeConvert(p[0], p[1], args);

@@ -34,7 +34,8 @@ std::vector<std::size_t> pickFrames(const parley::VertexSequence& s, const parle
         for (std::size_t t = begin; t < end; ++t) {
             const float* f = s.frame(t);
             float motion = 0.f;
-            for (std::size_t i = 0; i < s.vertices * 3; ++i) motion = std::max(motion, std::abs(f[i] - templ.positions[i]));
+            for (std::size_t i = 0; i < s.vertices * 3; ++i)
+                motion = std::max(motion, std::abs(f[i] - templ.positions[i]));
             if (motion > bestMotion) bestMotion = motion, best = t;
         }
         picks.push_back(best);
@@ -107,21 +108,20 @@ int runDemo(parley::cli::Arguments& args) {
     return 0;
 }
 
-const parley::cli::RegisterCommand reg{{
-    "demo",
-    "speak a line and animate the built-in head with the default model",
-    "usage: parley-cli demo [--out DIR] [--text TEXT] [--language LANG] [--model CKPT]\n"
-    "\n"
-    "Parley's main job on its embedded default, with nothing to bring: espeak-ng speaks TEXT,\n"
-    "the bundled default model animates the procedural head from the audio alone (neutral style),\n"
-    "and the animation is written as DIR/face.pc2, DIR/face.npy and DIR/obj/face_####.obj, with\n"
-    "the speech as DIR/speech.wav and a contact sheet of frames as DIR/frames.png.\n"
-    "\n"
-    "options:\n"
-    "  --out DIR          output folder (default: parley-demo)\n"
-    "  --text TEXT        what to say (default: a line about Parley)\n"
-    "  --language LANG    espeak-ng language, e.g. en, de, fr, es (default: en)\n"
-    "  --model CKPT       another checkpoint instead of the bundled default\n",
-    runDemo}};
+const parley::cli::RegisterCommand reg{
+    {"demo", "speak a line and animate the built-in head with the default model",
+     "usage: parley-cli demo [--out DIR] [--text TEXT] [--language LANG] [--model CKPT]\n"
+     "\n"
+     "Parley's main job on its embedded default, with nothing to bring: espeak-ng speaks TEXT,\n"
+     "the bundled default model animates the procedural head from the audio alone (neutral style),\n"
+     "and the animation is written as DIR/face.pc2, DIR/face.npy and DIR/obj/face_####.obj, with\n"
+     "the speech as DIR/speech.wav and a contact sheet of frames as DIR/frames.png.\n"
+     "\n"
+     "options:\n"
+     "  --out DIR          output folder (default: parley-demo)\n"
+     "  --text TEXT        what to say (default: a line about Parley)\n"
+     "  --language LANG    espeak-ng language, e.g. en, de, fr, es (default: en)\n"
+     "  --model CKPT       another checkpoint instead of the bundled default\n",
+     runDemo}};
 
 }  // namespace

@@ -2,8 +2,8 @@
 // (issue 11's "measure first"). Human recordings get their phones from PocketSphinx (forced
 // alignment of a transcript, or phone decoding without one); the synthetic corpus has its exact
 // phoneme timings, and its ground-truth motion gives the target figures.
-#include <filesystem>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <limits>
@@ -13,9 +13,9 @@
 #include "CommandRegistry.h"
 #include "DeviceOption.h"
 #include "ResourcePaths.h"
+#include "parley/base/AtomicFile.h"
 #include "parley/base/Audio.h"
 #include "parley/base/Dataset.h"
-#include "parley/base/AtomicFile.h"
 #include "parley/base/Error.h"
 #include "parley/model/Animator.h"
 #include "parley/model/Trainer.h"
@@ -96,7 +96,8 @@ Output evalRecordings(const std::vector<std::string>& audio, const std::vector<s
                       model::Animator& animator, const std::string& language, const std::string& lipVertices,
                       const std::string& phonesDir) {
     if (!transcripts.empty() && transcripts.size() != 1 && transcripts.size() != audio.size())
-        throw Error("give one --transcript per --audio (" + std::to_string(audio.size()) + "), or one transcription file for all");
+        throw Error("give one --transcript per --audio (" + std::to_string(audio.size()) +
+                    "), or one transcription file for all");
     PhoneAligner aligner(language);
     const Mesh& templ = animator.defaultTemplate();
     const LipGeometry geometry = geometryFor(lipVertices, templ.vertexCount());
@@ -108,14 +109,16 @@ Output evalRecordings(const std::vector<std::string>& audio, const std::vector<s
         PhoneAlignment phones;
         if (transcripts.empty()) {
             phones = aligner.decode(clip.mono16k, audio[i]);
-            progress(i, audio.size(), audio[i] + ": " + std::to_string(phones.phones.size()) + " phones decoded (no transcript)");
+            progress(i, audio.size(),
+                     audio[i] + ": " + std::to_string(phones.phones.size()) + " phones decoded (no transcript)");
         } else {
             const std::string text = transcriptFor(transcripts.size() == 1 ? transcripts[0] : transcripts[i], audio[i]);
             phones = aligner.align(clip.mono16k, text, audio[i]);
             char score[32];
             std::snprintf(score, sizeof score, "%.2f", phones.scorePerSpeechFrame);
-            progress(i, audio.size(), audio[i] + ": " + std::to_string(phones.words.size()) + " words, " +
-                                          std::to_string(phones.phones.size()) + " phones aligned (score " + score + ")");
+            progress(i, audio.size(),
+                     audio[i] + ": " + std::to_string(phones.words.size()) + " words, " +
+                         std::to_string(phones.phones.size()) + " phones aligned (score " + score + ")");
         }
         if (!phonesDir.empty()) writePhoneLabels(phonesDir, audio[i], phones.phones);
         const VertexSequence sequence = animator.animate(clip, style, templ);
@@ -124,7 +127,8 @@ Output evalRecordings(const std::vector<std::string>& audio, const std::vector<s
         out.clips.push_back({fs::path(audio[i]).stem().string(), all.back()});
     }
     out.rows = out.clips;
-    if (audio.size() > 1) out.rows.push_back({"all (" + std::to_string(audio.size()) + " clips)", combineLipMetrics(all)});
+    if (audio.size() > 1)
+        out.rows.push_back({"all (" + std::to_string(audio.size()) + " clips)", combineLipMetrics(all)});
     out.info = {{"mode", "recordings"},
                 {"phones", transcripts.empty() ? "PocketSphinx phone decoding" : "PocketSphinx forced alignment"},
                 {"acousticModel", aligner.modelName()},
@@ -136,8 +140,9 @@ Output evalCorpus(const std::string& dataDir, Split split, const std::string& sp
                   bool align, const std::string& language, const std::string& lipVertices) {
     const Dataset data = Dataset::open(dataDir);
     if (data.kind() != DatasetKind::Synthetic)
-        throw Error(dataDir, "is a " + data.kindName() + " dataset; exact phone timings come only with Parley's synthetic corpus "
-                             "(for other data use --audio with --transcript)");
+        throw Error(dataDir, "is a " + data.kindName() +
+                                 " dataset; exact phone timings come only with Parley's synthetic corpus "
+                                 "(for other data use --audio with --transcript)");
     const auto timings = readCorpusPhones(dataDir);
     const auto& clips = data.splits().get(split);
     if (clips.empty()) throw Error(dataDir, "the " + splitName + " split has no clips");
@@ -177,7 +182,8 @@ Output evalCorpus(const std::string& dataDir, Split split, const std::string& sp
             const auto aligned = aligner->align(audio.mono16k, it->second.text, c.audioPath);
             scores += aligned.scorePerSpeechFrame;
             truthAligned.push_back(computeLipMetrics(truth, rest, geometry, aligned.phones, envelope));
-            if (animator) modelAligned.push_back(computeLipMetrics(predicted, rest, geometry, aligned.phones, envelope));
+            if (animator)
+                modelAligned.push_back(computeLipMetrics(predicted, rest, geometry, aligned.phones, envelope));
         } catch (const SpeechError& e) {
             ++misaligned;
             std::cerr << "  not aligned: " << e.what() << "\n";
@@ -193,7 +199,9 @@ Output evalCorpus(const std::string& dataDir, Split split, const std::string& sp
         if (!truthAligned.empty())
             std::cerr << "PocketSphinx alignment score: " << scores / double(truthAligned.size())
                       << " nats per speech frame on average (human speech with its transcript: -1 to -2)\n";
-        if (misaligned) std::cerr << "note: " << misaligned << " clip(s) could not be aligned and are left out of the aligned rows\n";
+        if (misaligned)
+            std::cerr << "note: " << misaligned
+                      << " clip(s) could not be aligned and are left out of the aligned rows\n";
     }
     out.info = {{"mode", "corpus"}, {"data", dataDir}, {"split", splitName}, {"style", "neutral (the checkpoint's)"}};
     return out;
@@ -218,9 +226,12 @@ int runEvalSpeech(cli::Arguments& args) {
     const int threads = args.threads();
     args.finish();
     if (audio.empty() == dataDir.empty()) throw Error("give --audio WAV (repeatable) or --data CORPUS, not both");
-    if (!dataDir.empty() && !transcripts.empty()) throw Error("--transcript goes with --audio; the corpus has its own texts");
-    if (!phonesDir.empty() && !dataDir.empty()) throw Error("--phones goes with --audio (the corpus' phones are in its parley-corpus.json)");
-    if (noModel && dataDir.empty()) throw Error("--no-model goes with --data (recordings have no ground truth to measure)");
+    if (!dataDir.empty() && !transcripts.empty())
+        throw Error("--transcript goes with --audio; the corpus has its own texts");
+    if (!phonesDir.empty() && !dataDir.empty())
+        throw Error("--phones goes with --audio (the corpus' phones are in its parley-corpus.json)");
+    if (noModel && dataDir.empty())
+        throw Error("--no-model goes with --data (recordings have no ground truth to measure)");
     Split split = Split::Test;
     if (splitName == "val") split = Split::Val;
     else if (splitName == "train") split = Split::Train;
@@ -242,45 +253,44 @@ int runEvalSpeech(cli::Arguments& args) {
     return 0;
 }
 
-const cli::RegisterCommand reg{{
-    "eval-speech",
-    "lip metrics of the animation against the phones of the audio (human speech or the corpus)",
-    "usage: parley-cli eval-speech --audio WAV [--audio WAV ...] [--transcript TEXT|FILE ...] [options]\n"
-    "       parley-cli eval-speech --data CORPUS [--split test] [--align] [options]\n"
-    "\n"
-    "Animates speech with a model (neutral style, the checkpoint's template) and measures the lips\n"
-    "against the phones: p b m closed, f v lower lip at the upper lip, uw w ow mouth narrowed, open\n"
-    "vowels opened wider than the speech median, the lip gap's correlation with loudness, and how far\n"
-    "lips and jaw stand open in silence as a share of how far speech opens them (definitions:\n"
-    "core/include/parley/speech/LipMetrics.h; docs/model-evaluation.md#real-speech).\n"
-    "\n"
-    "Recordings: phones by PocketSphinx forced alignment of the transcript, or its phone decoder\n"
-    "without one (less accurate). A transcript is TEXT or a FILE; a Sphinx transcription file with\n"
-    "lines ending in (utterance-id) serves every recording whose file stem is an id.\n"
-    "Corpus (Parley's synthetic one): the split's clips with their exact phoneme timings, for the\n"
-    "ground-truth motion (the target) and the model; --align adds rows with PocketSphinx's timings of\n"
-    "the same clips, to see what the aligner changes.\n"
-    "\n"
-    "options:\n"
-    "  --audio FILE          a recording (repeatable; any format and rate libsndfile reads)\n"
-    "  --transcript T        its transcript: text or a file (one, or one per --audio)\n"
-    "  --language L          PocketSphinx acoustic model language (default en; what is installed counts)\n"
-    "  --data DIR            a corpus made by `parley-cli synth`\n"
-    "  --split S             test (default) | val | train\n"
-    "  --align               corpus: also measure with PocketSphinx's alignment of the clip texts\n"
-    "  --no-model            corpus: the ground truth only\n"
-    "  --model CKPT          checkpoint (default: the bundled default model)\n"
-    "  --lip-vertices LIST   UPPER,LOWER,LEFT_CORNER,RIGHT_CORNER,CHIN,SKULL_ANCHOR vertex indices for\n"
-    "                        topologies other than the procedural head's\n"
-    "  --json FILE           also write every row and clip as JSON\n"
-    "  --markdown            print the table as Markdown\n"
-    "  --phones DIR          recordings: also write each one's phones as DIR/<stem>.phones.txt, an\n"
-    "                        Audacity label track (start, end, phone), to check the alignment by ear\n"
-    "  --keep-silence-motion the network's own motion in silence, without the rest-in-silence gate that\n"
-    "                        `animate` applies by default (to measure the model itself)\n"
-    "  --hubert DIR|FILE     HuBERT weights, for checkpoints with the hubert audio encoder\n"
-    "  --threads N           compute threads (default: all cores)\n"
-    "  --device D            auto | cpu | cuda | cuda:N (default auto: CUDA when libtorch has it)\n",
-    runEvalSpeech}};
+const cli::RegisterCommand reg{
+    {"eval-speech", "lip metrics of the animation against the phones of the audio (human speech or the corpus)",
+     "usage: parley-cli eval-speech --audio WAV [--audio WAV ...] [--transcript TEXT|FILE ...] [options]\n"
+     "       parley-cli eval-speech --data CORPUS [--split test] [--align] [options]\n"
+     "\n"
+     "Animates speech with a model (neutral style, the checkpoint's template) and measures the lips\n"
+     "against the phones: p b m closed, f v lower lip at the upper lip, uw w ow mouth narrowed, open\n"
+     "vowels opened wider than the speech median, the lip gap's correlation with loudness, and how far\n"
+     "lips and jaw stand open in silence as a share of how far speech opens them (definitions:\n"
+     "core/include/parley/speech/LipMetrics.h; docs/model-evaluation.md#real-speech).\n"
+     "\n"
+     "Recordings: phones by PocketSphinx forced alignment of the transcript, or its phone decoder\n"
+     "without one (less accurate). A transcript is TEXT or a FILE; a Sphinx transcription file with\n"
+     "lines ending in (utterance-id) serves every recording whose file stem is an id.\n"
+     "Corpus (Parley's synthetic one): the split's clips with their exact phoneme timings, for the\n"
+     "ground-truth motion (the target) and the model; --align adds rows with PocketSphinx's timings of\n"
+     "the same clips, to see what the aligner changes.\n"
+     "\n"
+     "options:\n"
+     "  --audio FILE          a recording (repeatable; any format and rate libsndfile reads)\n"
+     "  --transcript T        its transcript: text or a file (one, or one per --audio)\n"
+     "  --language L          PocketSphinx acoustic model language (default en; what is installed counts)\n"
+     "  --data DIR            a corpus made by `parley-cli synth`\n"
+     "  --split S             test (default) | val | train\n"
+     "  --align               corpus: also measure with PocketSphinx's alignment of the clip texts\n"
+     "  --no-model            corpus: the ground truth only\n"
+     "  --model CKPT          checkpoint (default: the bundled default model)\n"
+     "  --lip-vertices LIST   UPPER,LOWER,LEFT_CORNER,RIGHT_CORNER,CHIN,SKULL_ANCHOR vertex indices for\n"
+     "                        topologies other than the procedural head's\n"
+     "  --json FILE           also write every row and clip as JSON\n"
+     "  --markdown            print the table as Markdown\n"
+     "  --phones DIR          recordings: also write each one's phones as DIR/<stem>.phones.txt, an\n"
+     "                        Audacity label track (start, end, phone), to check the alignment by ear\n"
+     "  --keep-silence-motion the network's own motion in silence, without the rest-in-silence gate that\n"
+     "                        `animate` applies by default (to measure the model itself)\n"
+     "  --hubert DIR|FILE     HuBERT weights, for checkpoints with the hubert audio encoder\n"
+     "  --threads N           compute threads (default: all cores)\n"
+     "  --device D            auto | cpu | cuda | cuda:N (default auto: CUDA when libtorch has it)\n",
+     runEvalSpeech}};
 
 }  // namespace

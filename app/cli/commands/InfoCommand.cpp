@@ -10,8 +10,6 @@
 #include <sstream>
 
 #include "CommandRegistry.h"
-#include "parley/character/CharacterFile.h"
-#include "parley/character/TemplateRegions.h"
 #include "parley/base/Audio.h"
 #include "parley/base/Dataset.h"
 #include "parley/base/Error.h"
@@ -19,6 +17,8 @@
 #include "parley/base/Npy.h"
 #include "parley/base/RegionMask.h"
 #include "parley/base/SequenceIO.h"
+#include "parley/character/CharacterFile.h"
+#include "parley/character/TemplateRegions.h"
 #include "parley/model/Animator.h"
 #include "parley/model/ElementLocality.h"
 
@@ -84,7 +84,8 @@ void printMesh(const std::string& path) {
     auto names = [](const std::vector<std::string>& list) {
         std::string joined;
         for (std::size_t i = 0; i < list.size() && i < 8; ++i) joined += (i ? ", " : "") + list[i];
-        return std::to_string(list.size()) + (list.empty() ? "" : " (" + joined + (list.size() > 8 ? ", ..." : "") + ")");
+        return std::to_string(list.size()) +
+               (list.empty() ? "" : " (" + joined + (list.size() > 8 ? ", ..." : "") + ")");
     };
     if (mesh.hasGroups()) row("groups", names(mesh.groupNames));
     if (mesh.hasMaterials()) row("materials", names(mesh.materialNames));
@@ -127,13 +128,15 @@ void printModel(const std::string& path, bool elements) {
     row("W locality", "a median element holds 90% of its magnitude on " + number(100 * l.median, 1) +
                           "% of the vertices (mean " + number(100 * l.mean, 1) + "%)" +
                           (l.unused ? "; " + std::to_string(l.unused) + " elements are zero (unused)" : std::string()));
-    if (l.outsideShare >= 0) row("W off face", number(100 * l.outsideShare, 1) + "% of W's magnitude lies outside the face mask");
+    if (l.outsideShare >= 0)
+        row("W off face", number(100 * l.outsideShare, 1) + "% of W's magnitude lies outside the face mask");
     if (!elements) return;
     // Per element: its concentration and its share of W's magnitude (an element with a small
     // share is one the network hardly uses).
     for (std::size_t c = 0; c < l.concentration.size(); ++c)
         row("element " + std::to_string(c), number(100 * l.concentration[c], 1) + "% of the vertices hold 90%; " +
-                                                number(l.totalMass > 0 ? 100 * l.mass[c] / l.totalMass : 0, 2) + "% of W");
+                                                number(l.totalMass > 0 ? 100 * l.mass[c] / l.totalMass : 0, 2) +
+                                                "% of W");
 }
 
 void printNpy(const std::string& path, double fps) {
@@ -211,7 +214,8 @@ void printIndexList(const std::string& path) {
 void printDataset(const Dataset& d, bool allWarnings) {
     row("type", "dataset");
     row("kind", d.kindName());
-    row("layout", d.layout() == DatasetLayout::FaceFormer ? "FaceFormer (wav/, vertices_npy/)" : "one folder per subject");
+    row("layout",
+        d.layout() == DatasetLayout::FaceFormer ? "FaceFormer (wav/, vertices_npy/)" : "one folder per subject");
     row("templates", d.templateSource());
     row("subjects", std::to_string(d.subjects().size()));
     row("vertices", std::to_string(d.vertexCount()));
@@ -224,7 +228,8 @@ void printDataset(const Dataset& d, bool allWarnings) {
     row("train", std::to_string(s.train.size()) + " clips");
     row("val", std::to_string(s.val.size()) + " clips");
     row("test", std::to_string(s.test.size()) + " clips");
-    if (d.kind() == DatasetKind::Biwi) row("test unseen", std::to_string(s.testUnseen.size()) + " clips (other BIWI test)");
+    if (d.kind() == DatasetKind::Biwi)
+        row("test unseen", std::to_string(s.testUnseen.size()) + " clips (other BIWI test)");
     std::string masks;
     for (const auto& [name, indices] : d.masks())
         masks += (masks.empty() ? "" : ", ") + name + " (" + std::to_string(indices.size()) + ")";
@@ -274,25 +279,17 @@ int runInfo(Arguments& args) {
         std::streambuf* console = std::cout.rdbuf(report.rdbuf());
         try {
             row("path", path);
-            if (fs::is_directory(p, ec))
-                printFolder(path, options, allWarnings, fps);
-            else if (pattern || ext == ".pc2" || ext == ".mdd")
-                printSequence(path, fps);
-            else if (ext == ".npy")
-                printNpy(path, fps);
-            else if (ext == ".obj" || ext == ".ply" || ext == ".off" || ext == ".stl" || ext == ".fbx" || ext == ".gltf" ||
-                     ext == ".glb" || ext == ".dae")
+            if (fs::is_directory(p, ec)) printFolder(path, options, allWarnings, fps);
+            else if (pattern || ext == ".pc2" || ext == ".mdd") printSequence(path, fps);
+            else if (ext == ".npy") printNpy(path, fps);
+            else if (ext == ".obj" || ext == ".ply" || ext == ".off" || ext == ".stl" || ext == ".fbx" ||
+                     ext == ".gltf" || ext == ".glb" || ext == ".dae")
                 printMesh(path);
-            else if (ext == ".parleychar")
-                printCharacter(path);
-            else if (ext == ".parleymodel")
-                printModel(path, elements);
-            else if (ext == ".pkl" || ext == ".pickle")
-                printPickle(path);
-            else if (ext == ".txt")
-                printIndexList(path);
-            else
-                printAudio(path);  // libsndfile recognises audio by content, whatever the extension
+            else if (ext == ".parleychar") printCharacter(path);
+            else if (ext == ".parleymodel") printModel(path, elements);
+            else if (ext == ".pkl" || ext == ".pickle") printPickle(path);
+            else if (ext == ".txt") printIndexList(path);
+            else printAudio(path);  // libsndfile recognises audio by content, whatever the extension
         } catch (...) {
             std::cout.rdbuf(console);
             throw;
@@ -303,8 +300,9 @@ int runInfo(Arguments& args) {
     return 0;
 }
 
-const RegisterCommand reg{{"info", "describe an audio, mesh, npy, point-cache, pickle or dataset",
-                           R"(usage: parley-cli info FILE|DIR... [--fps F] [--dataset-fps F] [--biwi-unseen-test] [--warnings] [--elements]
+const RegisterCommand reg{
+    {"info", "describe an audio, mesh, npy, point-cache, pickle or dataset",
+     R"(usage: parley-cli info FILE|DIR... [--fps F] [--dataset-fps F] [--biwi-unseen-test] [--warnings] [--elements]
 
 Prints what each FILE or DIR is, as "key: value" lines:
   audio (.wav .flac .ogg .opus .mp3 ...)  format, sample rate, channels, frames, duration
@@ -326,7 +324,7 @@ options:
   --elements           .parleymodel: also every element of W (concentration, share of W)
 
 Errors name the file and the problem; the exit status is then 1.)",
-                           runInfo}};
+     runInfo}};
 
 }  // namespace
 }  // namespace parley::cli

@@ -84,7 +84,8 @@ public:
         for (const auto& [subject, file] : files_) consider(subject);
         for (const auto& [subject, positions] : perSubject_) consider(subject);
         if (best.empty()) throw Error(path_, "has no template for the subject of " + sequencePath);
-        if (auto it = perSubject_.find(best); it != perSubject_.end()) return checked(it->second, path_ + " [" + best + "]", vertices);
+        if (auto it = perSubject_.find(best); it != perSubject_.end())
+            return checked(it->second, path_ + " [" + best + "]", vertices);
         const std::string& file = files_.at(best);
         return checked(readMesh(file).positions, file, vertices);
     }
@@ -99,10 +100,11 @@ private:
         if (!cached_) cached_ = isNpy(path_) ? readNpy(path_).data : readMesh(path_).positions;
         return *cached_;
     }
-    static std::vector<float> checked(const std::vector<float>& positions, const std::string& where, std::size_t vertices) {
+    static std::vector<float> checked(const std::vector<float>& positions, const std::string& where,
+                                      std::size_t vertices) {
         if (positions.size() != 3 * vertices)
-            throw Error(where, "template has " + std::to_string(positions.size() / 3) + " vertices, the sequences have " +
-                                   std::to_string(vertices));
+            throw Error(where, "template has " + std::to_string(positions.size() / 3) +
+                                   " vertices, the sequences have " + std::to_string(vertices));
         return positions;
     }
 };
@@ -125,17 +127,19 @@ void printTable(const MetricRow& r, bool templateGiven) {
     row("L_mean^face", r.faceMean, "mean face vertex error");
     row("F-DTW", r.fdtw, "frame DTW cost (textbook recursion), mean over sequences");
     row("LVE", r.lve, "FaceFormer lip vertex error (max squared lip error per frame)");
-    row("FDD", r.fdd, templateGiven ? "FaceFormer upper-face dynamics deviation (gt - pred)"
-                                    : "FaceFormer upper-face dynamics deviation (gt - pred; vs. first gt frame)");
+    row("FDD", r.fdd,
+        templateGiven ? "FaceFormer upper-face dynamics deviation (gt - pred)"
+                      : "FaceFormer upper-face dynamics deviation (gt - pred; vs. first gt frame)");
 }
 
 void printJson(const MetricRow& r, bool templateGiven) {
-    std::printf("{\"sequences\": %zu, \"frames\": %zu, \"lipMax\": %s, \"lipMean\": %s, \"upperMean\": %s, "
-                "\"faceMean\": %s, \"fdtw\": %s, \"lve\": %s, \"fdd\": %s, \"fddReference\": \"%s\"}\n",
-                r.sequences, r.frames, number(r.lipMax, "%.17g").c_str(), number(r.lipMean, "%.17g").c_str(),
-                number(r.upperMean, "%.17g").c_str(), number(r.faceMean, "%.17g").c_str(),
-                number(r.fdtw, "%.17g").c_str(), number(r.lve, "%.17g").c_str(), number(r.fdd, "%.17g").c_str(),
-                templateGiven ? "template" : "first ground-truth frame");
+    std::printf(
+        "{\"sequences\": %zu, \"frames\": %zu, \"lipMax\": %s, \"lipMean\": %s, \"upperMean\": %s, "
+        "\"faceMean\": %s, \"fdtw\": %s, \"lve\": %s, \"fdd\": %s, \"fddReference\": \"%s\"}\n",
+        r.sequences, r.frames, number(r.lipMax, "%.17g").c_str(), number(r.lipMean, "%.17g").c_str(),
+        number(r.upperMean, "%.17g").c_str(), number(r.faceMean, "%.17g").c_str(), number(r.fdtw, "%.17g").c_str(),
+        number(r.lve, "%.17g").c_str(), number(r.fdd, "%.17g").c_str(),
+        templateGiven ? "template" : "first ground-truth frame");
 }
 
 int runMetrics(Arguments& args) {
@@ -167,14 +171,17 @@ int runMetrics(Arguments& args) {
             if (facePath) regions.face = readIndexList(*facePath, vertices);
             if (regions.lips.empty()) throw Error(lipPath, "lists no vertices");
             if (regions.upper.empty()) throw Error(upperPath, "lists no vertices");
-            if (!templatePath) std::cerr << "note: no --template given: FDD measures motion relative to each ground truth's first frame\n";
+            if (!templatePath)
+                std::cerr
+                    << "note: no --template given: FDD measures motion relative to each ground truth's first frame\n";
             accumulator.emplace(std::move(regions));
         }
         if (truth.frames == 0) throw Error(pair.groundTruth, "has no frames");
         if (predicted.frames == 0) throw Error(pair.prediction, "has no frames");
         if (std::abs(truth.fps - predicted.fps) > 1e-3 * truth.fps)
-            throw Error(pair.prediction, "is at " + number(predicted.fps, "%g") + " fps but " + pair.groundTruth + " at " +
-                                             number(truth.fps, "%g") + " fps (convert them to one rate first)");
+            throw Error(pair.prediction, "is at " + number(predicted.fps, "%g") + " fps but " + pair.groundTruth +
+                                             " at " + number(truth.fps, "%g") +
+                                             " fps (convert them to one rate first)");
         truncated += truth.frames != predicted.frames;
         if (templates) accumulator->add(predicted, truth, templates->forSequence(pair.groundTruth, vertices));
         else accumulator->add(predicted, truth, std::vector<float>(truth.frame(0), truth.frame(0) + 3 * vertices));

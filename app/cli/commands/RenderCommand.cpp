@@ -103,13 +103,15 @@ int run(cli::Arguments& args) {
     if (int(useHead) + int(bool(templatePath)) + int(bool(characterPath)) != 1)
         throw Error("give exactly one of --template MESH, --head or --character CHAR");
     if (characterPath) {
-        if (controlText || visemes || heatPath) throw Error("--controls, --visemes and --heat do not apply to --character");
+        if (controlText || visemes || heatPath)
+            throw Error("--controls, --visemes and --heat do not apply to --character");
         const auto binding = character::readCharacter(*characterPath);
         std::vector<float> positions = binding.target.positions;
         if (sequencePath) {
             const VertexSequence seq = readSequence(*sequencePath, 30.0, binding.targetVertexCount());
             if (frame < 0 || std::size_t(frame) >= seq.frames)
-                throw Error(*sequencePath, "has " + std::to_string(seq.frames) + " frames, no frame " + std::to_string(frame));
+                throw Error(*sequencePath,
+                            "has " + std::to_string(seq.frames) + " frames, no frame " + std::to_string(frame));
             positions.assign(seq.frame(frame), seq.frame(frame) + 3 * seq.vertices);
         }
         render::writePng(out, character::renderCharacter(binding, positions.data(), width, height, yaw));
@@ -141,7 +143,8 @@ int run(cli::Arguments& args) {
     if (sequencePath) {
         const VertexSequence seq = readSequence(*sequencePath, 30.0, mesh.vertexCount());
         if (frame < 0 || std::size_t(frame) >= seq.frames)
-            throw Error(*sequencePath, "has " + std::to_string(seq.frames) + " frames, no frame " + std::to_string(frame));
+            throw Error(*sequencePath,
+                        "has " + std::to_string(seq.frames) + " frames, no frame " + std::to_string(frame));
         positions.assign(seq.frame(frame), seq.frame(frame) + 3 * seq.vertices);
     }
     std::vector<float> colors;
@@ -161,6 +164,7 @@ int run(cli::Arguments& args) {
     return 0;
 }
 
-const cli::RegisterCommand reg{{"render", "draw a mesh, a sequence frame or the procedural head to a PNG", kUsage, run}};
+const cli::RegisterCommand reg{
+    {"render", "draw a mesh, a sequence frame or the procedural head to a PNG", kUsage, run}};
 
 }  // namespace

@@ -55,7 +55,8 @@ int runStream(parley::cli::Arguments& args) {
     const parley::model::Animator animator(checkpoint, {}, "cpu");
     const parley::Mesh templ = animator.defaultTemplate();
     const auto style = parley::cli::styleMix(animator, styles, templ);
-    const auto gains = gainsPath.empty() ? parley::model::ElementGains{} : parley::cli::readGains(gainsPath, animator.info().channels);
+    const auto gains =
+        gainsPath.empty() ? parley::model::ElementGains{} : parley::cli::readGains(gainsPath, animator.info().channels);
     const parley::AudioClip audio = parley::loadAudio(audioPath);
     const auto& samples = audio.mono16k;
     const double fps = animator.info().fps;
@@ -71,13 +72,14 @@ int runStream(parley::cli::Arguments& args) {
     if (clipStatistics) live.useClipStatistics(audio, animator.encodeAudio(audio));
 
     std::unique_ptr<parley::SequenceStream> out;
-    if (!outPath.empty()) out = std::make_unique<parley::SequenceStream>(outPath, frames, templ.vertexCount(), fps, &templ);
+    if (!outPath.empty())
+        out = std::make_unique<parley::SequenceStream>(outPath, frames, templ.vertexCount(), fps, &templ);
     parley::VertexSequence kept(0, templ.vertexCount(), fps);
 
     const auto chunk = std::max<std::size_t>(1, std::size_t(std::lround(chunkMs / 1000.0 * parley::kModelSampleRate)));
     std::vector<double> compute, latency;
     Clock::time_point start, pushStart;
-    double chunkEnd = 0;   // audio time (s) at the end of the chunk being pushed
+    double chunkEnd = 0;  // audio time (s) at the end of the chunk being pushed
     auto sink = [&](const float* rows, std::size_t first, std::size_t count) {
         const double now = std::chrono::duration<double>(Clock::now() - start).count();
         const double inPush = std::chrono::duration<double>(Clock::now() - pushStart).count();
@@ -98,7 +100,9 @@ int runStream(parley::cli::Arguments& args) {
     for (std::size_t at = 0; at < samples.size(); at += chunk) {
         const std::size_t n = std::min(chunk, samples.size() - at);
         chunkEnd = double(at + n) / parley::kModelSampleRate;
-        if (realtime) std::this_thread::sleep_until(start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(chunkEnd)));
+        if (realtime)
+            std::this_thread::sleep_until(
+                start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(chunkEnd)));
         pushStart = Clock::now();
         live.push(samples.data() + at, n, sink);
         compute.push_back(std::chrono::duration<double>(Clock::now() - pushStart).count());
@@ -117,15 +121,17 @@ int runStream(parley::cli::Arguments& args) {
     std::cout << "streamed " << audioPath << ": " << live.framesOut() << " frames at " << fps << " fps from " << seconds
               << " s of audio in chunks of " << chunkMs << " ms (" << chunk << " samples), "
               << (realtime ? "at real time" : "as fast as possible") << "\n";
-    std::cout << "latency " << std::lround(1000 * parley::rankPercentile(latency, 0.5)) << " ms (median; 99th percentile "
-              << 1000 * parley::rankPercentile(latency, 0.99) << " ms, max " << 1000 * parley::rankPercentile(latency, 1.0) << " ms): look-ahead "
-              << 1000 * live.lookaheadSeconds() << " ms" << (exact ? " (the network's whole look-ahead)" : "") << " + up to one chunk "
-              << chunkMs << " ms + compute\n";
-    std::cout << std::setprecision(2) << "chunk compute: median " << 1000 * parley::rankPercentile(compute, 0.5) << " ms, 99th percentile "
-              << 1000 * parley::rankPercentile(compute, 0.99) << " ms, max " << 1000 * parley::rankPercentile(compute, 1.0) << " ms\n";
-    std::cout << std::setprecision(1) << "cpu: " << cpu << " s for " << seconds << " s of audio = " << 100 * cpu / seconds
-              << "% of one core (" << (threads == 0 ? 1 : threads) << " compute thread" << (threads > 1 ? "s" : "")
-              << "); wall " << wall << " s\n";
+    std::cout << "latency " << std::lround(1000 * parley::rankPercentile(latency, 0.5))
+              << " ms (median; 99th percentile " << 1000 * parley::rankPercentile(latency, 0.99) << " ms, max "
+              << 1000 * parley::rankPercentile(latency, 1.0) << " ms): look-ahead " << 1000 * live.lookaheadSeconds()
+              << " ms" << (exact ? " (the network's whole look-ahead)" : "") << " + up to one chunk " << chunkMs
+              << " ms + compute\n";
+    std::cout << std::setprecision(2) << "chunk compute: median " << 1000 * parley::rankPercentile(compute, 0.5)
+              << " ms, 99th percentile " << 1000 * parley::rankPercentile(compute, 0.99) << " ms, max "
+              << 1000 * parley::rankPercentile(compute, 1.0) << " ms\n";
+    std::cout << std::setprecision(1) << "cpu: " << cpu << " s for " << seconds
+              << " s of audio = " << 100 * cpu / seconds << "% of one core (" << (threads == 0 ? 1 : threads)
+              << " compute thread" << (threads > 1 ? "s" : "") << "); wall " << wall << " s\n";
     if (compare) {
         const auto offline = animator.animate(audio, style, templ, gains);
         double maxErr = 0, sumErr = 0, maxMotion = 0;
@@ -134,42 +140,42 @@ int runStream(parley::cli::Arguments& args) {
             const double e = std::abs(double(kept.data[i]) - offline.data[i]);
             maxErr = std::max(maxErr, e);
             sumErr += e;
-            maxMotion = std::max(maxMotion, std::abs(double(offline.data[i]) - templ.positions[i % templ.positions.size()]));
+            maxMotion =
+                std::max(maxMotion, std::abs(double(offline.data[i]) - templ.positions[i % templ.positions.size()]));
         }
         std::cout << std::scientific << std::setprecision(2) << "against offline animate: max difference " << maxErr
-                  << ", mean " << sumErr / double(std::max<std::size_t>(1, n)) << " (largest offline motion " << maxMotion
-                  << ")\n";
+                  << ", mean " << sumErr / double(std::max<std::size_t>(1, n)) << " (largest offline motion "
+                  << maxMotion << ")\n";
     }
     if (out) std::cout << "wrote " << outPath << "\n";
     return 0;
 }
 
-const parley::cli::RegisterCommand reg{{
-    "stream",
-    "run a file through the live (streaming) path and report its latency",
-    "usage: parley-cli stream --audio FILE [--chunk-ms 20] [--out face.npy] [options]\n"
-    "\n"
-    "Feeds the audio to the live animator in chunks, as a microphone would, and prints the latency\n"
-    "(from the sound of a frame to the frame), the compute per chunk and the CPU it used. Each frame\n"
-    "is made from the audio up to its own time + the look-ahead, so the chunk size does not change\n"
-    "the frames. With --exact (or a look-ahead of the network's whole receptive field) and\n"
-    "--clip-statistics the frames equal `animate`'s.\n"
-    "\n"
-    "options:\n"
-    "  --audio FILE          speech (required; any format and rate libsndfile reads)\n"
-    "  --out FILE            also write the frames (.npy, .pc2, .mdd or an OBJ folder)\n"
-    "  --model CKPT          checkpoint with the mel encoder (default: the bundled model)\n"
-    "  --style CLIP[:W]      reference clip(s) for the talking style, as for animate\n"
-    "  --gains FILE          one gain per motion element\n"
-    "  --chunk-ms MS         audio per push (default 20)\n"
-    "  --lookahead-ms MS     how far behind the audio frames are made (default 100; at least one frame)\n"
-    "  --exact               wait for the network's whole look-ahead instead\n"
-    "  --realtime            push each chunk when its audio would have arrived (default: as fast as possible)\n"
-    "  --clip-statistics     use the whole file's modulation statistics and speech level (what a\n"
-    "                        live stream cannot know) instead of running estimates\n"
-    "  --compare             also run animate on the file and print the difference\n"
-    "  --keep-silence-motion no rest pose in silence\n"
-    "  --threads N           compute threads (default 1)\n",
-    runStream}};
+const parley::cli::RegisterCommand reg{
+    {"stream", "run a file through the live (streaming) path and report its latency",
+     "usage: parley-cli stream --audio FILE [--chunk-ms 20] [--out face.npy] [options]\n"
+     "\n"
+     "Feeds the audio to the live animator in chunks, as a microphone would, and prints the latency\n"
+     "(from the sound of a frame to the frame), the compute per chunk and the CPU it used. Each frame\n"
+     "is made from the audio up to its own time + the look-ahead, so the chunk size does not change\n"
+     "the frames. With --exact (or a look-ahead of the network's whole receptive field) and\n"
+     "--clip-statistics the frames equal `animate`'s.\n"
+     "\n"
+     "options:\n"
+     "  --audio FILE          speech (required; any format and rate libsndfile reads)\n"
+     "  --out FILE            also write the frames (.npy, .pc2, .mdd or an OBJ folder)\n"
+     "  --model CKPT          checkpoint with the mel encoder (default: the bundled model)\n"
+     "  --style CLIP[:W]      reference clip(s) for the talking style, as for animate\n"
+     "  --gains FILE          one gain per motion element\n"
+     "  --chunk-ms MS         audio per push (default 20)\n"
+     "  --lookahead-ms MS     how far behind the audio frames are made (default 100; at least one frame)\n"
+     "  --exact               wait for the network's whole look-ahead instead\n"
+     "  --realtime            push each chunk when its audio would have arrived (default: as fast as possible)\n"
+     "  --clip-statistics     use the whole file's modulation statistics and speech level (what a\n"
+     "                        live stream cannot know) instead of running estimates\n"
+     "  --compare             also run animate on the file and print the difference\n"
+     "  --keep-silence-motion no rest pose in silence\n"
+     "  --threads N           compute threads (default 1)\n",
+     runStream}};
 
 }  // namespace

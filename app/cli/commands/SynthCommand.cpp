@@ -86,12 +86,13 @@ int run(cli::Arguments& args) {
     o.languages = splitList(args.option("languages", "en"));
     o.engines = splitList(args.option("engines", "espeak"));
     const std::string text = args.option("text", "bank");
-    if (text != "bank" && text != "composed") throw Error("option --text must be 'bank' or 'composed', got '" + text + "'");
+    if (text != "bank" && text != "composed")
+        throw Error("option --text must be 'bank' or 'composed', got '" + text + "'");
     o.text = text == "composed" ? synth::CorpusOptions::Text::Composed : synth::CorpusOptions::Text::Bank;
     o.fps = args.positive("fps", 30.0);
     const std::vector<double> pad = args.numbers("silence-pad", {0.0});
     if (pad.size() > 2) throw Error("option --silence-pad must be SECONDS or LO,HI seconds (e.g. 0.2,0.8)");
-    o.silencePad = {pad.front(), pad.back()};   // the range itself is checked with the other options
+    o.silencePad = {pad.front(), pad.back()};  // the range itself is checked with the other options
     const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
     o.workers = args.threads("jobs");  // capped at the hardware, like --threads
     if (o.workers == 0) o.workers = int(cores);
@@ -116,7 +117,7 @@ int run(cli::Arguments& args) {
     return 0;
 }
 
-const cli::RegisterCommand reg{{"synth", "generate the synthetic talking-face corpus (espeak-ng + procedural heads)",
-                                usage(), run}};
+const cli::RegisterCommand reg{
+    {"synth", "generate the synthetic talking-face corpus (espeak-ng + procedural heads)", usage(), run}};
 
 }  // namespace

@@ -37,12 +37,22 @@ parley::model::TrainEvents jsonEvents() {
     using nlohmann::json;
     parley::model::TrainEvents events;
     events.onLoss = [](const parley::model::LossPoint& p) {
-        parley::cli::writeJsonLine({{"type", "loss"}, {"step", p.step}, {"epoch", p.epoch}, {"total", p.total},
-                                    {"rec", p.reconstruction}, {"l1", p.l1}, {"lr", p.lr}});
+        parley::cli::writeJsonLine({{"type", "loss"},
+                                    {"step", p.step},
+                                    {"epoch", p.epoch},
+                                    {"total", p.total},
+                                    {"rec", p.reconstruction},
+                                    {"l1", p.l1},
+                                    {"lr", p.lr}});
     };
     events.onValidation = [](const parley::model::ValidationPoint& v) {
-        parley::cli::writeJsonLine({{"type", "val"}, {"step", v.step}, {"epoch", v.epoch}, {"rec", v.loss},
-                                    {"lip_max", v.lipMax}, {"lip_mean", v.lipMean}, {"upper_mean", v.upperMean},
+        parley::cli::writeJsonLine({{"type", "val"},
+                                    {"step", v.step},
+                                    {"epoch", v.epoch},
+                                    {"rec", v.loss},
+                                    {"lip_max", v.lipMax},
+                                    {"lip_mean", v.lipMean},
+                                    {"upper_mean", v.upperMean},
                                     {"face_mean", v.faceMean}});
     };
     events.onCheckpoint = [](const std::string& path) {
@@ -57,8 +67,11 @@ parley::model::TrainEvents jsonEvents() {
             samples.push_back(r.samplesPerSecond);
             waiting.push_back(r.waitingFraction);
         }
-        parley::cli::writeJsonLine({{"type", "ranks"}, {"step", t.step}, {"steps_per_s", steps},
-                                    {"samples_per_s", samples}, {"waiting", waiting}});
+        parley::cli::writeJsonLine({{"type", "ranks"},
+                                    {"step", t.step},
+                                    {"steps_per_s", steps},
+                                    {"samples_per_s", samples},
+                                    {"waiting", waiting}});
     };
     return events;
 }
@@ -91,9 +104,12 @@ int runTrain(parley::cli::Arguments& args) {
         // Rank 0 prints where the checkpoint is.
         if (!json) return parley::cli::runLocalRanks("train", args.without("nproc"), int(nproc)).exitCode;
         try {
-            return parley::cli::runLocalRanks("train", args.without("nproc"), int(nproc), [](int rank, int pid) {
-                       parley::cli::writeJsonLine({{"type", "rank_started"}, {"rank", rank}, {"pid", pid}});
-                   }).exitCode;
+            return parley::cli::runLocalRanks(
+                       "train", args.without("nproc"), int(nproc),
+                       [](int rank, int pid) {
+                           parley::cli::writeJsonLine({{"type", "rank_started"}, {"rank", rank}, {"pid", pid}});
+                       })
+                .exitCode;
         } catch (const std::exception& e) {
             reportFailure(-1, e);
         }
@@ -159,12 +175,13 @@ int train(parley::cli::Arguments& args, bool json) {
         },
         &g_cancel);
     parley::model::TrainEvents events = jsonProgress ? jsonEvents() : parley::model::TrainEvents{};
-    if (!jsonProgress) events.onValidation = [quiet](const parley::model::ValidationPoint& v) {
-        if (quiet) return;
-        std::cerr << "\rvalidation at step " << v.step << ": loss " << v.loss << ", lip max " << v.lipMax
-                  << ", lip mean " << v.lipMean << ", upper " << v.upperMean << ", face " << v.faceMean
-                  << "\033[K\n";
-    };
+    if (!jsonProgress)
+        events.onValidation = [quiet](const parley::model::ValidationPoint& v) {
+            if (quiet) return;
+            std::cerr << "\rvalidation at step " << v.step << ": loss " << v.loss << ", lip max " << v.lipMax
+                      << ", lip mean " << v.lipMean << ", upper " << v.upperMean << ", face " << v.faceMean
+                      << "\033[K\n";
+        };
     // Always shown, --quiet or not: a skipped clip changes what the model learns.
     if (!jsonProgress) events.onWarning = [](const std::string& w) { std::cerr << "\rwarning: " << w << "\033[K\n"; };
     std::string checkpoint;
@@ -188,54 +205,53 @@ int train(parley::cli::Arguments& args, bool json) {
     return g_cancel.load() ? 130 : 0;
 }
 
-const parley::cli::RegisterCommand reg{{
-    "train",
-    "train the face-animation network on a dataset",
-    "usage: parley-cli train --data DIR --out RUN [options]\n"
-    "       parley-cli train --from CKPT --ship FILE [--template MESH]\n"
-    "                 (only write CKPT's fp16 shipping copy; --template replaces its default face)\n"
-    "\n"
-    "Trains the network of Wu et al. (2023) on a dataset folder in the FaceFormer layout (VOCASET,\n"
-    "BIWI, Parley's synthetic corpus) or Parley's own layout. RUN receives checkpoint.parleymodel\n"
-    "(written atomically at every validation and when stopping), config.json and log.jsonl (one JSON\n"
-    "object per line: losses of every step, validation metrics). Ctrl-C saves and stops; --resume\n"
-    "continues exactly where the checkpoint left off (optimizer, RNG, epoch and step).\n"
-    "\n"
-    "options:\n"
-    "  --data DIR           dataset folder (required)\n"
-    "  --out RUN            run folder (required; created)\n"
-    "  --config NAME|FILE   paper | paper-hubert | default | tiny | a JSON config file (default: default);\n"
-    "                       paper-hubert = the paper's sizes with HuBERT (needs weights, see --hubert)\n"
-    "  --epochs E           number of epochs (default: the config's)\n"
-    "  --steps N            stop after N optimizer steps in total\n"
-    "  --resume             continue the run in RUN from its checkpoint\n"
-    "  --no-composite       ablation: no style modulation (sigma 1, mu 0)\n"
-    "  --no-regional        ablation: no L1 on the embedding (beta 0)\n"
-    "  --style-ref MODE     target (the clip itself, default) | same-speaker (another clip of the speaker)\n"
-    "  --augment PRESET     training-time audio augmentation: off | real-voices (4 seeded copies of\n"
-    "                       every training clip: level, noise, room, telephone line, speed, VTLP);\n"
-    "                       default: the config's \"augment\" key (off in every preset)\n"
-    "  --hubert FILE        HuBERT weights, for configs with \"encoder\": \"hubert\"\n"
-    "  --threads N          compute threads (default: all cores; with several ranks on this machine,\n"
-    "                       their share)\n"
-    "  --batch B            clips per step and rank (default: the config's; also with --resume)\n"
-    "  --device D           auto | cpu | cuda | cuda:N (default auto: CUDA when available)\n"
-    "\n"
-    "data-parallel training (PyTorch's c10d: TCPStore + Gloo; see README \"Training on several\n"
-    "processes or machines\"):\n"
-    "  --nproc N            start N ranks on this machine (each with its share of the cores)\n"
-    "                       and watch them; or start this command under torchrun, which sets\n"
-    "                       RANK, WORLD_SIZE, LOCAL_RANK, MASTER_ADDR, MASTER_PORT\n"
-    "  --timeout S          a rank that stops answering for S seconds ends the run (default 300)\n"
-    "  --batchnorm MODE     sync (statistics over the global batch, default) | local (per rank)\n"
-    "  --seed S             random seed (default 0)\n"
-    "  --ship FILE          when done, also write an fp16 inference-only copy to FILE\n"
-    "  --keep-every N       also keep an inference-only snapshot every N steps\n"
-    "                       (RUN/checkpoint-step<N>.parleymodel)\n"
-    "  --quiet              no progress line\n"
-    "  --progress-json      progress as JSON lines on stdout instead (rank 0's; every rank's errors):\n"
-    "                       rank_started, progress, loss, val, checkpoint, ranks (every rank's\n"
-    "                       steps/s, samples/s and time waiting, every 10 steps), warning, error, done\n",
-    runTrain}};
+const parley::cli::RegisterCommand reg{
+    {"train", "train the face-animation network on a dataset",
+     "usage: parley-cli train --data DIR --out RUN [options]\n"
+     "       parley-cli train --from CKPT --ship FILE [--template MESH]\n"
+     "                 (only write CKPT's fp16 shipping copy; --template replaces its default face)\n"
+     "\n"
+     "Trains the network of Wu et al. (2023) on a dataset folder in the FaceFormer layout (VOCASET,\n"
+     "BIWI, Parley's synthetic corpus) or Parley's own layout. RUN receives checkpoint.parleymodel\n"
+     "(written atomically at every validation and when stopping), config.json and log.jsonl (one JSON\n"
+     "object per line: losses of every step, validation metrics). Ctrl-C saves and stops; --resume\n"
+     "continues exactly where the checkpoint left off (optimizer, RNG, epoch and step).\n"
+     "\n"
+     "options:\n"
+     "  --data DIR           dataset folder (required)\n"
+     "  --out RUN            run folder (required; created)\n"
+     "  --config NAME|FILE   paper | paper-hubert | default | tiny | a JSON config file (default: default);\n"
+     "                       paper-hubert = the paper's sizes with HuBERT (needs weights, see --hubert)\n"
+     "  --epochs E           number of epochs (default: the config's)\n"
+     "  --steps N            stop after N optimizer steps in total\n"
+     "  --resume             continue the run in RUN from its checkpoint\n"
+     "  --no-composite       ablation: no style modulation (sigma 1, mu 0)\n"
+     "  --no-regional        ablation: no L1 on the embedding (beta 0)\n"
+     "  --style-ref MODE     target (the clip itself, default) | same-speaker (another clip of the speaker)\n"
+     "  --augment PRESET     training-time audio augmentation: off | real-voices (4 seeded copies of\n"
+     "                       every training clip: level, noise, room, telephone line, speed, VTLP);\n"
+     "                       default: the config's \"augment\" key (off in every preset)\n"
+     "  --hubert FILE        HuBERT weights, for configs with \"encoder\": \"hubert\"\n"
+     "  --threads N          compute threads (default: all cores; with several ranks on this machine,\n"
+     "                       their share)\n"
+     "  --batch B            clips per step and rank (default: the config's; also with --resume)\n"
+     "  --device D           auto | cpu | cuda | cuda:N (default auto: CUDA when available)\n"
+     "\n"
+     "data-parallel training (PyTorch's c10d: TCPStore + Gloo; see README \"Training on several\n"
+     "processes or machines\"):\n"
+     "  --nproc N            start N ranks on this machine (each with its share of the cores)\n"
+     "                       and watch them; or start this command under torchrun, which sets\n"
+     "                       RANK, WORLD_SIZE, LOCAL_RANK, MASTER_ADDR, MASTER_PORT\n"
+     "  --timeout S          a rank that stops answering for S seconds ends the run (default 300)\n"
+     "  --batchnorm MODE     sync (statistics over the global batch, default) | local (per rank)\n"
+     "  --seed S             random seed (default 0)\n"
+     "  --ship FILE          when done, also write an fp16 inference-only copy to FILE\n"
+     "  --keep-every N       also keep an inference-only snapshot every N steps\n"
+     "                       (RUN/checkpoint-step<N>.parleymodel)\n"
+     "  --quiet              no progress line\n"
+     "  --progress-json      progress as JSON lines on stdout instead (rank 0's; every rank's errors):\n"
+     "                       rank_started, progress, loss, val, checkpoint, ranks (every rank's\n"
+     "                       steps/s, samples/s and time waiting, every 10 steps), warning, error, done\n",
+     runTrain}};
 
 }  // namespace

@@ -51,12 +51,14 @@ void collectParts(const aiScene* scene, const aiNode* node, const aiMatrix4x4& p
         const unsigned index = node->mMeshes[i];
         if (index >= scene->mNumMeshes || !hasPolygons(scene->mMeshes[index])) continue;  // points, lines
         const aiMesh* mesh = scene->mMeshes[index];
-        parts.push_back({mesh, transform, cleanName(node->mName, cleanName(mesh->mName, "mesh_" + std::to_string(index)))});
+        parts.push_back(
+            {mesh, transform, cleanName(node->mName, cleanName(mesh->mName, "mesh_" + std::to_string(index)))});
     }
     for (unsigned c = 0; c < node->mNumChildren; ++c) collectParts(scene, node->mChildren[c], transform, parts);
 }
 
-std::uint32_t intern(std::map<std::string, std::uint32_t>& index, std::vector<std::string>& names, const std::string& name) {
+std::uint32_t intern(std::map<std::string, std::uint32_t>& index, std::vector<std::string>& names,
+                     const std::string& name) {
     const auto [it, inserted] = index.emplace(name, std::uint32_t(names.size()));
     if (inserted) names.push_back(name);
     return it->second;
@@ -79,7 +81,8 @@ public:
 private:
     std::string materialName(const aiMesh* m) const {
         if (m->mMaterialIndex >= scene_->mNumMaterials) return AI_DEFAULT_MATERIAL_NAME;
-        return cleanName(scene_->mMaterials[m->mMaterialIndex]->GetName(), "material_" + std::to_string(m->mMaterialIndex));
+        return cleanName(scene_->mMaterials[m->mMaterialIndex]->GetName(),
+                         "material_" + std::to_string(m->mMaterialIndex));
     }
 
     void add(const Part& part, bool withUvs, bool withMaterials) {
@@ -91,7 +94,8 @@ private:
             const aiVector3D& p = m->mVertices[v];
             if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
                 throw Error(path_, "mesh '" + part.group + "' has a vertex that is not a finite number");
-            const auto [it, inserted] = byPosition.emplace(std::make_tuple(p.x, p.y, p.z), std::uint32_t(mesh_.vertexCount()));
+            const auto [it, inserted] =
+                byPosition.emplace(std::make_tuple(p.x, p.y, p.z), std::uint32_t(mesh_.vertexCount()));
             if (inserted) {
                 if (mesh_.vertexCount() >= 0xfffffff0u) throw Error(path_, "too many vertices for one template");
                 const aiVector3D placed = part.transform * p;
@@ -107,7 +111,8 @@ private:
             std::map<std::pair<float, float>, std::uint32_t> byUv;
             for (unsigned v = 0; v < m->mNumVertices; ++v) {
                 const aiVector3D uv = m->HasTextureCoords(0) ? m->mTextureCoords[0][v] : aiVector3D(0.f, 0.f, 0.f);
-                const auto [it, inserted] = byUv.emplace(std::make_pair(uv.x, uv.y), std::uint32_t(mesh_.uvs.size() / 2));
+                const auto [it, inserted] =
+                    byUv.emplace(std::make_pair(uv.x, uv.y), std::uint32_t(mesh_.uvs.size() / 2));
                 if (inserted) mesh_.uvs.insert(mesh_.uvs.end(), {uv.x, uv.y});
                 uvOf[v] = it->second;
             }

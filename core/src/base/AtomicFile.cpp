@@ -52,7 +52,7 @@ void removeStaleTemporaries(const std::string& target) {
         if (name.compare(0, prefix.size(), prefix) != 0) continue;
         char* end = nullptr;
         const long pid = std::strtol(name.c_str() + prefix.size(), &end, 10);
-        if (pid <= 0 || !end || *end != '-') continue;  // not one of ours
+        if (pid <= 0 || !end || *end != '-') continue;               // not one of ours
         if (::kill(pid_t(pid), 0) == 0 || errno == EPERM) continue;  // its writer is still running
         ::unlink((folder + "/" + name).c_str());
     }

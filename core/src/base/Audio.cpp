@@ -40,8 +40,8 @@ SndfilePtr openForReading(const std::string& path, SF_INFO& info) {
         // which misleads when it plainly does; say what the code means instead.
         const int code = sf_error(nullptr);
         const std::string detail = sf_strerror(nullptr);
-        const std::string reason = code == SF_ERR_UNRECOGNISED_FORMAT   ? "format not recognised"
-                                   : code == SF_ERR_MALFORMED_FILE      ? "malformed file"
+        const std::string reason = code == SF_ERR_UNRECOGNISED_FORMAT    ? "format not recognised"
+                                   : code == SF_ERR_MALFORMED_FILE       ? "malformed file"
                                    : code == SF_ERR_UNSUPPORTED_ENCODING ? "unsupported encoding"
                                    : detail.find("not exist") != std::string::npos
                                        ? "format not recognised or file corrupt"
@@ -83,7 +83,8 @@ AudioClip loadAudio(const std::string& path, double minSeconds, AudioKeep keep) 
     std::unique_ptr<StreamResampler> converter;
     if (!keepOriginal && info.samplerate != kModelSampleRate) {
         try {
-            converter = std::make_unique<StreamResampler>(info.samplerate, kModelSampleRate, StreamResampler::Quality::Best);
+            converter =
+                std::make_unique<StreamResampler>(info.samplerate, kModelSampleRate, StreamResampler::Quality::Best);
         } catch (const Error& e) {
             throw Error(path, e.what());
         }
@@ -183,8 +184,9 @@ std::vector<float> resample(const std::vector<float>& mono, int fromRate, int to
     if (fromRate <= 0 || toRate <= 0) throw Error("resample: sample rates must be positive");
     if (fromRate == toRate || mono.empty()) return mono;
     const double ratio = double(toRate) / double(fromRate);
-    if (!src_is_valid_ratio(ratio)) throw Error("resample: unsupported rate conversion " + std::to_string(fromRate) +
-                                                " Hz -> " + std::to_string(toRate) + " Hz");
+    if (!src_is_valid_ratio(ratio))
+        throw Error("resample: unsupported rate conversion " + std::to_string(fromRate) + " Hz -> " +
+                    std::to_string(toRate) + " Hz");
     StreamResampler converter(fromRate, toRate, StreamResampler::Quality::Best);
     std::vector<float> out;
     out.reserve(static_cast<std::size_t>(std::llround(double(mono.size()) * ratio)) + 16);
@@ -203,13 +205,13 @@ void writeWav(const std::string& path, const std::vector<float>& mono, int sampl
     bytes += "RIFF";
     appendLittleEndian(bytes, static_cast<std::uint32_t>(36 + dataBytes), 4);
     bytes += "WAVEfmt ";
-    appendLittleEndian(bytes, 16, 4);                                           // fmt chunk size
-    appendLittleEndian(bytes, 1, 2);                                            // PCM
-    appendLittleEndian(bytes, 1, 2);                                            // mono
+    appendLittleEndian(bytes, 16, 4);  // fmt chunk size
+    appendLittleEndian(bytes, 1, 2);   // PCM
+    appendLittleEndian(bytes, 1, 2);   // mono
     appendLittleEndian(bytes, static_cast<std::uint32_t>(sampleRate), 4);
     appendLittleEndian(bytes, static_cast<std::uint32_t>(sampleRate) * 2, 4);  // byte rate
-    appendLittleEndian(bytes, 2, 2);                                            // block align
-    appendLittleEndian(bytes, 16, 2);                                           // bits per sample
+    appendLittleEndian(bytes, 2, 2);                                           // block align
+    appendLittleEndian(bytes, 16, 2);                                          // bits per sample
     bytes += "data";
     appendLittleEndian(bytes, static_cast<std::uint32_t>(dataBytes), 4);
     for (float s : mono) {

@@ -64,11 +64,11 @@ void AugmentationSettings::validate() const {
 
 std::string noiseKindName(NoiseKind kind) {
     switch (kind) {
-    case NoiseKind::None: return "none";
-    case NoiseKind::White: return "white";
-    case NoiseKind::Pink: return "pink";
-    case NoiseKind::Brown: return "brown";
-    case NoiseKind::Babble: return "babble";
+        case NoiseKind::None: return "none";
+        case NoiseKind::White: return "white";
+        case NoiseKind::Pink: return "pink";
+        case NoiseKind::Brown: return "brown";
+        case NoiseKind::Babble: return "babble";
     }
     return "none";
 }
@@ -115,7 +115,8 @@ std::vector<float> applyRecipe(const std::vector<float>& mono16k, const Augmenta
                                const std::vector<const std::vector<float>*>& babbleSources) {
     using augment::stream;
     std::vector<float> x = r.speed != 1.0 ? speedPerturb(mono16k, r.speed) : mono16k;
-    if (r.rt60 > 0) x = convolveSameLength(x, roomImpulseResponse(r.rt60, r.drrDb, kModelSampleRate, stream(r.seed, 1)));
+    if (r.rt60 > 0)
+        x = convolveSameLength(x, roomImpulseResponse(r.rt60, r.drrDb, kModelSampleRate, stream(r.seed, 1)));
     if (r.noise != NoiseKind::None) {
         const std::vector<float> noise = r.noise == NoiseKind::Babble
                                              ? babbleNoise(babbleSources, x.size(), 4, stream(r.seed, 2))
@@ -135,7 +136,8 @@ std::string AugmentationRecipe::describe() const {
     if (speed != 1.0) std::snprintf(buf, sizeof buf, "speed x%.4f", speed), add(buf);
     if (vtlp != 1.0) std::snprintf(buf, sizeof buf, "vtlp %.3f", vtlp), add(buf);
     if (rt60 > 0) std::snprintf(buf, sizeof buf, "room RT60 %.2f s DRR %.1f dB", rt60, drrDb), add(buf);
-    if (noise != NoiseKind::None) std::snprintf(buf, sizeof buf, "%s noise %.1f dB SNR", noiseKindName(noise).c_str(), snrDb), add(buf);
+    if (noise != NoiseKind::None)
+        std::snprintf(buf, sizeof buf, "%s noise %.1f dB SNR", noiseKindName(noise).c_str(), snrDb), add(buf);
     if (telephone) add("telephone");
     if (gainDb != 0) std::snprintf(buf, sizeof buf, "gain %+.1f dB", gainDb), add(buf);
     return out.empty() ? "clean" : out;

@@ -6,8 +6,8 @@
 namespace parley {
 
 const std::vector<std::string>& audioFileSuffixes() {
-    static const std::vector<std::string> suffixes = {"wav", "flac", "ogg", "oga", "opus", "mp3",
-                                                      "aif", "aiff", "au",  "caf"};
+    static const std::vector<std::string> suffixes = {"wav", "flac", "ogg",  "oga", "opus",
+                                                      "mp3", "aif",  "aiff", "au",  "caf"};
     return suffixes;
 }
 

@@ -29,7 +29,8 @@ std::string containerName(int major) {
 
 std::string encodingName(int subtype) {
     switch (subtype) {
-        case SF_FORMAT_PCM_S8: case SF_FORMAT_PCM_U8: return "PCM 8-bit";
+        case SF_FORMAT_PCM_S8:
+        case SF_FORMAT_PCM_U8: return "PCM 8-bit";
         case SF_FORMAT_PCM_16: return "PCM 16-bit";
         case SF_FORMAT_PCM_24: return "PCM 24-bit";
         case SF_FORMAT_PCM_32: return "PCM 32-bit";

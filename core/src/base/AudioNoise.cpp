@@ -26,7 +26,8 @@ namespace {
 
 void normaliseToUnitRms(std::vector<float>& x) {
     const double r = rmsOf(x);
-    if (r > 0) for (float& s : x) s = float(s / r);
+    if (r > 0)
+        for (float& s : x) s = float(s / r);
 }
 
 }  // namespace
@@ -37,49 +38,48 @@ std::vector<float> coloredNoise(NoiseKind kind, std::size_t count, std::uint64_t
     for (double& w : white) w = rng.normal();
     std::vector<float> out(count);
     switch (kind) {
-    case NoiseKind::White:
-        for (std::size_t i = 0; i < count; ++i) out[i] = float(white[i]);
-        break;
-    case NoiseKind::Pink: {
-        // Paul Kellet's refined filter: a sum of first-order lowpasses, within 0.05 dB of
-        // -3 dB/octave from 10 Hz up to about a quarter of the sample rate.
-        double b0 = 0, b1 = 0, b2 = 0, b3 = 0, b4 = 0, b5 = 0, b6 = 0;
-        for (std::size_t i = 0; i < count; ++i) {
-            const double w = white[i];
-            b0 = 0.99886 * b0 + w * 0.0555179;
-            b1 = 0.99332 * b1 + w * 0.0750759;
-            b2 = 0.96900 * b2 + w * 0.1538520;
-            b3 = 0.86650 * b3 + w * 0.3104856;
-            b4 = 0.55000 * b4 + w * 0.5329522;
-            b5 = -0.7616 * b5 - w * 0.0168980;
-            out[i] = float(b0 + b1 + b2 + b3 + b4 + b5 + b6 + w * 0.5362);
-            b6 = w * 0.115926;
+        case NoiseKind::White:
+            for (std::size_t i = 0; i < count; ++i) out[i] = float(white[i]);
+            break;
+        case NoiseKind::Pink: {
+            // Paul Kellet's refined filter: a sum of first-order lowpasses, within 0.05 dB of
+            // -3 dB/octave from 10 Hz up to about a quarter of the sample rate.
+            double b0 = 0, b1 = 0, b2 = 0, b3 = 0, b4 = 0, b5 = 0, b6 = 0;
+            for (std::size_t i = 0; i < count; ++i) {
+                const double w = white[i];
+                b0 = 0.99886 * b0 + w * 0.0555179;
+                b1 = 0.99332 * b1 + w * 0.0750759;
+                b2 = 0.96900 * b2 + w * 0.1538520;
+                b3 = 0.86650 * b3 + w * 0.3104856;
+                b4 = 0.55000 * b4 + w * 0.5329522;
+                b5 = -0.7616 * b5 - w * 0.0168980;
+                out[i] = float(b0 + b1 + b2 + b3 + b4 + b5 + b6 + w * 0.5362);
+                b6 = w * 0.115926;
+            }
+            break;
         }
-        break;
-    }
-    case NoiseKind::Brown: {
-        // A leaky integrator (-6 dB/octave above ~5 Hz) rather than a pure one, whose random walk
-        // would drift without bound; the mean is removed so no DC offset is added to the speech.
-        double b = 0, mean = 0;
-        for (std::size_t i = 0; i < count; ++i) {
-            b = 0.998 * b + 0.05 * white[i];
-            out[i] = float(b);
-            mean += b;
+        case NoiseKind::Brown: {
+            // A leaky integrator (-6 dB/octave above ~5 Hz) rather than a pure one, whose random walk
+            // would drift without bound; the mean is removed so no DC offset is added to the speech.
+            double b = 0, mean = 0;
+            for (std::size_t i = 0; i < count; ++i) {
+                b = 0.998 * b + 0.05 * white[i];
+                out[i] = float(b);
+                mean += b;
+            }
+            mean /= double(std::max<std::size_t>(1, count));
+            for (float& s : out) s = float(s - mean);
+            break;
         }
-        mean /= double(std::max<std::size_t>(1, count));
-        for (float& s : out) s = float(s - mean);
-        break;
-    }
-    case NoiseKind::None:
-    case NoiseKind::Babble:
-        throw Error("coloredNoise: " + noiseKindName(kind) + " is not a noise colour");
+        case NoiseKind::None:
+        case NoiseKind::Babble: throw Error("coloredNoise: " + noiseKindName(kind) + " is not a noise colour");
     }
     normaliseToUnitRms(out);
     return out;
 }
 
-std::vector<float> babbleNoise(const std::vector<const std::vector<float>*>& sources, std::size_t count,
-                               int talkers, std::uint64_t seed) {
+std::vector<float> babbleNoise(const std::vector<const std::vector<float>*>& sources, std::size_t count, int talkers,
+                               std::uint64_t seed) {
     std::vector<const std::vector<float>*> usable;
     for (const auto* s : sources)
         if (s && rmsOf(*s) > 0) usable.push_back(s);

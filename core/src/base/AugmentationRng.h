@@ -18,7 +18,9 @@ inline std::uint64_t splitmix(std::uint64_t x) {
 
 // Independent streams of one seed, one per effect, so the draws of one effect never depend on
 // whether another was used.
-inline std::uint64_t stream(std::uint64_t seed, std::uint64_t tag) { return splitmix(splitmix(seed) ^ (tag * 0x2545f4914f6cdd1dULL)); }
+inline std::uint64_t stream(std::uint64_t seed, std::uint64_t tag) {
+    return splitmix(splitmix(seed) ^ (tag * 0x2545f4914f6cdd1dULL));
+}
 
 class Rng {
 public:

@@ -6,8 +6,8 @@
 #include "NpyHeader.h"
 #include "PointCacheLayout.h"
 #include "SequenceSink.h"
-#include "parley/base/ByteOrder.h"
 #include "parley/base/AtomicFile.h"
+#include "parley/base/ByteOrder.h"
 #include "parley/base/Error.h"
 
 namespace parley {
@@ -68,10 +68,13 @@ std::string mddHeader(const std::string& path, std::size_t frames, std::size_t v
 std::unique_ptr<SequenceSink> makeCacheSink(SequenceFormat format, const std::string& path, std::size_t frames,
                                             std::size_t vertices, double fps, float startFrame) {
     switch (format) {
-    case SequenceFormat::Pc2: return std::make_unique<CacheSink>(path, pc2Header(path, frames, vertices, startFrame), vertices, false);
-    case SequenceFormat::Mdd: return std::make_unique<CacheSink>(path, mddHeader(path, frames, vertices, fps), vertices, true);
-    case SequenceFormat::Npy: return std::make_unique<CacheSink>(path, npy::fileHeader({frames, vertices * 3}), vertices, false);
-    case SequenceFormat::ObjSequence: break;
+        case SequenceFormat::Pc2:
+            return std::make_unique<CacheSink>(path, pc2Header(path, frames, vertices, startFrame), vertices, false);
+        case SequenceFormat::Mdd:
+            return std::make_unique<CacheSink>(path, mddHeader(path, frames, vertices, fps), vertices, true);
+        case SequenceFormat::Npy:
+            return std::make_unique<CacheSink>(path, npy::fileHeader({frames, vertices * 3}), vertices, false);
+        case SequenceFormat::ObjSequence: break;
     }
     throw Error(path, "not a single-file cache format");
 }

@@ -18,8 +18,8 @@ using datasets::sortedEntries;
 namespace {
 
 bool isBiwiSubject(const std::string& s) {
-    static const std::set<std::string> kBiwi = {"F1", "F2", "F3", "F4", "F5", "F6", "F7", "F8",
-                                                "M1", "M2", "M3", "M4", "M5", "M6"};
+    static const std::set<std::string> kBiwi = {"F1", "F2", "F3", "F4", "F5", "F6", "F7",
+                                                "F8", "M1", "M2", "M3", "M4", "M5", "M6"};
     return kBiwi.count(s) > 0;
 }
 
@@ -39,10 +39,8 @@ Dataset DatasetLoader::load() {
     std::error_code ec;
     if (!fs::exists(root_, ec)) throw Error(root_.string(), "no such folder");
     if (!fs::is_directory(root_, ec)) throw Error(root_.string(), "not a folder (a dataset is a folder)");
-    if (fs::is_directory(root_ / "wav", ec) || fs::is_directory(root_ / "vertices_npy", ec))
-        loadFaceFormerLayout();
-    else
-        loadPerSubjectLayout();
+    if (fs::is_directory(root_ / "wav", ec) || fs::is_directory(root_ / "vertices_npy", ec)) loadFaceFormerLayout();
+    else loadPerSubjectLayout();
     if (data_.clips_.empty()) {
         std::string detail = data_.warnings_.empty() ? "" : " (first problem: " + data_.warnings_.front() + ")";
         throw Error(root_.string(), "dataset has no complete clip (audio + vertices + template)" + detail);
@@ -125,7 +123,8 @@ void DatasetLoader::loadFaceFormerTemplates() {
             if (!isMeshFile(p)) continue;
             const std::string subject = p.stem().string();
             if (data_.templates_.count(subject)) {
-                data_.warnings_.push_back(relative(p) + ": another template for " + subject + " was read first; ignored");
+                data_.warnings_.push_back(relative(p) + ": another template for " + subject +
+                                          " was read first; ignored");
                 continue;
             }
             data_.templates_[subject] = readMesh(p.string());
@@ -135,7 +134,8 @@ void DatasetLoader::loadFaceFormerTemplates() {
             return;
         }
     }
-    throw Error(root_.string(), "FaceFormer layout without templates: expected templates.pkl or templates/<subject>.ply|.obj");
+    throw Error(root_.string(),
+                "FaceFormer layout without templates: expected templates.pkl or templates/<subject>.ply|.obj");
 }
 
 // templates.pkl holds positions only. The faces (and UVs, groups, materials) come from a mesh of the same topology
@@ -183,18 +183,17 @@ void DatasetLoader::loadPerSubjectLayout() {
             if (isMeshFile(p)) meshes.push_back(p);
             hasNpy = hasNpy || isNpy(p);
         }
-        const auto named = std::find_if(meshes.begin(), meshes.end(), [](const fs::path& p) { return p.stem() == "template"; });
+        const auto named =
+            std::find_if(meshes.begin(), meshes.end(), [](const fs::path& p) { return p.stem() == "template"; });
         fs::path templatePath;
-        if (named != meshes.end())
-            templatePath = *named;
-        else if (meshes.size() == 1)
-            templatePath = meshes.front();
+        if (named != meshes.end()) templatePath = *named;
+        else if (meshes.size() == 1) templatePath = meshes.front();
         if (templatePath.empty()) {
             if (hasNpy)
-                data_.warnings_.push_back(relative(dir) + "/: " +
-                                          (meshes.empty() ? "clips but no template mesh"
-                                                          : "several meshes and none named template.*") +
-                                          "; skipped");
+                data_.warnings_.push_back(
+                    relative(dir) + "/: " +
+                    (meshes.empty() ? "clips but no template mesh" : "several meshes and none named template.*") +
+                    "; skipped");
             continue;
         }
         const std::string subject = dir.filename().string();
@@ -207,13 +206,12 @@ void DatasetLoader::loadPerSubjectLayout() {
         if (audio.empty() && vertices.empty()) continue;  // a folder of something else (masks/, renders/)
         data_.templates_[subject] = readMesh(templatePath.string());
         for (const auto& [stem, a] : audio)
-            if (!vertices.count(stem)) data_.warnings_.push_back(relative(a) + ": no matching " + stem + ".npy; skipped");
+            if (!vertices.count(stem))
+                data_.warnings_.push_back(relative(a) + ": no matching " + stem + ".npy; skipped");
         for (const auto& [stem, v] : vertices) {
             const auto a = audio.find(stem);
-            if (a == audio.end())
-                data_.warnings_.push_back(relative(v) + ": no matching audio file; skipped");
-            else
-                data_.clips_.push_back({subject, stem, a->second.string(), v.string()});
+            if (a == audio.end()) data_.warnings_.push_back(relative(v) + ": no matching audio file; skipped");
+            else data_.clips_.push_back({subject, stem, a->second.string(), v.string()});
         }
     }
     if (data_.templates_.empty())
@@ -229,7 +227,8 @@ void DatasetLoader::checkVertexCounts() {
         const std::size_t n = data_.templates_.at(s).vertexCount();
         if (n != data_.vertexCount_)
             throw Error(root_.string(), "templates disagree on the vertex count: " + first + " has " +
-                                            std::to_string(data_.vertexCount_) + ", " + s + " has " + std::to_string(n));
+                                            std::to_string(data_.vertexCount_) + ", " + s + " has " +
+                                            std::to_string(n));
     }
     // Each clip's npy header (a few hundred bytes) against its template, so `info` reports a clip
     // that training could not use, and training skips it with a warning instead of failing late.
@@ -239,11 +238,10 @@ void DatasetLoader::checkVertexCounts() {
         std::string problem;
         try {
             const std::vector<std::size_t> shape = readNpyShape(clip.verticesPath);
-            const std::size_t n = shape.size() == 2 && shape[1] % 3 == 0   ? shape[1] / 3
-                                  : shape.size() == 3 && shape[2] == 3 ? shape[1]
-                                                                       : 0;
-            if (n == 0)
-                problem = "not a vertex sequence (expected a (T, 3N) or (T, N, 3) array)";
+            const std::size_t n = shape.size() == 2 && shape[1] % 3 == 0 ? shape[1] / 3
+                                  : shape.size() == 3 && shape[2] == 3   ? shape[1]
+                                                                         : 0;
+            if (n == 0) problem = "not a vertex sequence (expected a (T, 3N) or (T, N, 3) array)";
             else if (n != expected)
                 problem = std::to_string(n) + " vertices per frame, but the template of " + clip.subject + " has " +
                           std::to_string(expected);
@@ -251,10 +249,8 @@ void DatasetLoader::checkVertexCounts() {
             data_.warnings_.push_back(std::string(e.what()) + "; skipped");  // names the file itself
             continue;
         }
-        if (problem.empty())
-            usable.push_back(std::move(clip));
-        else
-            data_.warnings_.push_back(relative(clip.verticesPath) + ": " + problem + "; skipped");
+        if (problem.empty()) usable.push_back(std::move(clip));
+        else data_.warnings_.push_back(relative(clip.verticesPath) + ": " + problem + "; skipped");
     }
     data_.clips_ = std::move(usable);
     if (data_.clips_.empty())
@@ -272,12 +268,9 @@ void DatasetLoader::decideKind() {
         manifest = datasets::readManifest(corpus.string());
     } else {
         if (fs::is_regular_file(own, ec)) manifest = datasets::readManifest(own.string());
-        if (std::all_of(subjects.begin(), subjects.end(), isVocasetSubject))
-            data_.kind_ = DatasetKind::Vocaset;
-        else if (std::all_of(subjects.begin(), subjects.end(), isBiwiSubject))
-            data_.kind_ = DatasetKind::Biwi;
-        else
-            data_.kind_ = DatasetKind::Custom;
+        if (std::all_of(subjects.begin(), subjects.end(), isVocasetSubject)) data_.kind_ = DatasetKind::Vocaset;
+        else if (std::all_of(subjects.begin(), subjects.end(), isBiwiSubject)) data_.kind_ = DatasetKind::Biwi;
+        else data_.kind_ = DatasetKind::Custom;
     }
 
     if (data_.kind_ == DatasetKind::Vocaset) {
@@ -318,7 +311,8 @@ void DatasetLoader::loadMasks() {
     for (const fs::path& dir : {root_, root_ / "regions"}) {
         const fs::path flame = dir / "FLAME_masks.pkl";
         if (fs::is_regular_file(flame, ec))
-            for (auto& [name, indices] : readFlameMasks(flame.string())) addMask(name, std::move(indices), flame.string());
+            for (auto& [name, indices] : readFlameMasks(flame.string()))
+                addMask(name, std::move(indices), flame.string());
     }
     for (const fs::path& dir : {root_, root_ / "regions"}) {
         for (const auto& [file, name] : {std::pair{"lve.txt", "lips"}, std::pair{"fdd.txt", "upper"}}) {

@@ -78,16 +78,14 @@ DatasetSplits tailSplits(const std::vector<ClipRef>& clips) {
     DatasetSplits splits;
     splits.rule = "per subject, clips sorted by name: last 10% test, previous 10% val, rest train";
     for (auto& [subject, list] : bySubject) {
-        std::sort(list.begin(), list.end(), [](const ClipRef* a, const ClipRef* b) { return a->sentence < b->sentence; });
+        std::sort(list.begin(), list.end(),
+                  [](const ClipRef* a, const ClipRef* b) { return a->sentence < b->sentence; });
         const std::size_t n = list.size();
         const std::size_t held = n >= 3 ? std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(n * 0.1))) : 0;
         for (std::size_t i = 0; i < n; ++i) {
-            if (i >= n - held)
-                splits.test.push_back(*list[i]);
-            else if (i >= n - 2 * held)
-                splits.val.push_back(*list[i]);
-            else
-                splits.train.push_back(*list[i]);
+            if (i >= n - held) splits.test.push_back(*list[i]);
+            else if (i >= n - 2 * held) splits.val.push_back(*list[i]);
+            else splits.train.push_back(*list[i]);
         }
     }
     return splits;

@@ -14,7 +14,7 @@ int sentenceNumber(const std::string& sentence);
 
 struct SubjectRange {
     std::string subject;
-    int first = 0;        // inclusive sentence-number range
+    int first = 0;  // inclusive sentence-number range
     int last = INT_MAX;
 };
 

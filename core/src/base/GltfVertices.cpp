@@ -54,7 +54,8 @@ GltfVertices gltfVertices(const Mesh& mesh) {
         out.source.resize(n);
         for (std::uint32_t v = 0; v < n; ++v) out.source[v] = v;
         for (std::size_t k = 0; k < mesh.faceVertices.size(); ++k) {
-            if (mesh.faceVertices[k] >= n) throw Error("glTF export: face corner " + std::to_string(k) + " indexes past the vertices");
+            if (mesh.faceVertices[k] >= n)
+                throw Error("glTF export: face corner " + std::to_string(k) + " indexes past the vertices");
             corner[k] = mesh.faceVertices[k];
         }
     }

@@ -96,9 +96,11 @@ GltfExportStats writeGltf(const std::string& path, const Mesh& mesh, const Blend
     if (ext != ".glb" && ext != ".gltf") throw Error(path, "a glTF file ends in .glb or .gltf");
     const std::size_t n = mesh.vertexCount(), C = shapes.count();
     if (shapes.vertices != n)
-        throw Error(path, "the blend shapes have " + std::to_string(shapes.vertices) + " vertices, the mesh " + std::to_string(n));
+        throw Error(path, "the blend shapes have " + std::to_string(shapes.vertices) + " vertices, the mesh " +
+                              std::to_string(n));
     if (weights.count() != C || weights.values.size() != weights.frames * C)
-        throw Error(path, std::to_string(weights.count()) + " weight columns for " + std::to_string(C) + " blend shapes");
+        throw Error(path,
+                    std::to_string(weights.count()) + " weight columns for " + std::to_string(C) + " blend shapes");
     if (!(weights.fps > 0)) throw Error(path, "the frame rate must be positive");
     if (mesh.faceCount() == 0) throw Error(path, "the mesh has no faces");
 
@@ -130,8 +132,9 @@ GltfExportStats writeGltf(const std::string& path, const Mesh& mesh, const Blend
     prim.attributes["POSITION"] = b.vec3(positions, TINYGLTF_TARGET_ARRAY_BUFFER);
     prim.attributes["NORMAL"] = b.vec3(verts.normals, TINYGLTF_TARGET_ARRAY_BUFFER);
     if (!verts.uvs.empty())
-        prim.attributes["TEXCOORD_0"] = b.accessor(b.view(verts.uvs.data(), verts.uvs.size() * 4, TINYGLTF_TARGET_ARRAY_BUFFER),
-                                                   TINYGLTF_COMPONENT_TYPE_FLOAT, G, TINYGLTF_TYPE_VEC2);
+        prim.attributes["TEXCOORD_0"] =
+            b.accessor(b.view(verts.uvs.data(), verts.uvs.size() * 4, TINYGLTF_TARGET_ARRAY_BUFFER),
+                       TINYGLTF_COMPONENT_TYPE_FLOAT, G, TINYGLTF_TYPE_VEC2);
     // 16-bit indices where they fit: a quarter less index data for the usual face meshes.
     const bool shortIndices = G < 65535;
     if (shortIndices) {
@@ -139,8 +142,9 @@ GltfExportStats writeGltf(const std::string& path, const Mesh& mesh, const Blend
         prim.indices = b.accessor(b.view(idx.data(), idx.size() * 2, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER),
                                   TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, idx.size(), TINYGLTF_TYPE_SCALAR);
     } else {
-        prim.indices = b.accessor(b.view(verts.triangles.data(), verts.triangles.size() * 4, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER),
-                                  TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, verts.triangles.size(), TINYGLTF_TYPE_SCALAR);
+        prim.indices =
+            b.accessor(b.view(verts.triangles.data(), verts.triangles.size() * 4, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER),
+                       TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, verts.triangles.size(), TINYGLTF_TYPE_SCALAR);
     }
 
     // One morph target per blend shape. Sparse storage costs an index (2 or 4 bytes) plus 12 bytes
@@ -153,18 +157,18 @@ GltfExportStats writeGltf(const std::string& path, const Mesh& mesh, const Blend
             for (int a = 0; a < 3; ++a) dense[3 * g + a] = d[3 * verts.source[g] + a] * scales[c];
         double peak = 0;
         for (std::size_t g = 0; g < G; ++g)
-            peak = std::max(peak, std::sqrt(double(dense[3 * g]) * dense[3 * g] + double(dense[3 * g + 1]) * dense[3 * g + 1] +
+            peak = std::max(peak, std::sqrt(double(dense[3 * g]) * dense[3 * g] +
+                                            double(dense[3 * g + 1]) * dense[3 * g + 1] +
                                             double(dense[3 * g + 2]) * dense[3 * g + 2]));
         const double threshold = options.sparseThreshold * peak;
         std::vector<std::uint32_t> moving;
         double dropped = 0;
         for (std::size_t g = 0; g < G; ++g) {
-            const double len = std::sqrt(double(dense[3 * g]) * dense[3 * g] + double(dense[3 * g + 1]) * dense[3 * g + 1] +
-                                         double(dense[3 * g + 2]) * dense[3 * g + 2]);
-            if (len > threshold && len > 0)
-                moving.push_back(std::uint32_t(g));
-            else
-                dropped = std::max(dropped, len);
+            const double len =
+                std::sqrt(double(dense[3 * g]) * dense[3 * g] + double(dense[3 * g + 1]) * dense[3 * g + 1] +
+                          double(dense[3 * g + 2]) * dense[3 * g + 2]);
+            if (len > threshold && len > 0) moving.push_back(std::uint32_t(g));
+            else dropped = std::max(dropped, len);
         }
         const std::size_t denseBytes = 12 * G;
         const std::size_t sparseBytes = ((moving.size() * indexBytes + 3) & ~std::size_t(3)) + 12 * moving.size();
@@ -251,8 +255,8 @@ GltfExportStats writeGltf(const std::string& path, const Mesh& mesh, const Blend
     if (weights.frames > 0) {
         std::vector<float> times(weights.frames);
         for (std::size_t t = 0; t < weights.frames; ++t) times[t] = float(double(t) / weights.fps);
-        const int input = b.accessor(b.view(times.data(), times.size() * 4), TINYGLTF_COMPONENT_TYPE_FLOAT, times.size(),
-                                     TINYGLTF_TYPE_SCALAR);
+        const int input = b.accessor(b.view(times.data(), times.size() * 4), TINYGLTF_COMPONENT_TYPE_FLOAT,
+                                     times.size(), TINYGLTF_TYPE_SCALAR);
         m.accessors[std::size_t(input)].minValues = {double(times.front())};
         m.accessors[std::size_t(input)].maxValues = {double(times.back())};
         const int output = b.accessor(b.view(animated.data(), animated.size() * 4), TINYGLTF_COMPONENT_TYPE_FLOAT,

@@ -37,9 +37,9 @@ std::string encodeObj(const Mesh& mesh);
 // `vt` lines plus the faces with their `g`/`usemtl` changes.
 void appendObjMaterialLibrary(std::string& out, const Mesh& mesh);
 void appendObjTopology(std::string& out, const Mesh& mesh);
-std::string encodePly(const Mesh& mesh);   // binary little-endian
-std::string encodeOff(const Mesh& mesh);   // ASCII
-std::string encodeStl(const Mesh& mesh);   // binary, polygons fan-triangulated
+std::string encodePly(const Mesh& mesh);  // binary little-endian
+std::string encodeOff(const Mesh& mesh);  // ASCII
+std::string encodeStl(const Mesh& mesh);  // binary, polygons fan-triangulated
 
 // Throws naming `path` unless every face index addresses a vertex, every face has >= 3 corners and
 // every UV, group and material index is in range.

@@ -53,8 +53,8 @@ void validateMesh(const std::string& path, const Mesh& mesh) {
         for (std::uint32_t i = mesh.faceStart[f]; i < mesh.faceStart[f + 1]; ++i)
             if (mesh.faceVertices[i] >= n)
                 throw Error(path, "face " + std::to_string(f) + " refers to vertex " +
-                                      std::to_string(mesh.faceVertices[i]) + " but the mesh has " +
-                                      std::to_string(n) + " vertices");
+                                      std::to_string(mesh.faceVertices[i]) + " but the mesh has " + std::to_string(n) +
+                                      " vertices");
     }
     if (!mesh.faceUvs.empty()) {
         if (mesh.faceUvs.size() != mesh.faceVertices.size())
@@ -77,14 +77,10 @@ Mesh readMesh(const std::string& path) {
     if (std::filesystem::is_directory(path, ec)) throw Error(path, "is a folder, not a mesh file");
     const std::string ext = lowerExtension(path);
     Mesh mesh;
-    if (ext == ".obj")
-        mesh = meshio::readObj(path);
-    else if (ext == ".ply" || ext == ".off" || ext == ".stl")
-        mesh = meshio::readWithOpenMesh(path);
-    else if (isSceneFormat(ext))
-        mesh = meshio::readWithAssimp(path);
-    else
-        throw Error(path, "unsupported mesh format '" + ext + "' (" + kReadable + ")");
+    if (ext == ".obj") mesh = meshio::readObj(path);
+    else if (ext == ".ply" || ext == ".off" || ext == ".stl") mesh = meshio::readWithOpenMesh(path);
+    else if (isSceneFormat(ext)) mesh = meshio::readWithAssimp(path);
+    else throw Error(path, "unsupported mesh format '" + ext + "' (" + kReadable + ")");
     if (mesh.vertexCount() == 0) throw Error(path, "mesh has no vertices");
     // An Inf or NaN coordinate ("v 1 inf 0" parses) would put NaN into every animated frame.
     requireFinite(path, mesh.positions.data(), mesh.positions.size(), "vertex positions");
@@ -96,16 +92,11 @@ void writeMesh(const std::string& path, const Mesh& mesh) {
     const std::string ext = lowerExtension(path);
     meshio::validateMesh(path, mesh);
     std::string bytes;
-    if (ext == ".obj")
-        bytes = meshio::encodeObj(mesh);
-    else if (ext == ".ply")
-        bytes = meshio::encodePly(mesh);
-    else if (ext == ".off")
-        bytes = meshio::encodeOff(mesh);
-    else if (ext == ".stl")
-        bytes = meshio::encodeStl(mesh);
-    else
-        throw Error(path, "cannot write mesh format '" + ext + "' (" + kWritable + ")");
+    if (ext == ".obj") bytes = meshio::encodeObj(mesh);
+    else if (ext == ".ply") bytes = meshio::encodePly(mesh);
+    else if (ext == ".off") bytes = meshio::encodeOff(mesh);
+    else if (ext == ".stl") bytes = meshio::encodeStl(mesh);
+    else throw Error(path, "cannot write mesh format '" + ext + "' (" + kWritable + ")");
     writeFileAtomically(path, bytes);
 }
 

@@ -45,10 +45,8 @@ std::string encodePly(const Mesh& mesh) {
     for (float v : mesh.positions) appendRaw(out, v);
     for (std::size_t f = 0; f < mesh.faceCount(); ++f) {
         const std::uint32_t n = mesh.faceStart[f + 1] - mesh.faceStart[f];
-        if (wideCounts)
-            appendRaw(out, n);
-        else
-            appendRaw(out, static_cast<std::uint8_t>(n));
+        if (wideCounts) appendRaw(out, n);
+        else appendRaw(out, static_cast<std::uint8_t>(n));
         for (std::uint32_t i = mesh.faceStart[f]; i < mesh.faceStart[f + 1]; ++i)
             appendRaw(out, static_cast<std::int32_t>(mesh.faceVertices[i]));
     }

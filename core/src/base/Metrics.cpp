@@ -42,7 +42,8 @@ double frameCost(const float* a, const float* b, const VertexIndices& face) {
 // D(i,j) = c(i,j) + min(D(i-1,j), D(i,j-1), D(i-1,j-1)).
 // (The paper's reference code leaves row 0 at zero, which lets the path skip the start of one
 // sequence for free; this is the textbook recursion.)
-double dtw(const VertexSequence& a, std::size_t ta, const VertexSequence& b, std::size_t tb, const VertexIndices& face) {
+double dtw(const VertexSequence& a, std::size_t ta, const VertexSequence& b, std::size_t tb,
+           const VertexIndices& face) {
     std::vector<double> previous(tb), current(tb);
     for (std::size_t i = 0; i < ta; ++i) {
         const float* fa = a.frame(i);
@@ -105,7 +106,8 @@ void MetricAccumulator::add(const VertexSequence& prediction, const VertexSequen
     checkPair(prediction, groundTruth);
     const std::size_t n = prediction.vertices;
     if (templ.size() != 3 * n)
-        throw Error("template has " + std::to_string(templ.size() / 3) + " vertices, the sequences " + std::to_string(n));
+        throw Error("template has " + std::to_string(templ.size() / 3) + " vertices, the sequences " +
+                    std::to_string(n));
     if (regions_.lips.empty()) throw Error("the lip region is empty");
     if (regions_.upper.empty()) throw Error("the upper-face region is empty");
     checkIndices(regions_.lips, n, "lip");

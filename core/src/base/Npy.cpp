@@ -21,7 +21,7 @@ namespace {
 constexpr char kMagic[] = "\x93NUMPY";
 constexpr std::size_t kMagicSize = 6;
 constexpr std::size_t kMaxHeader = 1u << 20;  // real headers are ~100 bytes; refuse absurd ones
-constexpr std::size_t kAlign = 64;             // numpy aligns the data start to 64 bytes
+constexpr std::size_t kAlign = 64;            // numpy aligns the data start to 64 bytes
 // Converts raw elements of one float width and the file's byte order to host float32.
 template <typename F>
 void convert(const char* raw, std::size_t count, bool bigEndian, float* out) {
@@ -53,7 +53,8 @@ npy::Header readHeader(std::ifstream& in, const std::string& path, std::size_t f
         headerLength = bytes::getU32(prefix + 8, false);
         dataOffset = 12;
     }
-    if (headerLength > kMaxHeader) throw Error(path, "npy header too large (" + std::to_string(headerLength) + " bytes)");
+    if (headerLength > kMaxHeader)
+        throw Error(path, "npy header too large (" + std::to_string(headerLength) + " bytes)");
     if (dataOffset + headerLength > fileSize)
         throw Error(path, "truncated npy header (needs " + std::to_string(headerLength) + " bytes)");
     std::string headerText(headerLength, '\0');
@@ -97,8 +98,9 @@ NpyArray readNpy(const std::string& path) {
     if (order != '<' && order != '>' && order != '=')
         throw Error(path, "unsupported byte order in dtype '" + header.descr + "'");
     if (header.fortranOrder)
-        throw Error(path, "array is in Fortran (column-major) order; save it in C order "
-                          "(numpy.ascontiguousarray) and try again");
+        throw Error(path,
+                    "array is in Fortran (column-major) order; save it in C order "
+                    "(numpy.ascontiguousarray) and try again");
     const std::size_t itemSize = header.descr[2] == '4' ? 4 : 8;
 
     std::size_t count = 1;
@@ -150,7 +152,8 @@ std::string fileHeader(const std::vector<std::size_t>& shape) {
     } else {
         header = wrap(4);
         const std::size_t n = header.size();
-        prefix += {'\x02', '\x00', char(n & 0xff), char((n >> 8) & 0xff), char((n >> 16) & 0xff), char((n >> 24) & 0xff)};
+        prefix +=
+            {'\x02', '\x00', char(n & 0xff), char((n >> 8) & 0xff), char((n >> 16) & 0xff), char((n >> 24) & 0xff)};
     }
     return prefix + header;
 }

@@ -71,7 +71,6 @@ void checkSize(const Context& ctx, const NdArray& array) {
                  " of " + array.dtypeName() + " needs " + std::to_string(count * std::size_t(array.itemSize)));
 }
 
-
 // Storage offset (in elements) of C-order element `index`.
 std::size_t storageIndex(const NdArray& a, std::size_t index) {
     if (!a.fortranOrder || a.shape.size() < 2) return index;
@@ -95,7 +94,10 @@ std::vector<Out> convert(const NdArray& a) {
     for (std::size_t i = 0; i < n; ++i) {
         const char* p = a.bytes.data() + storageIndex(a, i) * std::size_t(a.itemSize);
         switch (a.kind) {
-            case 'f': out[i] = a.itemSize == 4 ? Out(bytes::load<float>(p, a.bigEndian)) : Out(bytes::load<double>(p, a.bigEndian)); break;
+            case 'f':
+                out[i] = a.itemSize == 4 ? Out(bytes::load<float>(p, a.bigEndian))
+                                         : Out(bytes::load<double>(p, a.bigEndian));
+                break;
             case 'b': out[i] = Out(p[0] != 0); break;
             case 'i':
                 switch (a.itemSize) {
@@ -159,7 +161,8 @@ NdArray toNdArray(const std::string& path, const std::string& context, const Val
         readShape(ctx, state->items[base], array);
         readDtype(ctx, state->items[base + 1], array);
         const Value* fortran = state->items[base + 2];
-        array.fortranOrder = (fortran->kind == Kind::Bool && fortran->boolean) || (fortran->kind == Kind::Int && fortran->integer);
+        array.fortranOrder =
+            (fortran->kind == Kind::Bool && fortran->boolean) || (fortran->kind == Kind::Int && fortran->integer);
         const Value* data = state->items[base + 3];
         if (data->kind == Kind::List) ctx.fail("object arrays are not supported");
         if (!data->isText()) ctx.fail("numpy array data is a " + describe(*data) + ", not bytes");
@@ -205,15 +208,13 @@ std::vector<std::pair<std::string, NdArray>> readArrayDict(const std::string& pa
         NdArray array = toNdArray(path, "key '" + key->text + "'", *root->items[i + 1]);
         decoded += array.bytes.size();
         if (decoded > maxDecoded)
-            throw Error(path, "arrays decode to more than " + std::to_string(maxDecoded) +
-                                  " bytes from a file of " + std::to_string(bytes.size()) +
+            throw Error(path, "arrays decode to more than " + std::to_string(maxDecoded) + " bytes from a file of " +
+                                  std::to_string(bytes.size()) +
                                   " (the same data referenced over and over: corrupt or hostile)");
         // A repeated key replaces the earlier value, as it does when Python loads the dict.
         auto same = std::find_if(result.begin(), result.end(), [&](const auto& e) { return e.first == key->text; });
-        if (same != result.end())
-            same->second = std::move(array);
-        else
-            result.emplace_back(key->text, std::move(array));
+        if (same != result.end()) same->second = std::move(array);
+        else result.emplace_back(key->text, std::move(array));
     }
     return result;
 }

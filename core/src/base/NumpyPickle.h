@@ -13,17 +13,17 @@ namespace parley::pickle {
 
 struct NdArray {
     std::vector<std::size_t> shape;
-    char kind = 'f';          // 'f' float, 'i' signed, 'u' unsigned, 'b' bool
+    char kind = 'f';  // 'f' float, 'i' signed, 'u' unsigned, 'b' bool
     int itemSize = 8;
     bool bigEndian = false;
     bool fortranOrder = false;
-    std::string bytes;        // raw element data as stored
+    std::string bytes;  // raw element data as stored
 
     std::size_t count() const;
-    std::string dtypeName() const;   // "float64", "int32", ...
-    std::string shapeText() const;   // "(5023, 3)"
-    std::vector<double> toDoubles() const;          // C order
-    std::vector<std::int64_t> toIntegers() const;   // C order; requires an integer or bool kind
+    std::string dtypeName() const;                 // "float64", "int32", ...
+    std::string shapeText() const;                 // "(5023, 3)"
+    std::vector<double> toDoubles() const;         // C order
+    std::vector<std::int64_t> toIntegers() const;  // C order; requires an integer or bool kind
 };
 
 // Interprets one value; `context` (e.g. "key 'F1'") prefixes problems.

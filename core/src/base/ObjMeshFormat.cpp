@@ -158,8 +158,8 @@ Mesh readObj(const std::string& path) {
             while (line.token(tok)) {
                 const std::size_t slash = tok.find('/');
                 long long v = 0;
-                if (!parseInt(tok.substr(0, slash), v)) throw Error(path, where + "malformed face corner '" +
-                                                                              std::string(tok) + "'");
+                if (!parseInt(tok.substr(0, slash), v))
+                    throw Error(path, where + "malformed face corner '" + std::string(tok) + "'");
                 corners.push_back(resolveIndex(v, mesh.vertexCount(), path, lineNumber, "vertex"));
                 std::string_view rest = slash == std::string_view::npos ? std::string_view{} : tok.substr(slash + 1);
                 std::string_view uvText = rest.substr(0, rest.find('/'));
@@ -167,7 +167,8 @@ Mesh readObj(const std::string& path) {
                     faceHasUvs = false;
                 } else {
                     long long t = 0;
-                    if (!parseInt(uvText, t)) throw Error(path, where + "malformed face corner '" + std::string(tok) + "'");
+                    if (!parseInt(uvText, t))
+                        throw Error(path, where + "malformed face corner '" + std::string(tok) + "'");
                     cornerUvs.push_back(resolveIndex(t, mesh.uvs.size() / 2, path, lineNumber, "texture coordinate"));
                 }
             }
@@ -177,8 +178,7 @@ Mesh readObj(const std::string& path) {
             mesh.faceStart.push_back(static_cast<std::uint32_t>(mesh.faceVertices.size()));
             if (faceHasUvs && cornerUvs.size() == corners.size())
                 mesh.faceUvs.insert(mesh.faceUvs.end(), cornerUvs.begin(), cornerUvs.end());
-            else
-                everyCornerHasUv = false;
+            else everyCornerHasUv = false;
             // A face's group is its `g`, or the object it belongs to when no `g` names it.
             groups.addFace(groups.current() ? groups.current() : object);
             materials.addFace(materials.current());
@@ -191,10 +191,8 @@ Mesh readObj(const std::string& path) {
             groups.clearCurrent();  // a new object starts outside the previous object's groups
         } else if (keyword == "usemtl") {
             std::string name = line.rest();
-            if (name.empty())
-                materials.clearCurrent();
-            else
-                materials.setCurrent(std::move(name));
+            if (name.empty()) materials.clearCurrent();
+            else materials.setCurrent(std::move(name));
         } else if (keyword == "mtllib") {
             const std::string files = line.rest();
             if (!files.empty()) mesh.materialLibrary += (mesh.materialLibrary.empty() ? "" : " ") + files;

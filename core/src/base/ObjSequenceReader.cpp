@@ -131,9 +131,9 @@ VertexSequence readObjSequence(const std::string& path, double fps, std::size_t 
     if (files.empty()) throw Error(where, "no OBJ frames found");
     for (std::size_t i = 1; i < files.size(); ++i)
         if (files[i].number != files[i - 1].number + 1)
-            throw Error(where, "frame " + std::to_string(files[i - 1].number + 1) + " is missing (sequence jumps from " +
-                                   files[i - 1].path.filename().string() + " to " +
-                                   files[i].path.filename().string() + ")");
+            throw Error(where, "frame " + std::to_string(files[i - 1].number + 1) +
+                                   " is missing (sequence jumps from " + files[i - 1].path.filename().string() +
+                                   " to " + files[i].path.filename().string() + ")");
 
     VertexSequence s;
     s.fps = fps;

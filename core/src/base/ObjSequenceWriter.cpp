@@ -83,7 +83,8 @@ void writeStagedFile(const fs::path& path, const std::string& text) {
     errno = 0;
     const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
     const int writeErr = errno;
-    if (std::fclose(f) != 0 || !ok) throw Error(path.string(), std::string("write failed (") + std::strerror(ok ? errno : writeErr) + ")");
+    if (std::fclose(f) != 0 || !ok)
+        throw Error(path.string(), std::string("write failed (") + std::strerror(ok ? errno : writeErr) + ")");
 }
 
 void syncFileSystemOf(const fs::path& folder) {
@@ -92,7 +93,8 @@ void syncFileSystemOf(const fs::path& folder) {
     const int rc = ::syncfs(fd);
     const int err = errno;
     ::close(fd);
-    if (rc != 0) throw Error(folder.string(), std::string("cannot flush the frames to disk (") + std::strerror(err) + ")");
+    if (rc != 0)
+        throw Error(folder.string(), std::string("cannot flush the frames to disk (") + std::strerror(err) + ")");
 }
 
 // The staging folder of `folder` is its hidden sibling ".NAME.parley-staging-PID-N"; after a swap
@@ -117,13 +119,15 @@ void removeStaleSiblings(const fs::path& folder) {
     const std::string prefix = stagingPrefix(folder);
     for (const auto& entry : fs::directory_iterator(folder.parent_path(), ec)) {
         const std::string name = entry.path().filename().string();
-        if (name.compare(0, prefix.size(), prefix) == 0 && writerIsGone(name, prefix.size())) fs::remove_all(entry.path(), ec);
+        if (name.compare(0, prefix.size(), prefix) == 0 && writerIsGone(name, prefix.size()))
+            fs::remove_all(entry.path(), ec);
     }
     // Earlier versions staged inside the folder, without a process id.
     if (fs::is_directory(folder, ec))
         for (const auto& entry : fs::directory_iterator(folder, ec)) {
             const std::string name = entry.path().filename().string();
-            if (name.rfind(".parley-staging-", 0) == 0 && name.find('-', 16) == std::string::npos) fs::remove_all(entry.path(), ec);
+            if (name.rfind(".parley-staging-", 0) == 0 && name.find('-', 16) == std::string::npos)
+                fs::remove_all(entry.path(), ec);
         }
 }
 
@@ -145,7 +149,8 @@ void syncFolder(const fs::path& folder) {
 
 class ObjSink : public SequenceSink {
 public:
-    ObjSink(const FramePattern& pattern, std::size_t frames, std::size_t vertices, const Mesh& topology, long firstNumber)
+    ObjSink(const FramePattern& pattern, std::size_t frames, std::size_t vertices, const Mesh& topology,
+            long firstNumber)
         : pattern_(pattern), vertices_(vertices), firstNumber_(firstNumber) {
         folder_ = fs::absolute(pattern.folder.empty() ? fs::path(".") : pattern.folder).lexically_normal();
         if (folder_.filename().empty()) folder_ = folder_.parent_path();  // "out/" -> "out"
@@ -204,11 +209,12 @@ private:
     bool swapWithStaging() {
         if (::renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, folder_.c_str(), RENAME_EXCHANGE) != 0) {
             if (errno == EINVAL || errno == ENOSYS || errno == ENOTSUP || errno == EXDEV) return false;
-            throw Error(folder_.string(), std::string("cannot swap in the finished frames (") + std::strerror(errno) + ")");
+            throw Error(folder_.string(),
+                        std::string("cannot swap in the finished frames (") + std::strerror(errno) + ")");
         }
         syncFolder(folder_.parent_path());
         std::error_code ec;
-        fs::remove_all(staging_, ec);   // killed before this ends, the next export removes the rest
+        fs::remove_all(staging_, ec);  // killed before this ends, the next export removes the rest
         staging_.clear();
         return true;
     }
@@ -219,7 +225,9 @@ private:
         std::error_code ec;
         for (const auto& name : names_) {
             fs::rename(staging_ / name, folder_ / name, ec);
-            if (ec) throw Error((folder_ / name).string(), "cannot move the finished frame into place (" + ec.message() + ")");
+            if (ec)
+                throw Error((folder_ / name).string(),
+                            "cannot move the finished frame into place (" + ec.message() + ")");
         }
         const std::set<std::string> written(names_.begin(), names_.end());
         for (const auto& entry : fs::directory_iterator(folder_, ec)) {

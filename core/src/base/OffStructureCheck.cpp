@@ -46,7 +46,9 @@ public:
         throw Error(path_, "corrupt or truncated off mesh (header declares " + std::to_string(counts_.vertices) +
                                " vertices and " + std::to_string(counts_.faces) + " faces, " + detail + ")");
     }
-    [[noreturn]] void corrupt(const std::string& detail) const { throw Error(path_, "corrupt off mesh (" + detail + ")"); }
+    [[noreturn]] void corrupt(const std::string& detail) const {
+        throw Error(path_, "corrupt off mesh (" + detail + ")");
+    }
 
     DeclaredCounts ascii(std::string_view bytes, std::size_t pos) {
         TextScanner s(bytes, pos);
@@ -67,7 +69,8 @@ public:
         for (std::size_t v = 0; v < counts_.vertices; ++v) {
             for (int c = 0; c < coordinates; ++c) {
                 if (!s.token(tok)) shortFile("the file ends at vertex " + std::to_string(v));
-                if (!isNumber(tok)) corrupt("vertex " + std::to_string(v) + ": '" + std::string(tok) + "' is not a number");
+                if (!isNumber(tok))
+                    corrupt("vertex " + std::to_string(v) + ": '" + std::string(tok) + "' is not a number");
             }
             s.skipLine();  // colours and texture coordinates: OpenMesh parses the rest of the line apart
         }

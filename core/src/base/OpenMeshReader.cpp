@@ -153,9 +153,9 @@ Mesh readWithOpenMesh(const std::string& path) {
     // OpenMesh's readers stop quietly at a short file; the header's own counts reveal it.
     if (declared.known &&
         (declared.vertices != importer.mesh.vertexCount() || declared.faces != importer.mesh.faceCount()))
-        throw Error(path, "corrupt or truncated " + format + " mesh (header declares " + std::to_string(declared.vertices) +
-                              " vertices and " + std::to_string(declared.faces) + " faces, the file holds " +
-                              std::to_string(importer.mesh.vertexCount()) + " and " +
+        throw Error(path, "corrupt or truncated " + format + " mesh (header declares " +
+                              std::to_string(declared.vertices) + " vertices and " + std::to_string(declared.faces) +
+                              " faces, the file holds " + std::to_string(importer.mesh.vertexCount()) + " and " +
                               std::to_string(importer.mesh.faceCount()) + ")");
     if (importer.unsupportedFace) throw Error(path, "mesh has faces OpenMesh could not index");
     Mesh mesh = std::move(importer.mesh);

@@ -19,7 +19,8 @@ constexpr std::size_t kMaxValues = std::size_t(1) << 18;
 class Machine {
 public:
     Machine(const std::string& path, const std::string& bytes, Arena& arena)
-        : path_(path), data_(reinterpret_cast<const unsigned char*>(bytes.data())), size_(bytes.size()), arena_(arena) {}
+        : path_(path), data_(reinterpret_cast<const unsigned char*>(bytes.data())), size_(bytes.size()), arena_(arena) {
+    }
 
     Value* run();
 
@@ -115,7 +116,8 @@ private:
     Value* makeLong(const std::string& bytes) {  // little-endian two's complement
         if (bytes.size() > 8) fail("integer wider than 64 bits");
         std::uint64_t v = 0;
-        for (std::size_t i = 0; i < bytes.size(); ++i) v |= std::uint64_t(static_cast<unsigned char>(bytes[i])) << (8 * i);
+        for (std::size_t i = 0; i < bytes.size(); ++i)
+            v |= std::uint64_t(static_cast<unsigned char>(bytes[i])) << (8 * i);
         if (!bytes.empty() && bytes.size() < 8 && (static_cast<unsigned char>(bytes.back()) & 0x80))
             v |= ~std::uint64_t(0) << (8 * bytes.size());
         return makeInt(static_cast<std::int64_t>(v));
@@ -181,15 +183,26 @@ void Machine::step(unsigned char op) {
         case '}': push(make(Kind::Dict)); break;
         case ']': push(make(Kind::List)); break;
         case ')': push(make(Kind::Tuple)); break;
-        case 0x8f: push(make(Kind::Set)); break;                                   // EMPTY_SET
+        case 0x8f: push(make(Kind::Set)); break;  // EMPTY_SET
         case 'd': push(makeSequence(Kind::Dict, popMark())); break;
         case 'l': push(makeSequence(Kind::List, popMark())); break;
         case 't': push(makeSequence(Kind::Tuple, popMark())); break;
-        case 0x91: push(makeSequence(Kind::Set, popMark())); break;                // FROZENSET
-        case 0x85: { Value* a = pop(); push(makeSequence(Kind::Tuple, {a})); break; }
-        case 0x86: { Value* b = pop(); Value* a = pop(); push(makeSequence(Kind::Tuple, {a, b})); break; }
+        case 0x91: push(makeSequence(Kind::Set, popMark())); break;  // FROZENSET
+        case 0x85: {
+            Value* a = pop();
+            push(makeSequence(Kind::Tuple, {a}));
+            break;
+        }
+        case 0x86: {
+            Value* b = pop();
+            Value* a = pop();
+            push(makeSequence(Kind::Tuple, {a, b}));
+            break;
+        }
         case 0x87: {
-            Value* c = pop(); Value* b = pop(); Value* a = pop();
+            Value* c = pop();
+            Value* b = pop();
+            Value* a = pop();
             push(makeSequence(Kind::Tuple, {a, b, c}));
             break;
         }
@@ -242,8 +255,16 @@ void Machine::step(unsigned char op) {
         case 'J': push(makeInt(static_cast<std::int32_t>(little(4)))); break;
         case 'K': push(makeInt(static_cast<std::int64_t>(little(1)))); break;
         case 'M': push(makeInt(static_cast<std::int64_t>(little(2)))); break;
-        case 0x8a: { const auto n = little(1); push(makeLong(take(n))); break; }  // LONG1
-        case 0x8b: { const auto n = little(4); push(makeLong(take(n))); break; }  // LONG4
+        case 0x8a: {
+            const auto n = little(1);
+            push(makeLong(take(n)));
+            break;
+        }  // LONG1
+        case 0x8b: {
+            const auto n = little(4);
+            push(makeLong(take(n)));
+            break;
+        }  // LONG4
         case 'G': {
             const std::string b = take(8);
             std::uint64_t bits = 0;
@@ -270,16 +291,52 @@ void Machine::step(unsigned char op) {
         }
         case 'S': push(makeText(Kind::Bytes, textArgument(decodeStringLiteral(line()), "STRING"))); break;
         case 'V': push(makeText(Kind::Text, textArgument(decodeRawUnicodeEscape(line()), "UNICODE"))); break;
-        case 'T': { const auto n = little(4); push(makeText(Kind::Bytes, take(n))); break; }    // BINSTRING
-        case 'U': { const auto n = little(1); push(makeText(Kind::Bytes, take(n))); break; }    // SHORT_BINSTRING
-        case 'B': { const auto n = little(4); push(makeText(Kind::Bytes, take(n))); break; }    // BINBYTES
-        case 'C': { const auto n = little(1); push(makeText(Kind::Bytes, take(n))); break; }    // SHORT_BINBYTES
-        case 0x8e: { const auto n = little(8); push(makeText(Kind::Bytes, take(n))); break; }   // BINBYTES8
-        case 0x96: { const auto n = little(8); push(makeText(Kind::Bytes, take(n))); break; }   // BYTEARRAY8
-        case 'X': { const auto n = little(4); push(makeText(Kind::Text, take(n))); break; }     // BINUNICODE
-        case 0x8c: { const auto n = little(1); push(makeText(Kind::Text, take(n))); break; }    // SHORT_BINUNICODE
-        case 0x8d: { const auto n = little(8); push(makeText(Kind::Text, take(n))); break; }    // BINUNICODE8
-        case 0x98: top(); break;                                                                 // READONLY_BUFFER
+        case 'T': {
+            const auto n = little(4);
+            push(makeText(Kind::Bytes, take(n)));
+            break;
+        }  // BINSTRING
+        case 'U': {
+            const auto n = little(1);
+            push(makeText(Kind::Bytes, take(n)));
+            break;
+        }  // SHORT_BINSTRING
+        case 'B': {
+            const auto n = little(4);
+            push(makeText(Kind::Bytes, take(n)));
+            break;
+        }  // BINBYTES
+        case 'C': {
+            const auto n = little(1);
+            push(makeText(Kind::Bytes, take(n)));
+            break;
+        }  // SHORT_BINBYTES
+        case 0x8e: {
+            const auto n = little(8);
+            push(makeText(Kind::Bytes, take(n)));
+            break;
+        }  // BINBYTES8
+        case 0x96: {
+            const auto n = little(8);
+            push(makeText(Kind::Bytes, take(n)));
+            break;
+        }  // BYTEARRAY8
+        case 'X': {
+            const auto n = little(4);
+            push(makeText(Kind::Text, take(n)));
+            break;
+        }  // BINUNICODE
+        case 0x8c: {
+            const auto n = little(1);
+            push(makeText(Kind::Text, take(n)));
+            break;
+        }  // SHORT_BINUNICODE
+        case 0x8d: {
+            const auto n = little(8);
+            push(makeText(Kind::Text, take(n)));
+            break;
+        }                         // BINUNICODE8
+        case 0x98: top(); break;  // READONLY_BUFFER
         case 'p': memoPut(static_cast<std::uint64_t>(decimal(line()))); break;
         case 'q': memoPut(little(1)); break;
         case 'r': memoPut(little(4)); break;
@@ -324,9 +381,13 @@ void Machine::step(unsigned char op) {
             top()->state = state;
             break;
         }
-        case 'P': case 'Q': fail("persistent references are not supported");
-        case 0x82: case 0x83: case 0x84: fail("extension-registry references are not supported");
-        case 'i': case 'o': fail("old-style class instances are not supported");
+        case 'P':
+        case 'Q': fail("persistent references are not supported");
+        case 0x82:
+        case 0x83:
+        case 0x84: fail("extension-registry references are not supported");
+        case 'i':
+        case 'o': fail("old-style class instances are not supported");
         case 0x97: fail("out-of-band buffers are not supported");
         default: {
             char hex[8];
@@ -338,8 +399,7 @@ void Machine::step(unsigned char op) {
 
 Value* Machine::run() {
     if (size_ == 0) throw Error(path_, "empty file (not a pickle)");
-    if (data_[0] != 0x80 && std::strchr("(}])cNKJIVS", data_[0]) == nullptr)
-        throw Error(path_, "not a pickle file");
+    if (data_[0] != 0x80 && std::strchr("(}])cNKJIVS", data_[0]) == nullptr) throw Error(path_, "not a pickle file");
     while (!stopped_) {
         if (pos_ >= size_) throw Error(path_, "truncated pickle: the file ends before the STOP opcode");
         opcodeAt_ = pos_;

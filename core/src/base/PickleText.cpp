@@ -102,8 +102,7 @@ std::optional<std::string> decodeRawUnicodeEscape(const std::string& raw) {
             if (i + 2 + digits > raw.size()) return std::nullopt;
             std::uint32_t cp = 0;
             auto [ptr, ec] = std::from_chars(raw.data() + i + 2, raw.data() + i + 2 + digits, cp, 16);
-            if (ec != std::errc() || ptr != raw.data() + i + 2 + digits || cp > 0x10FFFF)
-                return std::nullopt;
+            if (ec != std::errc() || ptr != raw.data() + i + 2 + digits || cp > 0x10FFFF) return std::nullopt;
             appendUtf8(out, cp);
             i += 1 + digits;
         } else {

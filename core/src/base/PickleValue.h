@@ -17,11 +17,11 @@ struct Value {
     bool boolean = false;
     std::int64_t integer = 0;
     double real = 0.0;
-    std::string text;             // Bytes: raw bytes; Text: UTF-8; Global: "module.name"
-    std::vector<Value*> items;    // Tuple/List/Set elements; Dict: key, value, key, value ...
-    Value* callable = nullptr;    // Object: what REDUCE/NEWOBJ would call ...
-    Value* arguments = nullptr;   // ... with these arguments (a Tuple)
-    Value* state = nullptr;       // Object: what BUILD passed to __setstate__
+    std::string text;            // Bytes: raw bytes; Text: UTF-8; Global: "module.name"
+    std::vector<Value*> items;   // Tuple/List/Set elements; Dict: key, value, key, value ...
+    Value* callable = nullptr;   // Object: what REDUCE/NEWOBJ would call ...
+    Value* arguments = nullptr;  // ... with these arguments (a Tuple)
+    Value* state = nullptr;      // Object: what BUILD passed to __setstate__
 
     bool isText() const { return kind == Kind::Text || kind == Kind::Bytes; }
 };

@@ -118,7 +118,8 @@ public:
                 if (!s.token(tok)) truncated(e, i);
                 long long n = 1;
                 if (p.countSize) {
-                    if (!isInteger(tok, n)) corrupt(e, i, "list length '" + std::string(tok) + "' is not a whole number");
+                    if (!isInteger(tok, n))
+                        corrupt(e, i, "list length '" + std::string(tok) + "' is not a whole number");
                     if (n < 0) corrupt(e, i, "negative list length");
                     if (std::uint64_t(n) > s.remaining()) truncated(e, i);  // each value takes a byte at least
                 } else if (!isNumber(tok)) {
@@ -149,7 +150,9 @@ DeclaredCounts checkPlyStructure(const std::string& path, std::string_view bytes
     bool ended = false;
     // OpenMesh reads the header with >>: a token it cannot parse (a version "ly", a stray word)
     // fails its stream inside a loop that never ends, so every line must be one it reads cleanly.
-    auto corruptHeader = [&path](const std::string& problem) { return Error(path, "corrupt ply header (" + problem + ")"); };
+    auto corruptHeader = [&path](const std::string& problem) {
+        return Error(path, "corrupt ply header (" + problem + ")");
+    };
     while (!ended && header.line(line)) {
         TextScanner words(line);
         std::string_view keyword, a, b, c, name, extra;
@@ -164,7 +167,10 @@ DeclaredCounts checkPlyStructure(const std::string& path, std::string_view bytes
                               std::from_chars(b.data(), b.data() + b.size(), version).ptr == b.data() + b.size();
             if (!read || !(version >= 0 && version <= 100))
                 throw corruptHeader("the format line must be 'format TYPE VERSION' (version 1.0)");
-            format = a == "ascii" ? Ascii : a == "binary_little_endian" ? Little : a == "binary_big_endian" ? Big : Unknown;
+            format = a == "ascii"                  ? Ascii
+                     : a == "binary_little_endian" ? Little
+                     : a == "binary_big_endian"    ? Big
+                                                   : Unknown;
             if (format == Unknown)
                 throw corruptHeader("format must be ascii, binary_little_endian or binary_big_endian, not '" +
                                     std::string(a) + "'");
@@ -196,7 +202,8 @@ DeclaredCounts checkPlyStructure(const std::string& path, std::string_view bytes
         } else {
             throw corruptHeader("unknown header line '" + std::string(trimmed(line)) + "'");
         }
-        if (words.token(extra)) throw corruptHeader("unexpected '" + std::string(extra) + "' in '" + std::string(trimmed(line)) + "'");
+        if (words.token(extra))
+            throw corruptHeader("unexpected '" + std::string(extra) + "' in '" + std::string(trimmed(line)) + "'");
     }
     if (!ended) throw Error(path, "corrupt or truncated ply header (no end_header line)");
     if (format == Unknown) throw corruptHeader("no format line");
@@ -211,10 +218,8 @@ DeclaredCounts checkPlyStructure(const std::string& path, std::string_view bytes
     std::size_t pos = header.position();
     TextScanner data(bytes, pos);
     for (const Element& e : elements) {
-        if (format == Ascii)
-            walker.ascii(e, data);
-        else
-            walker.binary(e, pos, format == Big);
+        if (format == Ascii) walker.ascii(e, data);
+        else walker.binary(e, pos, format == Big);
         if (e.name == "face") break;  // OpenMesh stops reading after the faces
     }
     return declared;

@@ -141,7 +141,8 @@ VertexSequence readMdd(const std::string& path, double fallbackFps, std::size_t 
             const double now = bytes::getF32(timeBytes.data() + 4 * t, true);
             // An infinite first time makes every span infinite and the rate 0 (found by fuzzing).
             if (!std::isfinite(now)) throw Error(path, "frame time " + std::to_string(t) + " is not a finite number");
-            if (t > 0 && !(now > previous)) throw Error(path, "frame times are not increasing at frame " + std::to_string(t));
+            if (t > 0 && !(now > previous))
+                throw Error(path, "frame times are not increasing at frame " + std::to_string(t));
             previous = now;
         }
         // Times are float32: snap 29.99998 back to 30 but keep genuinely fractional rates.

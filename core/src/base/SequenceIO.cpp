@@ -61,10 +61,10 @@ void writeSequence(const std::string& path, const VertexSequence& sequence, cons
 
 VertexSequence readSequence(const std::string& path, double fps, std::size_t expectedVertices) {
     switch (sequenceFormatFor(path)) {
-    case SequenceFormat::Npy: return readSequenceNpy(path, fps, expectedVertices);
-    case SequenceFormat::Pc2: return readPc2(path, fps, expectedVertices);
-    case SequenceFormat::Mdd: return readMdd(path, fps, expectedVertices);
-    case SequenceFormat::ObjSequence: break;
+        case SequenceFormat::Npy: return readSequenceNpy(path, fps, expectedVertices);
+        case SequenceFormat::Pc2: return readPc2(path, fps, expectedVertices);
+        case SequenceFormat::Mdd: return readMdd(path, fps, expectedVertices);
+        case SequenceFormat::ObjSequence: break;
     }
     return readObjSequence(path, fps, expectedVertices);
 }

@@ -17,7 +17,8 @@ namespace {
 
 void checkRates(double fromFps, double toFps) {
     if (!(toFps > 0) || !std::isfinite(toFps) || !(fromFps > 0))
-        throw Error("resample", "frame rates must be positive (from " + std::to_string(fromFps) + " to " + std::to_string(toFps) + ")");
+        throw Error("resample", "frame rates must be positive (from " + std::to_string(fromFps) + " to " +
+                                    std::to_string(toFps) + ")");
 }
 
 // Row i of `out` (frames x width) is the source rows at time i / toFps, linearly interpolated.
@@ -57,13 +58,14 @@ BlendShapeWeights resampleInTime(const BlendShapeWeights& w, double toFps) {
 
 BlendShapeWeights framesOf(const BlendShapeWeights& w, std::size_t first, std::size_t last) {
     if (first >= last || last > w.frames)
-        throw Error("weights", "frames " + std::to_string(first) + " to " + std::to_string(last) + " are not inside the " +
-                                   std::to_string(w.frames) + " frames");
+        throw Error("weights", "frames " + std::to_string(first) + " to " + std::to_string(last) +
+                                   " are not inside the " + std::to_string(w.frames) + " frames");
     BlendShapeWeights out;
     out.names = w.names;
     out.fps = w.fps;
     out.frames = last - first;
-    out.values.assign(w.values.begin() + std::ptrdiff_t(first * w.count()), w.values.begin() + std::ptrdiff_t(last * w.count()));
+    out.values.assign(w.values.begin() + std::ptrdiff_t(first * w.count()),
+                      w.values.begin() + std::ptrdiff_t(last * w.count()));
     return out;
 }
 

@@ -64,7 +64,8 @@ void SequenceStream::append(const float* frames, std::size_t count) {
 void SequenceStream::commit() {
     if (committed_) throw Error(path_, "committed twice");
     if (appended_ != frames_)
-        throw Error(path_, "only " + std::to_string(appended_) + " of the " + std::to_string(frames_) + " frames were written");
+        throw Error(path_, "only " + std::to_string(appended_) + " of the " + std::to_string(frames_) +
+                               " frames were written");
     sink_->commit();
     committed_ = true;
 }

@@ -33,9 +33,12 @@ void checkAsciiStl(const std::string& path, std::string_view bytes) {
             words.token(keyword);
             for (int axis = 0; axis < 3; ++axis)
                 if (!words.token(value) || !isNumber(value)) {
-                    while (!line.empty() && std::isspace(static_cast<unsigned char>(line.back()))) line.remove_suffix(1);
-                    while (!line.empty() && std::isspace(static_cast<unsigned char>(line.front()))) line.remove_prefix(1);
-                    throw Error(path, "line " + std::to_string(number) + ": a vertex needs three numeric coordinates, got '" +
+                    while (!line.empty() && std::isspace(static_cast<unsigned char>(line.back())))
+                        line.remove_suffix(1);
+                    while (!line.empty() && std::isspace(static_cast<unsigned char>(line.front())))
+                        line.remove_prefix(1);
+                    throw Error(path, "line " + std::to_string(number) +
+                                          ": a vertex needs three numeric coordinates, got '" +
                                           std::string(line.substr(0, 80)) + "'");
                 }
         }
@@ -54,7 +57,8 @@ void checkStlStructure(const std::string& path, std::string_view bytes) {
     const bool ascii = bytes.substr(0, 5) == "solid";
     if (!ascii && bytes.size() >= 84 && bytes.size() < binarySize)
         throw Error(path, "truncated binary STL (header declares " + std::to_string(triangles) + " triangles, " +
-                              std::to_string(binarySize) + " bytes; the file has " + std::to_string(bytes.size()) + ")");
+                              std::to_string(binarySize) + " bytes; the file has " + std::to_string(bytes.size()) +
+                              ")");
     checkAsciiStl(path, bytes);
 }
 

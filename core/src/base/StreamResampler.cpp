@@ -19,7 +19,8 @@ struct StreamResampler::State {
 StreamResampler::StreamResampler(double fromRate, double toRate, Quality quality)
     : state_(std::make_unique<State>()), ratio_(toRate / fromRate) {
     if (!(fromRate > 0) || !(toRate > 0) || !src_is_valid_ratio(ratio_))
-        throw Error("cannot resample audio from " + std::to_string(fromRate) + " Hz to " + std::to_string(toRate) + " Hz");
+        throw Error("cannot resample audio from " + std::to_string(fromRate) + " Hz to " + std::to_string(toRate) +
+                    " Hz");
     int error = 0;
     state_->src = src_new(quality == Quality::Best ? SRC_SINC_BEST_QUALITY : SRC_SINC_MEDIUM_QUALITY, 1, &error);
     if (!state_->src) throw Error(std::string("audio resampler: ") + src_strerror(error));
@@ -45,7 +46,8 @@ void run(SRC_STATE* src, double ratio, const float* in, std::size_t count, bool 
         data.input_frames = long(take);
         data.data_out = buffer.data();
         data.output_frames = long(buffer.size());
-        if (const int error = src_process(src, &data)) throw Error(std::string("audio resampler: ") + src_strerror(error));
+        if (const int error = src_process(src, &data))
+            throw Error(std::string("audio resampler: ") + src_strerror(error));
         out.insert(out.end(), buffer.begin(), buffer.begin() + data.output_frames_gen);
         in += data.input_frames_used;
         count -= std::size_t(data.input_frames_used);

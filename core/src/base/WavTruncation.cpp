@@ -41,8 +41,8 @@ std::optional<std::string> wavTruncation(const std::string& path) {
                               double(size) / byteRate, double(present) / byteRate);
             else
                 std::snprintf(text, sizeof text,
-                              "truncated WAV: the header promises %u bytes of audio, the file holds %llu",
-                              size, static_cast<unsigned long long>(present));
+                              "truncated WAV: the header promises %u bytes of audio, the file holds %llu", size,
+                              static_cast<unsigned long long>(present));
             return std::string(text);
         }
         offset += 8 + std::uint64_t(size) + (size & 1u);  // chunks are padded to even sizes

@@ -2,7 +2,6 @@
 // read back the same float, so an unedited table round-trips exactly.
 #include "parley/base/WeightsTable.h"
 
-#include <nlohmann/json.hpp>
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -10,6 +9,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <limits>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "parley/base/AtomicFile.h"
@@ -96,19 +96,18 @@ BlendShapeWeights readCsv(const std::string& path, double fallbackFps) {
             continue;
         }
         if (cells.size() != w.names.size() + 1)
-            throw Error(path, "line " + std::to_string(lineNo) + ": " + std::to_string(cells.size()) + " cells, the header has " +
-                                  std::to_string(w.names.size() + 1));
+            throw Error(path, "line " + std::to_string(lineNo) + ": " + std::to_string(cells.size()) +
+                                  " cells, the header has " + std::to_string(w.names.size() + 1));
         for (std::size_t k = 0; k < cells.size(); ++k) {
             char* end = nullptr;
             const double v = std::strtod(cells[k].c_str(), &end);
             if (cells[k].empty() || !end || *end != '\0' || !std::isfinite(v))
                 throw Error(path, "line " + std::to_string(lineNo) + ": not a number: '" + cells[k] + "'");
             if (k > 0 && !(std::abs(v) <= double(std::numeric_limits<float>::max())))
-                throw Error(path, "line " + std::to_string(lineNo) + ": weight '" + cells[k] + "' is beyond a float's range");
-            if (k == 0)
-                times.push_back(v);
-            else
-                w.values.push_back(float(v));
+                throw Error(path,
+                            "line " + std::to_string(lineNo) + ": weight '" + cells[k] + "' is beyond a float's range");
+            if (k == 0) times.push_back(v);
+            else w.values.push_back(float(v));
         }
         ++w.frames;
     }
@@ -142,10 +141,11 @@ BlendShapeWeights readJson(const std::string& path, double fallbackFps) {
         w.frames = columns.empty() ? times.size() : columns[0].size();
         for (std::size_t c = 0; c < columns.size(); ++c)
             if (columns[c].size() != w.frames)
-                throw Error(path, "element '" + w.names[c] + "' has " + std::to_string(columns[c].size()) + " weights, '" +
-                                      w.names[0] + "' " + std::to_string(w.frames));
+                throw Error(path, "element '" + w.names[c] + "' has " + std::to_string(columns[c].size()) +
+                                      " weights, '" + w.names[0] + "' " + std::to_string(w.frames));
         if (!times.empty() && times.size() != w.frames)
-            throw Error(path, "'time' has " + std::to_string(times.size()) + " entries for " + std::to_string(w.frames) + " frames");
+            throw Error(path, "'time' has " + std::to_string(times.size()) + " entries for " +
+                                  std::to_string(w.frames) + " frames");
         w.values.resize(w.frames * w.names.size());
         for (std::size_t t = 0; t < w.frames; ++t)
             for (std::size_t c = 0; c < columns.size(); ++c) w.values[t * columns.size() + c] = columns[c][t];
@@ -162,7 +162,8 @@ long elementIndexOf(const std::string& name) {
     if (name.size() < 2 || name[0] != 'e' || !std::isdigit(static_cast<unsigned char>(name[1]))) return -1;
     std::size_t i = 1;
     long v = 0;
-    while (i < name.size() && std::isdigit(static_cast<unsigned char>(name[i])) && v < 1000000) v = v * 10 + (name[i++] - '0');
+    while (i < name.size() && std::isdigit(static_cast<unsigned char>(name[i])) && v < 1000000)
+        v = v * 10 + (name[i++] - '0');
     if (i < name.size() && name[i] != '_') return -1;
     return v;
 }
@@ -231,8 +232,8 @@ BlendShapeWeights matchWeightColumns(const BlendShapeWeights& table, const std::
             throw Error("weights table: column '" + table.names[k] + "' matches no element of the model (" +
                         std::to_string(names.size()) + " elements, e0 to e" + std::to_string(names.size() - 1) + ")");
         if (columnOf[std::size_t(target)] >= 0)
-            throw Error("weights table: columns '" + table.names[std::size_t(columnOf[std::size_t(target)])] + "' and '" +
-                        table.names[k] + "' both drive element " + std::to_string(target));
+            throw Error("weights table: columns '" + table.names[std::size_t(columnOf[std::size_t(target)])] +
+                        "' and '" + table.names[k] + "' both drive element " + std::to_string(target));
         columnOf[std::size_t(target)] = long(k);
     }
     BlendShapeWeights out;

@@ -114,9 +114,9 @@ void check(const std::string& path, Source& file) {
             x += 4 + length;
         }
         const bool fits = localOffset <= size && compressed <= size - localOffset &&
-                          (method == 0 ? uncompressed == compressed
-                                       : compressed == 0 ? uncompressed == 0
-                                                         : uncompressed / kMaxDeflateRatio <= compressed);
+                          (method == 0       ? uncompressed == compressed
+                           : compressed == 0 ? uncompressed == 0
+                                             : uncompressed / kMaxDeflateRatio <= compressed);
         if (!fits)
             throw Error(path, "corrupt zip archive: record '" + name + "' claims " + std::to_string(uncompressed) +
                                   " bytes, more than the " + std::to_string(size) + "-byte file can hold");

@@ -24,8 +24,8 @@ BlendShapeWeights decodedWeights(const model::Animator& animator, const model::A
     w.frames = features.frames();
     w.fps = features.fps();
     if (w.values.size() != w.frames * names.size())
-        throw Error("decoded weights: " + std::to_string(names.size()) + " names for " + std::to_string(animator.info().channels) +
-                    " elements");
+        throw Error("decoded weights: " + std::to_string(names.size()) + " names for " +
+                    std::to_string(animator.info().channels) + " elements");
     return w;
 }
 

@@ -14,7 +14,8 @@ SilentWeightsReport restWeightsInSilence(BlendShapeWeights& w, const BlendShapes
     const std::vector<float> mouth = model::mouthRegionWeights(templ);
     if (mouth.empty() || w.frames == 0) return report;
     if (w.count() != shapes.count())
-        throw Error("blend shapes", std::to_string(w.count()) + " weight columns for " + std::to_string(shapes.count()) + " targets");
+        throw Error("blend shapes",
+                    std::to_string(w.count()) + " weight columns for " + std::to_string(shapes.count()) + " targets");
     const std::vector<float> presence = model::speechPresence(audio, w.fps, w.frames);
     std::vector<std::size_t> gated;
     for (std::size_t t = 0; t < w.frames; ++t)
@@ -35,7 +36,8 @@ SilentWeightsReport restWeightsInSilence(BlendShapeWeights& w, const BlendShapes
     model::restInSilence(frames, templ, touchedPresence, mouth);
     const BlendShapeProjection p = projectOntoBlendShapes(frames, templ.positions, shapes);
     for (std::size_t i = 0; i < gated.size(); ++i)
-        std::copy(p.weights.frame(i), p.weights.frame(i) + w.count(), w.values.begin() + std::ptrdiff_t(gated[i] * w.count()));
+        std::copy(p.weights.frame(i), p.weights.frame(i) + w.count(),
+                  w.values.begin() + std::ptrdiff_t(gated[i] * w.count()));
     report.gatedFrames = gated.size();
     report.residualMax = p.residualMax;
     return report;

@@ -7,9 +7,7 @@
 #include "parley/character/Retargeter.h"
 
 namespace parley::character {
-namespace {
-
-}  // namespace
+namespace {}  // namespace
 
 const char* partMotionName(PartMotion motion) {
     switch (motion) {
@@ -48,18 +46,21 @@ void CharacterBinding::validate(const std::string& where) const {
         if (!std::isfinite(x)) fail("non-finite character position");
 }
 
-void CharacterBinding::transferFrame(const float* source, float* out) const { Retargeter(*this).apply(source, out); }
+void CharacterBinding::transferFrame(const float* sourceFrame, float* targetFrame) const {
+    Retargeter(*this).apply(sourceFrame, targetFrame);
+}
 
 VertexSequence CharacterBinding::transfer(const VertexSequence& source, const Progress& progress) const {
     if (source.vertices != sourceVertexCount())
-        throw Error("the animation has " + std::to_string(source.vertices) + " vertices, the character was fitted to a template with " +
-                    std::to_string(sourceVertexCount()));
+        throw Error("the animation has " + std::to_string(source.vertices) +
+                    " vertices, the character was fitted to a template with " + std::to_string(sourceVertexCount()));
     VertexSequence out(source.frames, targetVertexCount(), source.fps);
     Retargeter retargeter(*this);
     for (std::size_t f = 0; f < source.frames; ++f) {
         if (f % 64 == 0) {
             progress.checkCancelled();
-            progress.report(double(f) / double(std::max<std::size_t>(source.frames, 1)), "retargeting to the character");
+            progress.report(double(f) / double(std::max<std::size_t>(source.frames, 1)),
+                            "retargeting to the character");
         }
         retargeter.apply(source.frame(f), out.frame(f));
     }

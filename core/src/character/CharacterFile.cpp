@@ -30,9 +30,18 @@ std::uint32_t crcOf(const void* data, std::size_t bytes) {
 
 template <typename T>
 const char* dtypeOf();
-template <> const char* dtypeOf<float>() { return "f4"; }
-template <> const char* dtypeOf<std::uint32_t>() { return "u4"; }
-template <> const char* dtypeOf<std::uint8_t>() { return "u1"; }
+template <>
+const char* dtypeOf<float>() {
+    return "f4";
+}
+template <>
+const char* dtypeOf<std::uint32_t>() {
+    return "u4";
+}
+template <>
+const char* dtypeOf<std::uint8_t>() {
+    return "u1";
+}
 
 // Collects the arrays of the payload and their directory entries.
 class PayloadWriter {
@@ -40,7 +49,9 @@ public:
     template <typename T>
     void add(const std::string& name, const std::vector<T>& values) {
         const std::size_t bytes = values.size() * sizeof(T);
-        directory_[name] = {{"dtype", dtypeOf<T>()}, {"count", values.size()}, {"offset", payload_.size()},
+        directory_[name] = {{"dtype", dtypeOf<T>()},
+                            {"count", values.size()},
+                            {"offset", payload_.size()},
                             {"crc32", crcOf(values.data(), bytes)}};
         payload_.append(reinterpret_cast<const char*>(values.data()), bytes);
         payload_.append((8 - payload_.size() % 8) % 8, '\0');  // keep every array 8-byte aligned
@@ -94,16 +105,18 @@ std::vector<std::uint8_t> motionBytes(const std::vector<PartMotion>& motion) {
 
 json reportToJson(const FitReport& r) {
     json regions = json::array();
-    for (const auto& g : r.regions) regions.push_back({{"region", g.region}, {"rms", g.rms}, {"max", g.max}, {"vertices", g.vertices}});
-    return {{"regions", regions}, {"landmark_rms", r.landmarkRms}, {"unmatched", r.unmatched}, {"head_size", r.headSize},
-            {"seconds", r.seconds}, {"iterations", r.iterations}};
+    for (const auto& g : r.regions)
+        regions.push_back({{"region", g.region}, {"rms", g.rms}, {"max", g.max}, {"vertices", g.vertices}});
+    return {{"regions", regions},      {"landmark_rms", r.landmarkRms}, {"unmatched", r.unmatched},
+            {"head_size", r.headSize}, {"seconds", r.seconds},          {"iterations", r.iterations}};
 }
 
 FitReport reportFromJson(const json& j) {
     FitReport r;
     if (!j.is_object()) return r;
     for (const auto& g : j.value("regions", json::array()))
-        r.regions.push_back({g.value("region", ""), g.value("rms", 0.0), g.value("max", 0.0), g.value("vertices", std::size_t(0))});
+        r.regions.push_back(
+            {g.value("region", ""), g.value("rms", 0.0), g.value("max", 0.0), g.value("vertices", std::size_t(0))});
     r.landmarkRms = j.value("landmark_rms", 0.0);
     r.unmatched = j.value("unmatched", std::size_t(0));
     r.headSize = j.value("head_size", 0.0);
@@ -146,21 +159,31 @@ void writeCharacter(const std::string& path, const CharacterBinding& b) {
 
     json parts = json::array();
     for (const auto& p : b.parts)
-        parts.push_back({{"name", p.name}, {"motion", int(p.motion)}, {"motion_name", partMotionName(p.motion)},
-                         {"reason", p.reason}, {"vertices", p.vertices}});
+        parts.push_back({{"name", p.name},
+                         {"motion", int(p.motion)},
+                         {"motion_name", partMotionName(p.motion)},
+                         {"reason", p.reason},
+                         {"vertices", p.vertices}});
     const auto& s = b.sourceToTarget;
     json header{
         {"format", "parleychar"},
         {"version", kCharacterFileVersion},
         {"model", {{"fingerprint", b.modelFingerprint}, {"template_vertices", b.sourceVertexCount()}}},
-        {"target", {{"vertices", nt}, {"faces", b.target.faceCount()}, {"groups", b.target.groupNames},
-                    {"materials", b.target.materialNames}, {"material_library", b.target.materialLibrary}}},
-        {"transform", {{"scale", s.scale},
-                       {"rotation", {s.rotation(0, 0), s.rotation(0, 1), s.rotation(0, 2), s.rotation(1, 0), s.rotation(1, 1),
-                                     s.rotation(1, 2), s.rotation(2, 0), s.rotation(2, 1), s.rotation(2, 2)}},
-                       {"translation", {s.translation.x(), s.translation.y(), s.translation.z()}}}},
-        {"landmarks", {{"target", landmarksToJson(b.targetLandmarks)["landmarks"]},
-                       {"template", landmarksToJson(b.sourceLandmarks)["landmarks"]}}},
+        {"target",
+         {{"vertices", nt},
+          {"faces", b.target.faceCount()},
+          {"groups", b.target.groupNames},
+          {"materials", b.target.materialNames},
+          {"material_library", b.target.materialLibrary}}},
+        {"transform",
+         {{"scale", s.scale},
+          {"rotation",
+           {s.rotation(0, 0), s.rotation(0, 1), s.rotation(0, 2), s.rotation(1, 0), s.rotation(1, 1), s.rotation(1, 2),
+            s.rotation(2, 0), s.rotation(2, 1), s.rotation(2, 2)}},
+          {"translation", {s.translation.x(), s.translation.y(), s.translation.z()}}}},
+        {"landmarks",
+         {{"target", landmarksToJson(b.targetLandmarks)["landmarks"]},
+          {"template", landmarksToJson(b.sourceLandmarks)["landmarks"]}}},
         {"parts", parts},
         {"report", reportToJson(b.report)},
         {"arrays", payload.directory()},
@@ -169,7 +192,8 @@ void writeCharacter(const std::string& path, const CharacterBinding& b) {
     text.append((8 - (text.size() + 1) % 8) % 8, ' ');
     text += '\n';
     AtomicFile file(path);
-    file.write(std::string(kMagic) + " " + std::to_string(kCharacterFileVersion) + " " + std::to_string(text.size()) + "\n");
+    file.write(std::string(kMagic) + " " + std::to_string(kCharacterFileVersion) + " " + std::to_string(text.size()) +
+               "\n");
     file.write(text);
     file.write(payload.payload());
     file.commit();
@@ -189,8 +213,9 @@ CharacterBinding readCharacter(const std::string& path) {
         std::string(magic) != kMagic)
         throw Error(path, "not a Parley character file (.parleychar)");
     if (version > kCharacterFileVersion || version < 1)
-        throw Error(path, "character file version " + std::to_string(version) + " is not supported (this Parley reads up to " +
-                              std::to_string(kCharacterFileVersion) + ")");
+        throw Error(path, "character file version " + std::to_string(version) +
+                              " is not supported (this Parley reads up to " + std::to_string(kCharacterFileVersion) +
+                              ")");
     const std::uint64_t start = first.size() + 1;
     if (headerBytes > std::uint64_t(size) - start) throw Error(path, "truncated header");
     std::string headerText(headerBytes, '\0');
@@ -230,7 +255,8 @@ CharacterBinding readCharacter(const std::string& path) {
         const auto weight = arrays.get<float>("binding.weight");
         const auto motion = arrays.get<std::uint8_t>("binding.motion");
         const std::size_t nt = b.target.positions.size() / 3;
-        if (triangle.size() != nt || bary.size() != 3 * nt || offset.size() != nt || weight.size() != nt || motion.size() != nt)
+        if (triangle.size() != nt || bary.size() != 3 * nt || offset.size() != nt || weight.size() != nt ||
+            motion.size() != nt)
             throw Error(path, "the binding arrays do not match the character's vertex count");
         b.bindings.resize(nt);
         b.motion.resize(nt);
@@ -251,11 +277,13 @@ CharacterBinding readCharacter(const std::string& path) {
         for (const auto& p : header.value("parts", json::array())) {
             const int m = p.value("motion", 0);
             if (m < 0 || m > 2) throw Error(path, "a part has an unknown motion");
-            b.parts.push_back({p.value("name", ""), PartMotion(m), p.value("reason", ""), p.value("vertices", std::size_t(0))});
+            b.parts.push_back(
+                {p.value("name", ""), PartMotion(m), p.value("reason", ""), p.value("vertices", std::size_t(0))});
         }
         b.report = reportFromJson(header.value("report", json::object()));
         b.report.targetResidual = arrays.get<float>("report.target_residual", true);
-        if (!(b.sourceToTarget.scale > 0) || !std::isfinite(b.sourceToTarget.scale)) throw Error(path, "the transform's scale is not positive");
+        if (!(b.sourceToTarget.scale > 0) || !std::isfinite(b.sourceToTarget.scale))
+            throw Error(path, "the transform's scale is not positive");
         b.validate(path);
         return b;
     } catch (const json::exception& e) {

@@ -56,7 +56,8 @@ std::vector<std::pair<const Landmark*, Eigen::Vector3d>> matchLandmarks(const La
     if (!missing.empty()) {
         std::string list;
         for (const auto& m : missing) list += (list.empty() ? "" : ", ") + m;
-        throw Error("too few landmarks: " + std::to_string(placed.landmarks.size()) + " placed, and these of the five needed are missing: " + list);
+        throw Error("too few landmarks: " + std::to_string(placed.landmarks.size()) +
+                    " placed, and these of the five needed are missing: " + list);
     }
     const TriangleBvh surface(target.points, target.triangles);
     std::vector<std::pair<const Landmark*, Eigen::Vector3d>> pairs;
@@ -80,7 +81,7 @@ Similarity alignTemplate(const std::vector<std::pair<const Landmark*, Eigen::Vec
         src.push_back(toVector(source->position));
         dst.push_back(p);
     }
-    const Similarity s = fitSimilarity(src, dst);
+    Similarity s = fitSimilarity(src, dst);  // not const: returned by move
     double worst = 0;
     std::string worstName;
     for (std::size_t i = 0; i < src.size(); ++i) {
@@ -102,13 +103,14 @@ std::vector<Eigen::Vector3d> transformed(const std::vector<Eigen::Vector3d>& poi
 
 IcpResult registerTemplate(const std::vector<Eigen::Vector3d>& aligned, const SourceRig& rig,
                            const std::vector<std::pair<const Landmark*, Eigen::Vector3d>>& pairs,
-                           const PreparedTarget& target, const std::vector<bool>& skinTriangle, const FitOptions& options,
-                           double faceSize, std::size_t stages, const Progress& progress) {
+                           const PreparedTarget& target, const std::vector<bool>& skinTriangle,
+                           const FitOptions& options, double faceSize, std::size_t stages, const Progress& progress) {
     const TriangleBvh skin(target.points, target.triangles, skinTriangle);
     const auto boundary = boundaryVertices(target.points.size(), target.triangles);
     IcpTarget icpTarget{&target.points, &target.triangles, &skin, &boundary};
     IcpSettings settings;
-    settings.stiffness.assign(options.stiffness.begin(), options.stiffness.begin() + std::min(stages, options.stiffness.size()));
+    settings.stiffness.assign(options.stiffness.begin(),
+                              options.stiffness.begin() + std::min(stages, options.stiffness.size()));
     settings.landmarkWeight = options.landmarkWeight;
     settings.iterationsPerStage = options.iterationsPerStage;
     settings.normalAngleDegrees = options.normalAngleDegrees;
@@ -144,7 +146,8 @@ FitReport makeReport(const SourceRig& rig, const IcpResult& icp, const PreparedT
         ++count[r];
     }
     for (std::size_t r = rig.regionNames.size(); r-- > 0;)
-        if (count[r]) report.regions.push_back({rig.regionNames[r], std::sqrt(sum[r] / double(count[r])), max[r], count[r]});
+        if (count[r])
+            report.regions.push_back({rig.regionNames[r], std::sqrt(sum[r] / double(count[r])), max[r], count[r]});
     double l2 = 0;
     std::size_t ln = 0;
     for (const auto& [source, p] : pairs) {
@@ -179,8 +182,8 @@ Alignment align(const Mesh& targetMesh, const LandmarkSet& placed, const SourceR
     a.faceSize = a.similarity.scale * templateSize;
     std::vector<Eigen::Vector3d> placedPoints;
     for (const auto& l : placed.landmarks) placedPoints.push_back(toVector(l.position));
-    a.parts = classifyParts(targetMesh, a.target.points, a.target.triangles, a.target.triangleFace, faceLandmarks(rig, a.aligned),
-                            placedPoints);
+    a.parts = classifyParts(targetMesh, a.target.points, a.target.triangles, a.target.triangleFace,
+                            faceLandmarks(rig, a.aligned), placedPoints);
     return a;
 }
 
@@ -197,8 +200,9 @@ CharacterBinding fitCharacter(const Mesh& targetMesh, const LandmarkSet& targetL
                                            options.stiffness.size(), progress.sub(0.05, 0.9));
     // A fit that lost the surface: most template vertices found nothing acceptable to snap to.
     if (icp.acceptedFraction < 0.3)
-        throw Error("the fit diverged: only " + std::to_string(int(100 * icp.acceptedFraction)) +
-                    "% of the template found the character's surface (check the landmarks' sides and the mesh's orientation)");
+        throw Error(
+            "the fit diverged: only " + std::to_string(int(100 * icp.acceptedFraction)) +
+            "% of the template found the character's surface (check the landmarks' sides and the mesh's orientation)");
 
     progress.report(0.9, "binding the character's vertices");
     CharacterBinding binding;
@@ -213,7 +217,8 @@ CharacterBinding fitCharacter(const Mesh& targetMesh, const LandmarkSet& targetL
     binding.parts = parts.parts;
     binding.jawVertices = rig.jawVertices;
     BindSettings bind{options.falloffStart * faceSize, options.falloffEnd * faceSize};
-    const auto residual = bindToSurface(target.points, target.triangles, parts.motion, rig, icp.points, bind, binding.bindings);
+    const auto residual =
+        bindToSurface(target.points, target.triangles, parts.motion, rig, icp.points, bind, binding.bindings);
 
     binding.report = makeReport(rig, icp, target, parts.skinTriangle, pairs);
     binding.report.targetResidual = residual;
@@ -221,8 +226,9 @@ CharacterBinding fitCharacter(const Mesh& targetMesh, const LandmarkSet& targetL
     binding.report.iterations = icp.iterations;
     for (const auto& r : binding.report.regions)
         if (!std::isfinite(r.rms) || r.rms > 0.1 * faceSize)
-            throw Error("the fit diverged: the " + r.region + " lie " + formatLength(r.rms) + " (RMS) from the character's surface, " +
-                        std::to_string(int(100 * r.rms / faceSize)) + "% of its size");
+            throw Error("the fit diverged: the " + r.region + " lie " + formatLength(r.rms) +
+                        " (RMS) from the character's surface, " + std::to_string(int(100 * r.rms / faceSize)) +
+                        "% of its size");
     if (binding.report.landmarkRms > 0.08 * faceSize)
         throw Error("the fit diverged: the template's landmarks ended " + formatLength(binding.report.landmarkRms) +
                     " (RMS) from the placed ones; check that each landmark sits on its feature");
@@ -236,7 +242,8 @@ LandmarkSet guessLandmarks(const Mesh& targetMesh, const LandmarkSet& placed, co
     const auto& [target, pairs, similarity, aligned, faceSize, parts] = a;
     // Two stiff stages move the template as a near-rigid whole onto the skin: enough to put the
     // remaining landmarks near their features without the detail a full fit needs.
-    const IcpResult icp = registerTemplate(aligned, rig, pairs, target, parts.skinTriangle, FitOptions{}, faceSize, 2, {});
+    const IcpResult icp =
+        registerTemplate(aligned, rig, pairs, target, parts.skinTriangle, FitOptions{}, faceSize, 2, {});
     const TriangleBvh skin(target.points, target.triangles, parts.skinTriangle);
     LandmarkSet out = placed;
     for (const auto& l : rig.landmarks.landmarks) {

@@ -40,7 +40,8 @@ render::Image renderLandmarks(const Mesh& mesh, const LandmarkSet& landmarks, co
         const LandmarkDefinition* d = findLandmarkDefinition(l.name);
         const bool seed = d && d->guessSeed;
         for (std::size_t v = 0; v < n; ++v) {
-            const float dist = (Eigen::Vector3f(front[3 * v], front[3 * v + 1], front[3 * v + 2]) - p.cast<float>()).norm();
+            const float dist =
+                (Eigen::Vector3f(front[3 * v], front[3 * v + 1], front[3 * v + 2]) - p.cast<float>()).norm();
             if (dist > radius) continue;
             colors[3 * v] = seed ? 0.9f : 0.1f;
             colors[3 * v + 1] = seed ? 0.15f : 0.35f;
@@ -58,14 +59,15 @@ render::Image renderFitSheet(const CharacterBinding& binding, int tileWidth, int
     const auto registered = toFrontPositions(binding.registered.data(), binding.sourceVertexCount(), toFront);
     std::vector<float> tint(registered.size());
     for (std::size_t i = 0; i < tint.size(); i += 3) tint[i] = 0.55f, tint[i + 1] = 0.75f, tint[i + 2] = 0.55f;
-    sheet.paste(render::renderTriangles(registered, binding.sourceTriangles, tint, frontal(tileWidth, tileHeight)), tileWidth, 0);
+    sheet.paste(render::renderTriangles(registered, binding.sourceTriangles, tint, frontal(tileWidth, tileHeight)),
+                tileWidth, 0);
 
     const double scale = residualScale > 0 ? residualScale : 0.02 * binding.report.headSize;
     std::vector<float> heat = binding.report.targetResidual;
     if (heat.size() != binding.targetVertexCount()) heat.assign(binding.targetVertexCount(), 0.f);
     const auto front = toFrontPositions(binding.target.positions.data(), binding.targetVertexCount(), toFront);
-    sheet.paste(render::renderTriangles(front, render::triangulate(binding.target), render::heatColors(heat, 0.f, float(scale)),
-                                        frontal(tileWidth, tileHeight)),
+    sheet.paste(render::renderTriangles(front, render::triangulate(binding.target),
+                                        render::heatColors(heat, 0.f, float(scale)), frontal(tileWidth, tileHeight)),
                 2 * tileWidth, 0);
     return sheet;
 }

@@ -30,7 +30,8 @@ void LandmarkSet::set(const Landmark& landmark) {
 }
 
 bool LandmarkSet::remove(const std::string& name) {
-    const auto it = std::remove_if(landmarks.begin(), landmarks.end(), [&](const Landmark& l) { return l.name == name; });
+    const auto it =
+        std::remove_if(landmarks.begin(), landmarks.end(), [&](const Landmark& l) { return l.name == name; });
     const bool found = it != landmarks.end();
     landmarks.erase(it, landmarks.end());
     return found;
@@ -71,7 +72,7 @@ const LandmarkDefinition* findLandmarkDefinition(const std::string& name) {
 std::vector<std::string> guessSeedNames() {
     std::vector<std::string> names;
     for (const auto& d : landmarkCatalogue())
-        if (d.guessSeed) names.push_back(d.name);
+        if (d.guessSeed) names.emplace_back(d.name);
     return names;
 }
 
@@ -80,7 +81,8 @@ void validateLandmarks(const LandmarkSet& set, const std::string& where) {
     for (const auto& l : set.landmarks) {
         if (l.name.empty()) throw Error(where, "a landmark has no name");
         if (!findLandmarkDefinition(l.name))
-            throw Error(where, "unknown landmark '" + l.name + "' (see parley-cli character landmarks --help for the names)");
+            throw Error(where,
+                        "unknown landmark '" + l.name + "' (see parley-cli character landmarks --help for the names)");
         if (!seen.insert(l.name).second) throw Error(where, "landmark '" + l.name + "' appears twice");
         for (double c : l.position)
             if (!std::isfinite(c)) throw Error(where, "landmark '" + l.name + "' has a non-finite coordinate");

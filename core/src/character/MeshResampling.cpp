@@ -46,12 +46,14 @@ ResampledMesh decimateMesh(const Mesh& input, std::size_t vertices) {
     mesh.add_property(original);
     std::vector<TriMesh::VertexHandle> handles;
     for (std::size_t v = 0; v < input.vertexCount(); ++v) {
-        handles.push_back(mesh.add_vertex({input.positions[3 * v], input.positions[3 * v + 1], input.positions[3 * v + 2]}));
+        handles.push_back(
+            mesh.add_vertex({input.positions[3 * v], input.positions[3 * v + 1], input.positions[3 * v + 2]}));
         mesh.property(original, handles.back()) = int(v);
     }
     const auto tri = render::triangulate(input);
     for (std::size_t i = 0; i < tri.size(); i += 3)
-        mesh.add_face(handles[tri[i]], handles[tri[i + 1]], handles[tri[i + 2]]);  // OpenMesh refuses non-manifold faces
+        mesh.add_face(handles[tri[i]], handles[tri[i + 1]],
+                      handles[tri[i + 2]]);  // OpenMesh refuses non-manifold faces
     OpenMesh::Decimater::DecimaterT<TriMesh> decimater(mesh);
     OpenMesh::Decimater::ModQuadricT<TriMesh>::Handle quadric;
     decimater.add(quadric);

@@ -53,8 +53,8 @@ private:
 BlendShapes transferBlendShapes(const CharacterBinding& b, const BlendShapes& shapes, JawMorph jaw) {
     b.validate("character");
     if (shapes.vertices != b.sourceVertexCount())
-        throw Error("character: the blend shapes have " + std::to_string(shapes.vertices) + " vertices, the binding's template " +
-                    std::to_string(b.sourceVertexCount()));
+        throw Error("character: the blend shapes have " + std::to_string(shapes.vertices) +
+                    " vertices, the binding's template " + std::to_string(b.sourceVertexCount()));
     const std::size_t nt = b.targetVertexCount();
     BlendShapes out;
     out.names = shapes.names;
@@ -70,9 +70,10 @@ BlendShapes transferBlendShapes(const CharacterBinding& b, const BlendShapes& sh
         const Eigen::Matrix3d back = linear.inverse();
         for (std::uint32_t v = 0; v < nt; ++v)
             if (b.motion[v] == PartMotion::Jaw) {
-                const Eigen::Vector3d x(b.target.positions[3 * v], b.target.positions[3 * v + 1], b.target.positions[3 * v + 2]);
+                const Eigen::Vector3d x(b.target.positions[3 * v], b.target.positions[3 * v + 1],
+                                        b.target.positions[3 * v + 2]);
                 jawTargets.push_back(v);
-                jawInSource.push_back(back * (x - b.sourceToTarget.translation));
+                jawInSource.emplace_back(back * (x - b.sourceToTarget.translation));
             }
     }
     std::unique_ptr<LinearRigidFit> rigid;

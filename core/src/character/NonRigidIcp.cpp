@@ -16,9 +16,10 @@ using Triplet = Eigen::Triplet<double>;
 
 // Closest points on the target for every weighted template vertex; weights are zero where the
 // match is rejected.
-std::size_t matchClosest(const std::vector<Eigen::Vector3d>& deformed, const std::vector<std::uint32_t>& sourceTriangles,
-                         const std::vector<float>& fitWeight, const IcpTarget& target, const IcpSettings& settings,
-                         std::vector<Eigen::Vector3d>& matches, std::vector<double>& weights) {
+std::size_t matchClosest(const std::vector<Eigen::Vector3d>& deformed,
+                         const std::vector<std::uint32_t>& sourceTriangles, const std::vector<float>& fitWeight,
+                         const IcpTarget& target, const IcpSettings& settings, std::vector<Eigen::Vector3d>& matches,
+                         std::vector<double>& weights) {
     const auto normals = vertexNormals(deformed, sourceTriangles);
     const double cosLimit = std::cos(settings.normalAngleDegrees * 3.14159265358979323846 / 180.0);
     const auto& tri = *target.triangles;
@@ -57,7 +58,8 @@ IcpResult nonRigidIcp(const std::vector<Eigen::Vector3d>& source, const std::vec
     meanEdge = edges.empty() ? 1.0 : meanEdge / double(edges.size());
     if (!(meanEdge > 0)) throw Error("the template's edges have zero length");
     const double unit = 1.0 / meanEdge;
-    const Eigen::Vector3d centre = std::accumulate(source.begin(), source.end(), Eigen::Vector3d(Eigen::Vector3d::Zero())) / double(n);
+    const Eigen::Vector3d centre =
+        std::accumulate(source.begin(), source.end(), Eigen::Vector3d(Eigen::Vector3d::Zero())) / double(n);
     auto toWork = [&](const Eigen::Vector3d& p) { return Eigen::Vector3d((p - centre) * unit); };
 
     std::vector<Eigen::Vector4d> v(n);
@@ -68,7 +70,8 @@ IcpResult nonRigidIcp(const std::vector<Eigen::Vector3d>& source, const std::vec
     std::vector<Eigen::Vector3d> deformed(source), matches(n, Eigen::Vector3d::Zero());
     std::vector<double> weights(n, 0.0);
     const Eigen::Vector4d g2(1, 1, 1, settings.gamma * settings.gamma);
-    const std::size_t weighted = std::size_t(std::count_if(fitWeight.begin(), fitWeight.end(), [](float w) { return w > 0; }));
+    const std::size_t weighted =
+        std::size_t(std::count_if(fitWeight.begin(), fitWeight.end(), [](float w) { return w > 0; }));
     const std::size_t stages = settings.stiffness.size();
     IcpResult result;
     Eigen::SimplicialLLT<SparseMatrix> solver;
@@ -77,7 +80,8 @@ IcpResult nonRigidIcp(const std::vector<Eigen::Vector3d>& source, const std::vec
         const double beta = stage < settings.landmarkWeight.size() ? settings.landmarkWeight[stage] : 0.0;
         for (int iteration = 0; iteration < settings.iterationsPerStage; ++iteration) {
             progress.checkCancelled();
-            const std::size_t accepted = matchClosest(deformed, sourceTriangles, fitWeight, target, settings, matches, weights);
+            const std::size_t accepted =
+                matchClosest(deformed, sourceTriangles, fitWeight, target, settings, matches, weights);
             result.acceptedFraction = weighted ? double(accepted) / double(weighted) : 0.0;
 
             std::vector<Triplet> entries;
@@ -109,7 +113,8 @@ IcpResult nonRigidIcp(const std::vector<Eigen::Vector3d>& source, const std::vec
             SparseMatrix A(4 * Eigen::Index(n), 4 * Eigen::Index(n));
             A.setFromTriplets(entries.begin(), entries.end());
             solver.compute(A);
-            if (solver.info() != Eigen::Success) throw Error("non-rigid fit: the linear system could not be factorised");
+            if (solver.info() != Eigen::Success)
+                throw Error("non-rigid fit: the linear system could not be factorised");
             Eigen::MatrixXd next = solver.solve(rhs);
             if (!next.allFinite()) throw Error("non-rigid fit diverged (non-finite transforms)");
             const double change = (next - X).norm() / std::sqrt(double(n));

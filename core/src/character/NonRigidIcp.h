@@ -18,7 +18,7 @@ namespace parley::character {
 struct IcpTarget {
     const std::vector<Eigen::Vector3d>* points = nullptr;
     const std::vector<std::uint32_t>* triangles = nullptr;
-    const TriangleBvh* surface = nullptr;      // over the triangles the template may snap to
+    const TriangleBvh* surface = nullptr;         // over the triangles the template may snap to
     const std::vector<bool>* boundary = nullptr;  // per target vertex
 };
 
@@ -27,7 +27,7 @@ struct IcpSettings {
     int iterationsPerStage = 3;
     double gamma = 1;
     double normalAngleDegrees = 60;
-    double maxDistance = 0;   // target units
+    double maxDistance = 0;  // target units
 };
 
 struct IcpLandmark {
@@ -36,10 +36,10 @@ struct IcpLandmark {
 };
 
 struct IcpResult {
-    std::vector<Eigen::Vector3d> points;   // the deformed template
+    std::vector<Eigen::Vector3d> points;  // the deformed template
     int iterations = 0;
-    double acceptedFraction = 0;            // of the weighted vertices, in the last iteration
-    std::vector<bool> matched;              // per vertex: found the target in the last iteration
+    double acceptedFraction = 0;  // of the weighted vertices, in the last iteration
+    std::vector<bool> matched;    // per vertex: found the target in the last iteration
 };
 
 // `source` is the template already similarity-aligned into the target's frame.

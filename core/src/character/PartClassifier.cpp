@@ -42,8 +42,9 @@ bool kindFromName(const std::string& name, Kind& kind) {
 }  // namespace
 
 PartClassification classifyParts(const Mesh& target, const std::vector<Eigen::Vector3d>& points,
-                                 const std::vector<std::uint32_t>& triangles, const std::vector<std::uint32_t>& triangleFace,
-                                 const FaceLandmarks& face, const std::vector<Eigen::Vector3d>& landmarkPoints) {
+                                 const std::vector<std::uint32_t>& triangles,
+                                 const std::vector<std::uint32_t>& triangleFace, const FaceLandmarks& face,
+                                 const std::vector<Eigen::Vector3d>& landmarkPoints) {
     const std::size_t n = points.size();
     std::size_t count = 0;
     const auto component = connectedComponents(n, triangles, &count);
@@ -57,7 +58,8 @@ PartClassification classifyParts(const Mesh& target, const std::vector<Eigen::Ve
             if (hit.found()) ++landmarkVotes[component[triangles[3 * hit.triangle]]];
         }
     }
-    const std::size_t skin = std::size_t(std::max_element(landmarkVotes.begin(), landmarkVotes.end()) - landmarkVotes.begin());
+    const std::size_t skin =
+        std::size_t(std::max_element(landmarkVotes.begin(), landmarkVotes.end()) - landmarkVotes.begin());
 
     std::vector<std::vector<std::uint32_t>> members(count);
     for (std::uint32_t v = 0; v < n; ++v) members[component[v]].push_back(v);

@@ -15,15 +15,16 @@
 namespace parley::character {
 
 struct PartClassification {
-    std::vector<PartMotion> motion;       // per target vertex
+    std::vector<PartMotion> motion;  // per target vertex
     std::vector<TargetPart> parts;
-    std::vector<bool> skinTriangle;       // per target triangle: the surface the template fits to
+    std::vector<bool> skinTriangle;  // per target triangle: the surface the template fits to
 };
 
 // triangles: fan triangulation of target; triangleFace: the polygon each came from.
 // landmarkPoints: the user's landmarks on the target.
 PartClassification classifyParts(const Mesh& target, const std::vector<Eigen::Vector3d>& points,
-                                 const std::vector<std::uint32_t>& triangles, const std::vector<std::uint32_t>& triangleFace,
-                                 const FaceLandmarks& face, const std::vector<Eigen::Vector3d>& landmarkPoints);
+                                 const std::vector<std::uint32_t>& triangles,
+                                 const std::vector<std::uint32_t>& triangleFace, const FaceLandmarks& face,
+                                 const std::vector<Eigen::Vector3d>& landmarkPoints);
 
 }  // namespace parley::character

@@ -23,8 +23,8 @@ void unitNormal(const float* a, const float* b, const float* c, float* n) {
 }  // namespace
 
 Retargeter::Retargeter(const CharacterBinding& b)
-    : sourceRest_(b.sourceRest), targetRest_(b.target.positions), registered_(b.registered), triangles_(b.sourceTriangles),
-      jawSources_(b.jawVertices) {
+    : sourceRest_(b.sourceRest), targetRest_(b.target.positions), registered_(b.registered),
+      triangles_(b.sourceTriangles), jawSources_(b.jawVertices) {
     const Eigen::Matrix3d linear = b.sourceToTarget.scale * b.sourceToTarget.rotation;
     for (int r = 0; r < 3; ++r)
         for (int c = 0; c < 3; ++c) {
@@ -64,7 +64,8 @@ void Retargeter::apply(const float* source, float* out) {
         const float d[3] = {source[3 * i] - sourceRest_[3 * i], source[3 * i + 1] - sourceRest_[3 * i + 1],
                             source[3 * i + 2] - sourceRest_[3 * i + 2]};
         still = still && d[0] == 0 && d[1] == 0 && d[2] == 0;
-        for (int r = 0; r < 3; ++r) moved_[3 * i + r] = linear_[3 * r] * d[0] + linear_[3 * r + 1] * d[1] + linear_[3 * r + 2] * d[2];
+        for (int r = 0; r < 3; ++r)
+            moved_[3 * i + r] = linear_[3 * r] * d[0] + linear_[3 * r + 1] * d[1] + linear_[3 * r + 2] * d[2];
     }
     if (still) {  // the rest pose, exactly
         std::copy(targetRest_.begin(), targetRest_.end(), out);

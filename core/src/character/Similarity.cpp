@@ -26,7 +26,7 @@ Similarity fitSimilarity(const std::vector<Eigen::Vector3d>& src, const std::vec
     // Collinear points leave a rotation about their line undetermined.
     const Eigen::Matrix3Xd centred = a.colwise() - a.rowwise().mean();
     const Eigen::JacobiSVD<Eigen::Matrix3Xd> svd(centred);
-    const auto sv = svd.singularValues();
+    const auto& sv = svd.singularValues();
     if (sv(0) <= 0 || sv(1) < 1e-6 * sv(0)) throw Error("the landmarks are (nearly) collinear: cannot align");
     const Eigen::Matrix4d m = Eigen::umeyama(a, b, true);
     Similarity s;

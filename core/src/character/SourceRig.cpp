@@ -16,7 +16,8 @@ using synth::HeadModel;
 using synth::VertexPart;
 
 // The vertex among those accepted that is nearest to p (head.rest, centimetres).
-std::uint32_t nearestVertex(const HeadModel& head, const synth::Vec3& p, const std::function<bool(std::uint32_t)>& accept) {
+std::uint32_t nearestVertex(const HeadModel& head, const synth::Vec3& p,
+                            const std::function<bool(std::uint32_t)>& accept) {
     std::uint32_t best = 0;
     double bestDistance = std::numeric_limits<double>::infinity();
     for (std::uint32_t v = 0; v < head.rest.size(); ++v) {
@@ -67,7 +68,8 @@ std::vector<std::pair<std::string, std::uint32_t>> headLandmarkVertices(const He
     out.emplace_back("mouth_corner_right", head.upperLip.front());
     out.emplace_back("upper_lip_mid", head.upperLipMid());
     out.emplace_back("lower_lip_mid", head.lowerLipMid());
-    out.emplace_back("chin", nearestVertex(head, head.chin, [&](std::uint32_t v) { return skin(v) && head.info[v].column == 0; }));
+    out.emplace_back(
+        "chin", nearestVertex(head, head.chin, [&](std::uint32_t v) { return skin(v) && head.info[v].column == 0; }));
     // The jaw angle: about 60 degrees round from the midline, halfway between mouth and chin rows.
     const int jawColumn = head.gridColumns / 2 * 2 / 3, jawRow = head.mouthRow + 6;
     out.emplace_back("jaw_left", gridVertex(jawColumn, jawRow));
@@ -112,12 +114,13 @@ SourceRig sourceRigFor(const Mesh& templ) {
         if (info.part == VertexPart::MouthCavity || info.part == VertexPart::Eyeball) rig.fitWeight[v] = 0.f;
         const bool nearMouth = std::abs(info.column) <= 13 && std::abs(info.row - head.mouthRow) <= 4;
         // The corners and the back of the cavity belong to both lips (upperness exactly 0.5).
-        if ((info.part == VertexPart::UpperLip || info.part == VertexPart::LowerLip || info.part == VertexPart::MouthCavity ||
-             nearMouth) && info.upperness != 0.5)
+        if ((info.part == VertexPart::UpperLip || info.part == VertexPart::LowerLip ||
+             info.part == VertexPart::MouthCavity || nearMouth) &&
+            info.upperness != 0.5)
             rig.side[v] = info.upperness > 0.5 ? OpeningSide::UpperLip : OpeningSide::LowerLip;
         if (info.eye != 0 && info.part != VertexPart::Eyeball)
             rig.side[v] = info.part == VertexPart::UpperLid || info.row < head.eyeRow ? OpeningSide::UpperLid
-                                                                                     : OpeningSide::LowerLid;
+                                                                                      : OpeningSide::LowerLid;
         // The chin region moves with the mandible; the lower teeth follow its rigid motion.
         if (info.part == VertexPart::Skin && info.upperness < 0.05 && std::abs(info.column) <= 10 &&
             info.row >= head.mouthRow + 3 && info.row <= head.mouthRow + 11)

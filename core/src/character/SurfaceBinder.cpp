@@ -32,9 +32,10 @@ OpeningSide opposite(OpeningSide s) {
 }  // namespace
 
 std::vector<float> bindToSurface(const std::vector<Eigen::Vector3d>& targetPoints,
-                                 const std::vector<std::uint32_t>& targetTriangles, const std::vector<PartMotion>& motion,
-                                 const SourceRig& rig, const std::vector<Eigen::Vector3d>& registered,
-                                 const BindSettings& settings, std::vector<VertexBinding>& bindings) {
+                                 const std::vector<std::uint32_t>& targetTriangles,
+                                 const std::vector<PartMotion>& motion, const SourceRig& rig,
+                                 const std::vector<Eigen::Vector3d>& registered, const BindSettings& settings,
+                                 std::vector<VertexBinding>& bindings) {
     const auto& tri = rig.triangles;
     const TriangleBvh surface(registered, tri);
     const auto boundary = boundaryVertices(registered.size(), tri);

@@ -5,10 +5,10 @@
 // character's upper lip never follows the template's lower lip.
 #include <vector>
 
-#include <Eigen/Core>
-#include <cstdint>
 #include "parley/character/CharacterBinding.h"
 #include "parley/character/SourceRig.h"
+#include <Eigen/Core>
+#include <cstdint>
 
 namespace parley::character {
 
@@ -22,8 +22,9 @@ struct BindSettings {
 // targetTriangles decide the side of a vertex that lies on the opening itself (the margin of
 // closed lips) by the triangles around it.
 std::vector<float> bindToSurface(const std::vector<Eigen::Vector3d>& targetPoints,
-                                 const std::vector<std::uint32_t>& targetTriangles, const std::vector<PartMotion>& motion,
-                                 const SourceRig& rig, const std::vector<Eigen::Vector3d>& registered,
-                                 const BindSettings& settings, std::vector<VertexBinding>& bindings);
+                                 const std::vector<std::uint32_t>& targetTriangles,
+                                 const std::vector<PartMotion>& motion, const SourceRig& rig,
+                                 const std::vector<Eigen::Vector3d>& registered, const BindSettings& settings,
+                                 std::vector<VertexBinding>& bindings);
 
 }  // namespace parley::character

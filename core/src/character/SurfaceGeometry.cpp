@@ -22,13 +22,15 @@ std::vector<float> toFloats(const std::vector<Eigen::Vector3d>& points) {
     return out;
 }
 
-Eigen::Vector3d triangleNormal(const std::vector<Eigen::Vector3d>& p, const std::vector<std::uint32_t>& tri, std::uint32_t t) {
+Eigen::Vector3d triangleNormal(const std::vector<Eigen::Vector3d>& p, const std::vector<std::uint32_t>& tri,
+                               std::uint32_t t) {
     const Eigen::Vector3d n = (p[tri[3 * t + 1]] - p[tri[3 * t]]).cross(p[tri[3 * t + 2]] - p[tri[3 * t]]);
     const double len = n.norm();
     return len > 0 ? Eigen::Vector3d(n / len) : Eigen::Vector3d::Zero();
 }
 
-std::vector<Eigen::Vector3d> vertexNormals(const std::vector<Eigen::Vector3d>& p, const std::vector<std::uint32_t>& tri) {
+std::vector<Eigen::Vector3d> vertexNormals(const std::vector<Eigen::Vector3d>& p,
+                                           const std::vector<std::uint32_t>& tri) {
     std::vector<Eigen::Vector3d> n(p.size(), Eigen::Vector3d::Zero());
     for (std::size_t t = 0; t + 2 < tri.size(); t += 3) {
         const Eigen::Vector3d a = (p[tri[t + 1]] - p[tri[t]]).cross(p[tri[t + 2]] - p[tri[t]]);
@@ -61,7 +63,8 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> sortedEdgeUses(const std::v
 std::vector<std::pair<std::uint32_t, std::uint32_t>> uniqueEdges(const std::vector<std::uint32_t>& tri) {
     auto edges = sortedEdgeUses(tri);
     edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
-    edges.erase(std::remove_if(edges.begin(), edges.end(), [](const auto& e) { return e.first == e.second; }), edges.end());
+    edges.erase(std::remove_if(edges.begin(), edges.end(), [](const auto& e) { return e.first == e.second; }),
+                edges.end());
     return edges;
 }
 
@@ -93,6 +96,7 @@ std::vector<std::uint32_t> connectedComponents(std::size_t vertexCount, const st
     std::map<std::uint32_t, std::size_t> sizes;
     for (std::uint32_t v = 0; v < vertexCount; ++v) ++sizes[find(v)];
     std::vector<std::pair<std::size_t, std::uint32_t>> bySize;
+    bySize.reserve(sizes.size());
     for (const auto& [root, size] : sizes) bySize.emplace_back(size, root);
     std::stable_sort(bySize.begin(), bySize.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
     std::map<std::uint32_t, std::uint32_t> label;

@@ -10,8 +10,10 @@ namespace parley::character {
 std::vector<Eigen::Vector3d> toPoints(const std::vector<float>& positions);
 std::vector<float> toFloats(const std::vector<Eigen::Vector3d>& points);
 // Area-weighted vertex normals (unit; zero for isolated vertices).
-std::vector<Eigen::Vector3d> vertexNormals(const std::vector<Eigen::Vector3d>& points, const std::vector<std::uint32_t>& triangles);
-Eigen::Vector3d triangleNormal(const std::vector<Eigen::Vector3d>& points, const std::vector<std::uint32_t>& triangles, std::uint32_t t);
+std::vector<Eigen::Vector3d> vertexNormals(const std::vector<Eigen::Vector3d>& points,
+                                           const std::vector<std::uint32_t>& triangles);
+Eigen::Vector3d triangleNormal(const std::vector<Eigen::Vector3d>& points, const std::vector<std::uint32_t>& triangles,
+                               std::uint32_t t);
 // Vertices on an edge used by exactly one triangle (the rim of an open surface).
 std::vector<bool> boundaryVertices(std::size_t vertexCount, const std::vector<std::uint32_t>& triangles);
 // Per vertex, the index of its connected component (by shared triangles); components are numbered

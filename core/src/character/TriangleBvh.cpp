@@ -77,7 +77,8 @@ std::uint32_t TriangleBvh::build(std::uint32_t first, std::uint32_t count, std::
     int axis = 0;
     (chi - clo).maxCoeff(&axis);
     const auto begin = order_.begin() + first, mid = begin + count / 2, end = begin + count;
-    std::nth_element(begin, mid, end, [&](std::uint32_t x, std::uint32_t y) { return centroids[x][axis] < centroids[y][axis]; });
+    std::nth_element(begin, mid, end,
+                     [&](std::uint32_t x, std::uint32_t y) { return centroids[x][axis] < centroids[y][axis]; });
     const std::uint32_t left = build(first, count / 2, centroids);
     const std::uint32_t right = build(first + count / 2, count - count / 2, centroids);
     nodes_[index].left = left;
@@ -110,8 +111,9 @@ SurfacePoint TriangleBvh::closest(const Eigen::Vector3d& p, double maxDistance, 
                 const std::uint32_t t = order_[i];
                 if (accept && !accept(t)) continue;
                 Eigen::Vector3d bary;
-                const Eigen::Vector3d q = closestOnTriangle(p, points_[triangles_[3 * t]], points_[triangles_[3 * t + 1]],
-                                                            points_[triangles_[3 * t + 2]], bary);
+                const Eigen::Vector3d q =
+                    closestOnTriangle(p, points_[triangles_[3 * t]], points_[triangles_[3 * t + 1]],
+                                      points_[triangles_[3 * t + 2]], bary);
                 const double d2 = (q - p).squaredNorm();
                 if (d2 <= best2) {
                     best2 = d2;

@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <chrono>
 
-#include "parley/base/Error.h"
 #include "hubert/HubertModel.h"
+#include "parley/base/Error.h"
 
 namespace parley::hubert {
 namespace {

@@ -2,14 +2,13 @@
 // Wav2Vec2FeatureProjection). Submodule names are HF's so state dict keys map one to one.
 #include <cmath>
 
-#include "parley/base/Error.h"
 #include "hubert/HubertLayers.h"
+#include "parley/base/Error.h"
 
 namespace parley::hubert {
 
 torch::Tensor exactGelu(const torch::Tensor& x) {
-    if (torch::GradMode::is_enabled() && x.requires_grad())
-        return 0.5 * x * (1.0 + torch::erf(x * M_SQRT1_2));
+    if (torch::GradMode::is_enabled() && x.requires_grad()) return 0.5 * x * (1.0 + torch::erf(x * M_SQRT1_2));
     return torch::gelu(x);
 }
 
@@ -29,12 +28,12 @@ Activation activationByName(const std::string& name) {
 ConvLayerImpl::ConvLayerImpl(int inChannels, int outChannels, int kernel, int stride, bool bias, Norm norm,
                              const std::string& activation)
     : norm_(norm), activation_(activationByName(activation)) {
-    conv = register_module("conv", torch::nn::Conv1d(torch::nn::Conv1dOptions(inChannels, outChannels, kernel)
-                                                         .stride(stride)
-                                                         .bias(bias)));
+    conv = register_module(
+        "conv", torch::nn::Conv1d(torch::nn::Conv1dOptions(inChannels, outChannels, kernel).stride(stride).bias(bias)));
     // HF calls both norms "layer_norm"; defaults (eps 1e-5, affine) as in HF and torchaudio.
     if (norm == Norm::Group)
-        groupNorm = register_module("layer_norm", torch::nn::GroupNorm(torch::nn::GroupNormOptions(outChannels, outChannels)));
+        groupNorm =
+            register_module("layer_norm", torch::nn::GroupNorm(torch::nn::GroupNormOptions(outChannels, outChannels)));
     else if (norm == Norm::Layer)
         layerNorm = register_module("layer_norm", torch::nn::LayerNorm(torch::nn::LayerNormOptions({outChannels})));
 }
@@ -95,8 +94,9 @@ torch::Tensor ConvFeatureExtractorImpl::forward(const torch::Tensor& wave) {
 
 FeatureProjectionImpl::FeatureProjectionImpl(const HubertConfig& config) {
     if (config.featProjLayerNorm)
-        layerNorm = register_module("layer_norm", torch::nn::LayerNorm(torch::nn::LayerNormOptions({config.convDim.back()})
-                                                                         .eps(config.layerNormEps)));
+        layerNorm = register_module(
+            "layer_norm",
+            torch::nn::LayerNorm(torch::nn::LayerNormOptions({config.convDim.back()}).eps(config.layerNormEps)));
     projection = register_module("projection", torch::nn::Linear(config.convDim.back(), config.hiddenSize));
     dropout = register_module("dropout", torch::nn::Dropout(config.featProjDropout));
 }

@@ -1,7 +1,7 @@
 #include "parley/hubert/FeatureExtractor.h"
 
-#include "parley/base/Error.h"
 #include "hubert/HubertModel.h"
+#include "parley/base/Error.h"
 
 namespace parley::hubert {
 

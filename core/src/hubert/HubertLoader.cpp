@@ -9,10 +9,10 @@
 #include <sstream>
 
 #include "TorchCheckpoint.h"
-#include "parley/hubert/WeightNames.h"
-#include "parley/base/Error.h"
 #include "hubert/HubertModel.h"
+#include "parley/base/Error.h"
 #include "parley/hubert/SafeTensors.h"
+#include "parley/hubert/WeightNames.h"
 
 namespace fs = std::filesystem;
 
@@ -154,8 +154,9 @@ LoadedHubert loadHubert(const std::string& path) {
                 break;
             }
         if (weights.empty())
-            throw Error(path, "no model.safetensors in this folder (download model.safetensors and config.json "
-                              "from the model's Hugging Face page into it)");
+            throw Error(path,
+                        "no model.safetensors in this folder (download model.safetensors and config.json "
+                        "from the model's Hugging Face page into it)");
     }
     const bool safetensors = hasExtension(weights, {".safetensors"});
     const TensorIndex index = safetensors ? indexSafeTensors(weights.string()) : indexTorchStateDict(weights.string());

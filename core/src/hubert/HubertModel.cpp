@@ -29,8 +29,7 @@ std::vector<torch::Tensor> HubertModelImpl::forward(const torch::Tensor& wave, i
     if (sampleLengths.defined()) {
         auto lengths = sampleLengths.to(torch::kLong).cpu();
         auto frames = torch::empty_like(lengths);
-        for (int64_t b = 0; b < lengths.size(0); ++b)
-            frames[b] = config_.framesFor(lengths[b].item<int64_t>());
+        for (int64_t b = 0; b < lengths.size(0); ++b) frames[b] = config_.framesFor(lengths[b].item<int64_t>());
         padding = torch::arange(features.size(1), torch::kLong).unsqueeze(0) >= frames.unsqueeze(1);
         padding = padding.to(features.device());
     }

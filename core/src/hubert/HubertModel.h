@@ -14,9 +14,9 @@
 #include <string>
 #include <vector>
 
+#include "hubert/HubertLayers.h"
 #include "parley/base/Progress.h"
 #include "parley/hubert/HubertConfig.h"
-#include "hubert/HubertLayers.h"
 #include "parley/hubert/Precision.h"
 
 namespace parley::hubert {
@@ -90,8 +90,7 @@ struct WindowOptions {
 // last) a [T, hidden] float32 tensor, T = config.framesFor(S). Runs without grad, in the module's
 // current train/eval mode (call eval() first). Calls progress.checkCancelled() per window.
 std::vector<torch::Tensor> extractLayersWindowed(HubertModel& model, const torch::Tensor& wave,
-                                                 const std::vector<int>& layers,
-                                                 const WindowOptions& options = {},
+                                                 const std::vector<int>& layers, const WindowOptions& options = {},
                                                  const Progress& progress = {});
 
 // Sets torch's intra-op threads from the hardware (once per process; PARLEY_THREADS overrides).

@@ -24,7 +24,7 @@ struct DTypeName {
     const char* name;
     TensorDType dtype;
 };
-constexpr DTypeName kDTypes[] = {{"F64", TensorDType::F64}, {"F32", TensorDType::F32}, {"F16", TensorDType::F16},
+constexpr DTypeName kDTypes[] = {{"F64", TensorDType::F64},   {"F32", TensorDType::F32}, {"F16", TensorDType::F16},
                                  {"BF16", TensorDType::BF16}, {"I64", TensorDType::I64}, {"I32", TensorDType::I32},
                                  {"I16", TensorDType::I16},   {"I8", TensorDType::I8},   {"U8", TensorDType::U8},
                                  {"BOOL", TensorDType::Bool}};
@@ -108,14 +108,15 @@ SafeTensorsFile::SafeTensorsFile(std::string path) : path_(std::move(path)) {
     std::error_code ec;
     const std::uint64_t fileSize = std::filesystem::file_size(path_, ec);
     if (ec) throw Error(path_, "cannot read file size: " + ec.message());
-    if (fileSize < 8) throw Error(path_, "truncated safetensors file (" + std::to_string(fileSize) + " bytes, no header)");
+    if (fileSize < 8)
+        throw Error(path_, "truncated safetensors file (" + std::to_string(fileSize) + " bytes, no header)");
 
     std::uint8_t lengthBytes[8];
     in.read(reinterpret_cast<char*>(lengthBytes), 8);
     const std::uint64_t headerLength = bytes::getU64(lengthBytes, false);
     if (headerLength == 0 || headerLength > kMaxHeaderBytes)
-        throw Error(path_, "corrupt safetensors header (declared header length " + std::to_string(headerLength) +
-                               " bytes)");
+        throw Error(path_,
+                    "corrupt safetensors header (declared header length " + std::to_string(headerLength) + " bytes)");
     if (8 + headerLength > fileSize)
         throw Error(path_, "truncated safetensors file (header needs " + std::to_string(headerLength) +
                                " bytes, file has " + std::to_string(fileSize - 8) + " after the length)");
@@ -159,7 +160,8 @@ SafeTensorsFile::SafeTensorsFile(std::string path) : path_(std::move(path)) {
         info.dtype = found->dtype;
         if (!entry["shape"].is_array()) throw bad("has a shape that is not a list");
         for (const auto& d : entry["shape"]) {
-            if (!d.is_number_integer() || d.get<std::int64_t>() < 0) throw bad("has a negative or non-integer dimension");
+            if (!d.is_number_integer() || d.get<std::int64_t>() < 0)
+                throw bad("has a negative or non-integer dimension");
             info.shape.push_back(d.get<std::int64_t>());
         }
         const auto& offsets = entry["data_offsets"];
@@ -200,8 +202,7 @@ std::vector<std::uint8_t> SafeTensorsFile::readRaw(const std::string& name) cons
     if (!in) throw Error(path_, "cannot reopen safetensors file");
     in.seekg(std::streamoff(dataStart_ + t.begin));
     in.read(reinterpret_cast<char*>(bytes.data()), std::streamsize(bytes.size()));
-    if (!in || std::size_t(in.gcount()) != bytes.size())
-        throw Error(path_, "truncated data for tensor '" + name + "'");
+    if (!in || std::size_t(in.gcount()) != bytes.size()) throw Error(path_, "truncated data for tensor '" + name + "'");
     return bytes;
 }
 

@@ -25,13 +25,12 @@ struct Value {
     enum class Kind { None, Bool, Int, Float, Text, Tuple, List, Dict, Global, Object, Storage, Tensor } kind;
     std::int64_t integer = 0;
     double real = 0.0;
-    std::string text;                          // Text, Global ("module.name"), Storage record key
-    std::vector<Ref> items;                    // Tuple/List; Dict: key, value, key, value ...
+    std::string text;                           // Text, Global ("module.name"), Storage record key
+    std::vector<Ref> items;                     // Tuple/List; Dict: key, value, key, value ...
     torch::ScalarType dtype = torch::kFloat32;  // Storage
-    torch::Tensor tensor;                      // Tensor
+    torch::Tensor tensor;                       // Tensor
     explicit Value(Kind k) : kind(k) {}
 };
-
 
 torch::ScalarType storageType(const std::string& name) {
     static const std::map<std::string, torch::ScalarType> kTypes = {
@@ -224,8 +223,8 @@ private:
 
     void step(unsigned char op) {
         switch (op) {
-            case 0x80: byte(); break;                  // PROTO
-            case 0x95: little(8); break;               // FRAME
+            case 0x80: byte(); break;     // PROTO
+            case 0x95: little(8); break;  // FRAME
             case '(': marks_.push_back(stack_.size()); break;
             case '}': push(make(Value::Kind::Dict)); break;
             case ']': push(make(Value::Kind::List)); break;
@@ -235,18 +234,57 @@ private:
             case 'l': push(sequence(Value::Kind::List, popMark())); break;
             case 't': push(sequence(Value::Kind::Tuple, popMark())); break;
             case 0x91: push(sequence(Value::Kind::List, popMark())); break;  // FROZENSET
-            case 0x85: { auto a = pop(); push(sequence(Value::Kind::Tuple, {a})); break; }
-            case 0x86: { auto b = pop(); auto a = pop(); push(sequence(Value::Kind::Tuple, {a, b})); break; }
-            case 0x87: { auto c = pop(); auto b = pop(); auto a = pop(); push(sequence(Value::Kind::Tuple, {a, b, c})); break; }
-            case 'a': { auto v = pop(); top()->items.push_back(v); break; }
-            case 'e': case 0x90: { auto items = popMark(); for (auto& i : items) top()->items.push_back(i); break; }
-            case 's': { auto v = pop(); auto k = pop(); setItems(top(), {k, v}); break; }
-            case 'u': { auto items = popMark(); setItems(top(), std::move(items)); break; }
+            case 0x85: {
+                auto a = pop();
+                push(sequence(Value::Kind::Tuple, {a}));
+                break;
+            }
+            case 0x86: {
+                auto b = pop();
+                auto a = pop();
+                push(sequence(Value::Kind::Tuple, {a, b}));
+                break;
+            }
+            case 0x87: {
+                auto c = pop();
+                auto b = pop();
+                auto a = pop();
+                push(sequence(Value::Kind::Tuple, {a, b, c}));
+                break;
+            }
+            case 'a': {
+                auto v = pop();
+                top()->items.push_back(v);
+                break;
+            }
+            case 'e':
+            case 0x90: {
+                auto items = popMark();
+                for (auto& i : items) top()->items.push_back(i);
+                break;
+            }
+            case 's': {
+                auto v = pop();
+                auto k = pop();
+                setItems(top(), {k, v});
+                break;
+            }
+            case 'u': {
+                auto items = popMark();
+                setItems(top(), std::move(items));
+                break;
+            }
             case '0': pop(); break;
             case '1': popMark(); break;
             case '2': push(top()); break;
             case 'N': push(make(Value::Kind::None)); break;
-            case 0x88: case 0x89: { auto v = make(Value::Kind::Bool); v->integer = op == 0x88; push(v); break; }
+            case 0x88:
+            case 0x89: {
+                auto v = make(Value::Kind::Bool);
+                v->integer = op == 0x88;
+                push(v);
+                break;
+            }
             case 'J': push(integer(std::int32_t(little(4)))); break;
             case 'K': push(integer(std::int64_t(little(1)))); break;
             case 'M': push(integer(std::int64_t(little(2)))); break;
@@ -256,7 +294,8 @@ private:
                 if (n > 8) fail("integer too large");
                 std::uint64_t u = 0;
                 for (std::size_t i = 0; i < n; ++i) u |= std::uint64_t(static_cast<unsigned char>(bytes[i])) << (8 * i);
-                if (n > 0 && n < 8 && (static_cast<unsigned char>(bytes[n - 1]) & 0x80)) u |= ~std::uint64_t(0) << (8 * n);
+                if (n > 0 && n < 8 && (static_cast<unsigned char>(bytes[n - 1]) & 0x80))
+                    u |= ~std::uint64_t(0) << (8 * n);
                 push(integer(std::int64_t(u)));
                 break;
             }
@@ -268,32 +307,60 @@ private:
                 push(v);
                 break;
             }
-            case 'X': push(text(take(little(4)))); break;     // BINUNICODE
-            case 0x8c: push(text(take(little(1)))); break;    // SHORT_BINUNICODE
-            case 0x8d: push(text(take(little(8)))); break;    // BINUNICODE8
-            case 'U': case 'C': push(text(take(little(1)))); break;  // SHORT_BINSTRING / BYTES
-            case 'T': case 'B': push(text(take(little(4)))); break;  // BINSTRING / BINBYTES
-            case 0x8e: push(text(take(little(8)))); break;   // BINBYTES8
-            case 'c': { auto module = line(); auto name = line(); push(global(module, name)); break; }
-            case 0x93: { auto name = pop(); auto module = pop(); push(global(module->text, name->text)); break; }
+            case 'X': push(text(take(little(4)))); break;   // BINUNICODE
+            case 0x8c: push(text(take(little(1)))); break;  // SHORT_BINUNICODE
+            case 0x8d: push(text(take(little(8)))); break;  // BINUNICODE8
+            case 'U':
+            case 'C': push(text(take(little(1)))); break;  // SHORT_BINSTRING / BYTES
+            case 'T':
+            case 'B': push(text(take(little(4)))); break;   // BINSTRING / BINBYTES
+            case 0x8e: push(text(take(little(8)))); break;  // BINBYTES8
+            case 'c': {
+                auto module = line();
+                auto name = line();
+                push(global(module, name));
+                break;
+            }
+            case 0x93: {
+                auto name = pop();
+                auto module = pop();
+                push(global(module->text, name->text));
+                break;
+            }
             case 'q': memo_[little(1)] = top(); break;
             case 'r': memo_[little(4)] = top(); break;
-            case 0x94: memo_[memo_.size()] = top(); break;   // MEMOIZE
-            case 'h': case 'j': {
+            case 0x94: memo_[memo_.size()] = top(); break;  // MEMOIZE
+            case 'h':
+            case 'j': {
                 const auto key = little(op == 'h' ? 1 : 4);
                 auto it = memo_.find(key);
                 if (it == memo_.end()) fail("memo key missing");
                 push(it->second);
                 break;
             }
-            case 'Q': { auto pid = pop(); push(persistent(pid)); break; }
-            case 'R': { auto args = pop(); auto callable = pop(); push(reduce(callable, args)); break; }
-            case 0x81: { auto args = pop(); auto cls = pop(); push(reduce(cls, args)); break; }  // NEWOBJ
+            case 'Q': {
+                auto pid = pop();
+                push(persistent(pid));
+                break;
+            }
+            case 'R': {
+                auto args = pop();
+                auto callable = pop();
+                push(reduce(callable, args));
+                break;
+            }
+            case 0x81: {
+                auto args = pop();
+                auto cls = pop();
+                push(reduce(cls, args));
+                break;
+            }                        // NEWOBJ
             case 'b': pop(); break;  // BUILD: state of an OrderedDict (_metadata) or an opaque object
-            default: fail("unsupported pickle opcode 0x" + [op] {
-                         const char* hex = "0123456789abcdef";
-                         return std::string{hex[op >> 4], hex[op & 15]};
-                     }());
+            default:
+                fail("unsupported pickle opcode 0x" + [op] {
+                    const char* hex = "0123456789abcdef";
+                    return std::string{hex[op >> 4], hex[op & 15]};
+                }());
         }
     }
 };
@@ -313,8 +380,9 @@ std::vector<std::pair<std::string, torch::Tensor>> readTorchStateDict(const std:
         char magic[2] = {0, 0};
         in.read(magic, 2);
         if (magic[0] != 'P' || magic[1] != 'K')
-            throw Error(path, "not a zip-format torch.save file (re-save it with PyTorch >= 1.6, or use the "
-                              "Hugging Face model.safetensors + config.json)");
+            throw Error(path,
+                        "not a zip-format torch.save file (re-save it with PyTorch >= 1.6, or use the "
+                        "Hugging Face model.safetensors + config.json)");
     }
     checkZipRecordSizes(path);
     Ref root;

@@ -26,8 +26,8 @@ torch::Tensor WeightNormConv1dImpl::forward(const torch::Tensor& x) {
 }
 
 PositionalConvEmbeddingImpl::PositionalConvEmbeddingImpl(const HubertConfig& config) {
-    conv = register_module("conv", WeightNormConv1d(config.hiddenSize, config.numConvPosEmbeddings,
-                                                    config.numConvPosEmbeddingGroups));
+    conv = register_module(
+        "conv", WeightNormConv1d(config.hiddenSize, config.numConvPosEmbeddings, config.numConvPosEmbeddingGroups));
     evenKernel_ = config.numConvPosEmbeddings % 2 == 0;
 }
 
@@ -55,7 +55,8 @@ torch::Tensor SelfAttentionImpl::forward(const torch::Tensor& x, const torch::Te
     auto v = heads(vProj->forward(x));
     auto weights = torch::matmul(q, k.transpose(2, 3));  // [B, H, T, T]
     if (keyPaddingMask.defined())
-        weights = weights.masked_fill(keyPaddingMask.view({batch, 1, 1, length}), -std::numeric_limits<float>::infinity());
+        weights =
+            weights.masked_fill(keyPaddingMask.view({batch, 1, 1, length}), -std::numeric_limits<float>::infinity());
     weights = torch::softmax(weights, -1);
     weights = torch::dropout(weights, dropout_, is_training());
     auto out = torch::matmul(weights, v).transpose(1, 2).reshape({batch, length, numHeads_ * headDim_});
@@ -64,7 +65,8 @@ torch::Tensor SelfAttentionImpl::forward(const torch::Tensor& x, const torch::Te
 
 FeedForwardImpl::FeedForwardImpl(const HubertConfig& config)
     : activationDropout_(config.activationDropout), activation_(activationByName(config.hiddenAct)) {
-    intermediateDense = register_module("intermediate_dense", torch::nn::Linear(config.hiddenSize, config.intermediateSize));
+    intermediateDense =
+        register_module("intermediate_dense", torch::nn::Linear(config.hiddenSize, config.intermediateSize));
     outputDense = register_module("output_dense", torch::nn::Linear(config.intermediateSize, config.hiddenSize));
     dropout = register_module("output_dropout", torch::nn::Dropout(config.hiddenDropout));
 }
@@ -75,8 +77,8 @@ torch::Tensor FeedForwardImpl::forward(const torch::Tensor& x) {
 }
 
 EncoderLayerImpl::EncoderLayerImpl(const HubertConfig& config) : preNorm_(config.doStableLayerNorm) {
-    attention = register_module("attention", SelfAttention(config.hiddenSize, config.numAttentionHeads,
-                                                           config.attentionDropout));
+    attention = register_module("attention",
+                                SelfAttention(config.hiddenSize, config.numAttentionHeads, config.attentionDropout));
     dropout = register_module("dropout", torch::nn::Dropout(config.hiddenDropout));
     const auto norm = torch::nn::LayerNormOptions({config.hiddenSize}).eps(config.layerNormEps);
     layerNorm = register_module("layer_norm", torch::nn::LayerNorm(norm));
@@ -95,8 +97,8 @@ torch::Tensor EncoderLayerImpl::forward(const torch::Tensor& input, const torch:
 
 TransformerEncoderImpl::TransformerEncoderImpl(const HubertConfig& config) : preNorm_(config.doStableLayerNorm) {
     posConvEmbed = register_module("pos_conv_embed", PositionalConvEmbedding(config));
-    layerNorm = register_module("layer_norm", torch::nn::LayerNorm(torch::nn::LayerNormOptions({config.hiddenSize})
-                                                                       .eps(config.layerNormEps)));
+    layerNorm = register_module(
+        "layer_norm", torch::nn::LayerNorm(torch::nn::LayerNormOptions({config.hiddenSize}).eps(config.layerNormEps)));
     dropout = register_module("dropout", torch::nn::Dropout(config.hiddenDropout));
     layers = register_module("layers", torch::nn::ModuleList());
     for (int i = 0; i < config.numHiddenLayers; ++i) layers->push_back(EncoderLayer(config));

@@ -48,12 +48,16 @@ std::string canonicalWeightName(const std::string& checkpointKey) {
         std::regex(R"(^encoder\.layers\.(\d+)\.fc2\.(.*)$)"),
     };
     static const char* kFairseqTargets[] = {
-        "feature_extractor.conv_layers.$1.conv.$2",  "feature_extractor.conv_layers.$1.layer_norm.$2",
-        "encoder.layers.$1.attention.$2",            "encoder.layers.$1.layer_norm.$2",
-        "encoder.layers.$1.feed_forward.intermediate_dense.$2", "encoder.layers.$1.feed_forward.output_dense.$2",
+        "feature_extractor.conv_layers.$1.conv.$2",
+        "feature_extractor.conv_layers.$1.layer_norm.$2",
+        "encoder.layers.$1.attention.$2",
+        "encoder.layers.$1.layer_norm.$2",
+        "encoder.layers.$1.feed_forward.intermediate_dense.$2",
+        "encoder.layers.$1.feed_forward.output_dense.$2",
     };
     for (std::size_t i = 0; i < std::size(kFairseqRules); ++i) {
-        if (std::regex_match(key, kFairseqRules[i])) return std::regex_replace(key, kFairseqRules[i], kFairseqTargets[i]);
+        if (std::regex_match(key, kFairseqRules[i]))
+            return std::regex_replace(key, kFairseqRules[i], kFairseqTargets[i]);
     }
     return key;
 }

@@ -25,7 +25,8 @@ bool holdsWeights(const fs::path& dir) {
 
 std::string defaultWeightsRoot() {
     if (const char* dir = std::getenv("PARLEY_HUBERT_DIR"); dir && *dir) return dir;
-    if (const char* xdg = std::getenv("XDG_DATA_HOME"); xdg && *xdg) return (fs::path(xdg) / "parley" / "hubert").string();
+    if (const char* xdg = std::getenv("XDG_DATA_HOME"); xdg && *xdg)
+        return (fs::path(xdg) / "parley" / "hubert").string();
     const char* home = std::getenv("HOME");
     return (fs::path(home && *home ? home : ".") / ".local" / "share" / "parley" / "hubert").string();
 }
@@ -33,12 +34,12 @@ std::string defaultWeightsRoot() {
 std::string defaultWeightsDir() { return (fs::path(defaultWeightsRoot()) / "hubert-large-ll60k").string(); }
 
 std::string downloadInstructions() {
-    return std::string("no HuBERT weights found. Download model.safetensors, config.json and "
-                       "preprocessor_config.json of ") +
+    return std::string(
+               "no HuBERT weights found. Download model.safetensors, config.json and "
+               "preprocessor_config.json of ") +
            kDefaultHubertRepo + " from https://huggingface.co/" + kDefaultHubertRepo + "/tree/main into " +
-           defaultWeightsDir() +
-           "/ (or any facebook/hubert-* or wav2vec2 model into its own folder under " + defaultWeightsRoot() +
-           "/), or pass the folder or file explicitly (--weights / --hubert DIR|FILE)";
+           defaultWeightsDir() + "/ (or any facebook/hubert-* or wav2vec2 model into its own folder under " +
+           defaultWeightsRoot() + "/), or pass the folder or file explicitly (--weights / --hubert DIR|FILE)";
 }
 
 std::string resolveWeights(const std::optional<std::string>& requested) {

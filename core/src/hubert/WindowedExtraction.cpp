@@ -5,8 +5,8 @@
 #include <cmath>
 
 #include "AutocastScope.h"
-#include "parley/base/Error.h"
 #include "hubert/HubertModel.h"
+#include "parley/base/Error.h"
 
 namespace parley::hubert {
 namespace {

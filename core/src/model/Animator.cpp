@@ -70,8 +70,8 @@ AudioFeatures Animator::encodeAudio(const AudioClip& audio, const Progress& prog
     const double seconds = double(audio.mono16k.size()) / kModelSampleRate;
     const auto frames = int64_t(std::lround(seconds * impl_->meta.fps));
     if (frames < 1) throw Error(audio.path, "audio too short to animate (under one frame)");
-    auto samples = torch::from_blob(const_cast<float*>(audio.mono16k.data()), {int64_t(audio.mono16k.size())},
-                                    torch::kFloat32);
+    auto samples =
+        torch::from_blob(const_cast<float*>(audio.mono16k.data()), {int64_t(audio.mono16k.size())}, torch::kFloat32);
     const torch::Tensor input = enc.prepare(samples);  // (D, F)
     const int per = enc.inputPerOutput(), extra = enc.inputExtra();
     const int64_t total50 = std::max<int64_t>(1, (input.size(1) - extra) / per);
@@ -160,12 +160,13 @@ StyleStats Animator::mix(const std::vector<WeightedStyle>& styles) {
     return out;
 }
 
-Animator::Impl::Modulated Animator::Impl::modulate(const AudioFeatures& features, const StyleStats& style, const Mesh& templ,
-                                                    const ElementGains& gains, const char* what) {
+Animator::Impl::Modulated Animator::Impl::modulate(const AudioFeatures& features, const StyleStats& style,
+                                                   const Mesh& templ, const ElementGains& gains, const char* what) {
     if (!features.impl) throw Error(std::string(what) + ": empty audio features");
     const auto C = std::size_t(meta.config.channels);
     if (style.sigma.size() != C || style.mu.size() != C)
-        throw Error(path, "style has " + std::to_string(style.sigma.size()) + " channels, the model " + std::to_string(C));
+        throw Error(path,
+                    "style has " + std::to_string(style.sigma.size()) + " channels, the model " + std::to_string(C));
     if (!gains.empty() && gains.size() != C)
         throw Error(path, "element gains have " + std::to_string(gains.size()) + " entries, the model has " +
                               std::to_string(C) + " elements");
@@ -241,15 +242,20 @@ VertexSequence Animator::decode(const AudioFeatures& features, const StyleStats&
     checkTopology(templ);
     VertexSequence out(features.frames(), templ.vertexCount(), impl_->meta.fps);
     const std::size_t width = templ.positions.size();
-    const std::size_t frames = decodeStreaming(features, style, templ, gains, [&](const float* rows, std::size_t first, std::size_t count) {
-        std::copy(rows, rows + count * width, out.frame(first));
-    }, progress);
-    if (frames != out.frames) throw Error(impl_->path, "decoded " + std::to_string(frames) + " frames for " + std::to_string(out.frames));
+    const std::size_t frames = decodeStreaming(
+        features, style, templ, gains,
+        [&](const float* rows, std::size_t first, std::size_t count) {
+            std::copy(rows, rows + count * width, out.frame(first));
+        },
+        progress);
+    if (frames != out.frames)
+        throw Error(impl_->path, "decoded " + std::to_string(frames) + " frames for " + std::to_string(out.frames));
     return out;
 }
 
 std::size_t Animator::Impl::decodeRows(const AudioFeatures& features, const StyleStats& style, const Mesh& templ,
-                                       const ElementGains& gains, const MutableFrameSink& sink, const Progress& progress) {
+                                       const ElementGains& gains, const MutableFrameSink& sink,
+                                       const Progress& progress) {
     torch::NoGradGuard guard;
     const Modulated mod = modulate(features, style, templ, gains, "decode");
     const int64_t C = meta.config.channels;
@@ -257,23 +263,28 @@ std::size_t Animator::Impl::decodeRows(const AudioFeatures& features, const Styl
     // Finished Z_pred rows become vertices a few dozen frames at a time: a window of 900 frames
     // of vertices would be 58 MB per intermediate on the procedural head.
     constexpr int64_t kVertexChunk = 64;
-    crossfade(mod, [&](const float* z, std::size_t first, std::size_t count) {
-        for (int64_t at = 0; at < int64_t(count); at += kVertexChunk) {
-            const int64_t n = std::min(kVertexChunk, int64_t(count) - at);
-            const auto zChunk = torch::from_blob(const_cast<float*>(z) + at * C, {n, C}, torch::kFloat32).to(device);
-            torch::Tensor v = toVertices.rows(zChunk);  // (n, 3N)
-            sink(v.data_ptr<float>(), first + std::size_t(at), std::size_t(n));
-        }
-    }, progress);
+    crossfade(
+        mod,
+        [&](const float* z, std::size_t first, std::size_t count) {
+            for (int64_t at = 0; at < int64_t(count); at += kVertexChunk) {
+                const int64_t n = std::min(kVertexChunk, int64_t(count) - at);
+                const auto zChunk =
+                    torch::from_blob(const_cast<float*>(z) + at * C, {n, C}, torch::kFloat32).to(device);
+                torch::Tensor v = toVertices.rows(zChunk);  // (n, 3N)
+                sink(v.data_ptr<float>(), first + std::size_t(at), std::size_t(n));
+            }
+        },
+        progress);
     return std::size_t(mod.frames);
 }
 
 std::size_t Animator::decodeStreaming(const AudioFeatures& features, const StyleStats& style, const Mesh& templ,
-                                      const ElementGains& gains, const FrameSink& sink, const Progress& progress) const {
+                                      const ElementGains& gains, const FrameSink& sink,
+                                      const Progress& progress) const {
     checkTopology(templ);
-    return impl_->decodeRows(features, style, templ, gains, [&](float* rows, std::size_t first, std::size_t count) {
-        sink(rows, first, count);
-    }, progress);
+    return impl_->decodeRows(
+        features, style, templ, gains,
+        [&](float* rows, std::size_t first, std::size_t count) { sink(rows, first, count); }, progress);
 }
 
 VertexSequence Animator::animate(const AudioClip& audio, const StyleStats& style, const Mesh& templ,
@@ -282,9 +293,12 @@ VertexSequence Animator::animate(const AudioClip& audio, const StyleStats& style
     const auto features = encodeAudio(audio, progress.sub(0.0, 0.3));
     VertexSequence out(features.frames(), templ.vertexCount(), impl_->meta.fps);
     const std::size_t width = templ.positions.size();
-    animateStreaming(audio, features, style, templ, gains, [&](const float* rows, std::size_t first, std::size_t count) {
-        std::copy(rows, rows + count * width, out.frame(first));
-    }, progress.sub(0.3, 1.0));
+    animateStreaming(
+        audio, features, style, templ, gains,
+        [&](const float* rows, std::size_t first, std::size_t count) {
+            std::copy(rows, rows + count * width, out.frame(first));
+        },
+        progress.sub(0.3, 1.0));
     return out;
 }
 
@@ -295,10 +309,13 @@ std::size_t Animator::animateStreaming(const AudioClip& audio, const AudioFeatur
     const std::vector<float> mouth = impl_->restInSilence ? mouthRegionWeights(templ) : std::vector<float>{};
     if (mouth.empty()) return decodeStreaming(features, style, templ, gains, sink, progress);
     const std::vector<float> presence = speechPresence(audio, impl_->meta.fps, features.frames());
-    return impl_->decodeRows(features, style, templ, gains, [&](float* rows, std::size_t first, std::size_t count) {
-        restInSilence(rows, first, count, templ, presence, mouth);
-        sink(rows, first, count);
-    }, progress);
+    return impl_->decodeRows(
+        features, style, templ, gains,
+        [&](float* rows, std::size_t first, std::size_t count) {
+            restInSilence(rows, first, count, templ, presence, mouth);
+            sink(rows, first, count);
+        },
+        progress);
 }
 
 void Animator::setRestInSilence(bool enabled) { impl_->restInSilence = enabled; }
@@ -328,9 +345,12 @@ std::vector<float> Animator::decodeWeights(const AudioFeatures& features, const 
     const auto C = std::size_t(impl_->meta.config.channels);
     const Impl::Modulated mod = impl_->modulate(features, style, templ, gains, "decodeWeights");
     std::vector<float> out(std::size_t(mod.frames) * C, 0.f);
-    impl_->crossfade(mod, [&](const float* rows, std::size_t first, std::size_t count) {
-        std::copy(rows, rows + count * C, out.begin() + std::ptrdiff_t(first * C));
-    }, progress);
+    impl_->crossfade(
+        mod,
+        [&](const float* rows, std::size_t first, std::size_t count) {
+            std::copy(rows, rows + count * C, out.begin() + std::ptrdiff_t(first * C));
+        },
+        progress);
     return out;
 }
 

@@ -21,7 +21,7 @@ struct Animator::Impl {
     CheckpointMeta meta;
     FaceModel model{nullptr};
     CheckpointInfo info;
-    torch::Device device{torch::kCPU};   // where the network runs; results come back to the CPU
+    torch::Device device{torch::kCPU};  // where the network runs; results come back to the CPU
     int64_t windowFrames = 900;
     bool restInSilence = true;
     hubert::Precision precision = hubert::Precision::Float32;  // of the audio encoder and the decoder
@@ -33,8 +33,8 @@ struct Animator::Impl {
         torch::Tensor fused, templ, gain;
         int64_t frames = 0;
     };
-    Modulated modulate(const AudioFeatures& features, const StyleStats& style, const Mesh& templ, const ElementGains& gains,
-                       const char* what);
+    Modulated modulate(const AudioFeatures& features, const StyleStats& style, const Mesh& templ,
+                       const ElementGains& gains, const char* what);
     // Decodes Z_pred window by window (gains applied) and crossfades the windows, weighted by the
     // window plan and normalised by the summed weights. Frames of Z_pred (C floats each) go to
     // `emit` (frames, first, count) in order as soon as no later window overlaps them. The

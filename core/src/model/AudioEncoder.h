@@ -22,11 +22,11 @@ public:
         (void)warp;
         return prepare(samples);
     }
-    virtual double inputRate() const = 0;        // input frames per second (50 for mel, 16000 raw)
-    virtual int inputPerOutput() const = 0;      // input frames per 50 Hz output frame
-    virtual int inputExtra() const { return 0; } // extra input frames the last output frame needs
-    virtual int featureChannels() const = 0;     // channels of the 50 Hz features
-    virtual int contextFrames() const = 0;       // output frames of context each side for windowing
+    virtual double inputRate() const = 0;         // input frames per second (50 for mel, 16000 raw)
+    virtual int inputPerOutput() const = 0;       // input frames per 50 Hz output frame
+    virtual int inputExtra() const { return 0; }  // extra input frames the last output frame needs
+    virtual int featureChannels() const = 0;      // channels of the 50 Hz features
+    virtual int contextFrames() const = 0;        // output frames of context each side for windowing
     // (B, D, F) -> (B, featureChannels, F / inputPerOutput) at 50 Hz.
     virtual torch::Tensor forward(const torch::Tensor& inputs) = 0;
     // Pretrained encoders are frozen for the first epochs; from-scratch ones ignore this.

@@ -30,7 +30,8 @@ BatchMaker::Plan BatchMaker::plan(const std::vector<std::size_t>& batch, std::mt
             std::vector<std::size_t> others;
             for (auto j : same)
                 if (j != s.clip) others.push_back(j);
-            if (!others.empty()) s.styleClip = others[std::uniform_int_distribution<std::size_t>(0, others.size() - 1)(rng)];
+            if (!others.empty())
+                s.styleClip = others[std::uniform_int_distribution<std::size_t>(0, others.size() - 1)(rng)];
         }
     }
     p.styleLength = p.length;
@@ -55,8 +56,8 @@ Batch BatchMaker::build(const Plan& p, std::size_t begin, std::size_t end) const
         templates.push_back(set_.templateOf(c.ref.subject));
         // The clip's own crop is its style reference unless another clip was drawn; every
         // reference is cut to styleLength so the stack lines up.
-        const auto style = s.styleClip == s.clip ? targets.back()
-                                                 : clips[s.styleClip].vertices.narrow(0, s.styleStart, p.styleLength);
+        const auto style =
+            s.styleClip == s.clip ? targets.back() : clips[s.styleClip].vertices.narrow(0, s.styleStart, p.styleLength);
         styles.push_back(style.narrow(0, 0, std::min<int64_t>(style.size(0), p.styleLength)));
     }
     return {torch::stack(inputs), torch::stack(targets), torch::stack(styles), torch::stack(templates), p.length};

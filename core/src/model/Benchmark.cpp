@@ -22,7 +22,9 @@ namespace {
 template <typename Fn>
 double timeIt(Fn&& fn) {
     using clock = std::chrono::steady_clock;
-    auto seconds = [](clock::time_point a, clock::time_point b) { return std::chrono::duration<double>(b - a).count(); };
+    auto seconds = [](clock::time_point a, clock::time_point b) {
+        return std::chrono::duration<double>(b - a).count();
+    };
     const auto w0 = clock::now();
     for (int i = 0; i < 3 || seconds(w0, clock::now()) < 0.5; ++i) fn();
     double best = 1e30;
@@ -65,7 +67,7 @@ BenchResult benchmark(const BenchOptions& o) {
     const auto frames = int64_t(std::lround(o.seconds * fps));
     auto audio = torch::randn({int64_t(o.seconds * 16000)}) * 0.1;  // prepared on the CPU, as animate does
     auto templ = torch::randn({1, int64_t(3 * o.vertices)}).to(device);
-    torch::Tensor sigma, mu;   // not a structured binding: lambdas below capture them (C++17)
+    torch::Tensor sigma, mu;  // not a structured binding: lambdas below capture them (C++17)
     std::tie(sigma, mu) = model->identityStyle(1);
 
     {
@@ -101,8 +103,8 @@ BenchResult benchmark(const BenchOptions& o) {
         }
         r.endToEndBf16PerSecond = all16 / o.seconds;
         r.decoderBf16PerSecond = dec16 / o.seconds;
-        r.bf16RelativeError = (reduced - reference).abs().max().item<double>() /
-                              std::max(1e-30, reference.abs().max().item<double>());
+        r.bf16RelativeError =
+            (reduced - reference).abs().max().item<double>() / std::max(1e-30, reference.abs().max().item<double>());
         r.decoderPerSecond = dec / o.seconds;
         r.endToEndPerSecond = all / o.seconds;
     }

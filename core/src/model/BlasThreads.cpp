@@ -18,7 +18,8 @@ int setBlasThreads(int threads) {
 
 void setComputeThreadsOfThisThread(int threads) {
     using Set = void (*)(int);
-    if (const auto set = reinterpret_cast<Set>(dlsym(RTLD_DEFAULT, "omp_set_num_threads"))) set(threads > 0 ? threads : 1);
+    if (const auto set = reinterpret_cast<Set>(dlsym(RTLD_DEFAULT, "omp_set_num_threads")))
+        set(threads > 0 ? threads : 1);
 }
 
 }  // namespace parley::model

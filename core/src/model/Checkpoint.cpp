@@ -228,10 +228,12 @@ void CheckpointReader::verify(const std::string& key, const std::string& name, c
 // Faces index the template: a damaged index would read outside the vertices when rendering.
 void CheckpointReader::checkTemplateFaces() const {
     const Mesh& m = meta_.templ;
-    const bool startsOk = !m.faceStart.empty() && m.faceStart.front() == 0 && m.faceStart.back() == m.faceVertices.size() &&
+    const bool startsOk = !m.faceStart.empty() && m.faceStart.front() == 0 &&
+                          m.faceStart.back() == m.faceVertices.size() &&
                           std::is_sorted(m.faceStart.begin(), m.faceStart.end());
     const std::size_t n = m.vertexCount();
-    const bool indicesOk = std::all_of(m.faceVertices.begin(), m.faceVertices.end(), [n](std::uint32_t v) { return v < n; });
+    const bool indicesOk =
+        std::all_of(m.faceVertices.begin(), m.faceVertices.end(), [n](std::uint32_t v) { return v < n; });
     if (!(m.faceStart.empty() && m.faceVertices.empty()) && (!startsOk || !indicesOk))
         throw Error(path_, "damaged Parley model checkpoint (template faces index outside its vertices)");
 }

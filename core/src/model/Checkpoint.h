@@ -16,10 +16,10 @@
 namespace parley::model {
 
 struct TrainingState {
-    std::string rng;                 // std::mt19937_64 state, as text
-    torch::Tensor torchRng;          // libtorch's CPU generator state
+    std::string rng;                   // std::mt19937_64 state, as text
+    torch::Tensor torchRng;            // libtorch's CPU generator state
     std::vector<int64_t> permutation;  // this epoch's clip order
-    int64_t position = 0;            // next index into permutation
+    int64_t position = 0;              // next index into permutation
 };
 
 struct CheckpointMeta {
@@ -27,11 +27,11 @@ struct CheckpointMeta {
     int64_t epoch = 0, step = 0;
     Normalisation normalisation;
     int64_t vertexCount = 0;
-    std::string topology;            // fingerprint of the template's faces
-    Mesh templ;                      // default template, data units
+    std::string topology;  // fingerprint of the template's faces
+    Mesh templ;            // default template, data units
     double fps = 30.0;
     std::vector<float> neutralSigma, neutralMu;
-    std::string dataset;             // where it was trained (informational)
+    std::string dataset;  // where it was trained (informational)
     bool fp16 = false;
 };
 

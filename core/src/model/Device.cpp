@@ -21,7 +21,8 @@ std::string resolveDevice(const std::string& choice, int localRank) {
         throw Error("device '" + choice + "': expected auto, cpu, cuda or cuda:N");
     }
     if (!cudaAvailable())
-        throw Error("device '" + choice + "': CUDA is not available (this libtorch was built without it, or no GPU is "
+        throw Error("device '" + choice +
+                    "': CUDA is not available (this libtorch was built without it, or no GPU is "
                     "visible); use cpu or auto, or build against a CUDA libtorch (README: -DTorch_DIR=...)");
     const int count = int(torch::cuda::device_count());
     // Unnumbered: the local rank's GPU; ranks beyond the GPUs share them.

@@ -92,7 +92,8 @@ EvalReport evaluate(const EvalOptions& o, const Progress& progress) {
     for (const auto& m : o.models) names.push_back(std::filesystem::path(m).filename().string());
     for (std::size_t a = 0; a < names.size(); ++a)
         for (std::size_t b = 0; b < names.size(); ++b)
-            if (a != b && std::filesystem::path(o.models[a]).filename() == std::filesystem::path(o.models[b]).filename())
+            if (a != b &&
+                std::filesystem::path(o.models[a]).filename() == std::filesystem::path(o.models[b]).filename())
                 names[a] = o.models[a];
     for (std::size_t m = 0; m < animators.size(); ++m) report.rows.push_back({names[m], acc[m].result()});
     if (o.baselines) {

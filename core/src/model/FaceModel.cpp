@@ -38,7 +38,8 @@ torch::Tensor FaceModelImpl::encodeAudio(const torch::Tensor& inputs, int64_t fr
     return project(audio_->forward(inputs), frames);
 }
 
-std::pair<torch::Tensor, torch::Tensor> FaceModelImpl::style(const torch::Tensor& clips, const torch::Tensor& templates) {
+std::pair<torch::Tensor, torch::Tensor> FaceModelImpl::style(const torch::Tensor& clips,
+                                                             const torch::Tensor& templates) {
     // Paper Eq. 1: remove the clip's own mean face so only motion remains (option: the template).
     auto reference = config_.styleMean == StyleMean::Clip ? clips.mean(1, /*keepdim=*/true) : templates.unsqueeze(1);
     auto embedded = torch::matmul(clips - reference, W_.t());  // (B, T', C)

@@ -6,8 +6,8 @@
 #include <torch/torch.h>
 
 #include "model/AudioEncoder.h"
-#include "model/Modulation.h"
 #include "model/ModelConfig.h"
+#include "model/Modulation.h"
 #include "model/StyleEncoder.h"
 
 namespace parley::model {

@@ -26,7 +26,8 @@ torch::Tensor resampleFrames(const torch::Tensor& z, int64_t first, int64_t coun
         b[std::size_t(k)] = tap.second - inputOffset;
         w[std::size_t(k)] = tap.weight;
         if (a[std::size_t(k)] < 0 || b[std::size_t(k)] >= z.size(2))
-            throw Error("frame resampling: mesh frame " + std::to_string(first + k) + " reads encoder frames outside the given ones");
+            throw Error("frame resampling: mesh frame " + std::to_string(first + k) +
+                        " reads encoder frames outside the given ones");
     }
     const auto ia = torch::tensor(a, torch::kInt64).to(z.device()), ib = torch::tensor(b, torch::kInt64).to(z.device());
     const auto wb = torch::tensor(w, torch::kFloat32).to(z.device(), z.scalar_type());

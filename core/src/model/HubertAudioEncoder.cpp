@@ -2,8 +2,8 @@
 
 #include <optional>
 
-#include "parley/base/Error.h"
 #include "hubert/HubertModel.h"
+#include "parley/base/Error.h"
 #include "parley/hubert/WeightsLocation.h"
 
 namespace parley::model {

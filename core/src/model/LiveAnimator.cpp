@@ -118,12 +118,12 @@ struct LiveAnimator::Impl {
     void step(long S, bool finishing, long target, const FrameSink& sink);
     // Frames [emitted, n): decoder, vertices, silence gate.
     void emit(long S, const torch::Tensor& all50, long F, long framesNow, long n, const FrameSink& sink);
-    void trim();   // drops what no later step reads
+    void trim();  // drops what no later step reads
 };
 
 void LiveAnimator::Impl::step(long S, bool finishing, long target, const FrameSink& sink) {
     const long framesNow = framesFor(S);
-    if (framesNow < 1 || S <= kHalfWindow) return;   // nothing to frame yet (or ever: too short a clip)
+    if (framesNow < 1 || S <= kHalfWindow) return;  // nothing to frame yet (or ever: too short a clip)
     const long F = melFramesFor(S);
     const auto bins = int64_t(enc->spectrogram().bins());
 
@@ -139,10 +139,10 @@ void LiveAnimator::Impl::step(long S, bool finishing, long target, const FrameSi
     const long encFinal = finishing ? F : std::max(encDone, melDone - E);
     const long w0 = std::max(0L, encDone - E);
     const auto input = torch::cat({columnsFrom(mel, melBase, w0), melTail}, 1);
-    const auto y = model.projectEncoderFrames(enc->forward(input.unsqueeze(0)))[0];   // (C, F - w0)
+    const auto y = model.projectEncoderFrames(enc->forward(input.unsqueeze(0)))[0];  // (C, F - w0)
     z50 = appendColumns(z50, y.narrow(1, encDone - w0, encFinal - encDone));
     encDone = encFinal;
-    const auto all50 = torch::cat({z50, y.narrow(1, encFinal - w0, F - encFinal)}, 1).unsqueeze(0);   // [z50Base, F)
+    const auto all50 = torch::cat({z50, y.narrow(1, encFinal - w0, F - encFinal)}, 1).unsqueeze(0);  // [z50Base, F)
 
     // 3. Mesh-rate features; the final ones join the running statistics.
     long zFinal = zCounted;
@@ -178,7 +178,8 @@ void LiveAnimator::Impl::step(long S, bool finishing, long target, const FrameSi
     trim();
 }
 
-void LiveAnimator::Impl::emit(long S, const torch::Tensor& all50, long F, long framesNow, long n, const FrameSink& sink) {
+void LiveAnimator::Impl::emit(long S, const torch::Tensor& all50, long F, long framesNow, long n,
+                              const FrameSink& sink) {
     // The decoder over its receptive field before the first new frame, up to the end heard.
     const long d0 = std::max(0L, emitted - D);
     const auto zWindow = resampleFrames(all50, d0, framesNow - d0, ratio, z50Base, F);
@@ -202,7 +203,8 @@ void LiveAnimator::Impl::emit(long S, const torch::Tensor& all50, long F, long f
         const auto tail = frameLevels(samples.data(), std::size_t(S - sampleBase), fps, std::size_t(tailFrom),
                                       std::size_t(framesNow - tailFrom), sampleBase);
         window.insert(window.end(), tail.begin(), tail.end());
-        const auto presence = presenceFromLevels(window, fixedThreshold ? threshold : speech.threshold(gate), fps, gate);
+        const auto presence =
+            presenceFromLevels(window, fixedThreshold ? threshold : speech.threshold(gate), fps, gate);
         const std::vector<float> mine(presence.begin() + (emitted - lo), presence.begin() + (n - lo));
         restInSilence(out, 0, std::size_t(n - emitted), templ, mine, mouth);
     }
@@ -230,8 +232,8 @@ void LiveAnimator::Impl::trim() {
     }
 }
 
-
-LiveAnimator::LiveAnimator(const Animator& animator, const Mesh& templ, const StyleStats& style, const LiveOptions& options)
+LiveAnimator::LiveAnimator(const Animator& animator, const Mesh& templ, const StyleStats& style,
+                           const LiveOptions& options)
     : impl_(std::make_unique<Impl>(*animator.impl_, templ, options)) {
     auto& m = *impl_;
     const auto& meta = m.a.meta;
@@ -239,7 +241,8 @@ LiveAnimator::LiveAnimator(const Animator& animator, const Mesh& templ, const St
     if (!m.enc)
         throw Error(m.a.path, "live mode needs a model with the mel audio encoder: HuBERT attends over the whole clip");
     if (m.enc->normalisesUtterances())
-        throw Error(m.a.path, "live mode cannot run a model with per-utterance mel normalisation (it needs the whole clip)");
+        throw Error(m.a.path,
+                    "live mode cannot run a model with per-utterance mel normalisation (it needs the whole clip)");
     animator.checkTopology(templ);
     // Bounded too: a look-ahead of a minute is no longer live, and sample counts are longs.
     if (!(options.lookaheadSeconds >= 0 && options.lookaheadSeconds <= 60) ||
@@ -265,8 +268,10 @@ LiveAnimator::LiveAnimator(const Animator& animator, const Mesh& templ, const St
     const auto beta = bn->bias.to(torch::kCPU, torch::kFloat64).contiguous();
     const auto gamma = bn->weight.to(torch::kCPU, torch::kFloat64).contiguous();
     std::vector<double> mean(beta.data_ptr<double>(), beta.data_ptr<double>() + beta.numel()), var;
-    for (int64_t c = 0; c < gamma.numel(); ++c) var.push_back(gamma.data_ptr<double>()[c] * gamma.data_ptr<double>()[c]);
-    m.running = std::make_unique<RunningTimeStats>(mean, var, m.fps, std::exp(-1.0 / (options.statisticsSeconds * m.fps)));
+    for (int64_t c = 0; c < gamma.numel(); ++c)
+        var.push_back(gamma.data_ptr<double>()[c] * gamma.data_ptr<double>()[c]);
+    m.running =
+        std::make_unique<RunningTimeStats>(mean, var, m.fps, std::exp(-1.0 / (options.statisticsSeconds * m.fps)));
     m.mel = torch::empty({int64_t(m.enc->spectrogram().bins()), 0}, torch::TensorOptions().device(m.a.device));
     m.z50 = torch::empty({int64_t(meta.config.channels), 0}, torch::TensorOptions().device(m.a.device));
     setStyle(style);
@@ -278,7 +283,8 @@ void LiveAnimator::setStyle(const StyleStats& style) {
     auto& m = *impl_;
     const auto C = std::size_t(m.a.meta.config.channels);
     if (style.sigma.size() != C || style.mu.size() != C)
-        throw Error(m.a.path, "style has " + std::to_string(style.sigma.size()) + " channels, the model " + std::to_string(C));
+        throw Error(m.a.path,
+                    "style has " + std::to_string(style.sigma.size()) + " channels, the model " + std::to_string(C));
     if (m.a.meta.config.composite) {
         m.sigma = rowTensor(style.sigma).to(m.a.device);
         m.mu = rowTensor(style.mu).to(m.a.device);

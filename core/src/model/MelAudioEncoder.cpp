@@ -7,7 +7,8 @@ namespace parley::model {
 namespace nn = torch::nn;
 
 MelAudioEncoderImpl::MelAudioEncoderImpl(const ModelConfig& config)
-    : mel_(config.melBins), utteranceNorm_(config.melNormalisation == "utterance"), channels_(config.melChannels), blocks_(config.melBlocks) {
+    : mel_(config.melBins), utteranceNorm_(config.melNormalisation == "utterance"), channels_(config.melChannels),
+      blocks_(config.melBlocks) {
     inputNorm_ = register_module("input_norm", nn::BatchNorm1d(config.melBins));
     stem_ = register_module("stem", nn::Conv1d(nn::Conv1dOptions(config.melBins, channels_, 3).padding(1).bias(false)));
     stemBn_ = register_module("stem_bn", nn::BatchNorm1d(channels_));

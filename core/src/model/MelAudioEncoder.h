@@ -25,7 +25,7 @@ public:
 
 private:
     MelSpectrogram mel_;
-    bool utteranceNorm_;   // config mel_normalisation "utterance"
+    bool utteranceNorm_;  // config mel_normalisation "utterance"
     int channels_, blocks_;
     torch::nn::BatchNorm1d inputNorm_{nullptr};
     torch::nn::Conv1d stem_{nullptr};

@@ -77,14 +77,14 @@ torch::Tensor MelSpectrogram::logMel(const torch::Tensor& frames) const {
     const auto windowed = frames * window_;
     const auto re = torch::matmul(windowed, cosBasis_);
     const auto im = torch::matmul(windowed, sinBasis_);
-    const auto mel = torch::matmul(re * re + im * im, filterbank_);   // (B, frames, bins)
+    const auto mel = torch::matmul(re * re + im * im, filterbank_);  // (B, frames, bins)
     return torch::log(mel + 1e-6).transpose(1, 2);
 }
 
 torch::Tensor utteranceNormalised(const torch::Tensor& logMel) {
     if (logMel.size(1) == 0) return logMel;
-    const double floor40dB = std::log(1e4);   // 40 dB of power in natural-log units
-    auto energy = logMel.mean(0);                               // (frames)
+    const double floor40dB = std::log(1e4);  // 40 dB of power in natural-log units
+    auto energy = logMel.mean(0);            // (frames)
     auto speech = (energy > energy.max() - floor40dB).to(logMel.dtype());
     auto mean = (logMel * speech).sum(1, /*keepdim=*/true) / speech.sum().clamp_min(1.0);
     return logMel - mean;

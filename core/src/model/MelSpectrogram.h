@@ -14,8 +14,8 @@ torch::Tensor utteranceNormalised(const torch::Tensor& logMel);
 
 class MelSpectrogram {
 public:
-    static constexpr int kHop = 320;      // 20 ms at 16 kHz -> 50 Hz frames
-    static constexpr int kWindow = 400;   // 25 ms
+    static constexpr int kHop = 320;     // 20 ms at 16 kHz -> 50 Hz frames
+    static constexpr int kWindow = 400;  // 25 ms
     // `warp` != 1 warps the filterbank's frequency axis for vocal tract length perturbation
     // (VTLP, Jaitly & Hinton 2013): the energy at f Hz is read as if it were at warp * f (up to
     // 4.8 kHz, then linearly back to Nyquist), as a shorter (warp > 1) or longer vocal tract
@@ -34,7 +34,7 @@ public:
     const torch::Tensor& filterbank() const { return filterbank_; }
 
 private:
-    torch::Tensor logMel(const torch::Tensor& frames) const;   // (B, F, window) -> (B, bins, F)
+    torch::Tensor logMel(const torch::Tensor& frames) const;  // (B, F, window) -> (B, bins, F)
     int bins_;
     torch::Tensor window_, cosBasis_, sinBasis_, filterbank_;
 };

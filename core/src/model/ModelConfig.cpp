@@ -37,11 +37,12 @@ ModelConfig ModelConfig::fromPreset(const std::string& name) {
         // W learns from motion only (docs/model-evaluation.md#w-locality): the template's
         // gradient spread every element over the neck and cost lip accuracy.
         c.templateGrad = false;
-        c.lrNote = "lr 1e-3 instead of the paper's 1e-4: a small corpus and a 20-minute CPU budget "
-                   "(about 5k steps) need the larger step; Adam stays stable at this size. Crops capped "
-                   "at 60 frames (2 s) to bound the cost of a step. Cosine decay to 5% so the last "
-                   "epochs settle instead of hopping between minima at the large step. 100 epochs: "
-                   "the small upper-face motion is only learned after about 2k steps (docs/model-evaluation.md).";
+        c.lrNote =
+            "lr 1e-3 instead of the paper's 1e-4: a small corpus and a 20-minute CPU budget "
+            "(about 5k steps) need the larger step; Adam stays stable at this size. Crops capped "
+            "at 60 frames (2 s) to bound the cost of a step. Cosine decay to 5% so the last "
+            "epochs settle instead of hopping between minima at the large step. 100 epochs: "
+            "the small upper-face motion is only learned after about 2k steps (docs/model-evaluation.md).";
         return c;
     }
     if (name == "tiny") {
@@ -85,35 +86,35 @@ ModelConfig ModelConfig::resolve(const std::string& nameOrFile) {
 
 nlohmann::json ModelConfig::toJson() const {
     nlohmann::json j = {{"preset", preset},
-            {"channels", channels},
-            {"style_channels", styleChannels},
-            {"style_blocks", styleBlocks},
-            {"style_diff_std", styleDiffStd},
-            {"decoder_blocks", decoderBlocks},
-            {"alpha", alpha},
-            {"beta", beta},
-            {"l1_proximal", l1Proximal},
-            {"composite", composite},
-            {"modulation", modulation == Modulation::AdaIN ? "adain" : "reference"},
-            {"style_mean", styleMean == StyleMean::Clip ? "clip" : "template"},
-            {"adain_eps", adainEps},
-            {"template_grad", templateGrad},
-            {"encoder", encoder},
-            {"mel_bins", melBins},
-            {"mel_channels", melChannels},
-            {"mel_blocks", melBlocks},
-            {"mel_normalisation", melNormalisation},
-            {"hubert_layer", hubertLayer},
-            {"hubert_weighted_sum", hubertWeightedSum},
-            {"hubert_freeze_epochs", hubertFreezeEpochs},
-            {"lr", lr},
-            {"lr_schedule", lrSchedule},
-            {"lr_final", lrFinal},
-            {"batch", batch},
-            {"epochs", epochs},
-            {"validation_interval", validationInterval},
-            {"max_crop_frames", maxCropFrames},
-            {"lr_note", lrNote}};
+                        {"channels", channels},
+                        {"style_channels", styleChannels},
+                        {"style_blocks", styleBlocks},
+                        {"style_diff_std", styleDiffStd},
+                        {"decoder_blocks", decoderBlocks},
+                        {"alpha", alpha},
+                        {"beta", beta},
+                        {"l1_proximal", l1Proximal},
+                        {"composite", composite},
+                        {"modulation", modulation == Modulation::AdaIN ? "adain" : "reference"},
+                        {"style_mean", styleMean == StyleMean::Clip ? "clip" : "template"},
+                        {"adain_eps", adainEps},
+                        {"template_grad", templateGrad},
+                        {"encoder", encoder},
+                        {"mel_bins", melBins},
+                        {"mel_channels", melChannels},
+                        {"mel_blocks", melBlocks},
+                        {"mel_normalisation", melNormalisation},
+                        {"hubert_layer", hubertLayer},
+                        {"hubert_weighted_sum", hubertWeightedSum},
+                        {"hubert_freeze_epochs", hubertFreezeEpochs},
+                        {"lr", lr},
+                        {"lr_schedule", lrSchedule},
+                        {"lr_final", lrFinal},
+                        {"batch", batch},
+                        {"epochs", epochs},
+                        {"validation_interval", validationInterval},
+                        {"max_crop_frames", maxCropFrames},
+                        {"lr_note", lrNote}};
     if (augment.enabled()) j["augment"] = augmentationToJson(augment);
     return j;
 }
@@ -124,11 +125,37 @@ ModelConfig ModelConfig::fromJson(const nlohmann::json& j) {
     ModelConfig c = j.contains("preset") && j["preset"].is_string() && isPresetName(j["preset"].get<std::string>())
                         ? fromPreset(j["preset"].get<std::string>())
                         : ModelConfig{};
-    static const char* known[] = {"preset", "channels", "style_channels", "style_blocks", "style_diff_std",
-                                  "decoder_blocks", "alpha", "beta", "l1_proximal", "composite", "modulation", "style_mean",
-                                  "adain_eps", "template_grad", "encoder", "mel_bins", "mel_channels", "mel_blocks", "mel_normalisation",
-                                  "hubert_layer", "hubert_weighted_sum", "hubert_freeze_epochs", "lr", "lr_schedule", "lr_final", "batch",
-                                  "epochs", "validation_interval", "max_crop_frames", "lr_note", "augment"};
+    static const char* known[] = {"preset",
+                                  "channels",
+                                  "style_channels",
+                                  "style_blocks",
+                                  "style_diff_std",
+                                  "decoder_blocks",
+                                  "alpha",
+                                  "beta",
+                                  "l1_proximal",
+                                  "composite",
+                                  "modulation",
+                                  "style_mean",
+                                  "adain_eps",
+                                  "template_grad",
+                                  "encoder",
+                                  "mel_bins",
+                                  "mel_channels",
+                                  "mel_blocks",
+                                  "mel_normalisation",
+                                  "hubert_layer",
+                                  "hubert_weighted_sum",
+                                  "hubert_freeze_epochs",
+                                  "lr",
+                                  "lr_schedule",
+                                  "lr_final",
+                                  "batch",
+                                  "epochs",
+                                  "validation_interval",
+                                  "max_crop_frames",
+                                  "lr_note",
+                                  "augment"};
     for (auto it = j.begin(); it != j.end(); ++it) {
         bool ok = false;
         for (const char* k : known) ok = ok || it.key() == k;
@@ -202,7 +229,8 @@ void ModelConfig::validate() const {
     need(channels <= 8192 && styleChannels <= 8192 && melChannels <= 8192 && melBins <= 1024,
          "channel counts above 8192 (or mel bins above 1024) are not a model Parley can build");
     need(styleBlocks <= 256 && decoderBlocks <= 256 && melBlocks <= 256, "block counts above 256");
-    need(melNormalisation == "none" || melNormalisation == "utterance", "mel_normalisation must be 'none' or 'utterance'");
+    need(melNormalisation == "none" || melNormalisation == "utterance",
+         "mel_normalisation must be 'none' or 'utterance'");
     need(alpha > 0, "alpha must be positive");
     need(beta >= 0, "beta must be >= 0");
     need(l1Proximal >= 0 && l1Proximal < 1, "l1_proximal must be in [0, 1)");

@@ -9,19 +9,19 @@
 
 namespace parley::model {
 
-enum class Modulation { AdaIN, Reference };     // paper Eq. 2 | Z*sigma + mu on batch-normed Z
-enum class StyleMean { Clip, Template };        // paper Eq. 1 | the reference implementation
+enum class Modulation { AdaIN, Reference };  // paper Eq. 2 | Z*sigma + mu on batch-normed Z
+enum class StyleMean { Clip, Template };     // paper Eq. 1 | the reference implementation
 
 struct ModelConfig {
     std::string preset = "default";
     // Network.
-    int channels = 256;            // C: motion-feature channels, rows of W
-    int styleChannels = 512;       // C_face of the style encoder
-    int styleBlocks = 4;           // residual units in the style encoder (units 1 and 3 stride 2)
-    bool styleDiffStd = false;     // reference impl.: also the std of the first difference
+    int channels = 256;         // C: motion-feature channels, rows of W
+    int styleChannels = 512;    // C_face of the style encoder
+    int styleBlocks = 4;        // residual units in the style encoder (units 1 and 3 stride 2)
+    bool styleDiffStd = false;  // reference impl.: also the std of the first difference
     int decoderBlocks = 8;
     double alpha = 0.1;
-    double beta = 1e-4;            // L1 weight on W; 0 = "w/o Regional"
+    double beta = 1e-4;  // L1 weight on W; 0 = "w/o Regional"
     // 0 (the paper): the L1 term's subgradient goes through Adam, which scales every entry's step
     // to about lr, so an entry the motion does not need oscillates around zero instead of
     // reaching it, and those entries spread every element over the whole mesh. > 0: the L1 acts
@@ -29,7 +29,7 @@ struct ModelConfig {
     // W <- sign(W) max(|W| - lr * l1Proximal, 0): unused entries become exactly zero. beta still
     // names the term's weight in the logged loss.
     double l1Proximal = 0.0;
-    bool composite = true;         // false = "w/o Composite" (sigma 1, mu 0)
+    bool composite = true;  // false = "w/o Composite" (sigma 1, mu 0)
     Modulation modulation = Modulation::AdaIN;
     StyleMean styleMean = StyleMean::Clip;
     double adainEps = 1e-5;
@@ -39,14 +39,14 @@ struct ModelConfig {
     // keeps local; false uses the same W in the forward pass but lets only motion shape it.
     bool templateGrad = true;
     // Audio encoder.
-    std::string encoder = "mel";   // "mel" | "hubert"
+    std::string encoder = "mel";  // "mel" | "hubert"
     int melBins = 80;
-    int melChannels = 256;         // width of the learned conv encoder over log-mel frames
+    int melChannels = 256;  // width of the learned conv encoder over log-mel frames
     int melBlocks = 4;
     // "none" | "utterance": subtract each mel bin's mean over the clip's speech frames
     // (utteranceNormalised in MelSpectrogram.h), against microphone and room colouring.
     std::string melNormalisation = "none";
-    int hubertLayer = -1;          // -1 = last transformer layer
+    int hubertLayer = -1;  // -1 = last transformer layer
     bool hubertWeightedSum = false;
     int hubertFreezeEpochs = 10;
     // Training.
@@ -68,7 +68,7 @@ struct ModelConfig {
     static ModelConfig resolve(const std::string& nameOrFile);
     nlohmann::json toJson() const;
     static ModelConfig fromJson(const nlohmann::json& j);  // missing keys keep defaults
-    void validate() const;                                  // throws parley::Error on nonsense
+    void validate() const;                                 // throws parley::Error on nonsense
 };
 
 }  // namespace parley::model

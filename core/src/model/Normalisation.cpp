@@ -14,13 +14,9 @@ torch::Tensor axisTensor(const std::array<float, 3>& m, int64_t lastDim, const t
 }
 }  // namespace
 
-torch::Tensor Normalisation::apply(const torch::Tensor& x) const {
-    return (x - axisTensor(mean, x.size(-1), x)) / std;
-}
+torch::Tensor Normalisation::apply(const torch::Tensor& x) const { return (x - axisTensor(mean, x.size(-1), x)) / std; }
 
-torch::Tensor Normalisation::invert(const torch::Tensor& x) const {
-    return x * std + axisTensor(mean, x.size(-1), x);
-}
+torch::Tensor Normalisation::invert(const torch::Tensor& x) const { return x * std + axisTensor(mean, x.size(-1), x); }
 
 torch::Tensor Normalisation::fromData(const float* data, std::vector<int64_t> shape) const {
     auto t = torch::from_blob(const_cast<float*>(data), shape, torch::kFloat32);

@@ -15,8 +15,16 @@ RegionSet regionsOf(const Dataset& data, std::string* warning) {
     VertexIndices all(data.vertexCount());
     for (std::size_t i = 0; i < all.size(); ++i) all[i] = std::uint32_t(i);
     std::string missing;
-    if (auto* m = pick({"lips", "lip", "lve"})) r.lips = *m; else { r.lips = all; missing += " lips"; }
-    if (auto* m = pick({"upper", "upper_face", "fdd"})) r.upper = *m; else { r.upper = all; missing += " upper"; }
+    if (auto* m = pick({"lips", "lip", "lve"})) r.lips = *m;
+    else {
+        r.lips = all;
+        missing += " lips";
+    }
+    if (auto* m = pick({"upper", "upper_face", "fdd"})) r.upper = *m;
+    else {
+        r.upper = all;
+        missing += " upper";
+    }
     if (auto* m = pick({"face"})) r.face = *m;
     if (warning && !missing.empty())
         *warning = data.root() + ": no region mask for" + missing + "; those metrics use all vertices";

@@ -7,11 +7,12 @@ namespace parley::model {
 namespace nn = torch::nn;
 
 ResidualUnitImpl::ResidualUnitImpl(int inChannels, int outChannels, int stride) {
-    conv1_ = register_module("conv1", nn::Conv1d(nn::Conv1dOptions(inChannels, outChannels, 3)
-                                                     .stride(stride).padding(1).bias(false)));
+    conv1_ = register_module(
+        "conv1", nn::Conv1d(nn::Conv1dOptions(inChannels, outChannels, 3).stride(stride).padding(1).bias(false)));
     bn1_ = register_module("bn1", nn::BatchNorm1d(outChannels));
     act_ = register_module("act", nn::PReLU());
-    conv2_ = register_module("conv2", nn::Conv1d(nn::Conv1dOptions(outChannels, outChannels, 3).padding(1).bias(false)));
+    conv2_ =
+        register_module("conv2", nn::Conv1d(nn::Conv1dOptions(outChannels, outChannels, 3).padding(1).bias(false)));
     bn2_ = register_module("bn2", nn::BatchNorm1d(outChannels));
     if (inChannels != outChannels || stride != 1) {
         shortcutConv_ = register_module(

@@ -6,7 +6,7 @@
 namespace parley::model {
 
 namespace {
-constexpr std::size_t kBins = 481;   // -120 .. 0 dBFS in quarter decibels
+constexpr std::size_t kBins = 481;  // -120 .. 0 dBFS in quarter decibels
 }
 
 RunningSpeechLevel::RunningSpeechLevel(double priorDb, double priorFrames) : counts_(kBins, 0.0) {

@@ -12,7 +12,7 @@ class RunningSpeechLevel {
 public:
     RunningSpeechLevel(double priorDb, double priorFrames);
     void add(double levelDb);
-    double threshold(const SilenceGateOptions& options) const;   // as speechThreshold() gives it
+    double threshold(const SilenceGateOptions& options) const;  // as speechThreshold() gives it
 
 private:
     static std::size_t bin(double levelDb);

@@ -17,7 +17,7 @@ public:
     RunningTimeStats(std::vector<double> priorMean, std::vector<double> priorVar, double priorFrames, double decay);
     // Adds frames (C, n) of a (1, C, n) or (C, n) float tensor, in time order.
     void add(const torch::Tensor& frames);
-    TimeStats current(double eps) const;   // (1, C) each, as timeStats() gives them
+    TimeStats current(double eps) const;  // (1, C) each, as timeStats() gives them
 
 private:
     std::vector<double> priorMean_, priorVar_, sum_, sumSq_;

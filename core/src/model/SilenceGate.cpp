@@ -52,7 +52,8 @@ std::vector<float> presenceFromLevels(const std::vector<double>& level, double t
     std::vector<double> held(frames);
     for (long f = 0; f < long(frames); ++f) {
         double m = 0;
-        for (long g = std::max(0L, f - hold); g <= std::min(long(frames) - 1, f + hold); ++g) m = std::max(m, raw[std::size_t(g)]);
+        for (long g = std::max(0L, f - hold); g <= std::min(long(frames) - 1, f + hold); ++g)
+            m = std::max(m, raw[std::size_t(g)]);
         held[std::size_t(f)] = m;
     }
     // Ramp: a centred moving average, so the mouth eases shut rather than snapping.
@@ -61,7 +62,8 @@ std::vector<float> presenceFromLevels(const std::vector<double>& level, double t
     for (long f = 0; f < long(frames); ++f) {
         double sum = 0;
         long count = 0;
-        for (long g = f - ramp; g <= f + ramp; ++g, ++count) sum += held[std::size_t(std::clamp(g, 0L, long(frames) - 1))];
+        for (long g = f - ramp; g <= f + ramp; ++g, ++count)
+            sum += held[std::size_t(std::clamp(g, 0L, long(frames) - 1))];
         presence[std::size_t(f)] = float(sum / double(count));
     }
     return presence;
@@ -88,15 +90,16 @@ std::vector<float> mouthRegionWeights(const Mesh& templ) {
         const auto& info = head.info[v];
         // Around the mouth (lips, cavity, perioral skin), and the jaw below the lip line in front.
         const double mouth = 1.0 - smoothstep(2.5, 5.0, synth::length(p - head.mouthCenter));
-        const double jaw = (1.0 - info.upperness) * smoothstep(0.5, 3.0, p.z) * smoothstep(head.chin.y - 2.0, head.chin.y, p.y);
+        const double jaw =
+            (1.0 - info.upperness) * smoothstep(0.5, 3.0, p.z) * smoothstep(head.chin.y - 2.0, head.chin.y, p.y);
         weight[v] = float(std::max(mouth, jaw));
         if (info.part == synth::VertexPart::MouthCavity) weight[v] = 1.f;
     }
     return weight;
 }
 
-void restInSilence(float* frames, std::size_t first, std::size_t count, const Mesh& templ, const std::vector<float>& presence,
-                   const std::vector<float>& mouth) {
+void restInSilence(float* frames, std::size_t first, std::size_t count, const Mesh& templ,
+                   const std::vector<float>& presence, const std::vector<float>& mouth) {
     if (mouth.empty()) return;
     const std::size_t vertices = templ.vertexCount();
     if (mouth.size() != vertices || first + count > presence.size())
@@ -115,7 +118,8 @@ void restInSilence(float* frames, std::size_t first, std::size_t count, const Me
     }
 }
 
-void restInSilence(VertexSequence& seq, const Mesh& templ, const std::vector<float>& presence, const std::vector<float>& mouth) {
+void restInSilence(VertexSequence& seq, const Mesh& templ, const std::vector<float>& presence,
+                   const std::vector<float>& mouth) {
     if (mouth.empty()) return;
     if (mouth.size() != seq.vertices || templ.vertexCount() != seq.vertices || presence.size() != seq.frames)
         throw Error("silence gate: the animation, template, weights and presence do not match");

@@ -3,8 +3,8 @@
 #include "parley/model/Trainer.h"
 #include "parley/model/BlasThreads.h"
 
-#include <chrono>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -50,7 +50,9 @@ int setComputeThreads(int threads) {
     return n;
 }
 
-std::string runCheckpointPath(const std::string& runDir) { return (fs::path(runDir) / "checkpoint.parleymodel").string(); }
+std::string runCheckpointPath(const std::string& runDir) {
+    return (fs::path(runDir) / "checkpoint.parleymodel").string();
+}
 
 void exportCheckpoint(const std::string& from, const std::string& to, bool fp16, const std::string& templatePath) {
     CheckpointMeta meta;
@@ -140,8 +142,8 @@ public:
         model_ = FaceModel(config_, int64_t(data_->vertexCount()), hubertWeights);
         model_->setFps(data_->fps());
         model_->to(device_);
-        optimizer_ = std::make_unique<torch::optim::Adam>(
-            model_->parameters(), torch::optim::AdamOptions(config_.lr).weight_decay(0.0));
+        optimizer_ = std::make_unique<torch::optim::Adam>(model_->parameters(),
+                                                          torch::optim::AdamOptions(config_.lr).weight_decay(0.0));
 
         // Only the training split is augmented: validation measures the clean clips.
         train_ = std::make_unique<TrainingSet>(*data_, Split::Train, model_->audioEncoder(), norm_,
@@ -230,9 +232,10 @@ private:
             std::ostringstream msg;
             msg.precision(4);
             // The epoch in progress, 1-based (epoch_ counts the completed ones).
-            msg << "epoch " << std::min<long>(epoch_ + 1, config_.epochs) << "/" << config_.epochs << " step " << step_ << "/" << totalSteps() << " loss "
-                << last_.total << " (rec " << last_.reconstruction << ", l1 " << last_.l1 << ") " << rate
-                << " steps/s ETA " << formatDuration((totalSteps() - step_) / std::max(rate, 1e-9));
+            msg << "epoch " << std::min<long>(epoch_ + 1, config_.epochs) << "/" << config_.epochs << " step " << step_
+                << "/" << totalSteps() << " loss " << last_.total << " (rec " << last_.reconstruction << ", l1 "
+                << last_.l1 << ") " << rate << " steps/s ETA "
+                << formatDuration((totalSteps() - step_) / std::max(rate, 1e-9));
             progress_.report(0.1 + 0.9 * double(step_) / std::max(1L, totalSteps()), msg.str());
             if (step_ % config_.validationInterval == 0) {
                 validate();
@@ -240,7 +243,8 @@ private:
             }
             if (opt_.keepEvery > 0 && step_ % opt_.keepEvery == 0) {
                 if (step_ % config_.validationInterval != 0) save(ckpt);
-                const auto snapshot = fs::path(opt_.runDir) / ("checkpoint-step" + std::to_string(step_) + ".parleymodel");
+                const auto snapshot =
+                    fs::path(opt_.runDir) / ("checkpoint-step" + std::to_string(step_) + ".parleymodel");
                 if (isRoot()) exportCheckpoint(ckpt, snapshot.string(), false);
             }
         }
@@ -303,7 +307,8 @@ private:
         torch::NoGradGuard guard;
         for (std::size_t b = 0; b < batches; ++b) {
             std::vector<std::size_t> batch;
-            for (std::size_t i = b * global; i < std::min(order.size(), (b + 1) * global); ++i) batch.push_back(order[i]);
+            for (std::size_t i = b * global; i < std::min(order.size(), (b + 1) * global); ++i)
+                batch.push_back(order[i]);
             const Share s = shareOf(batches_->plan(batch, rng));
             const auto scope = batchNormScope(s.hasSamples);
             model_->forward(s.batch.input, s.batch.length, s.batch.style, s.batch.templ);
@@ -336,7 +341,10 @@ private:
             waiting.push_back(r[2]);
         }
         if (events_.onRankThroughput) events_.onRankThroughput(t);
-        appendLog({{"type", "ranks"}, {"step", step_}, {"steps_per_s", steps}, {"samples_per_s", samples},
+        appendLog({{"type", "ranks"},
+                   {"step", step_},
+                   {"steps_per_s", steps},
+                   {"samples_per_s", samples},
                    {"waiting", waiting}});
     }
 
@@ -393,8 +401,13 @@ private:
             std::tie(last_.reconstruction, last_.l1, last_.total) = std::tie(global[0], global[1], global[2]);
         }
         if (events_.onLoss && isRoot()) events_.onLoss(last_);
-        appendLog({{"type", "loss"}, {"step", step_}, {"epoch", last_.epoch}, {"total", last_.total},
-                   {"rec", last_.reconstruction}, {"l1", last_.l1}, {"lr", last_.lr}});
+        appendLog({{"type", "loss"},
+                   {"step", step_},
+                   {"epoch", last_.epoch},
+                   {"total", last_.total},
+                   {"rec", last_.reconstruction},
+                   {"l1", last_.l1},
+                   {"lr", last_.lr}});
         return share.samples;
     }
 
@@ -409,8 +422,10 @@ private:
         double loss = 0;
         for (const auto& c : val_->clips()) {
             const auto& templ = val_->templateOf(c.ref.subject);
-            auto pred = model_->forward(c.input.unsqueeze(0).to(device_), c.frames, c.vertices.unsqueeze(0).to(device_),
-                                        templ.unsqueeze(0).to(device_))[0].to(torch::kCPU);
+            auto pred = model_
+                            ->forward(c.input.unsqueeze(0).to(device_), c.frames, c.vertices.unsqueeze(0).to(device_),
+                                      templ.unsqueeze(0).to(device_))[0]
+                            .to(torch::kCPU);
             loss += (pred - c.vertices).pow(2).sum(1).mean().item<double>();
             metrics.add(toSequence(norm_.invert(pred)), toSequence(norm_.invert(c.vertices)),
                         data_->templateOf(c.ref.subject).positions);
@@ -426,9 +441,17 @@ private:
         v.faceMean = r.faceMean;
         v.loss = loss / double(val_->clips().size());
         if (events_.onValidation) events_.onValidation(v);
-        appendLog({{"type", "val"}, {"step", step_}, {"epoch", v.epoch}, {"rec", v.loss}, {"lip_max", r.lipMax},
-                   {"lip_mean", r.lipMean}, {"upper_mean", r.upperMean}, {"face_mean", r.faceMean},
-                   {"fdtw", r.fdtw}, {"lve", r.lve}, {"fdd", r.fdd}});
+        appendLog({{"type", "val"},
+                   {"step", step_},
+                   {"epoch", v.epoch},
+                   {"rec", v.loss},
+                   {"lip_max", r.lipMax},
+                   {"lip_mean", r.lipMean},
+                   {"upper_mean", r.upperMean},
+                   {"face_mean", r.faceMean},
+                   {"fdtw", r.fdtw},
+                   {"lve", r.lve},
+                   {"fdd", r.fdd}});
     }
 
     VertexSequence toSequence(const torch::Tensor& frames) const {
@@ -470,10 +493,16 @@ private:
             const auto path = (fs::path(opt_.runDir) / "log.jsonl").string();
             log_.open(path, std::ios::app);
             if (!log_) throw Error(path, "cannot append to the training log");
-            if (!regionWarning_.empty()) log_ << nlohmann::json{{"type", "note"}, {"message", regionWarning_}}.dump() << "\n";
-            nlohmann::json start{{"type", "start"}, {"step", step_}, {"threads", threads_}, {"device", device_.str()},
-                                 {"world_size", worldSize()}, {"batch_per_rank", config_.batch},
-                                 {"global_batch", globalBatch()}, {"config", config_.toJson()}};
+            if (!regionWarning_.empty())
+                log_ << nlohmann::json{{"type", "note"}, {"message", regionWarning_}}.dump() << "\n";
+            nlohmann::json start{{"type", "start"},
+                                 {"step", step_},
+                                 {"threads", threads_},
+                                 {"device", device_.str()},
+                                 {"world_size", worldSize()},
+                                 {"batch_per_rank", config_.batch},
+                                 {"global_batch", globalBatch()},
+                                 {"config", config_.toJson()}};
             if (dp_) start["hosts"] = hosts_;
             log_ << start.dump() << "\n";
         }

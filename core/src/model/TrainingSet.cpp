@@ -64,7 +64,8 @@ TrainingSet::TrainingSet(const Dataset& data, Split split, const AudioEncoderImp
         const auto samples = std::size_t(std::lround(seq.frames / data.fps() * kModelSampleRate));
         clip.input = prepareAudio(encoder, audio.mono16k, samples);
         if (augment.enabled()) {
-            kept.emplace_back(audio.mono16k.begin(), audio.mono16k.begin() + long(std::min(samples, audio.mono16k.size())));
+            kept.emplace_back(audio.mono16k.begin(),
+                              audio.mono16k.begin() + long(std::min(samples, audio.mono16k.size())));
             kept.back().resize(samples, 0.f);
             splitIndex.push_back(i);
         }

@@ -20,10 +20,10 @@ namespace parley::model {
 // is sped up; it is made per crop (motion()) rather than stored, since a stored copy of the
 // motion costs 64 kB per frame at 5k vertices (10 GB for the default corpus at 4 copies).
 struct ClipVariant {
-    torch::Tensor input;     // (D, F)
-    double speed = 1.0;      // quantised speed factor; frames = round(T / speed)
+    torch::Tensor input;  // (D, F)
+    double speed = 1.0;   // quantised speed factor; frames = round(T / speed)
     int64_t frames = 0;
-    std::string recipe;      // AugmentationRecipe::describe(), for logs and tests
+    std::string recipe;  // AugmentationRecipe::describe(), for logs and tests
     // Frames [start, start + length) of the copy's motion, from the clean clip's (T, 3N) motion:
     // the same linear resampling as speedPerturbMotion.
     torch::Tensor motion(const torch::Tensor& clean, int64_t start, int64_t length) const;

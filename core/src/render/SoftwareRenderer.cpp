@@ -30,9 +30,8 @@ struct Light {
 
 // Camera-space shading: key light upper left, fill right, rim from behind, soft ambient.
 V3 shade(V3 n, V3 albedo, bool backFace) {
-    static const Light lights[] = {{normalize({-0.45, 0.55, 0.7}), 0.78},
-                                   {normalize({0.7, 0.1, 0.5}), 0.32},
-                                   {normalize({0.1, 0.6, -0.8}), 0.25}};
+    static const Light lights[] = {
+        {normalize({-0.45, 0.55, 0.7}), 0.78}, {normalize({0.7, 0.1, 0.5}), 0.32}, {normalize({0.1, 0.6, -0.8}), 0.25}};
     if (backFace) {
         // The inside of an opening: mostly in shadow.
         const double l = 0.12 + 0.18 * std::max(0.0, -n.z);
@@ -89,8 +88,8 @@ std::vector<float> heatColors(const std::vector<float>& values, float lo, float 
         hi = *mx > *mn ? *mx : *mn + 1.f;
     }
     // Control points of a blue -> cyan -> yellow -> red ramp.
-    static const float ramp[5][3] = {{0.15f, 0.25f, 0.75f}, {0.2f, 0.7f, 0.85f}, {0.95f, 0.9f, 0.35f},
-                                     {0.95f, 0.45f, 0.15f}, {0.75f, 0.08f, 0.08f}};
+    static const float ramp[5][3] = {
+        {0.15f, 0.25f, 0.75f}, {0.2f, 0.7f, 0.85f}, {0.95f, 0.9f, 0.35f}, {0.95f, 0.45f, 0.15f}, {0.75f, 0.08f, 0.08f}};
     std::vector<float> colors(values.size() * 3);
     for (std::size_t i = 0; i < values.size(); ++i) {
         const float t = std::clamp((values[i] - lo) / (hi - lo), 0.f, 1.f) * 4.f;
@@ -154,7 +153,8 @@ Image renderTriangles(const std::vector<float>& positions, const std::vector<std
     std::vector<float> accum(std::size_t(W) * H * 3);
     const V3 bg{std::pow(options.background[0] / 255.0, 2.2), std::pow(options.background[1] / 255.0, 2.2),
                 std::pow(options.background[2] / 255.0, 2.2)};
-    for (std::size_t i = 0; i < zbuf.size(); ++i) accum[3 * i] = float(bg.x), accum[3 * i + 1] = float(bg.y), accum[3 * i + 2] = float(bg.z);
+    for (std::size_t i = 0; i < zbuf.size(); ++i)
+        accum[3 * i] = float(bg.x), accum[3 * i + 1] = float(bg.y), accum[3 * i + 2] = float(bg.z);
 
     auto albedoOf = [&](std::uint32_t v) {
         // Colours are given in sRGB; shading happens in linear light.

@@ -45,7 +45,8 @@ std::vector<AcousticModel> installedAcousticModels() {
         if (fs::is_regular_file(phoneLm, ec)) m.phoneLm = phoneLm.string();
         models.push_back(std::move(m));
     }
-    std::sort(models.begin(), models.end(), [](const AcousticModel& a, const AcousticModel& b) { return a.name < b.name; });
+    std::sort(models.begin(), models.end(),
+              [](const AcousticModel& a, const AcousticModel& b) { return a.name < b.name; });
     return models;
 }
 

@@ -25,13 +25,15 @@ std::map<std::string, CorpusClipPhones> readCorpusPhones(const std::string& corp
         const double rate = manifest.at("sampleRate").get<double>();
         if (!(rate > 0)) throw Error(path, "sampleRate must be positive");
         for (const auto& clip : manifest.at("clips")) {
-            const std::string key = clip.at("subject").get<std::string>() + "_" + clip.at("sentence").get<std::string>();
+            const std::string key =
+                clip.at("subject").get<std::string>() + "_" + clip.at("sentence").get<std::string>();
             if (!clip.contains("phonemes"))
                 throw Error(path, "clip " + key + " has no phoneme timings (regenerate the corpus with this version)");
             CorpusClipPhones c;
             c.text = clip.value("text", std::string());
             for (const auto& e : clip.at("phonemes")) {
-                const double start = e.at("startSample").get<double>() / rate, end = e.at("endSample").get<double>() / rate;
+                const double start = e.at("startSample").get<double>() / rate,
+                             end = e.at("endSample").get<double>() / rate;
                 // A multi-part phoneme (a diphthong espeak-ng names as one) splits by its parts'
                 // shares, as the synthetic face was animated.
                 double t = start;
@@ -40,8 +42,7 @@ std::map<std::string, CorpusClipPhones> readCorpusPhones(const std::string& corp
                     if (next > t) {
                         if (part.phone == "sil" && !c.phones.empty() && c.phones.back().phone == "sil")
                             c.phones.back().end = next;
-                        else
-                            c.phones.push_back({part.phone, t, next});
+                        else c.phones.push_back({part.phone, t, next});
                     }
                     t = next;
                 }

@@ -33,11 +33,13 @@ double distance(const float* positions, std::uint32_t a, std::uint32_t b) {
 
 void check(std::size_t vertices, const LipGeometry& g) {
     if (g.vertexCount && vertices != g.vertexCount)
-        throw Error("the lip geometry is for a topology of " + std::to_string(g.vertexCount) + " vertices, the sequence has " +
-                    std::to_string(vertices) + " (give the lip vertices of this topology)");
+        throw Error("the lip geometry is for a topology of " + std::to_string(g.vertexCount) +
+                    " vertices, the sequence has " + std::to_string(vertices) +
+                    " (give the lip vertices of this topology)");
     for (std::uint32_t v : {g.upperLip, g.lowerLip, g.leftCorner, g.rightCorner, g.chin, g.skullAnchor})
         if (v >= vertices)
-            throw Error("lip geometry vertex " + std::to_string(v) + " is out of range for " + std::to_string(vertices) + " vertices");
+            throw Error("lip geometry vertex " + std::to_string(v) + " is out of range for " +
+                        std::to_string(vertices) + " vertices");
 }
 
 void measureFrame(const float* positions, const LipGeometry& g, LipTracks& out) {

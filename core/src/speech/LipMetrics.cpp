@@ -143,15 +143,17 @@ LipMetricsReport computeLipMetrics(const LipTracks& tracks, const LipTracks& res
         jawOpen += std::max(0.0, tracks.jaw[t] - rest.jaw[0]);
     }
     const double lipSpan = gap.high - rest.gap[0], jawSpan = jaw.high - rest.jaw[0];
-    if (r.silentFrames && r.speechFrames && lipSpan > 0) r.silenceLipOpening = lipOpen / double(r.silentFrames) / lipSpan;
-    if (r.silentFrames && r.speechFrames && jawSpan > 0) r.silenceJawOpening = jawOpen / double(r.silentFrames) / jawSpan;
+    if (r.silentFrames && r.speechFrames && lipSpan > 0)
+        r.silenceLipOpening = lipOpen / double(r.silentFrames) / lipSpan;
+    if (r.silentFrames && r.speechFrames && jawSpan > 0)
+        r.silenceJawOpening = jawOpen / double(r.silentFrames) / jawSpan;
     r.envelopeCorrelation = pearson(tracks.gap, envelope);
     return r;
 }
 
-LipMetricsReport computeLipMetrics(const VertexSequence& sequence, const std::vector<float>& rest, const LipGeometry& geometry,
-                                   const std::vector<PhoneSpan>& phones, const std::vector<double>& envelope,
-                                   const LipMetricsOptions& options) {
+LipMetricsReport computeLipMetrics(const VertexSequence& sequence, const std::vector<float>& rest,
+                                   const LipGeometry& geometry, const std::vector<PhoneSpan>& phones,
+                                   const std::vector<double>& envelope, const LipMetricsOptions& options) {
     if (rest.size() != sequence.vertices * 3)
         throw Error("lip metrics: the template has " + std::to_string(rest.size() / 3) + " vertices, the sequence " +
                     std::to_string(sequence.vertices));
@@ -176,8 +178,10 @@ LipMetricsReport combineLipMetrics(const std::vector<LipMetricsReport>& clips) {
         out.frames += c.frames, out.speechFrames += c.speechFrames, out.silentFrames += c.silentFrames;
         range += c.gapRange;
         if (std::isfinite(c.envelopeCorrelation)) correlation += c.envelopeCorrelation, ++correlated;
-        if (std::isfinite(c.silenceLipOpening)) lip += c.silenceLipOpening * double(c.silentFrames), lipFrames += c.silentFrames;
-        if (std::isfinite(c.silenceJawOpening)) jaw += c.silenceJawOpening * double(c.silentFrames), jawFrames += c.silentFrames;
+        if (std::isfinite(c.silenceLipOpening))
+            lip += c.silenceLipOpening * double(c.silentFrames), lipFrames += c.silentFrames;
+        if (std::isfinite(c.silenceJawOpening))
+            jaw += c.silenceJawOpening * double(c.silentFrames), jawFrames += c.silentFrames;
     }
     if (correlated) out.envelopeCorrelation = correlation / double(correlated);
     if (lipFrames) out.silenceLipOpening = lip / double(lipFrames);

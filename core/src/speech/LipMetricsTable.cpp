@@ -46,7 +46,9 @@ std::vector<std::string> cells(const LipMetricsRow& row) {
             silenceCell(r.silenceJawOpening, r.silentFrames)};
 }
 
-nlohmann::ordered_json number(double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(); }
+nlohmann::ordered_json number(double v) {
+    return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json();
+}
 
 nlohmann::ordered_json rate(const RateMetric& m) {
     return {{"hits", m.hits}, {"count", m.count}, {"rate", number(m.rate())}};
@@ -72,8 +74,9 @@ nlohmann::ordered_json rowJson(const LipMetricsRow& row) {
 }  // namespace
 
 std::string formatLipMetricsTable(const std::vector<LipMetricsRow>& rows, bool markdown) {
-    const std::vector<std::string> heads = {"clip", "p b m closed", "f v contact", "uw w ow round", "open vowels",
-                                            "r(lips, loudness)", "lips open in silence", "jaw open in silence"};
+    const std::vector<std::string> heads = {
+        "clip",        "p b m closed",      "f v contact",          "uw w ow round",
+        "open vowels", "r(lips, loudness)", "lips open in silence", "jaw open in silence"};
     std::vector<std::vector<std::string>> table = {heads};
     for (const auto& row : rows) table.push_back(cells(row));
     std::ostringstream o;

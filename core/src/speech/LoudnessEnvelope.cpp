@@ -39,7 +39,8 @@ std::vector<double> loudnessEnvelope(const std::vector<float>& mono, int sampleR
 double peakLevelDbfs(const std::vector<float>& mono, int sampleRate) {
     const long window = std::max(1L, long(0.025 * sampleRate)), hop = std::max(1L, long(0.010 * sampleRate));
     double peak = -std::numeric_limits<double>::infinity();
-    for (long start = 0; start < long(mono.size()); start += hop) peak = std::max(peak, rmsDb(mono, start, start + window));
+    for (long start = 0; start < long(mono.size()); start += hop)
+        peak = std::max(peak, rmsDb(mono, start, start + window));
     return peak;
 }
 

@@ -37,7 +37,7 @@ std::string sphinxProblem(const std::string& what) {
 }
 
 struct Segment {
-    std::string word;  // the decoder's word: a phone word, a filler ("<sil>", "[NOISE]"), a phone
+    std::string word;         // the decoder's word: a phone word, a filler ("<sil>", "[NOISE]"), a phone
     int first = 0, last = 0;  // frames, inclusive
     int ascr = 0;             // acoustic score
 };
@@ -121,9 +121,11 @@ struct PhoneAligner::Impl {
         const double peak = peakLevelDbfs(mono16k, kModelSampleRate);
         if (!(peak > kSilenceDbfs)) {
             char text[160];
-            std::snprintf(text, sizeof text, "no speech found: the loudest 25 ms is %.1f dBFS (speech needs more than %.0f dBFS)",
-                          peak, kSilenceDbfs);
-            throw SpeechError(Reason::NoSpeech, source, std::isfinite(peak) ? text : "no speech found: the audio is digital silence");
+            std::snprintf(text, sizeof text,
+                          "no speech found: the loudest 25 ms is %.1f dBFS (speech needs more than %.0f dBFS)", peak,
+                          kSilenceDbfs);
+            throw SpeechError(Reason::NoSpeech, source,
+                              std::isfinite(peak) ? text : "no speech found: the audio is digital silence");
         }
     }
 };
@@ -194,7 +196,8 @@ std::vector<std::string> PhoneAligner::transcriptWords(const std::string& transc
     return words;
 }
 
-PhoneAlignment PhoneAligner::align(const std::vector<float>& mono16k, const std::string& transcript, const std::string& source) {
+PhoneAlignment PhoneAligner::align(const std::vector<float>& mono16k, const std::string& transcript,
+                                   const std::string& source) {
     Impl& d = *impl_;
     const auto words = transcriptWords(transcript);
     if (words.empty()) throw SpeechError(Reason::TranscriptMismatch, source, "the transcript has no words");
@@ -216,7 +219,8 @@ PhoneAlignment PhoneAligner::align(const std::vector<float>& mono16k, const std:
         fsg_model_t* fsg = detail::buildAlignmentGrammar(d.ps, prons);
         const bool set = ps_set_fsg(d.ps, kAlignSearch, fsg) == 0 && ps_set_search(d.ps, kAlignSearch) == 0;
         fsg_model_free(fsg);  // the search holds its own reference
-        if (!set) throw SpeechError(Reason::DecoderFailure, source, sphinxProblem("cannot build the alignment grammar"));
+        if (!set)
+            throw SpeechError(Reason::DecoderFailure, source, sphinxProblem("cannot build the alignment grammar"));
         segments = d.run(mono16k, source);
         std::vector<std::string> decoded;
         for (const auto& s : segments)
@@ -226,7 +230,8 @@ PhoneAlignment PhoneAligner::align(const std::vector<float>& mono16k, const std:
     }
     if (segments.empty() || owner.empty())
         throw SpeechError(Reason::TranscriptMismatch, source,
-                          "the transcript does not match the audio: no alignment of its " + std::to_string(words.size()) +
+                          "the transcript does not match the audio: no alignment of its " +
+                              std::to_string(words.size()) +
                               " words fits (is it the right transcript, and is all of it spoken?)");
 
     PhoneAlignment out;
@@ -283,7 +288,8 @@ PhoneAlignment PhoneAligner::decode(const std::vector<float>& mono16k, const std
         speech = speech || !filler;
         pushPhone(out.phones, filler ? "sil" : phone, start, end);
     }
-    if (!speech) throw SpeechError(Reason::NoSpeech, source, "no speech found: the phone decoder heard only silence and noise");
+    if (!speech)
+        throw SpeechError(Reason::NoSpeech, source, "no speech found: the phone decoder heard only silence and noise");
     return out;
 }
 

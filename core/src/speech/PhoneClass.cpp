@@ -16,7 +16,8 @@ std::vector<char32_t> codePoints(const std::string& s) {
         else if ((c >> 5) == 6) cp = c & 0x1F, len = 2;
         else if ((c >> 4) == 14) cp = c & 0x0F, len = 3;
         else cp = c & 0x07, len = 4;
-        for (int k = 1; k < len && i + k < s.size(); ++k) cp = (cp << 6) | (static_cast<unsigned char>(s[i + k]) & 0x3F);
+        for (int k = 1; k < len && i + k < s.size(); ++k)
+            cp = (cp << 6) | (static_cast<unsigned char>(s[i + k]) & 0x3F);
         i += len;
         out.push_back(cp);
     }
@@ -30,6 +31,7 @@ bool isModifier(char32_t c) {
 }
 
 // Multi-letter phonemes English treats as one phone (or, for triphthongs, a diphthong and a schwa).
+// clang-format off
 const std::map<std::u32string, std::vector<ArpabetPart>>& wholePhonemes() {
     static const std::map<std::u32string, std::vector<ArpabetPart>> table = {
         {U"aɪ", {{"ay", 1}}}, {U"ɑɪ", {{"ay", 1}}}, {U"aʊ", {{"aw", 1}}}, {U"ɑʊ", {{"aw", 1}}},
@@ -39,7 +41,9 @@ const std::map<std::u32string, std::vector<ArpabetPart>>& wholePhonemes() {
         {U"aɪə", {{"ay", 0.65}, {"ah", 0.35}}}, {U"aʊə", {{"aw", 0.65}, {"ah", 0.35}}}};
     return table;
 }
+// clang-format on
 
+// clang-format off
 const char* arpabetOfLetter(char32_t c) {
     switch (c) {
         case U'p': return "p";
@@ -78,10 +82,12 @@ const char* arpabetOfLetter(char32_t c) {
         default: return "spn";
     }
 }
+// clang-format on
 
 }  // namespace
 
-PhoneClass phoneClassOf(const std::string& p) {
+PhoneClass phoneClassOf(const std::string& arpabet) {
+    const std::string& p = arpabet;
     if (p == "sil" || p.empty()) return PhoneClass::Silence;
     if (p == "p" || p == "b" || p == "m") return PhoneClass::Bilabial;
     if (p == "f" || p == "v") return PhoneClass::Labiodental;

@@ -26,7 +26,7 @@ std::string lower(std::string s) {
 }  // namespace
 
 std::vector<WordPronunciations> lookUpPronunciations(ps_decoder_t* ps, const std::vector<std::string>& words,
-                                                      std::vector<std::string>& missing) {
+                                                     std::vector<std::string>& missing) {
     std::vector<WordPronunciations> out;
     for (const auto& word : words) {
         WordPronunciations w{word, {}};
@@ -40,14 +40,15 @@ std::vector<WordPronunciations> lookUpPronunciations(ps_decoder_t* ps, const std
             for (std::string p; in >> p;) phones.push_back(p);
             if (!phones.empty()) w.variants.push_back(std::move(phones));
         }
-        if (w.variants.empty() && std::find(missing.begin(), missing.end(), word) == missing.end()) missing.push_back(word);
+        if (w.variants.empty() && std::find(missing.begin(), missing.end(), word) == missing.end())
+            missing.push_back(word);
         out.push_back(std::move(w));
     }
     return out;
 }
 
 std::string phoneWord(ps_decoder_t* ps, const std::string& phone) {
-    const std::string word = kPhoneWordPrefix + lower(phone);
+    std::string word = kPhoneWordPrefix + lower(phone);
     if (char* known = ps_lookup_word(ps, word.c_str())) {
         std::free(known);
         return word;
@@ -87,7 +88,8 @@ fsg_model_t* buildAlignmentGrammar(ps_decoder_t* ps, const std::vector<WordPronu
     return fsg;
 }
 
-std::vector<int> assignPhonesToWords(const std::vector<std::string>& phones, const std::vector<WordPronunciations>& words) {
+std::vector<int> assignPhonesToWords(const std::vector<std::string>& phones,
+                                     const std::vector<WordPronunciations>& words) {
     // Depth-first over (word, position) with a memo of dead ends: variants of different lengths
     // can make a greedy match fail where another choice succeeds.
     std::vector<std::vector<char>> dead(words.size() + 1, std::vector<char>(phones.size() + 1, 0));

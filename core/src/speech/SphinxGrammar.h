@@ -21,7 +21,7 @@ struct WordPronunciations {
 // Looks every word up with all its variants ("word", "word(2)", ...); words the dictionary lacks
 // are appended to `missing` (each once, in transcript order).
 std::vector<WordPronunciations> lookUpPronunciations(ps_decoder_t* ps, const std::vector<std::string>& words,
-                                                      std::vector<std::string>& missing);
+                                                     std::vector<std::string>& missing);
 
 // The dictionary word that stands for one phone, added to the decoder's dictionary on first use.
 std::string phoneWord(ps_decoder_t* ps, const std::string& phone);
@@ -33,6 +33,7 @@ fsg_model_t* buildAlignmentGrammar(ps_decoder_t* ps, const std::vector<WordPronu
 
 // For decoded phones (lower case, no silences): the index of the word each belongs to, or an
 // empty vector when they are not exactly the words' pronunciations in order.
-std::vector<int> assignPhonesToWords(const std::vector<std::string>& phones, const std::vector<WordPronunciations>& words);
+std::vector<int> assignPhonesToWords(const std::vector<std::string>& phones,
+                                     const std::vector<WordPronunciations>& words);
 
 }  // namespace parley::speech::detail

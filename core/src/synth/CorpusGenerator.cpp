@@ -59,7 +59,8 @@ std::string sentenceName(int i) {
 
 void validate(const CorpusOptions& o) {
     if (o.outDir.empty()) throw Error("synth: no output folder given");
-    if (o.speakers < 1 || o.speakers > 999) throw Error("synth: --speakers must be 1..999, got " + std::to_string(o.speakers));
+    if (o.speakers < 1 || o.speakers > 999)
+        throw Error("synth: --speakers must be 1..999, got " + std::to_string(o.speakers));
     if (o.sentences < 1) throw Error("synth: --sentences must be at least 1");
     if (!(o.fps >= 1 && o.fps <= 240)) throw Error("synth: --fps must be in 1..240");
     if (!(o.silencePad[0] >= 0 && o.silencePad[0] <= o.silencePad[1] && o.silencePad[1] <= 10))
@@ -138,8 +139,8 @@ Utterance withSilence(Utterance u, long lead, long trail) {
 }
 
 // Animates one clip and writes its audio and vertices.
-ClipRecord renderClip(const ClipJob& job, const SyntheticSpeaker& speaker, const FaceRig& rig,
-                      const CorpusOptions& o, const std::string& text) {
+ClipRecord renderClip(const ClipJob& job, const SyntheticSpeaker& speaker, const FaceRig& rig, const CorpusOptions& o,
+                      const std::string& text) {
     ClipRecord r;
     r.subject = speaker.name;
     r.sentence = sentenceName(job.sentence);
@@ -152,7 +153,7 @@ ClipRecord renderClip(const ClipJob& job, const SyntheticSpeaker& speaker, const
     auto padSamples = [&] {
         return std::lround(padRng.uniform(o.silencePad[0], o.silencePad[1]) * job.utterance.sampleRate);
     };
-    const long lead = padSamples(), trail = padSamples();   // 0 without --silence-pad
+    const long lead = padSamples(), trail = padSamples();  // 0 without --silence-pad
     const Utterance utterance = withSilence(job.utterance, lead, trail);
     r.sampleRate = utterance.sampleRate;
     r.phonemes = utterance.phonemes;
@@ -260,6 +261,7 @@ CorpusSummary generateCorpus(const CorpusOptions& o, const Progress& progress) {
     };
     const int threads = std::max(0, o.workers - 1);
     std::vector<std::thread> pool;
+    pool.reserve(std::size_t(threads));
     for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
     auto stopPool = [&] {
         {
@@ -281,13 +283,12 @@ CorpusSummary generateCorpus(const CorpusOptions& o, const Progress& progress) {
             job.sentence = int(i % o.sentences);
             const SyntheticSpeaker& sp = speakers[job.speaker];
             if (sp.engine == "flite")
-                job.utterance = FliteEngine::instance().speak(texts[i], sp.engineVoice, sp.durationStretch(),
-                                                              espeak.sampleRate());
+                job.utterance =
+                    FliteEngine::instance().speak(texts[i], sp.engineVoice, sp.durationStretch(), espeak.sampleRate());
             else if (sp.engine == "festival")
-                job.utterance = FestivalEngine::speak(texts[i], sp.engineVoice, sp.durationStretch(),
-                                                      espeak.sampleRate());
-            else
-                job.utterance = espeak.speak(texts[i], sp.voice);
+                job.utterance =
+                    FestivalEngine::speak(texts[i], sp.engineVoice, sp.durationStretch(), espeak.sampleRate());
+            else job.utterance = espeak.speak(texts[i], sp.voice);
             if (threads == 0) {
                 process(job);
             } else {
@@ -347,26 +348,37 @@ CorpusSummary generateCorpus(const CorpusOptions& o, const Progress& progress) {
     doc["masks"] = maskFiles;
     Json speakerList = Json::array();
     for (const SyntheticSpeaker& s : speakers)
-        speakerList.push_back({{"name", s.name},
-                               {"language", s.voice.language},
-                               {"engine", s.engine},
-                               {"voice", s.engine != "espeak-ng"
-                                             ? Json{{"name", s.engineVoice}, {"durationStretch", s.durationStretch()}}
-                                             : Json{{"name", s.voice.espeakName()}, {"variant", s.voice.variant},
-                                                    {"pitch", s.voice.pitch}, {"range", s.voice.range},
-                                                    {"rate", s.voice.rate}}},
-                               {"identity", fieldsJson(s.identity.fields())},
-                               {"style", fieldsJson(s.style.fields())}});
+        speakerList.push_back(
+            {{"name", s.name},
+             {"language", s.voice.language},
+             {"engine", s.engine},
+             {"voice", s.engine != "espeak-ng" ? Json{{"name", s.engineVoice}, {"durationStretch", s.durationStretch()}}
+                                               : Json{{"name", s.voice.espeakName()},
+                                                      {"variant", s.voice.variant},
+                                                      {"pitch", s.voice.pitch},
+                                                      {"range", s.voice.range},
+                                                      {"rate", s.voice.rate}}},
+             {"identity", fieldsJson(s.identity.fields())},
+             {"style", fieldsJson(s.style.fields())}});
     doc["speakers"] = speakerList;
     Json clips = Json::array();
     CorpusSummary summary;
     for (const ClipRecord& r : records) {
         Json phonemes = Json::array();
         for (const PhonemeEvent& e : r.phonemes)
-            phonemes.push_back({{"phoneme", e.phoneme}, {"startSample", e.start}, {"endSample", e.end},
+            phonemes.push_back({{"phoneme", e.phoneme},
+                                {"startSample", e.start},
+                                {"endSample", e.end},
                                 {"startTime", double(e.start) / r.sampleRate}});
-        clips.push_back({{"subject", r.subject}, {"sentence", r.sentence}, {"text", r.text}, {"language", r.language},
-                         {"engine", r.engine}, {"voice", r.voice}, {"frames", r.frames}, {"samples", r.samples}, {"phonemes", phonemes}});
+        clips.push_back({{"subject", r.subject},
+                         {"sentence", r.sentence},
+                         {"text", r.text},
+                         {"language", r.language},
+                         {"engine", r.engine},
+                         {"voice", r.voice},
+                         {"frames", r.frames},
+                         {"samples", r.samples},
+                         {"phonemes", phonemes}});
         summary.frames += r.frames;
         summary.audioSeconds += double(r.samples) / r.sampleRate;
     }

@@ -63,9 +63,9 @@ EspeakEngine& EspeakEngine::instance() {
 }
 
 EspeakEngine::EspeakEngine() {
-    const int rate = espeak_Initialize(AUDIO_OUTPUT_SYNCHRONOUS, 0, nullptr,
-                                       espeakINITIALIZE_PHONEME_EVENTS | espeakINITIALIZE_PHONEME_IPA |
-                                           espeakINITIALIZE_DONT_EXIT);
+    const int rate =
+        espeak_Initialize(AUDIO_OUTPUT_SYNCHRONOUS, 0, nullptr,
+                          espeakINITIALIZE_PHONEME_EVENTS | espeakINITIALIZE_PHONEME_IPA | espeakINITIALIZE_DONT_EXIT);
     if (rate <= 0) throw Error("espeak-ng: initialisation failed (is espeak-ng-data installed?)");
     sampleRate_ = rate;
     espeak_SetSynthCallback(onSynth);
@@ -98,7 +98,8 @@ void childSpeak(int fd, const std::string& text, const VoiceSettings& voice, boo
         espeak_SetParameter(espeakVOLUME, 100, 0);
         espeak_SetParameter(espeakPUNCTUATION, espeakPUNCT_NONE, 0);
         g_collector = &collector;
-        if (espeak_Synth(text.c_str(), text.size() + 1, 0, POS_CHARACTER, 0, espeakCHARS_UTF8, nullptr, nullptr) != EE_OK)
+        if (espeak_Synth(text.c_str(), text.size() + 1, 0, POS_CHARACTER, 0, espeakCHARS_UTF8, nullptr, nullptr) !=
+            EE_OK)
             status = 2;
         espeak_Synchronize();
         g_collector = nullptr;
@@ -169,8 +170,7 @@ int isolatedSpeak(const std::string& text, const VoiceSettings& voice, bool voic
     }
     ::close(fds[0]);
     int wstatus = 0;
-    while (::waitpid(pid, &wstatus, 0) < 0 && errno == EINTR) {
-    }
+    while (::waitpid(pid, &wstatus, 0) < 0 && errno == EINTR) {}
     if (!ok || !WIFEXITED(wstatus) || WEXITSTATUS(wstatus) != 0)
         throw Error("espeak-ng: the synthesis process failed for \"" + text + "\"");
     return status;

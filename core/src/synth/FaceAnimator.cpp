@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "UpperFaceEvents.h"
 #include "parley/synth/Coarticulation.h"
 #include "parley/synth/Prosody.h"
 #include "parley/synth/Random.h"
-#include "UpperFaceEvents.h"
 
 namespace parley::synth {
 
@@ -32,7 +32,8 @@ std::vector<double> pitchContour(const std::vector<double>& f0) {
         if (f0[i] <= 0) continue;
         st[i] = 12.0 * std::log2(f0[i] / 100.0);
         if (last >= 0)
-            for (std::size_t j = last + 1; j < i; ++j) st[j] = st[last] + (st[i] - st[last]) * double(j - last) / double(i - last);
+            for (std::size_t j = last + 1; j < i; ++j)
+                st[j] = st[last] + (st[i] - st[last]) * double(j - last) / double(i - last);
         else
             for (std::size_t j = 0; j < i; ++j) st[j] = st[i];
         last = long(i);
@@ -57,8 +58,8 @@ std::size_t framesFor(std::size_t samples, int sampleRate, double fps) {
     return std::max<std::size_t>(1, std::size_t(std::ceil(double(samples) * fps / sampleRate - 1e-9)));
 }
 
-std::vector<RigControls> animateUtterance(const Utterance& u, const TalkingStyle& style, double fps,
-                                          std::size_t frames, Rng& rng) {
+std::vector<RigControls> animateUtterance(const Utterance& u, const TalkingStyle& style, double fps, std::size_t frames,
+                                          Rng& rng) {
     const auto mouth = coarticulate(u.phonemes, u.sampleRate, fps, frames, style.sharpness);
     const Prosody prosody = analyseProsody(u.samples, u.sampleRate, fps, frames);
     const auto pitch = standardise(smoothSeries(pitchContour(prosody.f0), 0.25 * fps));
@@ -92,7 +93,8 @@ std::vector<RigControls> animateUtterance(const Utterance& u, const TalkingStyle
         c.upperLipRaise = amp * m[kUpperRaise];
         c.mouthAsymmetry = style.asymmetry;
         c.smile = style.restingSmile;
-        double brow = style.restingBrow + 0.35 * style.browPitchGain * pitch[f] + 0.35 * style.browEnergyGain * loudness[f];
+        double brow =
+            style.restingBrow + 0.35 * style.browPitchGain * pitch[f] + 0.35 * style.browEnergyGain * loudness[f];
         double frown = 0;
         for (const Event& e : accents) {
             const double b = e.amount * bump(t, e.start, e.attack, e.hold, e.release);

@@ -16,7 +16,9 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 
 // The linear controls, in the order of FaceRig::fields_.
+// clang-format off
 enum LinearControl { kRound, kStretch, kPressShape, kTuck, kUpperRaise, kSmile, kBrowRaise, kBrowFrown, kPuff, kLinearCount };
+// clang-format on
 
 double gauss(const Vec3& d, double sigma) { return std::exp(-dot(d, d) / (2 * sigma * sigma)); }
 
@@ -40,6 +42,7 @@ double elevation(const Vec3& p, const Vec3& centre) { return std::atan2(p.y - ce
 
 }  // namespace
 
+// clang-format off
 const std::vector<std::pair<const char*, double RigControls::*>>& RigControls::fields() {
     static const std::vector<std::pair<const char*, double RigControls::*>> table = {
         {"jawOpen", &RigControls::jawOpen},         {"lipRound", &RigControls::lipRound},
@@ -51,6 +54,7 @@ const std::vector<std::pair<const char*, double RigControls::*>>& RigControls::f
         {"mouthAsymmetry", &RigControls::mouthAsymmetry}, {"jawSideways", &RigControls::jawSideways}};
     return table;
 }
+// clang-format on
 
 RigControls parseRigControls(const std::string& text) {
     RigControls controls;
@@ -66,7 +70,8 @@ RigControls parseRigControls(const std::string& text) {
         char* end = nullptr;
         const std::string value = eq == std::string::npos ? "1" : item.substr(eq + 1);
         const double v = std::strtod(value.c_str(), &end);
-        if (value.empty() || *end != '\0') throw Error("rig control " + name + " expects a number, got '" + value + "'");
+        if (value.empty() || *end != '\0')
+            throw Error("rig control " + name + " expects a number, got '" + value + "'");
         controls.*(it->second) = v;
     }
     return controls;
@@ -114,7 +119,8 @@ void FaceRig::buildFields() {
         // Lips: rounding pulls the corners in and pushes the lips forward, opening a small "O".
         put(kRound, Vec3{-0.42 * p.x, 0.16 * lipSign * (1 - rx * rx), 0.75 * (1 - 0.45 * rx * rx)} * wl);
         put(kStretch, Vec3{0.3 * p.x, -0.03 * lipSign, -0.22} * wl);
-        put(kPressShape, Vec3{0, -0.04 * lipSign, -0.12} * wv + Vec3{0, 0.15, 0.05} * gauss(p - Vec3{0, h.chin.y + 1.6, h.chin.z}, 1.2));
+        put(kPressShape, Vec3{0, -0.04 * lipSign, -0.12} * wv +
+                             Vec3{0, 0.15, 0.05} * gauss(p - Vec3{0, h.chin.y + 1.6, h.chin.z}, 1.2));
         put(kTuck, Vec3{0, 0.32, -0.6} * (wl * (1 - up) * (1 - smoothstep(0.6, 1.6, h.mouthCenter.y - p.y))));
         put(kUpperRaise, Vec3{0, 0.36 * (1 - 0.6 * rx * rx), 0.06} * (wl * up));
         // Smile: corners up, back and out; cheeks lift; the lower lids bunch up a little.
@@ -152,12 +158,16 @@ void FaceRig::buildClosure() {
         // Slit columns only (the corners close by themselves).
         const int mc = info.column + (columnCount - 1) / 2;
         if (mc <= 0 || mc >= columnCount - 1 || std::abs(info.column) >= (columnCount - 1) / 2) continue;
-        if (info.part == VertexPart::Eyeball || info.eye != 0 || info.part == VertexPart::UpperLid || info.part == VertexPart::LowerLid) continue;
+        if (info.part == VertexPart::Eyeball || info.eye != 0 || info.part == VertexPart::UpperLid ||
+            info.part == VertexPart::LowerLid)
+            continue;
         double share = 0;
         if (info.part == VertexPart::UpperLip) share = 0.45;
         else if (info.part == VertexPart::LowerLip) share = -0.55;
         else if (info.part == VertexPart::MouthCavity)
-            share = info.rowsFromSlit > 0 ? 0.45 * (1 - 0.7 * info.cavityDepth) : info.rowsFromSlit < 0 ? -0.55 * (1 - 0.7 * info.cavityDepth) : 0.0;
+            share = info.rowsFromSlit > 0   ? 0.45 * (1 - 0.7 * info.cavityDepth)
+                    : info.rowsFromSlit < 0 ? -0.55 * (1 - 0.7 * info.cavityDepth)
+                                            : 0.0;
         else {
             const int r = info.rowsFromSlit;
             if (r == 0 || std::abs(r) > 5) continue;
@@ -221,11 +231,12 @@ std::vector<float> FaceRig::evaluate(const RigControls& controls) const {
     return out;
 }
 
-void FaceRig::evaluate(const RigControls& k, float* out) const {
+void FaceRig::evaluate(const RigControls& controls, float* out) const {
+    const RigControls& k = controls;
     const HeadModel& h = head_;
     std::vector<Vec3> p = h.rest;
-    const double amounts[kLinearCount] = {k.lipRound, k.lipStretch, k.lipPress, k.lowerLipTuck, k.upperLipRaise,
-                                          k.smile, k.browRaise, k.browFrown, k.cheekPuff};
+    const double amounts[kLinearCount] = {k.lipRound, k.lipStretch, k.lipPress,  k.lowerLipTuck, k.upperLipRaise,
+                                          k.smile,    k.browRaise,  k.browFrown, k.cheekPuff};
     for (int f = 0; f < kLinearCount; ++f) {
         if (amounts[f] == 0) continue;
         const Field& field = fields_[f];

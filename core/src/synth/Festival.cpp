@@ -66,8 +66,8 @@ struct ScratchDir {
     fs::path path;
     ScratchDir() {
         std::string pattern = (fs::temp_directory_path() / "parley-festival-XXXXXX").string();
-        if (!::mkdtemp(pattern.data())) throw Error("festival: cannot create a temporary folder in " +
-                                                    fs::temp_directory_path().string());
+        if (!::mkdtemp(pattern.data()))
+            throw Error("festival: cannot create a temporary folder in " + fs::temp_directory_path().string());
         path = pattern;
     }
     ~ScratchDir() {
@@ -89,18 +89,19 @@ int runFestival(const fs::path& script, const fs::path& log) {
     pid_t pid = 0;
     const int rc = ::posix_spawnp(&pid, "festival", &actions, nullptr, argv, environ);
     posix_spawn_file_actions_destroy(&actions);
-    if (rc != 0) throw Error("festival: cannot start it (" + std::string(std::strerror(rc)) + "); " +
-                             FestivalEngine::missingReason());
+    if (rc != 0)
+        throw Error("festival: cannot start it (" + std::string(std::strerror(rc)) + "); " +
+                    FestivalEngine::missingReason());
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(kTimeoutSeconds);
     for (;;) {
         int status = 0;
         const pid_t done = ::waitpid(pid, &status, WNOHANG);
         if (done == pid) return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-        if (done < 0 && errno != EINTR) throw Error("festival: lost its process (" + std::string(std::strerror(errno)) + ")");
+        if (done < 0 && errno != EINTR)
+            throw Error("festival: lost its process (" + std::string(std::strerror(errno)) + ")");
         if (std::chrono::steady_clock::now() > deadline) {
             ::kill(pid, SIGKILL);
-            while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-            }
+            while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {}
             throw Error("festival: no answer after " + std::to_string(int(kTimeoutSeconds)) + " s; stopped it");
         }
         std::this_thread::sleep_for(std::chrono::milliseconds(5));
@@ -116,7 +117,7 @@ const std::vector<std::string>& FestivalEngine::voiceNames() {
         for (const char* voice : kPreferredVoices)
             for (const char* root : kVoiceRoots)
                 if (fs::is_directory(fs::path(root) / voice)) {
-                    found.push_back(voice);
+                    found.emplace_back(voice);
                     break;
                 }
         return found;
@@ -186,8 +187,7 @@ Utterance FestivalEngine::speak(const std::string& text, const std::string& voic
         if (voice.size() > 4 && voice.compare(voice.size() - 4, 4, "_hts") == 0)
             out << "(set! hts_engine_params (append hts_engine_params (list (list \"-r\" " << 1.0 / durationStretch
                 << "))))\n";
-        out
-            << "(set! utt (utt.synth (Utterance Text " << schemeString(text) << ")))\n"
+        out << "(set! utt (utt.synth (Utterance Text " << schemeString(text) << ")))\n"
             << "(utt.save.wave utt " << schemeString(wav.string()) << " 'riff)\n"
             << "(utt.save.segs utt " << schemeString(segs.string()) << ")\n";
         if (!out) throw Error(script.string(), "cannot write festival's script");

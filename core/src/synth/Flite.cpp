@@ -51,7 +51,7 @@ FliteEngine& FliteEngine::instance() {
 const std::vector<std::string>& FliteEngine::voiceNames() {
     static const std::vector<std::string> names = [] {
         std::vector<std::string> n;
-        for (const auto& v : kVoices) n.push_back(v.name);
+        for (const auto& v : kVoices) n.emplace_back(v.name);
         return n;
     }();
     return names;

@@ -12,7 +12,8 @@ Vec3 mix(const Vec3& a, const Vec3& b, double t) { return a + (b - a) * t; }
 
 std::vector<float> headColors(const HeadModel& head) {
     const Vec3 skin{0.86, 0.70, 0.60}, lip{0.74, 0.42, 0.42}, brow{0.42, 0.31, 0.25};
-    const Vec3 cavity{0.22, 0.05, 0.07}, teeth{0.9, 0.88, 0.82}, sclera{0.93, 0.92, 0.90}, iris{0.30, 0.42, 0.55}, pupil{0.05, 0.05, 0.06};
+    const Vec3 cavity{0.22, 0.05, 0.07}, teeth{0.9, 0.88, 0.82}, sclera{0.93, 0.92, 0.90}, iris{0.30, 0.42, 0.55},
+        pupil{0.05, 0.05, 0.06};
     std::vector<float> colors(head.rest.size() * 3);
     for (std::size_t v = 0; v < head.rest.size(); ++v) {
         const Vec3& p = head.rest[v];
@@ -38,7 +39,8 @@ std::vector<float> headColors(const HeadModel& head) {
             }
             default: {
                 // Skin: a little warmer on cheeks and nose, red lips, dark brows.
-                c = mix(c, Vec3{0.88, 0.62, 0.56}, 0.5 * std::exp(-length(Vec3{std::abs(p.x), p.y, p.z} - head.cheek) / 2.0));
+                c = mix(c, Vec3{0.88, 0.62, 0.56},
+                        0.5 * std::exp(-length(Vec3{std::abs(p.x), p.y, p.z} - head.cheek) / 2.0));
                 c = mix(c, lip, vermilionWeight(head, p));
                 c = mix(c, brow, 0.9 * eyebrowWeight(head, p));
             }

@@ -23,10 +23,10 @@ HeadIdentity HeadIdentity::random(Rng& rng) {
 }
 
 std::vector<std::pair<std::string, double>> HeadIdentity::fields() const {
-    return {{"faceWidth", faceWidth},       {"faceHeight", faceHeight},   {"jawWidth", jawWidth},
-            {"chinLength", chinLength},     {"noseLength", noseLength},   {"noseWidth", noseWidth},
+    return {{"faceWidth", faceWidth},           {"faceHeight", faceHeight},     {"jawWidth", jawWidth},
+            {"chinLength", chinLength},         {"noseLength", noseLength},     {"noseWidth", noseWidth},
             {"noseProjection", noseProjection}, {"lipThickness", lipThickness}, {"mouthWidth", mouthWidth},
-            {"browHeight", browHeight},     {"eyeSpacing", eyeSpacing},   {"eyeSize", eyeSize},
+            {"browHeight", browHeight},         {"eyeSpacing", eyeSpacing},     {"eyeSize", eyeSize},
             {"cheekFullness", cheekFullness}};
 }
 

@@ -81,7 +81,8 @@ double HeadShape::face(const Vec3& p) const {
     const Vec3 tip = f_.noseTip;
     s = smin(s, taperedCapsule(p, {0, 1.0, 8.0}, tip + Vec3{0, 0.35, -0.5}, 0.55, 0.95 * d.noseWidth), 0.9);
     s = smin(s, length(p - (tip + Vec3{0, 0.05, -0.3})) - 0.95 * d.noseWidth, 0.6);
-    s = smin(s, ellipsoid(m, {1.15 * d.noseWidth, tip.y - 0.25, tip.z - 1.55}, Vec3{0.8, 0.65, 0.75} * d.noseWidth), 0.5);
+    s = smin(s, ellipsoid(m, {1.15 * d.noseWidth, tip.y - 0.25, tip.z - 1.55}, Vec3{0.8, 0.65, 0.75} * d.noseWidth),
+             0.5);
     // Lips: two rolls meeting in a crease at the lip line, with corners pulled in.
     const double lt = d.lipThickness, my = f_.mouthCenter.y;
     s = smin(s, ellipsoid(p, {0, my + 0.62 * lt, 8.55}, {2.45 * d.mouthWidth, 0.72 * lt, 1.05}), 0.7);

@@ -10,17 +10,17 @@
 namespace parley::synth {
 
 struct HeadFeatures {
-    Vec3 rayOrigin;        // centre the surface is parameterised from
-    Vec3 eyeCenter;        // left eyeball centre (+x); the right one mirrors it
+    Vec3 rayOrigin;  // centre the surface is parameterised from
+    Vec3 eyeCenter;  // left eyeball centre (+x); the right one mirrors it
     double eyeRadius = 0;
     Vec3 eyeInnerCorner, eyeOuterCorner;  // left eye, at the lid line
     double eyeOpenHeight = 0;             // palpebral opening at rest (cm)
-    Vec3 mouthCenter;      // front of the lip line at the midline
-    Vec3 mouthCorner;      // left corner
-    Vec3 browCenter;       // left brow middle
-    Vec3 chin;             // lowest front point of the chin
-    Vec3 jawHinge;         // a point on the jaw's rotation axis (the axis is x)
-    Vec3 cheek;            // left cheek (buccal) centre
+    Vec3 mouthCenter;                     // front of the lip line at the midline
+    Vec3 mouthCorner;                     // left corner
+    Vec3 browCenter;                      // left brow middle
+    Vec3 chin;                            // lowest front point of the chin
+    Vec3 jawHinge;                        // a point on the jaw's rotation axis (the axis is x)
+    Vec3 cheek;                           // left cheek (buccal) centre
     Vec3 noseTip;
 };
 

@@ -18,8 +18,8 @@ constexpr int kRows = 57;
 constexpr int kBrowRow = 13, kEyeRow = 21, kMouthRow = 39, kChinRow = 51;
 constexpr int kHalfColumns = 44, kColumns = 2 * kHalfColumns;
 constexpr int kEyeInnerCol = 8, kMouthCornerCol = 11, kEyeOuterCol = 23, kSideCol = 35;
-constexpr int kEyeSheet = 6;     // eyeball rows between the lid margins
-constexpr int kCavityPoints = 9; // oral cavity points between the lip margins
+constexpr int kEyeSheet = 6;      // eyeball rows between the lid margins
+constexpr int kCavityPoints = 9;  // oral cavity points between the lip margins
 constexpr double kLidThickness = 0.16;
 
 double piecewise(double x, const std::vector<std::pair<double, double>>& knots) {
@@ -148,7 +148,9 @@ std::vector<ChainVertex> HeadBuilder::buildColumn(int j) {
                 info.column = c;
                 info.eye = eye;
                 info.row = r - 0.45 + 0.9 * t;
-                info.part = k == 0 ? VertexPart::UpperLid : k == kEyeSheet + 1 ? VertexPart::LowerLid : VertexPart::Eyeball;
+                info.part = k == 0               ? VertexPart::UpperLid
+                            : k == kEyeSheet + 1 ? VertexPart::LowerLid
+                                                 : VertexPart::Eyeball;
                 Vec3 p = shape_.cast(f_.rayOrigin, direction(theta, phi0 + (phi1 - phi0) * t));
                 if (info.part != VertexPart::Eyeball) p += shape_.gradient(p) * rim;
                 const std::uint32_t id = add(p, info);
@@ -163,8 +165,8 @@ std::vector<ChainVertex> HeadBuilder::buildColumn(int j) {
             const double profile = std::sqrt(std::max(0.0, 1.0 - ratio * ratio));
             // (depth, height) of the cavity section, cm: inner upper lip, palate, back, floor,
             // inner lower lip.
-            static const double kSection[kCavityPoints][2] = {{0.3, 0.22}, {0.75, 0.38}, {1.4, 0.45},
-                                                              {2.1, 0.32}, {2.5, 0.0},   {2.1, -0.34},
+            static const double kSection[kCavityPoints][2] = {{0.3, 0.22}, {0.75, 0.38},  {1.4, 0.45},
+                                                              {2.1, 0.32}, {2.5, 0.0},    {2.1, -0.34},
                                                               {1.4, -0.5}, {0.75, -0.42}, {0.3, -0.24}};
             const int mouthIndex = c + kMouthCornerCol;
             VertexInfo lip;
@@ -213,8 +215,11 @@ void HeadBuilder::computeUpperness() {
         VertexInfo& info = head_.info[v];
         const Vec3& p = head_.rest[v];
         if (info.mouthColumn >= 0 && info.part != VertexPart::Skin) {
-            info.upperness = info.part == VertexPart::UpperLip ? 1.0 : info.part == VertexPart::LowerLip ? 0.0
-                             : info.rowsFromSlit > 0 ? 1.0 : info.rowsFromSlit < 0 ? 0.0 : 0.5;
+            info.upperness = info.part == VertexPart::UpperLip   ? 1.0
+                             : info.part == VertexPart::LowerLip ? 0.0
+                             : info.rowsFromSlit > 0             ? 1.0
+                             : info.rowsFromSlit < 0             ? 0.0
+                                                                 : 0.5;
             continue;
         }
         const double ax = std::abs(p.x);
@@ -237,10 +242,15 @@ HeadModel HeadBuilder::build() {
     mouthAz_ = azimuthOf(f_.mouthCorner - o);
     const double browPolar = polarOf(f_.browCenter + Vec3{0, 1.2, 0} - o);
     const double chinPolar = polarOf(f_.chin - o);
-    rowKnots_ = {{0, 0.0}, {kBrowRow, browPolar}, {kEyeRow, eyePolar_}, {kMouthRow, mouthPolar_},
-                 {kChinRow, chinPolar}, {kRows, kPi}};
-    colKnots_ = {{0, 0.0}, {kEyeInnerCol, eyeInnerAz_}, {kMouthCornerCol, mouthAz_},
-                 {kEyeOuterCol, eyeOuterAz_}, {kSideCol, 90 * kDeg}, {kHalfColumns, kPi}};
+    rowKnots_ = {
+        {0, 0.0},    {kBrowRow, browPolar}, {kEyeRow, eyePolar_}, {kMouthRow, mouthPolar_}, {kChinRow, chinPolar},
+        {kRows, kPi}};
+    colKnots_ = {{0, 0.0},
+                 {kEyeInnerCol, eyeInnerAz_},
+                 {kMouthCornerCol, mouthAz_},
+                 {kEyeOuterCol, eyeOuterAz_},
+                 {kSideCol, 90 * kDeg},
+                 {kHalfColumns, kPi}};
 
     head_.upperLip.assign(2 * kMouthCornerCol + 1, 0);
     head_.lowerLip.assign(2 * kMouthCornerCol + 1, 0);

@@ -23,7 +23,8 @@ std::map<std::string, VertexIndices> headRegionMasks(const HeadModel& head) {
         const Vec3& p = head.rest[v];
         const VertexInfo& info = head.info[v];
         // The lip margins (mouthColumn also marks the two shared corners) and the inner lips.
-        const bool lipMargin = info.part == VertexPart::UpperLip || info.part == VertexPart::LowerLip || info.mouthColumn >= 0 ||
+        const bool lipMargin = info.part == VertexPart::UpperLip || info.part == VertexPart::LowerLip ||
+                               info.mouthColumn >= 0 ||
                                (info.part == VertexPart::MouthCavity && info.cavityDepth <= 0.3);
         if (lipMargin || vermilionWeight(head, p) > 0.3) lips.push_back(v);
         if (info.eye != 0 && (info.part == VertexPart::UpperLid || info.part == VertexPart::LowerLid ||
@@ -33,7 +34,8 @@ std::map<std::string, VertexIndices> headRegionMasks(const HeadModel& head) {
         if (info.part == VertexPart::Skin && eyebrowWeight(head, p) > 0.25) brows.push_back(v);
         const double fw = faceWeight(head, p);
         if (fw > 0.5 || info.part != VertexPart::Skin) face.push_back(v);
-        if ((fw > 0.5 || info.eye != 0) && p.y >= eyeBottom - 0.05 && std::abs(p.x) < 6.8 && info.part != VertexPart::MouthCavity)
+        if ((fw > 0.5 || info.eye != 0) && p.y >= eyeBottom - 0.05 && std::abs(p.x) < 6.8 &&
+            info.part != VertexPart::MouthCavity)
             upper.push_back(v);
     }
     return masks;

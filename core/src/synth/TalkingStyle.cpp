@@ -20,9 +20,10 @@ TalkingStyle TalkingStyle::random(Rng& rng) {
 }
 
 std::vector<std::pair<std::string, double>> TalkingStyle::fields() const {
-    return {{"mouthAmplitude", mouthAmplitude}, {"asymmetry", asymmetry},       {"sharpness", sharpness},
+    return {{"mouthAmplitude", mouthAmplitude}, {"asymmetry", asymmetry},           {"sharpness", sharpness},
             {"browPitchGain", browPitchGain},   {"browEnergyGain", browEnergyGain}, {"browAccent", browAccent},
-            {"frownShare", frownShare},         {"blinkRate", blinkRate},           {"restingSmile", restingSmile},   {"restingBrow", restingBrow}};
+            {"frownShare", frownShare},         {"blinkRate", blinkRate},           {"restingSmile", restingSmile},
+            {"restingBrow", restingBrow}};
 }
 
 }  // namespace parley::synth

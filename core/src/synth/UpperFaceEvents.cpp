@@ -1,6 +1,7 @@
 #include "UpperFaceEvents.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "parley/synth/Prosody.h"
 
@@ -8,7 +9,7 @@ namespace parley::synth {
 
 std::vector<Pause> findPauses(const Prosody& prosody, double fps, double minSeconds, double silenceDb) {
     const auto& e = prosody.energyDb;
-    const int n = int(e.size()), minFrames = std::max(1, int(minSeconds * fps + 0.5));
+    const int n = int(e.size()), minFrames = std::max(1, int(std::lround(minSeconds * fps)));
     std::vector<Pause> pauses;
     int f = 0;
     while (f < n && e[f] < silenceDb) ++f;  // leading silence
@@ -29,7 +30,8 @@ std::vector<int> findPitchAccents(const std::vector<double>& pitch, const Prosod
     for (int f = 1; f + 1 < int(pitch.size()); ++f)
         if (prosody.f0[f] > 0 && pitch[f] > threshold && pitch[f] >= pitch[f - 1] && pitch[f] > pitch[f + 1])
             peaks.push_back(f);
-    std::sort(peaks.begin(), peaks.end(), [&](int a, int b) { return pitch[a] > pitch[b] || (pitch[a] == pitch[b] && a < b); });
+    std::sort(peaks.begin(), peaks.end(),
+              [&](int a, int b) { return pitch[a] > pitch[b] || (pitch[a] == pitch[b] && a < b); });
     const int minGap = int(minGapSeconds * fps);
     std::vector<int> kept;
     for (int p : peaks)

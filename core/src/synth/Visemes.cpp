@@ -39,6 +39,7 @@ Viseme vowel(const char* name, double jaw, double round, double stretch, double 
 
 Viseme rest() { return make("rest", {0, 0, 0, 0, 0, 0}, {0.8, 0.4, 0.4, 0.2, 0.5, 0.5}); }
 
+// clang-format off
 Viseme visemeOf(char32_t c) {
     switch (c) {
         case U'p': case U'b': case U'm': case U'ɓ': case U'ʙ':
@@ -90,6 +91,7 @@ Viseme visemeOf(char32_t c) {
         default: return make("other", {0.2, 0, 0, 0, 0, 0}, {0.2, 0.05, 0.05, 0.2, 0.2, 0.1});
     }
 }
+// clang-format on
 
 }  // namespace
 
@@ -101,7 +103,8 @@ std::vector<VisemePart> visemesOf(const std::string& ipa) {
     // Affricates ("tʃ", "ts", "dʒ") look like their fricative; everything else splits evenly,
     // a diphthong's first part a little longer.
     if (parts.size() == 2 && (parts[0] == U't' || parts[0] == U'd') &&
-        (parts[1] == U'ʃ' || parts[1] == U'ʒ' || parts[1] == U's' || parts[1] == U'z' || parts[1] == U'ɕ' || parts[1] == U'ʑ'))
+        (parts[1] == U'ʃ' || parts[1] == U'ʒ' || parts[1] == U's' || parts[1] == U'z' || parts[1] == U'ɕ' ||
+         parts[1] == U'ʑ'))
         return {{visemeOf(parts[1]), 1.0}};
     std::vector<VisemePart> out;
     for (std::size_t i = 0; i < parts.size(); ++i) {

@@ -9,13 +9,13 @@ namespace parley {
 class AtomicFile {
 public:
     explicit AtomicFile(std::string target);  // opens "<target>.tmp-<random>"; throws on failure
-    ~AtomicFile();                           // not committed: removes the temporary
+    ~AtomicFile();                            // not committed: removes the temporary
     AtomicFile(const AtomicFile&) = delete;
     AtomicFile& operator=(const AtomicFile&) = delete;
 
     void write(const void* data, std::size_t bytes);  // throws parley::Error naming the target
     void write(const std::string& text) { write(text.data(), text.size()); }
-    void commit();                                    // flush, fsync, rename over the target
+    void commit();  // flush, fsync, rename over the target
     const std::string& temporaryPath() const { return tmp_; }
 
 private:

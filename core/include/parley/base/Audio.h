@@ -11,8 +11,8 @@ constexpr int kModelSampleRate = 16000;
 
 struct AudioClip {
     std::string path;
-    std::vector<float> mono16k;     // model input, [-1, 1]
-    std::vector<float> original;    // interleaved, original rate and channels, for playback
+    std::vector<float> mono16k;   // model input, [-1, 1]
+    std::vector<float> original;  // interleaved, original rate and channels, for playback
     int originalRate = 0;
     int channels = 0;
     double duration() const {

@@ -16,36 +16,41 @@
 namespace parley {
 
 struct AugmentationSettings {
-    int copies = 0;                  // augmented copies per training clip; 0 = augmentation off
-    std::uint64_t seed = 0;          // the run's seed, kept so a resumed run rebuilds the same copies
-    double gainProbability = 0;      std::array<double, 2> gainDb{-12, 6};
-    double noiseProbability = 0;     std::array<double, 2> noiseSnrDb{5, 30};
+    int copies = 0;          // augmented copies per training clip; 0 = augmentation off
+    std::uint64_t seed = 0;  // the run's seed, kept so a resumed run rebuilds the same copies
+    double gainProbability = 0;
+    std::array<double, 2> gainDb{-12, 6};
+    double noiseProbability = 0;
+    std::array<double, 2> noiseSnrDb{5, 30};
     std::vector<NoiseKind> noiseKinds{NoiseKind::White, NoiseKind::Pink, NoiseKind::Brown, NoiseKind::Babble};
-    double reverbProbability = 0;    std::array<double, 2> rt60{0.15, 0.8};
+    double reverbProbability = 0;
+    std::array<double, 2> rt60{0.15, 0.8};
     std::array<double, 2> drrDb{0, 12};
     double telephoneProbability = 0;
-    double speedProbability = 0;     std::array<double, 2> speed{0.9, 1.1};
-    double vtlpProbability = 0;      std::array<double, 2> vtlp{0.9, 1.1};
+    double speedProbability = 0;
+    std::array<double, 2> speed{0.9, 1.1};
+    double vtlpProbability = 0;
+    std::array<double, 2> vtlp{0.9, 1.1};
 
     bool enabled() const { return copies > 0; }
     // "off" (no copies) or "real-voices" (every effect, 4 copies). Throws Error for other names.
     static AugmentationSettings preset(const std::string& name);
     static bool isPresetName(const std::string& name);
-    void validate() const;           // throws parley::Error naming the setting out of range
+    void validate() const;  // throws parley::Error naming the setting out of range
 };
 
 // One drawn augmentation. Neutral values (0 dB, no noise, rt60 0, speed 1, vtlp 1) mean "off".
 struct AugmentationRecipe {
-    std::uint64_t seed = 0;          // for the noise and impulse-response samples
+    std::uint64_t seed = 0;  // for the noise and impulse-response samples
     double gainDb = 0;
     NoiseKind noise = NoiseKind::None;
     double snrDb = 0;
-    double rt60 = 0;                 // 0 = no reverberation
+    double rt60 = 0;  // 0 = no reverberation
     double drrDb = 0;
     bool telephone = false;
-    double speed = 1;                // already quantised (quantisedSpeed)
-    double vtlp = 1;                 // the mel filterbank's frequency warp; the encoder applies it
-    std::string describe() const;    // "gain -3.2 dB, pink noise 12.0 dB, ..." for logs
+    double speed = 1;              // already quantised (quantisedSpeed)
+    double vtlp = 1;               // the mel filterbank's frequency warp; the encoder applies it
+    std::string describe() const;  // "gain -3.2 dB, pink noise 12.0 dB, ..." for logs
 };
 
 // The seed of copy `copy` of training clip `clip` in a run seeded `runSeed` (SplitMix64 mixing).

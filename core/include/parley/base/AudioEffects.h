@@ -14,7 +14,7 @@
 namespace parley {
 
 enum class NoiseKind { None, White, Pink, Brown, Babble };
-std::string noiseKindName(NoiseKind kind);       // "none", "white", "pink", "brown", "babble"
+std::string noiseKindName(NoiseKind kind);             // "none", "white", "pink", "brown", "babble"
 NoiseKind noiseKindFromName(const std::string& name);  // throws Error for unknown names
 
 // Root mean square of the samples (0 for none).
@@ -29,8 +29,8 @@ std::vector<float> coloredNoise(NoiseKind kind, std::size_t count, std::uint64_t
 
 // Several other voices talking at once: `talkers` of `sources`, each from a random offset and
 // looped, summed and scaled to unit RMS. Pink noise when there are no sources with sound.
-std::vector<float> babbleNoise(const std::vector<const std::vector<float>*>& sources, std::size_t count,
-                               int talkers, std::uint64_t seed);
+std::vector<float> babbleNoise(const std::vector<const std::vector<float>*>& sources, std::size_t count, int talkers,
+                               std::uint64_t seed);
 
 // signal + noise scaled so that 10 log10(P_signal / P_noise) = snrDb over the whole clip; the
 // noise is looped or cut to the signal's length. A silent signal is returned unchanged (an SNR

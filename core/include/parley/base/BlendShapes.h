@@ -16,7 +16,7 @@ namespace parley {
 struct BlendShapes {
     std::vector<std::string> names;  // one per target, e.g. "e34_lips"
     std::size_t vertices = 0;
-    std::vector<float> targets;      // count() x 3N per-vertex displacements, row-major
+    std::vector<float> targets;  // count() x 3N per-vertex displacements, row-major
 
     std::size_t count() const { return names.size(); }
     const float* target(std::size_t c) const { return targets.data() + c * vertices * 3; }
@@ -28,7 +28,7 @@ struct BlendShapeWeights {
     std::vector<std::string> names;  // one per column, in the targets' order
     std::size_t frames = 0;
     double fps = 30.0;
-    std::vector<float> values;       // frames x names.size(), row-major
+    std::vector<float> values;  // frames x names.size(), row-major
 
     std::size_t count() const { return names.size(); }
     const float* frame(std::size_t t) const { return values.data() + t * names.size(); }

@@ -23,8 +23,12 @@ inline std::uint64_t getUnsigned(const unsigned char* p, int width, bool bigEndi
     for (int i = 0; i < width; ++i) v |= std::uint64_t(p[bigEndian ? width - 1 - i : i]) << (8 * i);
     return v;
 }
-inline std::uint16_t getU16(const unsigned char* p, bool bigEndian) { return std::uint16_t(getUnsigned(p, 2, bigEndian)); }
-inline std::uint32_t getU32(const unsigned char* p, bool bigEndian) { return std::uint32_t(getUnsigned(p, 4, bigEndian)); }
+inline std::uint16_t getU16(const unsigned char* p, bool bigEndian) {
+    return std::uint16_t(getUnsigned(p, 2, bigEndian));
+}
+inline std::uint32_t getU32(const unsigned char* p, bool bigEndian) {
+    return std::uint32_t(getUnsigned(p, 4, bigEndian));
+}
 inline std::uint64_t getU64(const unsigned char* p, bool bigEndian) { return getUnsigned(p, 8, bigEndian); }
 inline std::int32_t getI32(const unsigned char* p, bool bigEndian) { return std::int32_t(getU32(p, bigEndian)); }
 inline float getF32(const unsigned char* p, bool bigEndian) {

@@ -73,8 +73,8 @@ public:
     const std::string& root() const { return root_; }
     DatasetKind kind() const { return kind_; }
     std::string kindName() const;
-    double fps() const { return fps_; }             // the rate clips are delivered at
-    int frameStride() const { return stride_; }     // 2 for VOCASET's 60 fps files, else 1
+    double fps() const { return fps_; }          // the rate clips are delivered at
+    int frameStride() const { return stride_; }  // 2 for VOCASET's 60 fps files, else 1
     std::size_t vertexCount() const { return vertexCount_; }
     const std::vector<std::string>& subjects() const { return subjects_; }
     const std::vector<ClipRef>& clips() const { return clips_; }

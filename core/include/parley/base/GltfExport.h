@@ -13,7 +13,7 @@
 namespace parley {
 
 struct GltfExportOptions {
-    bool sparse = true;          // sparse accessors for targets where they save bytes
+    bool sparse = true;  // sparse accessors for targets where they save bytes
     // Target vertices whose displacement is at most this fraction of the target's largest one are
     // stored as zero in sparse targets (0: only exact zeros are left out; dense targets keep all).
     float sparseThreshold = 0.f;
@@ -22,17 +22,17 @@ struct GltfExportOptions {
     // The model's raw weights reach tens, and Blender clamps shape-key values to [-10, 10]. The
     // factors are kept in mesh.extras.weightScales (raw weight = glTF weight x scale).
     bool normaliseWeights = true;
-    std::string audioName;       // file name of the speech, in the extras
+    std::string audioName;  // file name of the speech, in the extras
     std::string generator = "Parley";
 };
 
 struct GltfExportStats {
-    std::size_t vertices = 0, triangles = 0;   // after triangulation and the UV-seam split
+    std::size_t vertices = 0, triangles = 0;  // after triangulation and the UV-seam split
     std::size_t sparseTargets = 0, denseTargets = 0;
-    std::size_t targetBytes = 0;               // morph target data as written (indices + values)
-    std::size_t denseTargetBytes = 0;          // the same targets, all dense
+    std::size_t targetBytes = 0;       // morph target data as written (indices + values)
+    std::size_t denseTargetBytes = 0;  // the same targets, all dense
     std::size_t fileBytes = 0;
-    double maxDroppedDisplacement = 0;         // largest displacement a sparse target left out
+    double maxDroppedDisplacement = 0;  // largest displacement a sparse target left out
 };
 
 bool isGltfPath(const std::string& path);  // .glb or .gltf

@@ -9,8 +9,8 @@
 namespace parley {
 
 struct Mesh {
-    std::vector<float> positions;           // 3N: x0 y0 z0 x1 y1 z1 ...
-    std::vector<std::uint32_t> faceStart;   // F+1 offsets into faceVertices
+    std::vector<float> positions;          // 3N: x0 y0 z0 x1 y1 z1 ...
+    std::vector<std::uint32_t> faceStart;  // F+1 offsets into faceVertices
     std::vector<std::uint32_t> faceVertices;
     // Optional texture coordinates: uvs holds 2 floats per UV, faceUvs parallels faceVertices.
     std::vector<float> uvs;

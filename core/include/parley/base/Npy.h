@@ -12,9 +12,9 @@ namespace parley {
 
 struct NpyArray {
     std::vector<std::size_t> shape;
-    std::vector<float> data;   // converted to host float32, C order
-    std::string dtype;         // as written in the header, e.g. "<f4", ">f8"
-    int version = 1;           // format major version of the file
+    std::vector<float> data;  // converted to host float32, C order
+    std::string dtype;        // as written in the header, e.g. "<f4", ">f8"
+    int version = 1;          // format major version of the file
 };
 
 NpyArray readNpy(const std::string& path);

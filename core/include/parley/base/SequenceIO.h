@@ -17,10 +17,10 @@ enum class SequenceFormat { Npy, Pc2, Mdd, ObjSequence };
 SequenceFormat sequenceFormatFor(const std::string& path);
 
 struct SequenceWriteOptions {
-    std::size_t firstFrame = 0;      // frame range [firstFrame, lastFrame)
-    std::size_t lastFrame = 0;       // 0 = to the end
-    double fps = 0;                  // 0 = the sequence's own
-    double startFrameNumber = 0;     // PC2 start frame / OBJ numbering offset (OBJ numbers from 1)
+    std::size_t firstFrame = 0;   // frame range [firstFrame, lastFrame)
+    std::size_t lastFrame = 0;    // 0 = to the end
+    double fps = 0;               // 0 = the sequence's own
+    double startFrameNumber = 0;  // PC2 start frame / OBJ numbering offset (OBJ numbers from 1)
 };
 
 // `topology` supplies faces and UVs for OBJ output (required there, ignored elsewhere).

@@ -13,7 +13,8 @@ struct VertexSequence {
     std::vector<float> data;  // frames * vertices * 3
 
     VertexSequence() = default;
-    VertexSequence(std::size_t t, std::size_t n, double rate) : frames(t), vertices(n), fps(rate), data(t * n * 3, 0.f) {}
+    VertexSequence(std::size_t t, std::size_t n, double rate)
+        : frames(t), vertices(n), fps(rate), data(t * n * 3, 0.f) {}
 
     float* frame(std::size_t t) { return data.data() + t * vertices * 3; }
     const float* frame(std::size_t t) const { return data.data() + t * vertices * 3; }

@@ -24,8 +24,8 @@ BlendShapeWeights decodedWeights(const model::Animator& animator, const model::A
 bool isBlendShapePath(const std::string& path);
 
 struct BlendShapeWrite {
-    bool table = false;      // a weights table was written (no mesh)
-    GltfExportStats gltf;    // for .glb/.gltf
+    bool table = false;    // a weights table was written (no mesh)
+    GltfExportStats gltf;  // for .glb/.gltf
 };
 
 // `mesh` (the template, or a character's mesh with `shapes` transferred onto it) is used by glTF

@@ -12,8 +12,8 @@
 namespace parley::blendshape {
 
 struct SilentWeightsReport {
-    std::size_t gatedFrames = 0;   // frames with less than full speech presence
-    double residualMax = 0;        // largest per-vertex distance the targets could not express
+    std::size_t gatedFrames = 0;  // frames with less than full speech presence
+    double residualMax = 0;       // largest per-vertex distance the targets could not express
 };
 
 // Leaves the weights as they are for a topology without a known mouth (as the vertex gate does).

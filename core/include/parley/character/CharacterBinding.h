@@ -22,22 +22,22 @@ const char* partMotionName(PartMotion motion);
 
 // One separate part of the target (a connected component or an imported object) and what it does.
 struct TargetPart {
-    std::string name;        // its group name, or "part N"
+    std::string name;  // its group name, or "part N"
     PartMotion motion = PartMotion::Surface;
-    std::string reason;      // why it was classified so ("name 'Eye_L'", "inside the mouth, below the lip line")
+    std::string reason;  // why it was classified so ("name 'Eye_L'", "inside the mouth, below the lip line")
     std::size_t vertices = 0;
 };
 
 struct VertexBinding {
-    std::uint32_t triangle = 0;     // index into sourceTriangles / 3
+    std::uint32_t triangle = 0;  // index into sourceTriangles / 3
     float barycentric[3] = {1, 0, 0};
-    float normalOffset = 0;         // along the registered triangle's unit normal, target units
-    float weight = 1;               // 1 follows fully, 0 stays at rest
+    float normalOffset = 0;  // along the registered triangle's unit normal, target units
+    float weight = 1;        // 1 follows fully, 0 stays at rest
 };
 
 struct RegionResidual {
     std::string region;
-    double rms = 0, max = 0;        // target units
+    double rms = 0, max = 0;  // target units
     std::size_t vertices = 0;
 };
 
@@ -48,23 +48,23 @@ struct FitReport {
     double headSize = 0;                  // the target's face size in its units (for relative figures)
     double seconds = 0;
     int iterations = 0;
-    std::vector<float> targetResidual;    // per target vertex: distance to the registered template
+    std::vector<float> targetResidual;  // per target vertex: distance to the registered template
 };
 
 class CharacterBinding {
 public:
-    Mesh target;                          // the character as imported (its units, orientation, UVs, groups)
-    LandmarkSet targetLandmarks;          // as placed by the user
-    LandmarkSet sourceLandmarks;          // the template's
-    Similarity sourceToTarget;            // template coordinates -> target coordinates
-    std::vector<float> sourceRest;        // the template positions the fit used (3 Ns)
+    Mesh target;                    // the character as imported (its units, orientation, UVs, groups)
+    LandmarkSet targetLandmarks;    // as placed by the user
+    LandmarkSet sourceLandmarks;    // the template's
+    Similarity sourceToTarget;      // template coordinates -> target coordinates
+    std::vector<float> sourceRest;  // the template positions the fit used (3 Ns)
     std::vector<std::uint32_t> sourceTriangles;
     std::vector<float> registered;        // the template fitted onto the target, target coordinates (3 Ns)
     std::vector<VertexBinding> bindings;  // per target vertex
     std::vector<PartMotion> motion;       // per target vertex
     std::vector<TargetPart> parts;
     std::vector<std::uint32_t> jawVertices;
-    std::string modelFingerprint;         // the checkpoint's topology fingerprint (empty: not checked)
+    std::string modelFingerprint;  // the checkpoint's topology fingerprint (empty: not checked)
     FitReport report;
 
     std::size_t sourceVertexCount() const { return sourceRest.size() / 3; }

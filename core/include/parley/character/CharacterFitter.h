@@ -19,8 +19,8 @@ struct FitOptions {
     std::vector<double> stiffness{50, 20, 8, 4, 2, 1, 0.5};
     std::vector<double> landmarkWeight{10, 6, 4, 3, 2, 1.5, 1};
     int iterationsPerStage = 3;
-    double normalAngleDegrees = 60;      // closest points whose normals differ more are rejected
-    double maxDistanceFraction = 0.08;   // rejected beyond this fraction of the face size
+    double normalAngleDegrees = 60;                 // closest points whose normals differ more are rejected
+    double maxDistanceFraction = 0.08;              // rejected beyond this fraction of the face size
     double falloffStart = 0.03, falloffEnd = 0.10;  // normal offset (fraction of face size) where motion fades out
 };
 

@@ -30,8 +30,8 @@ struct LandmarkSet {
 struct LandmarkDefinition {
     const char* name;
     const char* description;
-    bool guessSeed;       // one of the five a user places before Parley guesses the rest
-    bool alignmentOnly;   // used for the rigid pre-alignment only (its depth differs between meshes)
+    bool guessSeed;      // one of the five a user places before Parley guesses the rest
+    bool alignmentOnly;  // used for the rigid pre-alignment only (its depth differs between meshes)
 };
 const std::vector<LandmarkDefinition>& landmarkCatalogue();
 const LandmarkDefinition* findLandmarkDefinition(const std::string& name);

@@ -18,9 +18,9 @@ struct ResampledMesh {
 };
 
 // Every triangle (polygons are fan-triangulated) split in four at its edge midpoints.
-ResampledMesh subdivideMidpoints(const Mesh& mesh);
+ResampledMesh subdivideMidpoints(const Mesh& input);
 // Edge collapses that keep surviving vertices where they were, down to about `vertices`
 // vertices. Non-manifold faces of the input are dropped.
-ResampledMesh decimateMesh(const Mesh& mesh, std::size_t vertices);
+ResampledMesh decimateMesh(const Mesh& input, std::size_t vertices);
 
 }  // namespace parley::character

@@ -37,7 +37,7 @@ private:
     std::vector<std::uint32_t> offsetTriangles_;  // the triangles offset followers use, once each
     std::vector<std::uint32_t> jawTargets_, jawSources_;
     std::vector<std::uint32_t> staticVertices_;  // rigid with the head, or faded out: always at rest
-    float linear_[9];                             // s R, template to character
+    float linear_[9];                            // s R, template to character
     double rotation_[9], translation_[3], scale_ = 1;
     std::vector<float> moved_, normalDelta_;
 };

@@ -18,15 +18,15 @@ namespace parley::character {
 enum class OpeningSide : std::uint8_t { None = 0, UpperLip, LowerLip, UpperLid, LowerLid };
 
 struct SourceRig {
-    Mesh templ;                             // the model's template (its positions, its units)
-    std::vector<std::uint32_t> triangles;   // fan-triangulated faces of templ
-    LandmarkSet landmarks;                  // every landmark with its vertex
-    std::vector<float> fitWeight;           // per vertex, 0..1: weight of the closest-point term
-    std::vector<OpeningSide> side;          // per vertex
-    std::vector<std::uint32_t> jawVertices; // the chin region whose rigid motion the lower teeth follow
-    std::vector<std::string> regionNames;   // for the fit report
-    std::vector<std::uint8_t> region;       // per vertex, index into regionNames
-    std::string description;                // e.g. "Parley procedural head (5336 vertices)"
+    Mesh templ;                              // the model's template (its positions, its units)
+    std::vector<std::uint32_t> triangles;    // fan-triangulated faces of templ
+    LandmarkSet landmarks;                   // every landmark with its vertex
+    std::vector<float> fitWeight;            // per vertex, 0..1: weight of the closest-point term
+    std::vector<OpeningSide> side;           // per vertex
+    std::vector<std::uint32_t> jawVertices;  // the chin region whose rigid motion the lower teeth follow
+    std::vector<std::string> regionNames;    // for the fit report
+    std::vector<std::uint8_t> region;        // per vertex, index into regionNames
+    std::string description;                 // e.g. "Parley procedural head (5336 vertices)"
 
     std::size_t vertexCount() const { return templ.vertexCount(); }
 };

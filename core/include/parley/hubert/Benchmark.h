@@ -10,25 +10,25 @@ namespace parley::hubert {
 
 struct HubertBenchOptions {
     HubertConfig config = HubertConfig::large();
-    std::string weights;      // optional: a real checkpoint instead of random weights
-    double seconds = 10.0;    // length of the timed clip
-    int repeats = 1;          // timed runs per precision (the fastest is reported)
+    std::string weights;    // optional: a real checkpoint instead of random weights
+    double seconds = 10.0;  // length of the timed clip
+    int repeats = 1;        // timed runs per precision (the fastest is reported)
     double windowSeconds = 20.0;
     double overlapSeconds = 2.0;
-    bool bf16 = true;         // also time bf16 and measure its error against fp32
+    bool bf16 = true;  // also time bf16 and measure its error against fp32
 };
 
 struct HubertBenchResult {
     int threads = 0;
     long long parameters = 0;
-    double seconds = 0.0;             // audio length
-    double fp32PerSecond = 0.0;       // compute seconds per second of audio
-    double bf16PerSecond = 0.0;       // 0 when not run
-    double bf16MaxAbsError = 0.0;     // last layer, max |bf16 - fp32|
+    double seconds = 0.0;          // audio length
+    double fp32PerSecond = 0.0;    // compute seconds per second of audio
+    double bf16PerSecond = 0.0;    // 0 when not run
+    double bf16MaxAbsError = 0.0;  // last layer, max |bf16 - fp32|
     double bf16MeanAbsError = 0.0;
-    double fp32MaxAbs = 0.0;          // scale of the last layer's values
+    double fp32MaxAbs = 0.0;                   // scale of the last layer's values
     std::vector<double> bf16LayerMaxAbsError;  // per layer
-    bool mkldnnBf16 = false;          // oneDNN bf16 kernels available on this CPU
+    bool mkldnnBf16 = false;                   // oneDNN bf16 kernels available on this CPU
 };
 
 HubertBenchResult benchmarkHubert(const HubertBenchOptions& options);

@@ -37,9 +37,8 @@ public:
     // checkpoint's preprocessor_config.json says do_normalize. Long audio runs in overlapping
     // windows (windowSeconds/overlapSeconds). Throws parley::Error for audio shorter than one
     // frame (25 ms) or a bad layer.
-    Features extract(const std::vector<float>& mono16k, int layer = -1,
-                     Precision precision = Precision::Float32, const Progress& progress = {},
-                     double windowSeconds = 20.0, double overlapSeconds = 2.0) const;
+    Features extract(const std::vector<float>& mono16k, int layer = -1, Precision precision = Precision::Float32,
+                     const Progress& progress = {}, double windowSeconds = 20.0, double overlapSeconds = 2.0) const;
 
     const HubertConfig& config() const;
     bool doNormalize() const;

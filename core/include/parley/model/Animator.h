@@ -46,16 +46,16 @@ using ElementGains = std::vector<float>;
 
 struct CheckpointInfo {
     std::string path;
-    std::string preset;            // "default", "paper", "paper-hubert", "tiny" or a config file name
-    std::string audioEncoder;      // "mel" | "hubert"
+    std::string preset;        // "default", "paper", "paper-hubert", "tiny" or a config file name
+    std::string audioEncoder;  // "mel" | "hubert"
     std::size_t vertexCount = 0;
-    std::size_t channels = 0;      // C (256 in the paper)
+    std::size_t channels = 0;  // C (256 in the paper)
     double fps = 30.0;
     std::string topologyFingerprint;
-    bool composite = true;         // false for the "w/o Composite" ablation
-    double beta = 1e-4;            // L1 weight; 0 for "w/o Regional"
+    bool composite = true;  // false for the "w/o Composite" ablation
+    double beta = 1e-4;     // L1 weight; 0 for "w/o Regional"
     long epochs = 0, steps = 0;
-    std::string datasetDir;        // absolute path of the dataset it was trained on; may no longer exist
+    std::string datasetDir;  // absolute path of the dataset it was trained on; may no longer exist
 };
 
 class Animator {
@@ -71,17 +71,17 @@ public:
     Animator& operator=(const Animator&) = delete;
 
     const CheckpointInfo& info() const;
-    const Mesh& defaultTemplate() const;   // the template stored in the checkpoint
+    const Mesh& defaultTemplate() const;  // the template stored in the checkpoint
 
     // Throws if the mesh's vertex count differs from the checkpoint's (message names both).
     void checkTopology(const Mesh& mesh) const;
 
     AudioFeatures encodeAudio(const AudioClip& audio, const Progress& progress = {}) const;
-    StyleStats styleOf(const VertexSequence& referenceClip) const;   // throws for clips too short
+    StyleStats styleOf(const VertexSequence& referenceClip) const;  // throws for clips too short
     // The same, for configs that remove the template instead of the clip mean (style_mean template).
     StyleStats styleOf(const VertexSequence& referenceClip, const Mesh& templ) const;
-    StyleStats neutralStyle() const;                                 // stored in the checkpoint
-    static StyleStats mix(const std::vector<WeightedStyle>& styles); // weights normalised to sum 1
+    StyleStats neutralStyle() const;                                  // stored in the checkpoint
+    static StyleStats mix(const std::vector<WeightedStyle>& styles);  // weights normalised to sum 1
 
     // template + alpha * W^T (gains ⊙ Z_pred) for every frame. Empty gains = all ones.
     VertexSequence decode(const AudioFeatures& features, const StyleStats& style, const Mesh& templ,
@@ -133,7 +133,7 @@ public:
     std::size_t windowFrames() const;
 
 private:
-    friend class LiveAnimator;   // runs the same network piece by piece on a stream
+    friend class LiveAnimator;  // runs the same network piece by piece on a stream
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };

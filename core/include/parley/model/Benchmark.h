@@ -10,11 +10,11 @@ namespace parley::model {
 
 struct BenchOptions {
     std::string preset = "default";
-    double seconds = 10.0;          // length of the synthetic clip
-    std::size_t vertices = 5023;    // FLAME / VOCASET topology size
-    int threads = 0;                // 0 = all cores
-    int trainSteps = 4;             // timed training steps (after one warm-up)
-    std::string device = "auto";    // Device.h
+    double seconds = 10.0;        // length of the synthetic clip
+    std::size_t vertices = 5023;  // FLAME / VOCASET topology size
+    int threads = 0;              // 0 = all cores
+    int trainSteps = 4;           // timed training steps (after one warm-up)
+    std::string device = "auto";  // Device.h
 };
 
 struct BenchResult {
@@ -23,12 +23,12 @@ struct BenchResult {
     int threads = 1;
     std::size_t vertices = 0;
     double seconds = 0;
-    double decoderPerSecond = 0;     // compute s per s of animation
+    double decoderPerSecond = 0;  // compute s per s of animation
     double endToEndPerSecond = 0;
     // The same decoder pass under bf16 autocast (oneDNN; fp32 weights), and its largest vertex
     // difference from the fp32 pass relative to the largest fp32 motion (W^T z, template removed).
     double decoderBf16PerSecond = 0;
-    double endToEndBf16PerSecond = 0;   // encoder and decoder under autocast, as animate --precision bf16
+    double endToEndBf16PerSecond = 0;  // encoder and decoder under autocast, as animate --precision bf16
     double bf16RelativeError = 0;
     double trainStepsPerSecond = 0;
     int batch = 0;
@@ -45,12 +45,12 @@ struct DataParallelBenchResult {
     int worldSize = 1, threads = 1, batchPerRank = 0;
     long cropFrames = 0;
     double stepsPerSecond = 0;
-    double samplesPerSecond = 0;        // over all ranks
-    double stepSeconds = 0;             // mean wall time of a step
-    double allReduceBusySeconds = 0;    // per step: gradient buckets, launch to completion (overlaps backward)
-    double allReduceExposedSeconds = 0; // per step: of those, after backward's end
-    double stepCollectiveSeconds = 0;   // per step: BatchNorm statistics, loss sum, stop flag (blocking)
-    long buckets = 0;                   // gradient buckets per step
+    double samplesPerSecond = 0;         // over all ranks
+    double stepSeconds = 0;              // mean wall time of a step
+    double allReduceBusySeconds = 0;     // per step: gradient buckets, launch to completion (overlaps backward)
+    double allReduceExposedSeconds = 0;  // per step: of those, after backward's end
+    double stepCollectiveSeconds = 0;    // per step: BatchNorm statistics, loss sum, stop flag (blocking)
+    long buckets = 0;                    // gradient buckets per step
     double gradientMegabytes = 0;
 };
 DataParallelBenchResult benchmarkDataParallel(const BenchOptions& options, const DistributedOptions& distributed);

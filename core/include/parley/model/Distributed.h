@@ -10,7 +10,7 @@ namespace parley::model {
 struct DistributedOptions {
     int rank = 0, worldSize = 1;
     int localRank = 0, localWorldSize = 1;  // among the ranks of this machine
-    std::string masterAddr = "127.0.0.1";  // rank 0's host: it serves the TCPStore
+    std::string masterAddr = "127.0.0.1";   // rank 0's host: it serves the TCPStore
     int masterPort = 29500;
     // A collective or the rendezvous that waits longer than this fails the run: a rank that hung
     // (or never started) ends it with an error instead of a silent wait. A rank that dies is

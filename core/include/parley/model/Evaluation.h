@@ -20,12 +20,12 @@ struct EvalOptions {
     std::string styleReference = "other";
     bool baselines = true;
     int threads = 0;
-    std::string hubertWeights;  // for hubert-encoder checkpoints (empty: the default place)
-    std::string device = "auto";   // auto | cpu | cuda[:N]
+    std::string hubertWeights;    // for hubert-encoder checkpoints (empty: the default place)
+    std::string device = "auto";  // auto | cpu | cuda[:N]
 };
 
 struct EvalRow {
-    std::string name;   // model file name, or "static template" / "no audio (<model>)"
+    std::string name;  // model file name, or "static template" / "no audio (<model>)"
     MetricRow metrics;
 };
 

@@ -21,15 +21,15 @@
 namespace parley::model {
 
 struct LiveOptions {
-    double lookaheadSeconds = 0.1;   // at least one frame; more is closer to the offline result
-    bool exact = false;              // wait for the network's whole look-ahead instead
-    bool restInSilence = true;       // the mouth rests where the audio is silent (SilenceGate.h)
-    double statisticsSeconds = 20;   // time constant of the running statistics
+    double lookaheadSeconds = 0.1;  // at least one frame; more is closer to the offline result
+    bool exact = false;             // wait for the network's whole look-ahead instead
+    bool restInSilence = true;      // the mouth rests where the audio is silent (SilenceGate.h)
+    double statisticsSeconds = 20;  // time constant of the running statistics
 };
 
 class LiveAnimator {
 public:
-    using FrameSink = Animator::FrameSink;   // (frames of 3N floats, first frame index, count)
+    using FrameSink = Animator::FrameSink;  // (frames of 3N floats, first frame index, count)
 
     // Throws parley::Error naming the checkpoint for models that cannot stream (the HuBERT
     // encoder attends over the whole clip; utterance-normalised mel needs the whole clip too)
@@ -39,8 +39,8 @@ public:
     LiveAnimator(const LiveAnimator&) = delete;
     LiveAnimator& operator=(const LiveAnimator&) = delete;
 
-    void setStyle(const StyleStats& style);   // from the next frame on
-    void setGains(const ElementGains& gains); // empty = all ones
+    void setStyle(const StyleStats& style);    // from the next frame on
+    void setGains(const ElementGains& gains);  // empty = all ones
     // Use one recording's own statistics (features encoded from `audio` by the same animator)
     // instead of running estimates: what a file played live needs to match its offline result.
     void useClipStatistics(const AudioClip& audio, const AudioFeatures& features);

@@ -13,9 +13,9 @@ namespace parley::model {
 
 struct LocalLaunch {
     int processes = 2;
-    std::vector<std::string> command;    // program (a path) and its arguments, for every rank
-    int port = 0;                        // MASTER_PORT; 0 = a free one
-    double graceSeconds = 10;            // after the first failure, before SIGKILL
+    std::vector<std::string> command;  // program (a path) and its arguments, for every rank
+    int port = 0;                      // MASTER_PORT; 0 = a free one
+    double graceSeconds = 10;          // after the first failure, before SIGKILL
     // Set (e.g. by a SIGINT/SIGTERM handler) to stop the job: every rank gets SIGTERM once.
     const std::atomic<bool>* stop = nullptr;
     std::function<void(int rank, int pid)> onStarted;
@@ -23,13 +23,13 @@ struct LocalLaunch {
 
 struct RankOutcome {
     int rank = 0, pid = 0;
-    int exitCode = -1;   // when it exited
-    int signal = 0;      // when a signal ended it
+    int exitCode = -1;               // when it exited
+    int signal = 0;                  // when a signal ended it
     bool stoppedByLauncher = false;  // ended after another rank failed
 };
 
 struct LaunchResult {
-    int exitCode = 0;        // 0 when every rank succeeded; else the first failure's (128 + signal)
+    int exitCode = 0;  // 0 when every rank succeeded; else the first failure's (128 + signal)
     // "rank 1 (pid 4242) was killed by signal 9 (Killed); then rank 0 (pid 4241) failed (exit
     // status 1)": the ranks that failed before the launcher stopped the rest. Empty on success.
     std::string failure;

@@ -20,38 +20,38 @@ struct TrainOptions {
     std::string config = "default";  // "paper" | "paper-hubert" | "default" | "tiny" | a JSON config
     long epochs = -1;                // -1 = the preset's
     bool resume = false;
-    bool noComposite = false;        // ablation: no style modulation
-    bool noRegional = false;         // ablation: beta = 0
+    bool noComposite = false;               // ablation: no style modulation
+    bool noRegional = false;                // ablation: beta = 0
     std::string styleReference = "target";  // "target" | "same-speaker"
-    std::string hubertWeights;       // for the hubert encoder
+    std::string hubertWeights;              // for the hubert encoder
     unsigned seed = 0;
-    int threads = 0;                 // 0 = from the hardware
-    long maxSteps = -1;              // stop after this many optimizer steps in total (-1 = none)
-    std::string shipPath;            // also write an fp16 inference-only copy here when done
-    long keepEvery = 0;              // > 0: also keep RUN/checkpoint-step<N>.parleymodel every N steps
+    int threads = 0;       // 0 = from the hardware
+    long maxSteps = -1;    // stop after this many optimizer steps in total (-1 = none)
+    std::string shipPath;  // also write an fp16 inference-only copy here when done
+    long keepEvery = 0;    // > 0: also keep RUN/checkpoint-step<N>.parleymodel every N steps
     // Training-time augmentation preset ("off", "real-voices"); empty = the config's "augment".
     // Like the ablation switches, only for a new run: a resumed run keeps its checkpoint's.
     std::string augment;
-    long batch = -1;                 // clips per step and rank (-1 = the config's); also on --resume
-    std::string device = "auto";     // auto | cpu | cuda | cuda:N (Device.h)
+    long batch = -1;              // clips per step and rank (-1 = the config's); also on --resume
+    std::string device = "auto";  // auto | cpu | cuda | cuda:N (Device.h)
     // This process's place among data-parallel ranks (distributedFromEnvironment() under
     // torchrun); one process by default. Only rank 0 writes the log and checkpoints.
     DistributedOptions distributed;
-    bool syncBatchNorm = true;       // BatchNorm statistics over the global batch (SyncBatchNorm)
+    bool syncBatchNorm = true;  // BatchNorm statistics over the global batch (SyncBatchNorm)
 };
 
 struct LossPoint {
     long step = 0;
     double epoch = 0;
     double total = 0, reconstruction = 0, l1 = 0;
-    double lr = 0;                   // the learning rate this step used
+    double lr = 0;  // the learning rate this step used
 };
 
 struct ValidationPoint {
     long step = 0;
     double epoch = 0;
     double lipMax = 0, lipMean = 0, upperMean = 0, faceMean = 0;
-    double loss = 0;                 // reconstruction loss on the validation clips (normalised units)
+    double loss = 0;  // reconstruction loss on the validation clips (normalised units)
 };
 
 // Every rank's pace over the steps since the last report, gathered every
@@ -62,12 +62,12 @@ struct RankThroughput {
     long step = 0;
     struct Rank {
         double stepsPerSecond = 0;
-        double samplesPerSecond = 0;   // the clips of its share of the global batch
+        double samplesPerSecond = 0;  // the clips of its share of the global batch
         // Of its step time, blocked in the step's blocking collectives (BatchNorm statistics, the
         // losses: mostly waiting for the others); the gradient all-reduce overlaps backward.
         double waitingFraction = 0;
     };
-    std::vector<Rank> ranks;           // in rank order
+    std::vector<Rank> ranks;  // in rank order
 };
 constexpr long kRankThroughputInterval = 10;
 

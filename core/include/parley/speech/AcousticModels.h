@@ -13,11 +13,11 @@
 namespace parley::speech {
 
 struct AcousticModel {
-    std::string name;            // the folder name, e.g. "en-us"
-    std::string language;        // the part before '-': "en"
-    std::string acousticDir;     // .../en-us/en-us
-    std::string dictionary;      // .../en-us/cmudict-en-us.dict
-    std::string phoneLm;         // .../en-us/en-us-phone.lm.bin, empty if missing
+    std::string name;         // the folder name, e.g. "en-us"
+    std::string language;     // the part before '-': "en"
+    std::string acousticDir;  // .../en-us/en-us
+    std::string dictionary;   // .../en-us/cmudict-en-us.dict
+    std::string phoneLm;      // .../en-us/en-us-phone.lm.bin, empty if missing
 };
 
 std::string acousticModelRoot();

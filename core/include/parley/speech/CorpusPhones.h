@@ -12,8 +12,8 @@
 namespace parley::speech {
 
 struct CorpusClipPhones {
-    std::string text;                // the sentence spoken
-    std::vector<PhoneSpan> phones;   // pauses as "sil"; time outside every span is silence too
+    std::string text;               // the sentence spoken
+    std::vector<PhoneSpan> phones;  // pauses as "sil"; time outside every span is silence too
 };
 
 // Keyed "<subject>_<sentence>" (the clip's file stem). Throws parley::Error naming the file when

@@ -12,9 +12,9 @@
 namespace parley::speech {
 
 struct LipGeometry {
-    std::uint32_t upperLip = 0;     // upper lip margin on the midline
-    std::uint32_t lowerLip = 0;     // lower lip margin on the midline
-    std::uint32_t leftCorner = 0;   // mouth corners
+    std::uint32_t upperLip = 0;    // upper lip margin on the midline
+    std::uint32_t lowerLip = 0;    // lower lip margin on the midline
+    std::uint32_t leftCorner = 0;  // mouth corners
     std::uint32_t rightCorner = 0;
     std::uint32_t chin = 0;         // moves with the jaw
     std::uint32_t skullAnchor = 0;  // moves with the head only

@@ -30,8 +30,8 @@
 //              "phonemes": [{"phoneme" (IPA), "startSample", "endSample", "startTime" (s)}]}]
 // Files are byte-identical for the same options: no timestamps, fixed iteration order, and
 // every random stream is seeded from (seed, speaker, sentence).
-#include <cstdint>
 #include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 

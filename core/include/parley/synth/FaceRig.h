@@ -15,19 +15,19 @@
 namespace parley::synth {
 
 struct RigControls {
-    double jawOpen = 0;        // 1 = wide open (about 17 degrees)
-    double lipRound = 0;       // pucker /u/ /o/ /w/
-    double lipStretch = 0;     // spread /i/
-    double lipPress = 0;       // bilabial closure /p b m/ (>= 0.7 closes fully)
-    double lowerLipTuck = 0;   // lower lip under the upper teeth /f v/
+    double jawOpen = 0;       // 1 = wide open (about 17 degrees)
+    double lipRound = 0;      // pucker /u/ /o/ /w/
+    double lipStretch = 0;    // spread /i/
+    double lipPress = 0;      // bilabial closure /p b m/ (>= 0.7 closes fully)
+    double lowerLipTuck = 0;  // lower lip under the upper teeth /f v/
     double upperLipRaise = 0;
-    double smile = 0;          // negative: corners down
-    double browRaise = 0;      // negative: brows lowered
-    double browFrown = 0;      // inner brows together and down
+    double smile = 0;      // negative: corners down
+    double browRaise = 0;  // negative: brows lowered
+    double browFrown = 0;  // inner brows together and down
     double blinkLeft = 0, blinkRight = 0;
     double cheekPuff = 0;
-    double mouthAsymmetry = 0; // > 0 the speaker's left side of the mouth moves more
-    double jawSideways = 0;    // > 0 towards the speaker's left
+    double mouthAsymmetry = 0;  // > 0 the speaker's left side of the mouth moves more
+    double jawSideways = 0;     // > 0 towards the speaker's left
 
     // Every control by name, in a fixed order (for parsing, JSON and tests).
     static const std::vector<std::pair<const char*, double RigControls::*>>& fields();
@@ -56,11 +56,11 @@ private:
     struct LidPart {  // a vertex the blink rotates about its eye's horizontal axis
         std::uint32_t vertex;
         int eye;
-        double angle;       // rotation (rad) at full blink for lid and skin vertices
-        double restAngle;   // eyeball sheet: its elevation on the eyeball
-        int column;         // index into the eye's lid lists, for the sheet
+        double angle;      // rotation (rad) at full blink for lid and skin vertices
+        double restAngle;  // eyeball sheet: its elevation on the eyeball
+        int column;        // index into the eye's lid lists, for the sheet
         bool sheet;
-        Vec3 correction;    // lid margins: what rotation alone leaves between them at full blink
+        Vec3 correction;  // lid margins: what rotation alone leaves between them at full blink
     };
     struct ClosurePart {  // a vertex the lip contact moves with its column's gap
         std::uint32_t vertex;

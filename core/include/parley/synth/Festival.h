@@ -25,8 +25,7 @@ public:
     // Speaks one English sentence. `durationStretch` > 1 speaks slower (Duration_Stretch); the
     // audio is resampled to `sampleRate` and the phoneme positions are in its samples.
     // Throws parley::Error for an unknown voice, a failed or timed-out synthesis.
-    static Utterance speak(const std::string& text, const std::string& voice, double durationStretch,
-                           int sampleRate);
+    static Utterance speak(const std::string& text, const std::string& voice, double durationStretch, int sampleRate);
 };
 
 // Parses the text of an utt.save.segs file (a header, "#", then "END_SECONDS 100 PHONE" lines)

@@ -11,16 +11,16 @@ namespace parley::synth {
 class Rng;
 
 struct HeadIdentity {
-    double faceWidth = 1.0;      // cranium and cheek width
-    double faceHeight = 1.0;     // vertical scale of the lower face
-    double jawWidth = 1.0;       // mandible width
-    double chinLength = 1.0;     // how far the chin reaches down
+    double faceWidth = 1.0;   // cranium and cheek width
+    double faceHeight = 1.0;  // vertical scale of the lower face
+    double jawWidth = 1.0;    // mandible width
+    double chinLength = 1.0;  // how far the chin reaches down
     double noseLength = 1.0;
     double noseWidth = 1.0;
-    double noseProjection = 1.0; // how far the tip stands out
+    double noseProjection = 1.0;  // how far the tip stands out
     double lipThickness = 1.0;
     double mouthWidth = 1.0;
-    double browHeight = 0.0;     // cm above the average position
+    double browHeight = 0.0;  // cm above the average position
     double eyeSpacing = 1.0;
     double eyeSize = 1.0;
     double cheekFullness = 1.0;

@@ -35,21 +35,21 @@ struct VertexInfo {
 
 struct HeadModel {
     HeadIdentity identity;
-    Mesh mesh;                        // triangles, positions in metres (FLAME/VOCASET units)
-    std::vector<Vec3> rest;           // the same positions in centimetres, for the rig
+    Mesh mesh;               // triangles, positions in metres (FLAME/VOCASET units)
+    std::vector<Vec3> rest;  // the same positions in centimetres, for the rig
     std::vector<VertexInfo> info;
     // Lip margins, one entry per mouth column from the right corner to the left one; the corners
     // are shared by both rows. upperLip[i] and lowerLip[i] coincide when the lips are closed.
     std::vector<std::uint32_t> upperLip, lowerLip;
-    std::size_t lipMidline = 0;       // index into upperLip/lowerLip of the midline column
+    std::size_t lipMidline = 0;  // index into upperLip/lowerLip of the midline column
     // Lid margins per eye (0 = left, 1 = right), from the inner to the outer corner.
     std::array<std::vector<std::uint32_t>, 2> upperLid, lowerLid;
-    std::array<Vec3, 2> eyeCenter;    // cm
-    double eyeRadius = 0;             // cm
-    Vec3 jawHinge;                    // cm, the jaw rotates about the x axis through it
+    std::array<Vec3, 2> eyeCenter;                           // cm
+    double eyeRadius = 0;                                    // cm
+    Vec3 jawHinge;                                           // cm, the jaw rotates about the x axis through it
     Vec3 mouthCenter, mouthCorner, browCenter, cheek, chin;  // cm, left side where sided
     int gridRows = 0, gridColumns = 0;
-    int eyeRow = 0, mouthRow = 0;     // the grid rows the openings are cut along
+    int eyeRow = 0, mouthRow = 0;  // the grid rows the openings are cut along
 
     std::uint32_t upperLipMid() const { return upperLip[lipMidline]; }
     std::uint32_t lowerLipMid() const { return lowerLip[lipMidline]; }

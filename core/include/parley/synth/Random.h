@@ -17,12 +17,12 @@ class Rng {
 public:
     explicit Rng(std::uint64_t seed) : engine_(seed) {}
 
-    double uniform();                                  // [0, 1), 53 random bits
+    double uniform();  // [0, 1), 53 random bits
     double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
-    double normal();                                   // standard normal (Box-Muller)
+    double normal();  // standard normal (Box-Muller)
     double normal(double mean, double sd) { return mean + sd * normal(); }
-    double exponential(double rate);                   // waiting time of a Poisson process
-    int index(int count);                              // uniform in [0, count)
+    double exponential(double rate);  // waiting time of a Poisson process
+    int index(int count);             // uniform in [0, count)
     // Normal clipped to [mean - limit*sd, mean + limit*sd] so identities stay plausible.
     double clippedNormal(double mean, double sd, double limit = 2.0);
 

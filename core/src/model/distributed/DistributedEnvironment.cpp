@@ -27,13 +27,14 @@ DistributedOptions distributedFromEnvironment() {
     o.rank = intVariable("RANK", -1, 0);
     if (o.rank < 0) throw Error("environment variable WORLD_SIZE is set but RANK is not (start ranks with torchrun)");
     if (o.rank >= o.worldSize)
-        throw Error("environment variable RANK=" + std::to_string(o.rank) + " is not below WORLD_SIZE=" +
-                    std::to_string(o.worldSize));
+        throw Error("environment variable RANK=" + std::to_string(o.rank) +
+                    " is not below WORLD_SIZE=" + std::to_string(o.worldSize));
     o.localRank = intVariable("LOCAL_RANK", 0, 0);
     o.localWorldSize = intVariable("LOCAL_WORLD_SIZE", 1, 1);
     if (const char* addr = std::getenv("MASTER_ADDR"); addr && *addr) o.masterAddr = addr;
     o.masterPort = intVariable("MASTER_PORT", o.masterPort, 1);
-    if (o.masterPort > 65535) throw Error("environment variable MASTER_PORT=" + std::to_string(o.masterPort) + " is not a TCP port");
+    if (o.masterPort > 65535)
+        throw Error("environment variable MASTER_PORT=" + std::to_string(o.masterPort) + " is not a TCP port");
     return o;
 }
 

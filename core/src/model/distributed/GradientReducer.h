@@ -9,8 +9,8 @@
 #include <mutex>
 #include <vector>
 
-#include <torch/torch.h>
 #include <torch/csrc/distributed/c10d/reducer.hpp>
+#include <torch/torch.h>
 
 namespace parley::model {
 

@@ -24,7 +24,8 @@ using Clock = std::chrono::steady_clock;
 
 // The parent's environment without torchrun's variables, plus this rank's.
 std::vector<std::string> rankEnvironment(int rank, int world, int port) {
-    static const char* const ours[] = {"RANK=", "WORLD_SIZE=", "LOCAL_RANK=", "LOCAL_WORLD_SIZE=", "MASTER_ADDR=", "MASTER_PORT="};
+    static const char* const ours[] = {
+        "RANK=", "WORLD_SIZE=", "LOCAL_RANK=", "LOCAL_WORLD_SIZE=", "MASTER_ADDR=", "MASTER_PORT="};
     std::vector<std::string> env;
     for (char** e = environ; *e; ++e) {
         bool replaced = false;

@@ -13,9 +13,10 @@ namespace parley::model {
 
 void requireNccl() {
 #ifndef PARLEY_NCCL_BRANCH
-    throw Error("data-parallel training on a CUDA device needs NCCL, and the libtorch Parley was built against has "
-                "none (no CUDA, or no torch/csrc/distributed/c10d/ProcessGroupNCCL.hpp): train the ranks with --device "
-                "cpu, or build Parley against a CUDA libtorch (-DTorch_DIR=..., see README)");
+    throw Error(
+        "data-parallel training on a CUDA device needs NCCL, and the libtorch Parley was built against has "
+        "none (no CUDA, or no torch/csrc/distributed/c10d/ProcessGroupNCCL.hpp): train the ranks with --device "
+        "cpu, or build Parley against a CUDA libtorch (-DTorch_DIR=..., see README)");
 #endif
 }
 

@@ -65,8 +65,8 @@ torch::Tensor batchNorm(torch::nn::BatchNorm1dImpl& bn, const torch::Tensor& x) 
         // As libtorch's BatchNorm: momentum, or a cumulative average when it is unset.
         torch::NoGradGuard guard;
         bn.num_batches_tracked += 1;
-        const double factor = bn.options.momentum() ? *bn.options.momentum()
-                                                    : 1.0 / bn.num_batches_tracked.item<double>();
+        const double factor =
+            bn.options.momentum() ? *bn.options.momentum() : 1.0 / bn.num_batches_tracked.item<double>();
         bn.running_mean.mul_(1 - factor).add_(mean.detach(), factor);
         bn.running_var.mul_(1 - factor).add_(var.detach() * (n / std::max(1.0, n - 1)), factor);
     }
