@@ -53,6 +53,7 @@
 #include "timeline/TimelineWidget.h"
 #include "training/TrainingMonitor.h"
 #include "viewport/FrameLabel.h"
+#include "viewport/MotionUnits.h"
 #include "viewport/Viewport.h"
 
 namespace parley::gui {
@@ -368,7 +369,9 @@ void MainWindow::buildActions() {
             statusBar()->showMessage(tr("There is no motion to take a scale from yet."), 6000);
         } else if (on) {
             statusBar()->showMessage(
-                tr("Motion heat map fixed at %1 mm").arg(viewport_->fixedMotionScale() * 1000.0, 0, 'g', 3), 6000);
+                tr("Motion heat map fixed at %1")
+                    .arg(motionInMillimetres(viewport_->fixedMotionScale(), viewport_->metresPerUnit())),
+                6000);
         }
     });
     view->addSeparator();
@@ -745,6 +748,9 @@ void MainWindow::showTemplateOrCharacter() {
     // in any orientation is shown upright and facing the camera, as the template is.
     viewport_->setFrameMapper(frameMapperFor(binding));
     viewport_->setModelRotation(binding ? uprightRotation(binding->sourceToTarget) : glm::mat3(1.f));
+    // The template is in metres; the fit scales it into the character's units.
+    viewport_->setMetresPerUnit(binding && binding->sourceToTarget.scale > 0 ? 1.0 / binding->sourceToTarget.scale
+                                                                             : 1.0);
     if (binding) {
         viewport_->setMesh(std::shared_ptr<const parley::Mesh>(binding, &binding->target));
         viewport_->setVertexColors({});

@@ -12,6 +12,7 @@
 #include <cmath>
 
 #include "viewport/Colormap.h"
+#include "viewport/MotionUnits.h"
 
 namespace parley::widgets {
 namespace {
@@ -155,6 +156,14 @@ void Viewport::setScalars(std::vector<float> scalars, const QString& label) {
     scalars_ = std::move(scalars);
     scalarLabel_ = label;
     scalarsDirty_ = true;
+    update();
+}
+
+void Viewport::setMetresPerUnit(double metresPerUnit) {
+    if (!(metresPerUnit > 0) || metresPerUnit == metresPerUnit_) return;
+    // A fixed scale stays the same physical motion on a mesh in other units.
+    fixedMotionMax_ = float(fixedMotionMax_ * metresPerUnit_ / metresPerUnit);
+    metresPerUnit_ = metresPerUnit;
     update();
 }
 
@@ -375,8 +384,8 @@ void Viewport::drawOverlay(int halfWidth, bool split) {
         p.drawRect(bar);
         p.setPen(QColor(210, 212, 220));
         const float top = scalarMax();
-        QString topText = mode_ == DisplayMode::MotionHeat ? QString::number(top * 1000.0, 'g', 3) + tr(" mm")
-                                                           : QString::number(top, 'g', 3);
+        QString topText =
+            mode_ == DisplayMode::MotionHeat ? motionInMillimetres(top, metresPerUnit_) : QString::number(top, 'g', 3);
         if (mode_ == DisplayMode::MotionHeat && fixedMotionMax_ > 0) topText = tr("fixed ") + topText;
         p.drawText(QRect(width() - 140, bar.top() - 22, 122, 18), Qt::AlignRight | Qt::AlignVCenter, topText);
         p.drawText(QRect(width() - 140, bar.bottom() + 4, 122, 18), Qt::AlignRight | Qt::AlignVCenter,

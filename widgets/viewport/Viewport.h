@@ -58,6 +58,10 @@ public:
     bool hasReference() const { return shows(reference_.get()); }
     // The motion heat map's top, in model units: 0 rescales to each animation's own (99th
     // percentile) maximum; a fixed top lets two styles be compared on one scale.
+    // The mesh's units in metres (1 for the template; a character's from its fit), for the
+    // legend's millimetres.
+    void setMetresPerUnit(double metresPerUnit);
+    double metresPerUnit() const { return metresPerUnit_; }
     void setFixedMotionScale(float maximum);
     float fixedMotionScale() const { return fixedMotionMax_; }
     float currentMotionScale() const;  // the top the heat map uses now (0 without motion)
@@ -140,6 +144,7 @@ private:
     int frame_ = 0;
     DisplayMode mode_ = DisplayMode::Shaded;
     float fixedMotionMax_ = 0.f;
+    double metresPerUnit_ = 1.0;
     bool wireframe_ = false, sideBySide_ = false, paintMode_ = false, overlay_ = true;
     bool colorsDirty_ = true, topologyDirty_ = true, positionsDirty_ = true, scalarsDirty_ = true, framed_ = false,
          drawnMesh_ = false;
