@@ -6,6 +6,7 @@
 
 #include "base/DatasetFiles.h"
 #include "parley/base/Error.h"
+#include "parley/base/MeshFaces.h"
 #include "parley/base/MeshIO.h"
 #include "parley/base/Npy.h"
 
@@ -155,18 +156,7 @@ void DatasetLoader::adoptTopology() {
             continue;
         }
         if (topology.vertexCount() != n || topology.faceCount() == 0) continue;
-        for (auto& [subject, mesh] : data_.templates_) {
-            if (mesh.vertexCount() != n) continue;
-            mesh.faceStart = topology.faceStart;
-            mesh.faceVertices = topology.faceVertices;
-            mesh.uvs = topology.uvs;
-            mesh.faceUvs = topology.faceUvs;
-            mesh.groupNames = topology.groupNames;
-            mesh.faceGroup = topology.faceGroup;
-            mesh.materialNames = topology.materialNames;
-            mesh.faceMaterial = topology.faceMaterial;
-            mesh.materialLibrary = topology.materialLibrary;
-        }
+        for (auto& [subject, mesh] : data_.templates_) borrowFaces(mesh, topology);  // same vertex count only
         data_.templateSource_ += " (faces from " + relative(p) + ")";
         return;
     }
