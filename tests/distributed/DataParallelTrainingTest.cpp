@@ -11,6 +11,7 @@
 #include "RankProcesses.h"
 #include "TinyCorpus.h"
 #include "model/Checkpoint.h"
+#include "parley/base/Error.h"
 #include "parley/model/LocalLauncher.h"
 #include "parley/model/Trainer.h"
 
@@ -114,6 +115,22 @@ std::string DataParallelTraining::corpus_;
 // Float tolerance (relative to each tensor's largest element): the global batch's sums are taken
 // in another order (per rank, then across ranks), and Adam carries the rounding through the steps.
 constexpr double kTolerance = 1e-4;
+
+TEST(LocalLauncher, RefusesRankCountsNoMachineCouldRunBeforeStartingAny) {
+    LocalLaunch launch;
+    launch.command = {"/bin/true"};
+    launch.processes = 100000;
+    try {
+        launchLocalRanks(launch);
+        FAIL() << "100000 ranks were started";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("cannot start 100000 local ranks"), std::string::npos) << e.what();
+    }
+    launch.processes = 0;
+    EXPECT_THROW(launchLocalRanks(launch), Error);
+    launch.processes = 3;  // more than this machine's cores is still allowed
+    EXPECT_EQ(launchLocalRanks(launch).exitCode, 0);
+}
 
 TEST_F(DataParallelTraining, TwoRanksOfBatchFourReachTheParametersOfOneRankOfBatchEight) {
     const auto one = train("one-rank", {"--batch", "8", "--steps", "6", "--threads", "2"});

@@ -36,7 +36,11 @@ struct LaunchResult {
     std::vector<RankOutcome> ranks;
 };
 
-// Blocks until every rank has ended. Throws parley::Error when a rank cannot be started.
+// At most this many ranks per hardware thread of this machine.
+constexpr int kLocalRanksPerHardwareThread = 4;
+
+// Blocks until every rank has ended. Throws parley::Error when a rank cannot be started, or for a
+// number of processes below 1 or beyond kLocalRanksPerHardwareThread per hardware thread.
 LaunchResult launchLocalRanks(const LocalLaunch& launch);
 
 // A TCP port on the loopback that was free a moment ago.

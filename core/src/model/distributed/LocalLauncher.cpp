@@ -8,6 +8,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstring>
 #include <thread>
@@ -91,6 +92,12 @@ int freeTcpPort() {
 
 LaunchResult launchLocalRanks(const LocalLaunch& launch) {
     if (launch.processes < 1) throw Error("the number of processes must be at least 1");
+    // More ranks than cores is useful for testing; thousands only fork until the machine stalls.
+    const int hardware = std::max(1, int(std::thread::hardware_concurrency()));
+    if (launch.processes > kLocalRanksPerHardwareThread * hardware)
+        throw Error("cannot start " + std::to_string(launch.processes) + " local ranks: this machine has " +
+                    std::to_string(hardware) + " hardware threads, and at most " +
+                    std::to_string(kLocalRanksPerHardwareThread) + " ranks per thread are started");
     if (launch.command.empty()) throw Error("no command to start the ranks with");
     const int port = launch.port > 0 ? launch.port : freeTcpPort();
     LaunchResult result;
