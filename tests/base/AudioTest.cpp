@@ -12,6 +12,7 @@
 
 #include "ScratchDir.h"
 #include "parley/base/Error.h"
+#include "parley/base/ModelAudioReader.h"
 
 using namespace parley;
 using parley::test::ScratchDir;
@@ -120,6 +121,45 @@ TEST(Audio, ModelInputOnlyGivesTheSameSamplesWithoutTheOriginal) {
     } catch (const Error& e) {
         EXPECT_NE(std::string(e.what()).find("sample 70000"), std::string::npos) << e.what();
         EXPECT_NE(std::string(e.what()).find(bad), std::string::npos) << e.what();
+    }
+}
+
+TEST(Audio, ModelAudioReaderHandsOutBoundedPiecesThatMakeTheWholeRead) {
+    ScratchDir dir("audio");
+    const std::string path = dir.file("long.wav");
+    ASSERT_TRUE(writeWithSndfile(path, SF_FORMAT_WAV | SF_FORMAT_PCM_16, sine(440, 48000, 5.0, 2), 48000, 2));
+    const AudioClip full = loadAudio(path);
+    ModelAudioReader reader(path);
+    EXPECT_EQ(reader.expectedSamples(), 80000u);
+    std::vector<float> all, piece;
+    std::size_t pieces = 0, largest = 0;
+    while (reader.read(piece)) {
+        ++pieces;
+        largest = std::max(largest, piece.size());
+        all.insert(all.end(), piece.begin(), piece.end());
+        piece.clear();
+    }
+    EXPECT_FALSE(reader.read(piece));  // and stays at the end
+    EXPECT_GT(pieces, 3u);
+    EXPECT_LE(largest, 65536u);  // one decoded chunk's worth at most, never the clip
+    ASSERT_EQ(all.size(), full.mono16k.size());
+    EXPECT_EQ(reader.samplesRead(), all.size());
+    double err = 0;
+    for (std::size_t i = 0; i < all.size(); ++i) err = std::max(err, double(std::abs(all[i] - full.mono16k[i])));
+    EXPECT_LT(err, 1e-6);
+}
+
+TEST(Audio, ModelAudioReaderRefusesATruncatedWavBeforeReadingIt) {
+    ScratchDir dir("audio");
+    const std::string path = dir.file("cut.wav");
+    writeWav(path, sine(440, 16000, 2.0, 1), 16000);
+    std::filesystem::resize_file(path, 44 + 16000);  // half the data chunk's promise
+    try {
+        ModelAudioReader reader(path);
+        FAIL() << "a truncated WAV was opened";
+    } catch (const Error& e) {
+        EXPECT_THAT(e.what(), HasSubstr(path));
+        EXPECT_THAT(e.what(), HasSubstr("truncated"));
     }
 }
 

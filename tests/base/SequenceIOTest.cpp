@@ -13,6 +13,7 @@
 #include "parley/base/Error.h"
 #include "parley/base/MeshIO.h"
 #include "parley/base/Npy.h"
+#include "parley/base/SequenceResampling.h"
 
 namespace fs = std::filesystem;
 using namespace parley;
@@ -393,4 +394,37 @@ TEST(SequenceIO, MalformedFramePatternsAreRejected) {
         EXPECT_THROW(writeSequence(bad, s, &m), Error);
     }
     EXPECT_FALSE(fs::exists("out"));
+}
+
+// writeFrames is the GUI export's streamed path: a range, another rate and a per-frame map
+// must give what cutting, resampleInTime and mapping the whole animation give.
+TEST(SequenceIO, WriteFramesEqualsCuttingResamplingAndMappingTheWholeAnimation) {
+    ScratchDir dir("seqio");
+    const VertexSequence anim = sample(150, 4);  // more than one 64-frame chunk
+    VertexSequence range(97, 4, 30.0);
+    std::copy(anim.frame(20), anim.frame(117), range.data.begin());
+    const VertexSequence expected = resampleInTime(range, 60.0);
+    const std::string pc2 = dir.file("range.pc2");
+    writeFrames(pc2, anim, 20, 117, 60.0, nullptr);
+    const VertexSequence got = readPc2(pc2, 60.0);
+    ASSERT_EQ(got.frames, expected.frames);
+    EXPECT_EQ(got.frames, 194u);
+    EXPECT_EQ(got.data, expected.data);
+
+    // Onto a mesh of 2 vertices (the first two, doubled): every frame through the map.
+    const std::string npy = dir.file("mapped.npy");
+    writeFrames(
+        npy, anim, 0, 150, 0, nullptr,
+        [](const float* source, float* target) {
+            for (int k = 0; k < 6; ++k) target[k] = 2 * source[k];
+        },
+        2);
+    const VertexSequence mapped = readSequenceNpy(npy, 30.0);
+    ASSERT_EQ(mapped.frames, 150u);
+    ASSERT_EQ(mapped.vertices, 2u);
+    EXPECT_EQ(mapped.frame(149)[5], 2 * anim.frame(149)[5]);
+
+    EXPECT_THROW(writeFrames(dir.file("empty.pc2"), anim, 10, 10, 0, nullptr), Error);
+    EXPECT_THROW(writeFrames(dir.file("past.pc2"), anim, 0, 151, 0, nullptr), Error);
+    EXPECT_FALSE(fs::exists(dir.file("empty.pc2")));
 }

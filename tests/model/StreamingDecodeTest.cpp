@@ -8,6 +8,7 @@
 #include "model/MelSpectrogram.h"
 #include "parley/base/Audio.h"
 #include "parley/model/Animator.h"
+#include "parley/model/SilenceGate.h"
 
 namespace parley::model {
 namespace {
@@ -43,13 +44,15 @@ TEST(StreamingDecode, FramesArriveOnceInOrderAndEqualDecode) {
     EXPECT_LE(largest, 64u);
     EXPECT_LT(err, 1e-6);
 
-    const VertexSequence animated = animator.animate(audio, style, templ);
+    // The gate on the streamed path reads the levels recorded while encoding; the reference gates
+    // decode()'s frames from the audio itself.
+    VertexSequence animated = whole;
+    restInSilence(animated, templ, audio);
     double gatedErr = 0;
-    animator.animateStreaming(
-        audio, features, style, templ, {}, [&](const float* rows, std::size_t first, std::size_t count) {
-            for (std::size_t i = 0; i < count * width; ++i)
-                gatedErr = std::max(gatedErr, double(std::abs(rows[i] - animated.frame(first)[i])));
-        });
+    animator.animateStreaming(features, style, templ, {}, [&](const float* rows, std::size_t first, std::size_t count) {
+        for (std::size_t i = 0; i < count * width; ++i)
+            gatedErr = std::max(gatedErr, double(std::abs(rows[i] - animated.frame(first)[i])));
+    });
     EXPECT_LT(gatedErr, 1e-6);
 }
 

@@ -24,6 +24,7 @@
 #include "parley/blendshape/ModelBlendShapes.h"
 #include "parley/blendshape/SilentWeights.h"
 #include "parley/character/MorphTransfer.h"
+#include "parley/character/Retargeter.h"
 
 namespace parley::widgets {
 namespace {
@@ -69,23 +70,19 @@ void writeBlendShapes(const parley::widgets::DecodeInputs& in, const parley::cha
                                                  options);
     progress.report(1.0, "written");
 }
-// Frames [first, last) at `fps` (0: as animated) through core's sequence writers; an OBJ
+// Frames [first, last) at `fps` (0: as animated) through core's streamed writer; an OBJ
 // sequence goes into a folder (a bare name without '#' or '%' is that folder).
 void writeVertices(const parley::VertexSequence& animation, const parley::Mesh* topology,
                    const parley::character::CharacterBinding* character, const std::string& path, std::size_t first,
                    std::size_t last, double fps, const parley::Progress& progress) {
-    // The range first, then the frame rate: another rate resamples in time (the same duration,
-    // more or fewer frames), never just relabels the frames.
-    parley::VertexSequence range(last - first, animation.vertices, animation.fps);
-    std::copy(animation.frame(first), animation.frame(first) + range.data.size(), range.data.begin());
-    if (fps > 0 && fps != animation.fps) range = parley::resampleInTime(range, fps);
-    const parley::SequenceWriteOptions o;
-    if (character) {
-        const parley::VertexSequence frames = character->transfer(range, progress.sub(0.0, 0.5));
-        parley::writeSequence(path, frames, &character->target, o, progress.sub(0.5, 1.0));
-    } else {
-        parley::writeSequence(path, range, topology, o, progress);
-    }
+    // Another rate resamples in time (the same duration, more or fewer frames), never just
+    // relabels the frames; a character gets each frame carried over as it is written.
+    if (!character) return parley::writeFrames(path, animation, first, last, fps, topology, {}, 0, progress);
+    parley::character::Retargeter retargeter(*character);
+    parley::writeFrames(
+        path, animation, first, last, fps, &character->target,
+        [&](const float* source, float* target) { retargeter.apply(source, target); }, character->target.vertexCount(),
+        progress);
 }
 }  // namespace
 

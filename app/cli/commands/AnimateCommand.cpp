@@ -15,6 +15,7 @@
 #include "parley/base/Error.h"
 #include "parley/base/FiniteCheck.h"
 #include "parley/base/MeshIO.h"
+#include "parley/base/ModelAudioReader.h"
 #include "parley/base/SequenceIO.h"
 #include "parley/base/SequenceStream.h"
 #include "parley/blendshape/ModelBlendShapes.h"
@@ -77,9 +78,9 @@ int runAnimate(parley::cli::Arguments& args) {
     const auto gains =
         gainsPath.empty() ? parley::model::ElementGains{} : parley::cli::readGains(gainsPath, animator.info().channels);
 
-    const parley::AudioClip audio = parley::loadAudio(audioPath, 0.1, parley::AudioKeep::ModelInputOnly);
     if (parley::blendshape::isBlendShapePath(outPath)) {
         // Blend shapes: W's elements as targets and their decoded weights, gains and style baked in.
+        const parley::AudioClip audio = parley::loadAudio(audioPath, 0.1, parley::AudioKeep::ModelInputOnly);
         const auto features = animator.encodeAudio(audio);
         auto shapes = parley::blendshape::modelBlendShapes(animator, templ);
         auto weights = parley::blendshape::decodedWeights(animator, features, style, templ, gains, shapes.names);
@@ -101,19 +102,20 @@ int runAnimate(parley::cli::Arguments& args) {
         std::cout << " (model " << checkpoint << ")\n";
         return 0;
     }
-    // Streamed: each decoded window goes to the file (carried onto the character first), so
-    // memory stays flat however long the audio is.
-    const auto features = animator.encodeAudio(audio);
+    // Streamed both ways: the audio is encoded as it is read and dropped, then each decoded
+    // window goes to the file (carried onto the character first), so memory stays flat however
+    // long the audio is.
+    parley::ModelAudioReader reader(audioPath, 0.1);
+    const auto features = animator.encodeAudio(reader);
     const parley::Mesh& outMesh = character ? character->target : templ;
     const double fps = animator.info().fps;
     parley::SequenceStream stream(outPath, features.frames(), outMesh.vertexCount(), fps, &outMesh);
-    animator.animateStreaming(audio, features, style, templ, gains,
-                              [&](const float* rows, std::size_t, std::size_t count) {
-                                  if (!character) return stream.append(rows, count);
-                                  parley::VertexSequence chunk(count, templ.vertexCount(), fps);
-                                  std::copy(rows, rows + chunk.data.size(), chunk.data.begin());
-                                  stream.append(character->transfer(chunk).data.data(), count);
-                              });
+    animator.animateStreaming(features, style, templ, gains, [&](const float* rows, std::size_t, std::size_t count) {
+        if (!character) return stream.append(rows, count);
+        parley::VertexSequence chunk(count, templ.vertexCount(), fps);
+        std::copy(rows, rows + chunk.data.size(), chunk.data.begin());
+        stream.append(character->transfer(chunk).data.data(), count);
+    });
     stream.commit();
     std::cout << "wrote " << outPath << ": " << stream.frames() << " frames at " << fps << " fps, " << stream.vertices()
               << " vertices (model " << checkpoint << ")\n";

@@ -14,46 +14,15 @@
 #include <memory>
 
 #include "base/AudioFormatName.h"
+#include "base/SndfileOpen.h"
 #include "base/WavTruncation.h"
 #include "parley/base/AtomicFile.h"
 #include "parley/base/Error.h"
-#include "parley/base/FiniteCheck.h"
+#include "parley/base/ModelAudioReader.h"
 #include "parley/base/StreamResampler.h"
 
 namespace parley {
 namespace {
-
-struct SndfileCloser {
-    void operator()(SNDFILE* f) const { sf_close(f); }
-};
-using SndfilePtr = std::unique_ptr<SNDFILE, SndfileCloser>;
-
-SndfilePtr openForReading(const std::string& path, SF_INFO& info) {
-    std::error_code ec;
-    if (!std::filesystem::exists(path, ec)) throw Error(path, "no such file");
-    if (std::filesystem::is_directory(path, ec)) throw Error(path, "is a folder, not an audio file");
-    info = SF_INFO{};
-    SNDFILE* file = sf_open(path.c_str(), SFM_READ, &info);
-    if (!file) {
-        if (!std::ifstream(path, std::ios::binary)) throw Error(path, "cannot open for reading (permission denied?)");
-        // libsndfile's own text for a file it cannot parse is sometimes "file does not exist",
-        // which misleads when it plainly does; say what the code means instead.
-        const int code = sf_error(nullptr);
-        const std::string detail = sf_strerror(nullptr);
-        const std::string reason = code == SF_ERR_UNRECOGNISED_FORMAT    ? "format not recognised"
-                                   : code == SF_ERR_MALFORMED_FILE       ? "malformed file"
-                                   : code == SF_ERR_UNSUPPORTED_ENCODING ? "unsupported encoding"
-                                   : detail.find("not exist") != std::string::npos
-                                       ? "format not recognised or file corrupt"
-                                       : "format not recognised or file corrupt: " + detail;
-        throw Error(path, "not a readable audio file (" + reason + ")");
-    }
-    if (info.channels <= 0 || info.samplerate <= 0) {
-        sf_close(file);
-        throw Error(path, "audio header has no channels or no sample rate");
-    }
-    return SndfilePtr(file);
-}
 
 void appendLittleEndian(std::string& out, std::uint32_t value, int bytes) {
     for (int i = 0; i < bytes; ++i) out.push_back(static_cast<char>((value >> (8 * i)) & 0xFF));
@@ -72,53 +41,34 @@ void fixLength(std::vector<float>& out, std::size_t inputSamples, double ratio) 
 }  // namespace
 
 AudioClip loadAudio(const std::string& path, double minSeconds, AudioKeep keep) {
-    SF_INFO info;
-    SndfilePtr file = openForReading(path, info);
     AudioClip clip;
     clip.path = path;
+    if (keep == AudioKeep::ModelInputOnly) {
+        // Mixed, clamped and resampled as it is decoded (memory: the 16 kHz mono).
+        ModelAudioReader reader(path, minSeconds);
+        clip.originalRate = reader.originalRate();
+        clip.channels = reader.channels();
+        while (reader.read(clip.mono16k)) {}
+        return clip;
+    }
+    SF_INFO info;
+    SndfilePtr file = openForReading(path, info);
     clip.originalRate = info.samplerate;
     clip.channels = info.channels;
     const auto channels = static_cast<std::size_t>(info.channels);
-    const bool keepOriginal = keep == AudioKeep::Original;
-    std::unique_ptr<StreamResampler> converter;
-    if (!keepOriginal && info.samplerate != kModelSampleRate) {
-        try {
-            converter =
-                std::make_unique<StreamResampler>(info.samplerate, kModelSampleRate, StreamResampler::Quality::Best);
-        } catch (const Error& e) {
-            throw Error(path, e.what());
-        }
-    }
     // Read in chunks until the decoder runs dry: some formats (MP3, Ogg) report estimated lengths.
     constexpr sf_count_t kChunkFrames = 1 << 16;
-    std::vector<float> chunk(static_cast<std::size_t>(kChunkFrames) * channels), mono;
-    if (keepOriginal && info.frames > 0 && info.frames < (sf_count_t(1) << 31))
+    std::vector<float> chunk(static_cast<std::size_t>(kChunkFrames) * channels);
+    if (info.frames > 0 && info.frames < (sf_count_t(1) << 31))
         clip.original.reserve(static_cast<std::size_t>(info.frames) * channels);
     std::size_t frames = 0;
     for (;;) {
         const sf_count_t got = sf_readf_float(file.get(), chunk.data(), kChunkFrames);
         if (got <= 0) break;
         const std::size_t n = static_cast<std::size_t>(got) * channels;
-        // Float WAVs can hold NaN/Inf, which the clamp below keeps and the model spreads to every frame.
-        const std::size_t bad = firstNonFinite(chunk.data(), n);
-        if (bad < n) {
-            const std::size_t at = frames * channels + bad;
-            char buf[200];
-            std::snprintf(buf, sizeof buf, "audio sample %zu (channel %zu, at %.3f s) is not a finite number",
-                          at / channels, at % channels, double(at / channels) / clip.originalRate);
-            throw Error(path, buf);
-        }
+        requireFiniteAudio(path, chunk.data(), n, frames, info.channels, info.samplerate);
         frames += static_cast<std::size_t>(got);
-        if (keepOriginal) {
-            clip.original.insert(clip.original.end(), chunk.begin(), chunk.begin() + std::ptrdiff_t(n));
-            continue;
-        }
-        // Model input only: mixed, clamped and resampled as it is decoded (memory: the 16 kHz mono).
-        mono.assign(chunk.begin(), chunk.begin() + std::ptrdiff_t(n));
-        mono = toMono(mono, info.channels);
-        for (float& s : mono) s = std::clamp(s, -1.f, 1.f);
-        if (converter) converter->process(mono.data(), mono.size(), clip.mono16k);
-        else clip.mono16k.insert(clip.mono16k.end(), mono.begin(), mono.end());
+        clip.original.insert(clip.original.end(), chunk.begin(), chunk.begin() + std::ptrdiff_t(n));
     }
     // A decoder error after some audio (a damaged MP3 tail) keeps what was decoded; with no audio
     // at all the file is unusable and the decoder's reason is the most useful message.
@@ -136,15 +86,8 @@ AudioClip loadAudio(const std::string& path, double minSeconds, AudioKeep keep) 
         std::snprintf(buf, sizeof buf, "audio is too short (%.3f s; at least %.3f s needed)", seconds, minSeconds);
         throw Error(path, buf);
     }
-    if (!keepOriginal) {
-        if (converter) {
-            converter->flush(clip.mono16k);
-            fixLength(clip.mono16k, frames, converter->ratio());
-        }
-        return clip;
-    }
     // Decoders may overshoot [-1, 1] slightly (lossy codecs, float WAVs); the model expects the range.
-    mono = toMono(clip.original, clip.channels);
+    std::vector<float> mono = toMono(clip.original, clip.channels);
     for (float& s : mono) s = std::clamp(s, -1.f, 1.f);
     try {
         clip.mono16k = resample(mono, clip.originalRate, kModelSampleRate);

@@ -9,6 +9,7 @@
 #include "FrameSpan.h"
 #include "parley/base/Error.h"
 #include "parley/base/Npy.h"
+#include "parley/base/SequenceResampling.h"
 #include "parley/base/SequenceStream.h"
 
 namespace fs = std::filesystem;
@@ -53,6 +54,37 @@ void writeSequence(const std::string& path, const VertexSequence& sequence, cons
         const std::size_t n = std::min(chunk, span.frames - t);
         stream.append(span.frame(t), n);
         progress.report(double(t + n) / double(span.frames), "frame " + std::to_string(t + n));
+    }
+    progress.checkCancelled();
+    stream.commit();
+    progress.report(1.0);
+}
+
+void writeFrames(const std::string& path, const VertexSequence& animation, std::size_t first, std::size_t last,
+                 double fps, const Mesh* topology, const FrameMap& mapFrame, std::size_t mappedVertices,
+                 const Progress& progress) {
+    checkSequenceShape(path, animation);
+    if (first >= last || last > animation.frames)
+        throw Error(path, "frame range " + std::to_string(first) + ":" + std::to_string(last) +
+                              " is outside the animation's " + std::to_string(animation.frames) + " frames");
+    const double outFps = fps > 0 ? fps : animation.fps;
+    const std::size_t frames = resampledFrameCount(last - first, animation.fps, outFps);
+    const std::size_t width = animation.vertices * 3;
+    const std::size_t outVertices = mapFrame ? mappedVertices : animation.vertices;
+    SequenceStream stream(path, frames, outVertices, outFps, topology);
+    const std::size_t chunk = sequenceFormatFor(path) == SequenceFormat::ObjSequence ? 1 : 64;
+    std::vector<float> rows(chunk * width), mapped(mapFrame ? chunk * outVertices * 3 : 0);
+    for (std::size_t t = 0; t < frames; t += chunk) {
+        progress.checkCancelled();
+        const std::size_t n = std::min(chunk, frames - t);
+        resampleRowsInTime(animation.frame(first), last - first, width, animation.fps, outFps, t, n, rows.data());
+        if (mapFrame) {
+            for (std::size_t k = 0; k < n; ++k) mapFrame(rows.data() + k * width, mapped.data() + k * outVertices * 3);
+            stream.append(mapped.data(), n);
+        } else {
+            stream.append(rows.data(), n);
+        }
+        progress.report(double(t + n) / double(frames), "frame " + std::to_string(t + n));
     }
     progress.checkCancelled();
     stream.commit();

@@ -21,27 +21,27 @@ void checkRates(double fromFps, double toFps) {
                                     std::to_string(toFps) + ")");
 }
 
-// Row i of `out` (frames x width) is the source rows at time i / toFps, linearly interpolated.
-void resampleRows(const float* rows, std::size_t frames, std::size_t width, double fromFps, double toFps, float* out,
-                  std::size_t outFrames) {
-    for (std::size_t i = 0; i < outFrames; ++i) {
+}  // namespace
+
+void resampleRowsInTime(const float* rows, std::size_t frames, std::size_t width, double fromFps, double toFps,
+                        std::size_t outFirst, std::size_t count, float* out) {
+    checkRates(fromFps, toFps);
+    for (std::size_t i = outFirst; i < outFirst + count; ++i) {
         const double at = std::min(double(i) * fromFps / toFps, double(frames - 1));
         const std::size_t a = std::size_t(std::floor(at));
         const std::size_t b = std::min(a + 1, frames - 1);
         const float w = float(at - double(a));
         const float* fa = rows + a * width;
         const float* fb = rows + b * width;
-        float* o = out + i * width;
+        float* o = out + (i - outFirst) * width;
         for (std::size_t k = 0; k < width; ++k) o[k] = fa[k] + w * (fb[k] - fa[k]);
     }
 }
 
-}  // namespace
-
 VertexSequence resampleInTime(const VertexSequence& s, double toFps) {
     checkRates(s.fps, toFps);
     VertexSequence out(resampledFrameCount(s.frames, s.fps, toFps), s.vertices, toFps);
-    resampleRows(s.data.data(), s.frames, s.vertices * 3, s.fps, toFps, out.data.data(), out.frames);
+    resampleRowsInTime(s.data.data(), s.frames, s.vertices * 3, s.fps, toFps, 0, out.frames, out.data.data());
     return out;
 }
 
@@ -52,7 +52,7 @@ BlendShapeWeights resampleInTime(const BlendShapeWeights& w, double toFps) {
     out.fps = toFps;
     out.frames = resampledFrameCount(w.frames, w.fps, toFps);
     out.values.resize(out.frames * w.count());
-    resampleRows(w.values.data(), w.frames, w.count(), w.fps, toFps, out.values.data(), out.frames);
+    resampleRowsInTime(w.values.data(), w.frames, w.count(), w.fps, toFps, 0, out.frames, out.values.data());
     return out;
 }
 

@@ -9,9 +9,12 @@
 
 #include "hubert/AutocastScope.h"
 #include "model/AnimatorImpl.h"
+#include "model/FeatureStream.h"
+#include "model/SpeechPresence.h"
 #include "model/VertexMap.h"
 #include "model/Windowing.h"
 #include "parley/base/Error.h"
+#include "parley/base/ModelAudioReader.h"
 #include "parley/model/Device.h"
 
 namespace parley::model {
@@ -65,6 +68,13 @@ void Animator::checkTopology(const Mesh& mesh) const {
 }
 
 AudioFeatures Animator::encodeAudio(const AudioClip& audio, const Progress& progress) const {
+    if (FeatureStream::streamable(*impl_->model)) {
+        FeatureStream stream(*impl_->model, impl_->device, impl_->precision, impl_->meta.fps, progress,
+                             audio.mono16k.size());
+        stream.push(audio.mono16k.data(), audio.mono16k.size());
+        return stream.finish(audio.path);
+    }
+    // The whole clip at once: HuBERT and the utterance-normalised mel read clip-wide statistics.
     torch::NoGradGuard guard;
     auto& enc = impl_->model->audioEncoder();
     const double seconds = double(audio.mono16k.size()) / kModelSampleRate;
@@ -102,7 +112,29 @@ AudioFeatures Animator::encodeAudio(const AudioClip& audio, const Progress& prog
     f.impl = std::make_unique<AudioFeatures::Impl>();
     f.impl->z = impl_->model->project(out.unsqueeze(0).to(impl_->device), frames);
     f.impl->fps = impl_->meta.fps;
+    f.impl->levels =
+        frameLevels(audio.mono16k.data(), audio.mono16k.size(), impl_->meta.fps, 0, std::size_t(frames), 0);
     return f;
+}
+
+AudioFeatures Animator::encodeAudio(ModelAudioReader& reader, const Progress& progress) const {
+    std::vector<float> piece;
+    if (!FeatureStream::streamable(*impl_->model)) {
+        AudioClip clip;
+        clip.path = reader.path();
+        clip.originalRate = reader.originalRate();
+        clip.channels = reader.channels();
+        while (reader.read(clip.mono16k)) progress.checkCancelled();
+        return encodeAudio(clip, progress);
+    }
+    FeatureStream stream(*impl_->model, impl_->device, impl_->precision, impl_->meta.fps, progress,
+                         reader.expectedSamples());
+    while (reader.read(piece)) {
+        progress.checkCancelled();
+        stream.push(piece.data(), piece.size());
+        piece.clear();
+    }
+    return stream.finish(reader.path());
 }
 
 StyleStats Animator::styleOf(const VertexSequence& clip) const { return styleOf(clip, impl_->meta.templ); }
@@ -170,18 +202,17 @@ Animator::Impl::Modulated Animator::Impl::modulate(const AudioFeatures& features
     if (!gains.empty() && gains.size() != C)
         throw Error(path, "element gains have " + std::to_string(gains.size()) + " entries, the model has " +
                               std::to_string(C) + " elements");
-    const torch::Tensor& z = features.impl->z;
     Modulated out;
-    out.frames = z.size(2);
+    out.z = features.impl->z;
+    out.frames = out.z.size(2);
     out.templ = meta.normalisation.fromData(templ.positions.data(), {1, int64_t(templ.positions.size())}).to(device);
-    torch::Tensor sigma, mu;
     if (meta.config.composite) {
-        sigma = vectorTensor(style.sigma).to(device);
-        mu = vectorTensor(style.mu).to(device);
+        out.sigma = vectorTensor(style.sigma).to(device);
+        out.mu = vectorTensor(style.mu).to(device);
     } else {
-        std::tie(sigma, mu) = model->identityStyle(1);
+        std::tie(out.sigma, out.mu) = model->identityStyle(1);
     }
-    out.fused = model->fuse(z, timeStats(z, meta.config.adainEps), sigma, mu, out.templ);
+    out.stats = timeStats(out.z, meta.config.adainEps);
     if (!gains.empty()) out.gain = vectorTensor(gains).unsqueeze(2).to(device);
     return out;
 }
@@ -195,10 +226,12 @@ void Animator::Impl::crossfade(const Modulated& m, const FrameSink& emit, const 
     for (std::size_t w = 0; w < windows.size(); ++w) {
         progress.checkCancelled();
         const Window win = windows[w];
+        // Modulated in fp32 whatever the precision: only the decoder's convolutions run reduced.
+        const auto fused = model->fuse(m.z.narrow(2, win.begin, win.end - win.begin), m.stats, m.sigma, m.mu, m.templ);
         torch::Tensor zPred;
         {
             hubert::AutocastScope reduced(precision == hubert::Precision::BFloat16);
-            zPred = model->decode(m.fused.narrow(2, win.begin, win.end - win.begin));
+            zPred = model->decode(fused);
         }
         zPred = zPred.to(torch::kFloat32);
         if (m.gain.defined()) zPred = zPred * m.gain;
@@ -294,7 +327,7 @@ VertexSequence Animator::animate(const AudioClip& audio, const StyleStats& style
     VertexSequence out(features.frames(), templ.vertexCount(), impl_->meta.fps);
     const std::size_t width = templ.positions.size();
     animateStreaming(
-        audio, features, style, templ, gains,
+        features, style, templ, gains,
         [&](const float* rows, std::size_t first, std::size_t count) {
             std::copy(rows, rows + count * width, out.frame(first));
         },
@@ -302,13 +335,19 @@ VertexSequence Animator::animate(const AudioClip& audio, const StyleStats& style
     return out;
 }
 
-std::size_t Animator::animateStreaming(const AudioClip& audio, const AudioFeatures& features, const StyleStats& style,
-                                       const Mesh& templ, const ElementGains& gains, const FrameSink& sink,
+std::size_t Animator::animateStreaming(const AudioFeatures& features, const StyleStats& style, const Mesh& templ,
+                                       const ElementGains& gains, const FrameSink& sink,
                                        const Progress& progress) const {
     checkTopology(templ);
     const std::vector<float> mouth = impl_->restInSilence ? mouthRegionWeights(templ) : std::vector<float>{};
     if (mouth.empty()) return decodeStreaming(features, style, templ, gains, sink, progress);
-    const std::vector<float> presence = speechPresence(audio, impl_->meta.fps, features.frames());
+    if (!features.impl) throw Error("animate: empty audio features");
+    // The gate's presence from the levels measured while the audio was encoded: speechPresence()
+    // of the same clip, without the clip.
+    const SilenceGateOptions gate;
+    const auto& levels = features.impl->levels;
+    const std::vector<float> presence =
+        presenceFromLevels(levels, speechThreshold(levels, gate), impl_->meta.fps, gate);
     return impl_->decodeRows(
         features, style, templ, gains,
         [&](float* rows, std::size_t first, std::size_t count) {

@@ -3,9 +3,11 @@
 // the same network piece by piece.
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "model/Checkpoint.h"
 #include "model/FaceModel.h"
+#include "model/Modulation.h"
 #include "parley/hubert/Precision.h"
 #include "parley/model/Animator.h"
 
@@ -14,6 +16,7 @@ namespace parley::model {
 struct AudioFeatures::Impl {
     torch::Tensor z;  // (1, C, T) projected features at the mesh rate
     double fps = 30.0;
+    std::vector<double> levels;  // T loudness levels (dBFS) the silence gate reads (SpeechPresence.h)
 };
 
 struct Animator::Impl {
@@ -26,11 +29,13 @@ struct Animator::Impl {
     bool restInSilence = true;
     hubert::Precision precision = hubert::Precision::Float32;  // of the audio encoder and the decoder
 
-    // What decode() and decodeWeights() share: the inputs checked, Z_audio modulated by the style
-    // with the whole clip's statistics (so every window is modulated alike), the normalised
-    // template, and the gains as a (1, C, 1) tensor (undefined when there are none).
+    // What decode() and decodeWeights() share: the inputs checked, the whole clip's time
+    // statistics of Z_audio (so every window is modulated alike), the style's sigma and mu, the
+    // normalised template, and the gains as a (1, C, 1) tensor (undefined when there are none).
+    // Windows are modulated as they are decoded (fused()), so no clip-long copy of Z_audio is made.
     struct Modulated {
-        torch::Tensor fused, templ, gain;
+        torch::Tensor z, sigma, mu, templ, gain;
+        TimeStats stats;
         int64_t frames = 0;
     };
     Modulated modulate(const AudioFeatures& features, const StyleStats& style, const Mesh& templ,

@@ -19,6 +19,7 @@ public:
     const ModelConfig& config() const { return config_; }
     int64_t vertexCount() const { return vertexCount_; }
     AudioEncoderImpl& audioEncoder() { return *audio_; }
+    const AudioEncoderImpl& audioEncoder() const { return *audio_; }
     const torch::Tensor& embedding() const { return W_; }  // (C, 3N)
 
     // 50 Hz encoder output (B, F, T50) -> projected (B, C, frames), linearly resampled.

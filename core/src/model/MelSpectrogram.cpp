@@ -56,21 +56,29 @@ torch::Tensor MelSpectrogram::operator()(const torch::Tensor& samples) const {
     if (length <= pad) return logMel(F::pad(x, F::PadFuncOptions({pad, pad})).unfold(1, kWindow, kHop)).contiguous();
     // Centred frames (1 + S / hop of them), a block at a time: the whole clip's windowed frames
     // and spectra at once were ~4 KB per frame (120 MB for ten minutes), a block's are a few MB
-    // whatever the length. Each block reflects the clip's ends itself where it reaches past
-    // them, which is what padding the whole clip would have put there.
+    // whatever the length.
     const int64_t count = 1 + length / kHop;
     auto out = torch::empty({x.size(0), bins_, count}, x.options());
     constexpr int64_t kBlock = 2048;
     for (int64_t f = 0; f < count; f += kBlock) {
         const int64_t n = std::min(kBlock, count - f);
-        const int64_t lo = f * kHop - pad, hi = (f + n - 1) * kHop + kWindow - pad;
-        const int64_t a = std::max<int64_t>(lo, 0), b = std::min(hi, length);
-        auto piece = x.narrow(1, a, b - a);
-        if (a > lo || b < hi)
-            piece = F::pad(piece.unsqueeze(1), F::PadFuncOptions({a - lo, hi - b}).mode(torch::kReflect)).squeeze(1);
-        out.narrow(2, f, n).copy_(logMel(piece.unfold(1, kWindow, kHop)));
+        out.narrow(2, f, n).copy_(frames(x, 0, f, n, length));
     }
     return out;
+}
+
+torch::Tensor MelSpectrogram::frames(const torch::Tensor& piece, int64_t offset, int64_t first, int64_t count,
+                                     int64_t clipLength) const {
+    namespace F = torch::nn::functional;
+    const int64_t pad = kWindow / 2;
+    // Each call reflects the clip's ends itself where its frames reach past them, which is what
+    // padding the whole clip would have put there.
+    const int64_t lo = first * kHop - pad, hi = (first + count - 1) * kHop + kWindow - pad;
+    const int64_t a = std::max<int64_t>(lo, 0), b = std::min(hi, clipLength);
+    auto x = piece.narrow(1, a - offset, b - a);
+    if (a > lo || b < hi)
+        x = F::pad(x.unsqueeze(1), F::PadFuncOptions({a - lo, hi - b}).mode(torch::kReflect)).squeeze(1);
+    return logMel(x.unfold(1, kWindow, kHop));
 }
 
 torch::Tensor MelSpectrogram::logMel(const torch::Tensor& frames) const {

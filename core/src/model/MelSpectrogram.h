@@ -24,6 +24,12 @@ public:
 
     // (S) or (B, S) samples -> (B, bins, 1 + S / hop) log-mel frames.
     torch::Tensor operator()(const torch::Tensor& samples) const;
+    // Frames [first, first + count) of a clip `clipLength` samples long (over 200) of which
+    // `piece` (B, n) holds samples [offset, offset + n): at least those the frames read, i.e.
+    // from first * hop - 200 to (first + count - 1) * hop + 200 clipped to the clip. The same
+    // numbers operator() gives those frames, so a clip can be read in pieces.
+    torch::Tensor frames(const torch::Tensor& piece, int64_t offset, int64_t first, int64_t count,
+                         int64_t clipLength) const;
     int bins() const { return bins_; }
     // Log-mel frames of explicit windows (B, F, window) -> (B, bins, F), padding already done by
     // the caller: the live stream frames its own samples exactly as operator() would.

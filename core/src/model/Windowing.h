@@ -19,6 +19,13 @@ public:
     // Blend weight of local frame i of window w (0 inside dropped margins, ramps in the fade).
     float weight(std::size_t w, int64_t i) const;
 
+    // The plan's layout without its total, for a stream whose length is not known yet: window k
+    // begins at k * step and is `length` long unless the clip ends first; only the last window
+    // depends on the total. weightIn() is weight() for any window of a clip `total` frames long.
+    static int64_t effectiveLength(int64_t length, int64_t margin, int64_t fade);
+    static int64_t step(int64_t length, int64_t margin, int64_t fade);
+    static float weightIn(Window win, int64_t i, int64_t total, int64_t margin, int64_t fade);
+
 private:
     int64_t total_, margin_, fade_;
     std::vector<Window> windows_;

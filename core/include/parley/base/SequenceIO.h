@@ -2,6 +2,7 @@
 // Vertex-sequence files by extension: .npy (T, 3N) float32, .pc2 (little-endian point cache),
 // .mdd (big-endian), and OBJ sequences (a folder, or a pattern like frames/face_####.obj).
 // Exactly the layouts of docs/formats; every write is atomic.
+#include <functional>
 #include <string>
 
 #include "parley/base/Mesh.h"
@@ -30,6 +31,15 @@ struct SequenceWriteOptions {
 // After a successful export, older frames of the same name beyond the new range are removed.
 void writeSequence(const std::string& path, const VertexSequence& sequence, const Mesh* topology = nullptr,
                    const SequenceWriteOptions& options = {}, const Progress& progress = {});
+// An export's frames: [first, last) of `animation` at `fps` (0: its own), resampled in time as
+// resampleInTime() would (the same duration, more or fewer frames) and, with `mapFrame`, each
+// carried onto another mesh of `mappedVertices` vertices (a character); `topology` is the mesh
+// written (OBJ faces). Streamed a chunk at a time like writeSequence: the range, its resampled
+// copy and the mapped frames are never held whole, so an export of any length needs a chunk.
+using FrameMap = std::function<void(const float* source, float* target)>;
+void writeFrames(const std::string& path, const VertexSequence& animation, std::size_t first, std::size_t last,
+                 double fps, const Mesh* topology, const FrameMap& mapFrame = {}, std::size_t mappedVertices = 0,
+                 const Progress& progress = {});
 // Reads any of the formats. `fps` applies where the file has none (npy, obj); PC2/MDD carry theirs.
 VertexSequence readSequence(const std::string& path, double fps = 30.0, std::size_t expectedVertices = 0);
 

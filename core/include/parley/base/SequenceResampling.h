@@ -20,6 +20,11 @@ VertexSequence resampleInTime(const VertexSequence& sequence, double toFps);
 // frames they make linearly, so both exports of one animation stay in step.
 BlendShapeWeights resampleInTime(const BlendShapeWeights& weights, double toFps);
 
+// Rows [outFirst, outFirst + count) of resampling `frames` rows of `width` floats from fromFps
+// to toFps as resampleInTime() does, into `out`: a chunk of a resampled export, without the rest.
+void resampleRowsInTime(const float* rows, std::size_t frames, std::size_t width, double fromFps, double toFps,
+                        std::size_t outFirst, std::size_t count, float* out);
+
 // Frames [first, last) of the weights. Throws Error for a range outside them.
 BlendShapeWeights framesOf(const BlendShapeWeights& weights, std::size_t first, std::size_t last);
 

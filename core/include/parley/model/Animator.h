@@ -13,6 +13,10 @@
 #include "parley/base/VertexSequence.h"
 #include "parley/hubert/Precision.h"
 
+namespace parley {
+class ModelAudioReader;
+}
+
 namespace parley::model {
 
 // Opaque per-clip audio features at the mesh frame rate (the projected encoder output).
@@ -77,6 +81,10 @@ public:
     void checkTopology(const Mesh& mesh) const;
 
     AudioFeatures encodeAudio(const AudioClip& audio, const Progress& progress = {}) const;
+    // The same features from a file read a piece at a time (a 16 kHz sample is read once and
+    // dropped once the encoder has passed it), so a long clip is encoded in flat memory. Models
+    // whose encoder needs clip-wide statistics (HuBERT, utterance-normalised mel) read it whole.
+    AudioFeatures encodeAudio(ModelAudioReader& reader, const Progress& progress = {}) const;
     StyleStats styleOf(const VertexSequence& referenceClip) const;  // throws for clips too short
     // The same, for configs that remove the template instead of the clip mean (style_mean template).
     StyleStats styleOf(const VertexSequence& referenceClip, const Mesh& templ) const;
@@ -99,11 +107,11 @@ public:
     // setRestInSilence(false); decode() alone never does this (it has no audio).
     VertexSequence animate(const AudioClip& audio, const StyleStats& style, const Mesh& templ,
                            const ElementGains& gains = {}, const Progress& progress = {}) const;
-    // animate() streamed like decodeStreaming, for `features` already encoded from `audio` (their
-    // frame count sizes the output file before the first frame is made).
-    std::size_t animateStreaming(const AudioClip& audio, const AudioFeatures& features, const StyleStats& style,
-                                 const Mesh& templ, const ElementGains& gains, const FrameSink& sink,
-                                 const Progress& progress = {}) const;
+    // animate() streamed like decodeStreaming, for `features` already encoded (their frame count
+    // sizes the output file before the first frame is made). The silence gate reads the loudness
+    // the features recorded while their audio was encoded, so the audio need not be kept.
+    std::size_t animateStreaming(const AudioFeatures& features, const StyleStats& style, const Mesh& templ,
+                                 const ElementGains& gains, const FrameSink& sink, const Progress& progress = {}) const;
 
     // The regional inspector: per element c, the per-vertex magnitude sqrt(Wx^2+Wy^2+Wz^2),
     // row-major C x N.
