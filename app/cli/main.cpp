@@ -7,7 +7,7 @@
 
 #include "CommandRegistry.h"
 #include "parley/base/Error.h"
-#include "parley/base/ThreadWaitPolicy.h"
+#include "parley/base/RuntimeTuning.h"
 
 namespace {
 
@@ -26,12 +26,12 @@ void printOverview() {
 }  // namespace
 
 int main(int argc, char** argv) {
-    // Verbs that run for minutes start again with passive OpenMP waits: two threads then train
-    // 1.7x faster than with spinning ones. One-shot verbs (animate a line) skip the second
-    // start-up, which costs them more (0.6 s) than spinning does (docs/model-evaluation.md#speed).
+    // Verbs that run for minutes start again with their runtimes tuned (RuntimeTuning.h: passive
+    // OpenMP waits, OpenBLAS's AVX-512 kernels). One-shot verbs (animate a line) skip the second
+    // start-up, which costs them more (0.6 s) than it saves (docs/model-evaluation.md#speed).
     static const std::set<std::string> kLongRunning = {
         "train", "eval", "eval-speech", "bench", "bench-hubert", "bench-character", "features"};
-    if (argc >= 2 && kLongRunning.count(argv[1])) parley::relaunchWithPassiveThreadWaits(argv);
+    if (argc >= 2 && kLongRunning.count(argv[1])) parley::relaunchWithTunedRuntimes(argv);
     if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h" ||
         std::string(argv[1]) == "help") {
         printOverview();

@@ -18,7 +18,7 @@
 #include "library/LibraryPanel.h"
 #include "library/StyleLibraryModel.h"
 #include "live/LivePanel.h"
-#include "parley/base/ThreadWaitPolicy.h"
+#include "parley/base/RuntimeTuning.h"
 #include "parley/model/Trainer.h"
 #include "timeline/AudioPlayer.h"
 #include "training/TrainingMonitor.h"
@@ -48,7 +48,7 @@ void chooseMultisampling() {
 }  // namespace
 
 int main(int argc, char** argv) {
-    parley::relaunchWithPassiveThreadWaits(argv);  // no spinning threads beside the GUI thread
+    parley::relaunchWithTunedRuntimes(argv);  // passive OpenMP waits beside the GUI thread, AVX-512 BLAS
     // Core profile 3.3 for every GL context, set before the application creates any.
     QSurfaceFormat format;
     format.setVersion(3, 3);
