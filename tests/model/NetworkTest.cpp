@@ -129,6 +129,52 @@ TEST(Loss, L1GradientOnlyWhenBetaPositive) {
     }
 }
 
+// Training's loss from Z_pred (no vertices made) is the vertex-space loss, value and gradients,
+// on motion of the size training sees (offsets a tenth of the positions, absolute positions).
+TEST(Loss, TheMotionFormEqualsTheVertexLossAndItsGradients) {
+    ModelConfig c = tinyConfig();
+    c.beta = 1e-3;
+    torch::manual_seed(6);
+    FaceModel model(c, 200);
+    auto templ = torch::randn({3, 600});
+    auto target = templ.unsqueeze(1) + 0.1 * torch::randn({3, 9, 600});
+    auto z = (0.3 * torch::randn({3, 16, 9})).requires_grad_();
+    const Loss vertex = trainingLoss(*model, model->toVertices(z, templ), target);
+    const Loss motion = trainingLossOfMotion(*model, z, templ, target);
+    EXPECT_NEAR(motion.reconstruction.item<double>(), vertex.reconstruction.item<double>(),
+                1e-4 * vertex.reconstruction.item<double>());
+    EXPECT_NEAR(motion.total.item<double>(), vertex.total.item<double>(), 1e-4 * vertex.total.item<double>());
+    const auto gv = torch::autograd::grad({vertex.total}, {model->embedding(), z});
+    const auto gm = torch::autograd::grad({motion.total}, {model->embedding(), z});
+    for (int k = 0; k < 2; ++k) {
+        const double scale = gv[k].abs().max().item<double>();
+        ASSERT_GT(scale, 0.0);
+        EXPECT_LT((gm[k] - gv[k]).abs().max().item<double>(), 1e-4 * scale) << (k == 0 ? "W" : "z");
+    }
+}
+
+// The style branch removes the clip's mean (or the template) after embedding it: the same
+// statistics as removing it from the vertices first.
+TEST(Network, StyleRemovesTheReferenceAsIfInVertexSpace) {
+    for (StyleMean mean : {StyleMean::Clip, StyleMean::Template}) {
+        ModelConfig c = tinyConfig();
+        c.styleMean = mean;
+        torch::manual_seed(7);
+        FaceModel model(c, 30);
+        model->eval();
+        torch::NoGradGuard guard;
+        auto clips = torch::randn({2, 12, 90}) + 3.0;
+        auto templ = torch::randn({2, 90});
+        auto [sigma, mu] = model->style(clips, templ);
+        auto reference = mean == StyleMean::Clip ? clips.mean(1, true) : templ.unsqueeze(1);
+        // Paper Eq. 1 as written, the reference removed from the vertices first: what is left has
+        // a zero mean and a zero template, so either setting removes nothing more.
+        auto [s2, m2] = model->style(clips - reference, torch::zeros({2, 90}));
+        EXPECT_TRUE(torch::allclose(sigma, s2, 1e-4, 1e-5));
+        EXPECT_TRUE(torch::allclose(mu, m2, 1e-4, 1e-5));
+    }
+}
+
 TEST(MelSpectrogram, FiftyHertzFramesAndAPeakAtTheTone) {
     MelSpectrogram mel(40);
     auto t = torch::arange(16000, torch::kFloat32) / 16000.0;

@@ -183,13 +183,14 @@ int runBench(parley::cli::Arguments& args) {
             "  decoder alone: %.5f s per second of 30 fps animation (%.2fx the paper's 0.007 s on an RTX 3090: %s)\n"
             "  decoder bf16:  %.5f s per second (%.2fx fp32's speed; largest difference %.2g of the largest motion)\n"
             "  end to end:    %.5f s per second (audio encoder + decoder; %.2fx the paper's figure; bf16 %.5f)\n"
-            "  training:      %.2f steps/s (batch %d x %ld frames)\n",
+            "  training:      %.2f steps/s (batch %d x %ld frames); bf16 %.2f steps/s (%.2fx fp32)\n",
             preset.c_str(), r.device.c_str(), r.threads, r.vertices, r.parameters, r.seconds, r.decoderPerSecond,
             r.decoderPerSecond / kPaperSecondsPerSecond,
             r.decoderPerSecond < kPaperSecondsPerSecond ? "faster" : "slower", r.decoderBf16PerSecond,
             r.decoderPerSecond / std::max(1e-12, r.decoderBf16PerSecond), r.bf16RelativeError, r.endToEndPerSecond,
             r.endToEndPerSecond / kPaperSecondsPerSecond, r.endToEndBf16PerSecond, r.trainStepsPerSecond, r.batch,
-            r.cropFrames);
+            r.cropFrames, r.trainBf16StepsPerSecond,
+            r.trainBf16StepsPerSecond / std::max(1e-12, r.trainStepsPerSecond));
         std::cout << buf << std::flush;
         if (!twin) continue;
         const auto t = runTwin(python, *twin, o, twinTimeout);
@@ -199,9 +200,11 @@ int runBench(parley::cli::Arguments& args) {
         std::snprintf(buf, sizeof buf,
                       "  python twin:   decoder %.5f, end to end %.5f s per second, training %.2f steps/s "
                       "(same threads, OMP_WAIT_POLICY=%s)\n"
-                      "  parley/twin:   decoder %.2fx, end to end %.2fx, training %.2fx faster\n",
+                      "  parley/twin:   decoder %.2fx, end to end %.2fx, training %.2fx faster (bf16 training %.2fx "
+                      "the twin's fp32)\n",
                       dec, all, train, policy ? policy : "unset", dec / std::max(1e-12, r.decoderPerSecond),
-                      all / std::max(1e-12, r.endToEndPerSecond), r.trainStepsPerSecond / std::max(1e-12, train));
+                      all / std::max(1e-12, r.endToEndPerSecond), r.trainStepsPerSecond / std::max(1e-12, train),
+                      r.trainBf16StepsPerSecond / std::max(1e-12, train));
         std::cout << buf << std::flush;
     }
     return 0;

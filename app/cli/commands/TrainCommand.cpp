@@ -13,6 +13,7 @@
 #include "DeviceOption.h"
 #include "LocalRanks.h"
 #include "ProgressJson.h"
+#include "parley/hubert/Precision.h"
 #include "parley/hubert/WeightsLocation.h"
 #include "parley/model/Distributed.h"
 #include "parley/model/Trainer.h"
@@ -148,6 +149,7 @@ int train(parley::cli::Arguments& args, bool json) {
     o.shipPath = args.option("ship", "");
     o.keepEvery = args.atLeast("keep-every", 0, 0);
     o.augment = args.option("augment", "");
+    o.precision = parley::hubert::parsePrecision(args.option("precision", "fp32"));
     const bool root = o.distributed.rank == 0;
     // One progress line on the terminal: rank 0's; none with --progress-json.
     const bool quiet = args.flag("quiet") || !root || json;
@@ -236,6 +238,9 @@ const parley::cli::RegisterCommand reg{
      "                       their share)\n"
      "  --batch B            clips per step and rank (default: the config's; also with --resume)\n"
      "  --device D           auto | cpu | cuda | cuda:N (default auto: CUDA when available)\n"
+     "  --precision P        fp32 (default) | bf16: the audio encoder's and decoder's convolutions,\n"
+     "                       forward and backward, in bf16 (CPU autocast; fp32 master weights, norms,\n"
+     "                       W and loss; faster on CPUs with AVX-512 BF16, see parley-cli bench)\n"
      "\n"
      "data-parallel training (PyTorch's c10d: TCPStore + Gloo; see README \"Training on several\n"
      "processes or machines\"):\n"

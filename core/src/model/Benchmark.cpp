@@ -122,15 +122,27 @@ BenchResult benchmark(const BenchOptions& o) {
     torch::optim::Adam opt(model->parameters(), torch::optim::AdamOptions(config.lr));
     auto step = [&] {
         opt.zero_grad();
-        auto pred = model->forward(inputs, r.cropFrames, target, templates);
-        trainingLoss(*model, pred, target).total.backward();
+        auto motion = model->forwardMotion(inputs, r.cropFrames, target, templates);
+        trainingLossOfMotion(*model, motion, templates, target).total.backward();
         opt.step();
     };
-    step();
-    const auto t0 = std::chrono::steady_clock::now();
-    for (int i = 0; i < o.trainSteps; ++i) step();
-    const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    r.trainStepsPerSecond = o.trainSteps / t;
+    // fp32 and bf16 in alternating rounds, each after its own warm-up step, so a machine that
+    // gets busier or quieter during the run favours neither.
+    auto timed = [&](bool reduced) {
+        model->setReducedPrecision(reduced);
+        step();
+        const auto t0 = std::chrono::steady_clock::now();
+        for (int i = 0; i < o.trainSteps; ++i) step();
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    };
+    double fp32 = 1e300, bf16 = 1e300;
+    for (int round = 0; round < 2; ++round) {
+        fp32 = std::min(fp32, timed(false));
+        bf16 = std::min(bf16, timed(true));
+    }
+    model->setReducedPrecision(false);
+    r.trainStepsPerSecond = o.trainSteps / fp32;
+    r.trainBf16StepsPerSecond = o.trainSteps / bf16;
     return r;
 }
 

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "hubert/AutocastScope.h"
 #include "model/FrameResampling.h"
 #include "model/ResidualUnit.h"
 #include "model/distributed/SyncBatchNorm.h"
@@ -41,9 +42,12 @@ torch::Tensor FaceModelImpl::encodeAudio(const torch::Tensor& inputs, int64_t fr
 std::pair<torch::Tensor, torch::Tensor> FaceModelImpl::style(const torch::Tensor& clips,
                                                              const torch::Tensor& templates) {
     // Paper Eq. 1: remove the clip's own mean face so only motion remains (option: the template).
-    auto reference = config_.styleMean == StyleMean::Clip ? clips.mean(1, /*keepdim=*/true) : templates.unsqueeze(1);
-    auto embedded = torch::matmul(clips - reference, W_.t());  // (B, T', C)
-    return style_(embedded.transpose(1, 2));
+    // W is linear, so the reference is removed after embedding, in C channels: (clip - ref) W^T
+    // = clip W^T - ref W^T without a (B, T', 3N) difference (or a 3N-wide mean) of the clips.
+    auto embedded = torch::matmul(clips, W_.t());  // (B, T', C)
+    auto reference = config_.styleMean == StyleMean::Clip ? embedded.mean(1, /*keepdim=*/true)
+                                                          : torch::matmul(templates, W_.t()).unsqueeze(1);
+    return style_((embedded - reference).transpose(1, 2));
 }
 
 std::pair<torch::Tensor, torch::Tensor> FaceModelImpl::identityStyle(int64_t batch) const {
@@ -66,10 +70,24 @@ torch::Tensor FaceModelImpl::toVertices(const torch::Tensor& zPred, const torch:
 
 torch::Tensor FaceModelImpl::forward(const torch::Tensor& inputs, int64_t frames, const torch::Tensor& styleClips,
                                      const torch::Tensor& templates) {
-    auto zAudio = encodeAudio(inputs, frames);
+    return toVertices(forwardMotion(inputs, frames, styleClips, templates), templates);
+}
+
+torch::Tensor FaceModelImpl::forwardMotion(const torch::Tensor& inputs, int64_t frames, const torch::Tensor& styleClips,
+                                           const torch::Tensor& templates) {
+    torch::Tensor features50, zPred;
+    {
+        hubert::AutocastScope reduced(reduced_);
+        features50 = audio_->forward(inputs);
+    }
+    auto zAudio = project(features50.to(torch::kFloat32), frames);
     auto [sigma, mu] = config_.composite ? style(styleClips, templates) : identityStyle(inputs.size(0));
     auto fused = fuse(zAudio, timeStats(zAudio, config_.adainEps), sigma, mu, templates);
-    return toVertices(decode(fused), templates);
+    {
+        hubert::AutocastScope reduced(reduced_);
+        zPred = decode(fused);
+    }
+    return zPred.to(torch::kFloat32);
 }
 
 }  // namespace parley::model

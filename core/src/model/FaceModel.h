@@ -45,13 +45,23 @@ public:
     // The whole pass: inputs (B, D, F), frames, style clips (B, T', 3N), templates (B, 3N).
     torch::Tensor forward(const torch::Tensor& inputs, int64_t frames, const torch::Tensor& styleClips,
                           const torch::Tensor& templates);
+    // forward() up to Z_pred (B, C, T), fp32: what trainingLossOfMotion reads instead of vertices.
+    torch::Tensor forwardMotion(const torch::Tensor& inputs, int64_t frames, const torch::Tensor& styleClips,
+                                const torch::Tensor& templates);
     torch::Tensor l1() const { return W_.abs().sum(); }
+    // Reduced precision for forward(): the audio encoder's and the decoder's convolutions in bf16
+    // under CPU autocast (their gradients follow), while the projection, the style branch, the
+    // modulation, W's vertex map and the loss stay fp32 and every weight stays an fp32 master.
+    // bf16 keeps fp32's exponent range, so no loss scaling is needed.
+    void setReducedPrecision(bool enabled) { reduced_ = enabled; }
+    bool reducedPrecision() const { return reduced_; }
     int decoderContext() const { return 2 * config_.decoderBlocks + 2; }
 
 private:
     ModelConfig config_;
     int64_t vertexCount_;
     double fps_ = 30.0;
+    bool reduced_ = false;
     torch::Tensor W_;
     std::shared_ptr<AudioEncoderImpl> audio_;
     torch::nn::Conv1d projection_{nullptr};

@@ -142,6 +142,9 @@ public:
         model_ = FaceModel(config_, int64_t(data_->vertexCount()), hubertWeights);
         model_->setFps(data_->fps());
         model_->to(device_);
+        if (opt_.precision == hubert::Precision::BFloat16 && !device_.is_cpu())
+            throw Error("bf16 training runs under CPU autocast; on " + device_.str() + " train in fp32");
+        model_->setReducedPrecision(opt_.precision == hubert::Precision::BFloat16);
         optimizer_ = std::make_unique<torch::optim::Adam>(model_->parameters(),
                                                           torch::optim::AdamOptions(config_.lr).weight_decay(0.0));
 
@@ -363,8 +366,8 @@ private:
             const auto scope = batchNormScope(share.hasSamples);
             GradientReducer* reducer = dp_ ? &dp_->reducer(*model_, !config_.composite) : nullptr;
             if (reducer) reducer->beforeForward();
-            auto pred = model_->forward(batch.input, batch.length, batch.style, batch.templ);
-            loss = trainingLoss(*model_, pred, batch.target);
+            const auto motion = model_->forwardMotion(batch.input, batch.length, batch.style, batch.templ);
+            loss = trainingLossOfMotion(*model_, motion, batch.templ, batch.target);
             if (reducer) {
                 // Each rank's loss weighted by its share, summed by the reducer: the global batch's
                 // mean loss and gradient, even for uneven shares.

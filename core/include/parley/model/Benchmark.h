@@ -31,6 +31,7 @@ struct BenchResult {
     double endToEndBf16PerSecond = 0;  // encoder and decoder under autocast, as animate --precision bf16
     double bf16RelativeError = 0;
     double trainStepsPerSecond = 0;
+    double trainBf16StepsPerSecond = 0;  // the same steps with FaceModel's reduced precision (train --precision bf16)
     int batch = 0;
     long cropFrames = 0;
     long parameters = 0;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "parley/base/Progress.h"
+#include "parley/hubert/Precision.h"
 #include "parley/model/Distributed.h"
 
 namespace parley::model {
@@ -38,6 +39,10 @@ struct TrainOptions {
     // torchrun); one process by default. Only rank 0 writes the log and checkpoints.
     DistributedOptions distributed;
     bool syncBatchNorm = true;  // BatchNorm statistics over the global batch (SyncBatchNorm)
+    // BFloat16: the audio encoder's and the decoder's convolutions, forward and backward, in bf16
+    // under CPU autocast; weights, optimizer state, norms, W and the loss stay fp32. Also on
+    // --resume (a run may change precision). Validation runs at the same precision.
+    hubert::Precision precision = hubert::Precision::Float32;
 };
 
 struct LossPoint {

@@ -46,8 +46,8 @@ DataParallelBenchResult benchmarkDataParallel(const BenchOptions& o, const Distr
         const auto scope = dp ? dp->batchNormScope(true) : std::optional<SyncBatchNormScope>();
         GradientReducer* reducer = dp ? &dp->reducer(*model, !config.composite) : nullptr;
         if (reducer) reducer->beforeForward();
-        auto pred = model->forward(inputs, r.cropFrames, target, templates);
-        const auto loss = trainingLoss(*model, pred, target).total * weight;
+        auto motion = model->forwardMotion(inputs, r.cropFrames, target, templates);
+        const auto loss = trainingLossOfMotion(*model, motion, templates, target).total * weight;
         if (reducer) reducer->beforeBackward(loss);
         loss.backward();
         if (reducer) reducer->afterBackward();
