@@ -176,14 +176,15 @@ int runBench(parley::cli::Arguments& args) {
     for (const auto& preset : presets) {
         o.preset = preset;
         const auto r = parley::model::benchmark(o);
-        char buf[768];
+        char buf[1024];
         std::snprintf(
             buf, sizeof buf,
             "preset %s: %s, %d threads, %zu vertices, %ld parameters, %.1f s clip\n"
             "  decoder alone: %.5f s per second of 30 fps animation (%.2fx the paper's 0.007 s on an RTX 3090: %s)\n"
             "  decoder bf16:  %.5f s per second (%.2fx fp32's speed; largest difference %.2g of the largest motion)\n"
             "  end to end:    %.5f s per second (audio encoder + decoder; %.2fx the paper's figure; bf16 %.5f)\n"
-            "  training:      %.2f steps/s (batch %d x %ld frames); bf16 %.2f steps/s (%.2fx fp32)\n",
+            "  training:      %.2f steps/s (batch %d x %ld frames); bf16 %.2f steps/s (%.2fx fp32); loss through\n"
+            "                 the vertices (--vertex-loss) %.2f steps/s (the motion form is %.2fx faster)\n",
             preset.c_str(), r.device.c_str(), r.threads, r.vertices, r.parameters, r.seconds, r.decoderPerSecond,
             r.decoderPerSecond / kPaperSecondsPerSecond,
             r.decoderPerSecond < kPaperSecondsPerSecond ? "faster" : "slower", r.decoderBf16PerSecond,

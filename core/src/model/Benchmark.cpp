@@ -120,29 +120,33 @@ BenchResult benchmark(const BenchOptions& o) {
     auto target = torch::randn({config.batch, r.cropFrames, int64_t(3 * o.vertices)}).to(device);
     auto templates = templ.repeat({config.batch, 1});
     torch::optim::Adam opt(model->parameters(), torch::optim::AdamOptions(config.lr));
-    auto step = [&] {
+    auto step = [&](bool vertexLoss) {
         opt.zero_grad();
         auto motion = model->forwardMotion(inputs, r.cropFrames, target, templates);
-        trainingLossOfMotion(*model, motion, templates, target).total.backward();
+        const Loss loss = vertexLoss ? trainingLoss(*model, model->toVertices(motion, templates), target)
+                                     : trainingLossOfMotion(*model, motion, templates, target);
+        loss.total.backward();
         opt.step();
     };
-    // fp32 and bf16 in alternating rounds, each after its own warm-up step, so a machine that
-    // gets busier or quieter during the run favours neither.
-    auto timed = [&](bool reduced) {
+    // Each variant in alternating rounds after its own warm-up step, so a machine that gets
+    // busier or quieter during the run favours none of them.
+    auto timed = [&](bool reduced, bool vertexLoss) {
         model->setReducedPrecision(reduced);
-        step();
+        step(vertexLoss);
         const auto t0 = std::chrono::steady_clock::now();
-        for (int i = 0; i < o.trainSteps; ++i) step();
+        for (int i = 0; i < o.trainSteps; ++i) step(vertexLoss);
         return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     };
-    double fp32 = 1e300, bf16 = 1e300;
+    double fp32 = 1e300, bf16 = 1e300, vertex = 1e300;
     for (int round = 0; round < 2; ++round) {
-        fp32 = std::min(fp32, timed(false));
-        bf16 = std::min(bf16, timed(true));
+        fp32 = std::min(fp32, timed(false, false));
+        bf16 = std::min(bf16, timed(true, false));
+        vertex = std::min(vertex, timed(false, true));
     }
     model->setReducedPrecision(false);
     r.trainStepsPerSecond = o.trainSteps / fp32;
     r.trainBf16StepsPerSecond = o.trainSteps / bf16;
+    r.trainVertexLossStepsPerSecond = o.trainSteps / vertex;
     return r;
 }
 

@@ -32,6 +32,7 @@ struct BenchResult {
     double bf16RelativeError = 0;
     double trainStepsPerSecond = 0;
     double trainBf16StepsPerSecond = 0;  // the same steps with FaceModel's reduced precision (train --precision bf16)
+    double trainVertexLossStepsPerSecond = 0;  // fp32 with the loss through the vertices (train --vertex-loss)
     int batch = 0;
     long cropFrames = 0;
     long parameters = 0;
