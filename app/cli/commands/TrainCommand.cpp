@@ -17,6 +17,7 @@
 #include "parley/hubert/WeightsLocation.h"
 #include "parley/model/Distributed.h"
 #include "parley/model/Trainer.h"
+#include "parley/model/TrainingRecords.h"
 
 namespace {
 
@@ -35,44 +36,18 @@ extern "C" void onInterrupt(int) { g_cancel.store(true); }
 
 // The records of --progress-json for one rank's events (rank 0's; the others report only errors).
 parley::model::TrainEvents jsonEvents() {
-    using nlohmann::json;
     parley::model::TrainEvents events;
-    events.onLoss = [](const parley::model::LossPoint& p) {
-        parley::cli::writeJsonLine({{"type", "loss"},
-                                    {"step", p.step},
-                                    {"epoch", p.epoch},
-                                    {"total", p.total},
-                                    {"rec", p.reconstruction},
-                                    {"l1", p.l1},
-                                    {"lr", p.lr}});
-    };
+    events.onLoss = [](const parley::model::LossPoint& p) { parley::cli::writeJsonLine(parley::model::lossRecord(p)); };
     events.onValidation = [](const parley::model::ValidationPoint& v) {
-        parley::cli::writeJsonLine({{"type", "val"},
-                                    {"step", v.step},
-                                    {"epoch", v.epoch},
-                                    {"rec", v.loss},
-                                    {"lip_max", v.lipMax},
-                                    {"lip_mean", v.lipMean},
-                                    {"upper_mean", v.upperMean},
-                                    {"face_mean", v.faceMean}});
+        parley::cli::writeJsonLine(parley::model::validationRecord(v));
     };
     events.onCheckpoint = [](const std::string& path) {
         parley::cli::writeJsonLine({{"type", "checkpoint"}, {"path", path}});
     };
     events.onWarning = [](const std::string& w) { parley::cli::writeJsonLine({{"type", "warning"}, {"message", w}}); };
-    // As in the training log: one array per measure, in rank order.
+    // As in the training log (the same serialiser): one array per measure, in rank order.
     events.onRankThroughput = [](const parley::model::RankThroughput& t) {
-        json steps = json::array(), samples = json::array(), waiting = json::array();
-        for (const auto& r : t.ranks) {
-            steps.push_back(r.stepsPerSecond);
-            samples.push_back(r.samplesPerSecond);
-            waiting.push_back(r.waitingFraction);
-        }
-        parley::cli::writeJsonLine({{"type", "ranks"},
-                                    {"step", t.step},
-                                    {"steps_per_s", steps},
-                                    {"samples_per_s", samples},
-                                    {"waiting", waiting}});
+        parley::cli::writeJsonLine(parley::model::rankThroughputRecord(t));
     };
     return events;
 }
@@ -150,6 +125,7 @@ int train(parley::cli::Arguments& args, bool json) {
     o.keepEvery = args.atLeast("keep-every", 0, 0);
     o.augment = args.option("augment", "");
     o.precision = parley::hubert::parsePrecision(args.option("precision", "fp32"));
+    o.vertexSpaceLoss = args.flag("vertex-loss");
     const bool root = o.distributed.rank == 0;
     // One progress line on the terminal: rank 0's; none with --progress-json.
     const bool quiet = args.flag("quiet") || !root || json;
@@ -241,6 +217,8 @@ const parley::cli::RegisterCommand reg{
      "  --precision P        fp32 (default) | bf16: the audio encoder's and decoder's convolutions,\n"
      "                       forward and backward, in bf16 (CPU autocast; fp32 master weights, norms,\n"
      "                       W and loss; faster on CPUs with AVX-512 BF16, see parley-cli bench)\n"
+     "  --vertex-loss        compute the loss through the predicted vertices, its definition, instead\n"
+     "                       of the equal and faster form on the motion features (for comparison)\n"
      "\n"
      "data-parallel training (PyTorch's c10d: TCPStore + Gloo; see README \"Training on several\n"
      "processes or machines\"):\n"

@@ -2,6 +2,7 @@
 // reference, L1 on W) with validation, a JSON-lines log and checkpoints that resume exactly.
 #include "parley/model/Trainer.h"
 #include "parley/model/BlasThreads.h"
+#include "parley/model/TrainingRecords.h"
 
 #include <algorithm>
 #include <chrono>
@@ -336,19 +337,9 @@ private:
         if (!isRoot()) return;
         RankThroughput t;
         t.step = step_;
-        nlohmann::json steps, samples, waiting;
-        for (const auto& r : all) {
-            t.ranks.push_back({r[0], r[1], r[2]});
-            steps.push_back(r[0]);
-            samples.push_back(r[1]);
-            waiting.push_back(r[2]);
-        }
+        for (const auto& r : all) t.ranks.push_back({r[0], r[1], r[2]});
         if (events_.onRankThroughput) events_.onRankThroughput(t);
-        appendLog({{"type", "ranks"},
-                   {"step", step_},
-                   {"steps_per_s", steps},
-                   {"samples_per_s", samples},
-                   {"waiting", waiting}});
+        appendLog(rankThroughputRecord(t));
     }
 
     // Returns this rank's number of clips in the step.
@@ -367,7 +358,8 @@ private:
             GradientReducer* reducer = dp_ ? &dp_->reducer(*model_, !config_.composite) : nullptr;
             if (reducer) reducer->beforeForward();
             const auto motion = model_->forwardMotion(batch.input, batch.length, batch.style, batch.templ);
-            loss = trainingLossOfMotion(*model_, motion, batch.templ, batch.target);
+            loss = opt_.vertexSpaceLoss ? trainingLoss(*model_, model_->toVertices(motion, batch.templ), batch.target)
+                                        : trainingLossOfMotion(*model_, motion, batch.templ, batch.target);
             if (reducer) {
                 // Each rank's loss weighted by its share, summed by the reducer: the global batch's
                 // mean loss and gradient, even for uneven shares.
@@ -404,13 +396,7 @@ private:
             std::tie(last_.reconstruction, last_.l1, last_.total) = std::tie(global[0], global[1], global[2]);
         }
         if (events_.onLoss && isRoot()) events_.onLoss(last_);
-        appendLog({{"type", "loss"},
-                   {"step", step_},
-                   {"epoch", last_.epoch},
-                   {"total", last_.total},
-                   {"rec", last_.reconstruction},
-                   {"l1", last_.l1},
-                   {"lr", last_.lr}});
+        appendLog(lossRecord(last_));
         return share.samples;
     }
 
@@ -442,19 +428,12 @@ private:
         v.lipMean = r.lipMean;
         v.upperMean = r.upperMean;
         v.faceMean = r.faceMean;
+        v.fdtw = r.fdtw;
+        v.lve = r.lve;
+        v.fdd = r.fdd;
         v.loss = loss / double(val_->clips().size());
         if (events_.onValidation) events_.onValidation(v);
-        appendLog({{"type", "val"},
-                   {"step", step_},
-                   {"epoch", v.epoch},
-                   {"rec", v.loss},
-                   {"lip_max", r.lipMax},
-                   {"lip_mean", r.lipMean},
-                   {"upper_mean", r.upperMean},
-                   {"face_mean", r.faceMean},
-                   {"fdtw", r.fdtw},
-                   {"lve", r.lve},
-                   {"fdd", r.fdd}});
+        appendLog(validationRecord(v));
     }
 
     VertexSequence toSequence(const torch::Tensor& frames) const {

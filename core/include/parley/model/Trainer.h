@@ -43,6 +43,9 @@ struct TrainOptions {
     // under CPU autocast; weights, optimizer state, norms, W and the loss stay fp32. Also on
     // --resume (a run may change precision). Validation runs at the same precision.
     hubert::Precision precision = hubert::Precision::Float32;
+    // The loss in its definition form, through the (B, T, 3N) prediction (Loss.h), instead of the
+    // equal and faster form on the motion features: for checking one against the other.
+    bool vertexSpaceLoss = false;
 };
 
 struct LossPoint {
@@ -56,6 +59,7 @@ struct ValidationPoint {
     long step = 0;
     double epoch = 0;
     double lipMax = 0, lipMean = 0, upperMean = 0, faceMean = 0;
+    double fdtw = 0, lve = 0, fdd = 0;
     double loss = 0;  // reconstruction loss on the validation clips (normalised units)
 };
 
