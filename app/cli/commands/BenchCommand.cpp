@@ -190,8 +190,8 @@ int runBench(parley::cli::Arguments& args) {
             r.decoderPerSecond < kPaperSecondsPerSecond ? "faster" : "slower", r.decoderBf16PerSecond,
             r.decoderPerSecond / std::max(1e-12, r.decoderBf16PerSecond), r.bf16RelativeError, r.endToEndPerSecond,
             r.endToEndPerSecond / kPaperSecondsPerSecond, r.endToEndBf16PerSecond, r.trainStepsPerSecond, r.batch,
-            r.cropFrames, r.trainBf16StepsPerSecond,
-            r.trainBf16StepsPerSecond / std::max(1e-12, r.trainStepsPerSecond));
+            r.cropFrames, r.trainBf16StepsPerSecond, r.trainBf16StepsPerSecond / std::max(1e-12, r.trainStepsPerSecond),
+            r.trainVertexLossStepsPerSecond, r.trainStepsPerSecond / std::max(1e-12, r.trainVertexLossStepsPerSecond));
         std::cout << buf << std::flush;
         if (!twin) continue;
         const auto t = runTwin(python, *twin, o, twinTimeout);
