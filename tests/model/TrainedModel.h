@@ -35,4 +35,19 @@ inline const TrainedModel& trainedModel() {
     return model;
 }
 
+// Options for a fresh tiny run on the shared corpus in its own folder (emptied first): one
+// thread, the given epochs and seed; tests set the rest.
+inline model::TrainOptions tinyRun(const std::string& name, long epochs = 50, unsigned seed = 5) {
+    const std::string dir = tempDir(name);
+    std::filesystem::remove_all(dir);
+    model::TrainOptions o;
+    o.dataDir = trainedModel().corpus;
+    o.runDir = dir + "/run";
+    o.config = "tiny";
+    o.epochs = epochs;
+    o.threads = 1;
+    o.seed = seed;
+    return o;
+}
+
 }  // namespace parley::test

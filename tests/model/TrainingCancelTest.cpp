@@ -15,18 +15,7 @@ using namespace parley::model;
 
 namespace {
 
-TrainOptions tinyRun(const std::string& name) {
-    const std::string dir = test::tempDir(name);
-    std::filesystem::remove_all(dir);
-    TrainOptions o;
-    o.dataDir = test::trainedModel().corpus;
-    o.runDir = dir + "/run";
-    o.config = "tiny";
-    o.epochs = 50;
-    o.threads = 1;
-    o.seed = 5;
-    return o;
-}
+using test::tinyRun;
 
 TEST(TrainingCancel, ACancelBetweenStepsThrowsAfterWritingTheCheckpoint) {
     const TrainOptions o = tinyRun("cancel-steps");

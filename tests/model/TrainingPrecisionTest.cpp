@@ -23,16 +23,8 @@ struct RunResult {
 };
 
 RunResult run(hubert::Precision precision, const std::string& name) {
-    const std::string dir = test::tempDir(name);
-    std::filesystem::remove_all(dir);
-    TrainOptions o;
-    o.dataDir = test::trainedModel().corpus;
-    o.runDir = dir + "/run";
-    o.config = "tiny";
-    o.epochs = 100;
+    TrainOptions o = test::tinyRun(name, 100, 3);
     o.maxSteps = 80;
-    o.threads = 1;
-    o.seed = 3;
     o.precision = precision;
     RunResult r;
     TrainEvents events;

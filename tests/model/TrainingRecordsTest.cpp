@@ -15,14 +15,7 @@ using namespace parley;
 using namespace parley::model;
 
 TEST(TrainingRecords, TheLogHoldsTheRecordsOfTheEvents) {
-    const std::string dir = test::tempDir("records");
-    std::filesystem::remove_all(dir);
-    TrainOptions o;
-    o.dataDir = test::trainedModel().corpus;
-    o.runDir = dir + "/run";
-    o.config = "tiny";
-    o.epochs = 4;
-    o.threads = 1;
+    const TrainOptions o = test::tinyRun("records", 4);
     std::vector<nlohmann::json> fromEvents;
     TrainEvents events;
     events.onLoss = [&](const LossPoint& p) { fromEvents.push_back(lossRecord(p)); };
