@@ -84,7 +84,7 @@ public:
         if (offset > bytes_ || count > (bytes_ - offset) / sizeof(T))
             throw Error(path_, "array '" + name + "' runs past the end of the file (truncated?)");
         std::vector<T> values(count);
-        std::memcpy(values.data(), payload_ + offset, count * sizeof(T));
+        if (count > 0) std::memcpy(values.data(), payload_ + offset, count * sizeof(T));  // data() may be null
         if (crcOf(values.data(), count * sizeof(T)) != e["crc32"].get<std::uint32_t>())
             throw Error(path_, "array '" + name + "' is corrupt (checksum mismatch)");
         return values;
