@@ -55,6 +55,7 @@ if(TARGET parley_tests_character)
   # Character tests snap landmarks with the BVH from core/src/character.
   target_include_directories(parley_tests_character PRIVATE ${CMAKE_SOURCE_DIR}/core/src)
   target_compile_definitions(parley_tests_character PRIVATE _USE_MATH_DEFINES)
+  target_link_libraries(parley_tests_character PRIVATE nlohmann_json::nlohmann_json)  # to damage a file's header
 endif()
 parley_test_suite(parley_tests_speech speech speech parley_speech parley_synth)
 # The software renderer against PNG baselines (tests/render/baselines; PARLEY_UPDATE_BASELINES=1

@@ -1,8 +1,11 @@
 // .parleychar round trips exactly and refuses damaged files with a message naming the file.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <fstream>
 #include <iterator>
+
+#include <nlohmann/json.hpp>
 
 #include "CharacterFixtures.h"
 #include "ScratchDir.h"
@@ -112,6 +115,46 @@ TEST(CharacterFile, OtherFilesAndNewerVersionsAreRefused) {
     EXPECT_NE(readError(path).find("version 9"), std::string::npos);
     writeBytes(path, "PARLEYCHAR 1 99999999999\n{}");
     EXPECT_NE(readError(path).find("truncated"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace parley::test
+
+namespace parley::test {
+namespace {
+
+// Found by fuzzing (characterfile-fuzz): a file that is one line, without the newline that ends
+// it, made the header's size wrap around and allocate 2^64 bytes (an exception naming nothing).
+TEST(CharacterFile, AFileOfOneLineIsATruncatedHeader) {
+    ScratchDir dir("charfile");
+    const std::string path = dir.file("line.parleychar");
+    writeBytes(path, "PARLEYCHAR 1 100");
+    const std::string error = readError(path);
+    EXPECT_NE(error.find(path), std::string::npos) << error;
+    EXPECT_NE(error.find("truncated header"), std::string::npos) << error;
+}
+
+// Found by fuzzing: an array entry without its "count" was read through a const operator[]
+// (undefined behaviour: an assertion in nlohmann's debug build, garbage in release).
+TEST(CharacterFile, AnArrayEntryWithoutItsCountIsMalformed) {
+    ScratchDir dir("charfile");
+    const std::string path = dir.file("head.parleychar");
+    character::writeCharacter(path, fitted());
+    const std::string bytes = bytesOf(path);
+    const auto eol = bytes.find('\n');
+    char magic[16] = {0};
+    int version = 0;
+    unsigned long long headerBytes = 0;
+    ASSERT_EQ(std::sscanf(bytes.substr(0, eol).c_str(), "%15s %d %llu", magic, &version, &headerBytes), 3);
+    auto header = nlohmann::json::parse(bytes.substr(eol + 1, headerBytes));
+    ASSERT_TRUE(header["arrays"].is_object() && !header["arrays"].empty());
+    header["arrays"].begin()->erase("count");
+    const std::string text = header.dump();
+    writeBytes(path, std::string(magic) + " " + std::to_string(version) + " " + std::to_string(text.size()) + "\n" +
+                         text + bytes.substr(eol + 1 + headerBytes));
+    const std::string error = readError(path);
+    EXPECT_NE(error.find(path), std::string::npos) << error;
+    EXPECT_NE(error.find("malformed directory entry"), std::string::npos) << error;
 }
 
 }  // namespace

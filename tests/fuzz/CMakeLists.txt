@@ -19,14 +19,20 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 set(_core ${PROJECT_SOURCE_DIR}/core)
 # The data layer exactly as parley_base compiles it (every .cpp of core/src/base, so a reader
 # split into new files needs no change here), plus the torch-free safetensors reader of the
-# hubert area. No libtorch, Qt, rendering or speech code: the build stays a few minutes.
+# hubert area and the character binding file. No libtorch, Qt, rendering or speech code: the build
+# stays a few minutes.
 file(GLOB_RECURSE _parsers CONFIGURE_DEPENDS ${_core}/src/base/*.cpp)
 list(APPEND _parsers ${_core}/src/hubert/SafeTensors.cpp)
+# The .parleychar reader and what a binding needs to be read, checked and applied.
+foreach(_file CharacterFile CharacterBinding Retargeter Landmarks Similarity)
+  list(APPEND _parsers ${_core}/src/character/${_file}.cpp)
+endforeach()
+find_package(ZLIB REQUIRED)
 
 add_library(parley_fuzz_parsers STATIC ${_parsers})
 target_include_directories(parley_fuzz_parsers PUBLIC ${_core}/include ${_core}/src)
 target_link_libraries(parley_fuzz_parsers PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE PkgConfig::SNDFILE PkgConfig::SAMPLERATE OpenMeshCore PkgConfig::ASSIMP TinyGLTF::TinyGLTF)
+  PRIVATE PkgConfig::SNDFILE PkgConfig::SAMPLERATE OpenMeshCore PkgConfig::ASSIMP TinyGLTF::TinyGLTF ZLIB::ZLIB)
 get_target_property(_om_inc OpenMeshCore INTERFACE_INCLUDE_DIRECTORIES)
 if(_om_inc)
   target_include_directories(parley_fuzz_parsers SYSTEM PRIVATE ${_om_inc})
@@ -48,7 +54,7 @@ function(parley_fuzz_target format)
 endfunction()
 
 foreach(_format Npy Pc2 Mdd Obj ObjSequence Off Ply Stl Pickle SafeTensors Zip Wav WeightsCsv WeightsJson
-                DatasetManifest IndexList FramePattern)
+                DatasetManifest IndexList FramePattern CharacterFile)
   parley_fuzz_target(${_format})
 endforeach()
 

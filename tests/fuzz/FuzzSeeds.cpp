@@ -15,6 +15,7 @@
 #include "parley/base/RegionMask.h"
 #include "parley/base/SequenceIO.h"
 #include "parley/base/WeightsTable.h"
+#include "parley/character/CharacterFile.h"
 #include "parley/hubert/SafeTensors.h"
 
 namespace fs = std::filesystem;
@@ -198,6 +199,25 @@ void writeSeeds(const fs::path& data) {
 
     for (const char* p : {"frames/face_####.obj", "face_%04d.obj", "out/%d.obj", "a_#.OBJ", "x/y/take2_##_v1.obj"})
         text("framepattern-fuzz", std::to_string(std::hash<std::string>()(p) % 100000) + ".txt", p);
+
+    // A character of one quad bound to a template of two triangles, with a jaw vertex and a part.
+    character::CharacterBinding b;
+    b.target = quadMesh();
+    b.sourceRest = {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0};
+    b.registered = b.sourceRest;
+    b.sourceTriangles = {0, 1, 2, 0, 2, 3};
+    for (std::size_t v = 0; v < b.target.vertexCount(); ++v) {
+        character::VertexBinding vb;
+        vb.triangle = std::uint32_t(v % 2);
+        vb.barycentric[0] = 0.5f, vb.barycentric[1] = 0.25f, vb.barycentric[2] = 0.25f;
+        vb.normalOffset = 0.01f * float(v);
+        b.bindings.push_back(vb);
+        b.motion.push_back(v == 3 ? character::PartMotion::Jaw : character::PartMotion::Surface);
+    }
+    b.jawVertices = {2};
+    b.parts.push_back({"jaw", character::PartMotion::Jaw, "name 'jaw'", 1});
+    b.modelFingerprint = "seed";
+    character::writeCharacter(seed("characterfile-fuzz", "quad.parleychar"), b);
 }
 
 }  // namespace

@@ -76,8 +76,13 @@ public:
             throw Error(path_, "missing array '" + name + "'");
         }
         const json& e = directory_[name];
-        if (!e.is_object() || e.value("dtype", "") != dtypeOf<T>() || !e["count"].is_number_unsigned() ||
-            !e["offset"].is_number_unsigned() || !e["crc32"].is_number_unsigned())
+        // find(), not a const operator[]: a missing key there is undefined behaviour (found by fuzzing).
+        auto isUnsigned = [&](const char* key) {
+            const auto it = e.find(key);
+            return it != e.end() && it->is_number_unsigned();
+        };
+        if (!e.is_object() || e.value("dtype", "") != dtypeOf<T>() || !isUnsigned("count") || !isUnsigned("offset") ||
+            !isUnsigned("crc32"))
             throw Error(path_, "array '" + name + "' has a malformed directory entry");
         const std::uint64_t count = e["count"].get<std::uint64_t>(), offset = e["offset"].get<std::uint64_t>();
         // Checked against the file before anything is allocated.
@@ -217,7 +222,9 @@ CharacterBinding readCharacter(const std::string& path) {
                               " is not supported (this Parley reads up to " + std::to_string(kCharacterFileVersion) +
                               ")");
     const std::uint64_t start = first.size() + 1;
-    if (headerBytes > std::uint64_t(size) - start) throw Error(path, "truncated header");
+    // A file of one line (no newline after it) ends before its header starts (found by fuzzing:
+    // the subtraction below wrapped around and a 2^64-byte header was allocated).
+    if (start > std::uint64_t(size) || headerBytes > std::uint64_t(size) - start) throw Error(path, "truncated header");
     std::string headerText(headerBytes, '\0');
     in.read(headerText.data(), std::streamsize(headerBytes));
     const std::uint64_t payloadBytes = std::uint64_t(size) - start - headerBytes;
