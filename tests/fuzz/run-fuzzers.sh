@@ -7,7 +7,10 @@
 #   FUZZ_TARGETS="npy-fuzz pc2-fuzz" tests/fuzz/run-fuzzers.sh 600
 #   FUZZ_JOBS=1 (build parallelism, default nproc), FUZZ_NICE=10 (nice level of builds and runs),
 #   FUZZ_SCRATCH=DIR (where corpora and inputs go; default /dev/shm when writable),
-#   FUZZ_SEED=N (libFuzzer's seed: the same mutations each run; default a fresh one per run)
+#   FUZZ_SEED=N (libFuzzer's seed: the same mutations each run; default a fresh one per run),
+#   FUZZ_CORPUS_DIR=DIR (a long campaign: each target's corpus lives in DIR/<target>, seeded from
+#   the build's on first use and grown by every run, so runs continue where the last one stopped;
+#   on tmpfs for speed, e.g. /dev/shm/parley-fuzz; executions add up over the runs)
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 
@@ -32,7 +35,13 @@ printf '%-22s %14s %8s  %s\n' target executions seconds result
 for target in $targets; do
   work="$scratch/$target"
   mkdir -p "$work/tmp"
-  cp -r "$build/corpus/$target" "$work/corpus"
+  if [[ -n "${FUZZ_CORPUS_DIR:-}" ]]; then
+    mkdir -p "$FUZZ_CORPUS_DIR"
+    [[ -d "$FUZZ_CORPUS_DIR/$target" ]] || cp -r "$build/corpus/$target" "$FUZZ_CORPUS_DIR/$target"
+    ln -s "$(cd "$FUZZ_CORPUS_DIR/$target" && pwd)" "$work/corpus"
+  else
+    cp -r "$build/corpus/$target" "$work/corpus"
+  fi
   start=$(date +%s)
   status=0
   # TMPDIR: the target's per-process input files live in the scratch folder too.
