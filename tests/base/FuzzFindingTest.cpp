@@ -78,6 +78,20 @@ TEST(FuzzFindings, PlyWithoutAKnownFormatIsAnError) {
     EXPECT_THAT(errorOf([&] { readMesh(path); }), HasSubstr("corrupt ply header (no format line)"));
 }
 
+// ply-fuzz (2026-12-16 campaign): a second format line. OpenMesh read the file by the first
+// (ASCII), the check by the last (binary), so an ASCII vertex count of 8.9e14 passed unchecked
+// and OpenMesh ran out of memory reserving the vertices.
+TEST(FuzzFindings, PlyWithTwoFormatLinesIsAnErrorNotAMemoryBomb) {
+    ScratchDir dir("fuzz-finding");
+    const std::string path = dir.file("two-formats.ply");
+    writeBytes(path, std::string("ply\nformat ascii 1.0\nformat binary_little_endian 1.0\nelement vertex "
+                                 "888888888888883\nproperty float x\nproperty float y\nproperty float z\n") +
+                         kPlyBody);
+    const std::string message = errorOf([&] { readMesh(path); });
+    EXPECT_THAT(message, HasSubstr(path));
+    EXPECT_THAT(message, HasSubstr("more than one format line"));
+}
+
 // zip-fuzz: an archive with an empty directory made the check memcpy from a null pointer.
 TEST(FuzzFindings, ZipWithAnEmptyDirectoryPassesTheSizeCheck) {
     std::string endRecord = "PK\x05\x06";

@@ -161,6 +161,10 @@ DeclaredCounts checkPlyStructure(const std::string& path, std::string_view bytes
         if (keyword == "end_header") {
             ended = true;
         } else if (keyword == "format") {
+            // OpenMesh reads by the first format line and this check by the last: with two, an
+            // ASCII file's counts went unchecked as binary ones and a huge vertex count ran
+            // OpenMesh out of memory (found by fuzzing).
+            if (format != Unknown) throw corruptHeader("more than one format line");
             // OpenMesh reads the version into a float: 1888...8.0 overflows it (and hangs it too).
             double version = 0;
             const bool read = words.token(a) && words.token(b) &&
