@@ -344,10 +344,7 @@ std::size_t Animator::animateStreaming(const AudioFeatures& features, const Styl
     if (!features.impl) throw Error("animate: empty audio features");
     // The gate's presence from the levels measured while the audio was encoded: speechPresence()
     // of the same clip, without the clip.
-    const SilenceGateOptions gate;
-    const auto& levels = features.impl->levels;
-    const std::vector<float> presence =
-        presenceFromLevels(levels, speechThreshold(levels, gate), impl_->meta.fps, gate);
+    const std::vector<float> presence = presenceOfClip(features.impl->levels, impl_->meta.fps, {});
     return impl_->decodeRows(
         features, style, templ, gains,
         [&](float* rows, std::size_t first, std::size_t count) {

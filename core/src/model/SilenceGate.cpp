@@ -77,8 +77,11 @@ long presenceRampFrames(double fps, const SilenceGateOptions& o) {
 std::vector<float> speechPresence(const AudioClip& audio, double fps, std::size_t frames, const SilenceGateOptions& o) {
     if (frames == 0) return {};
     if (!(fps > 0)) throw Error(audio.path, "the frame rate must be positive");
-    const auto level = frameLevels(audio.mono16k.data(), audio.mono16k.size(), fps, 0, frames, 0);
-    return presenceFromLevels(level, speechThreshold(level, o), fps, o);
+    return presenceOfClip(frameLevels(audio.mono16k.data(), audio.mono16k.size(), fps, 0, frames, 0), fps, o);
+}
+
+std::vector<float> presenceOfClip(const std::vector<double>& levels, double fps, const SilenceGateOptions& o) {
+    return presenceFromLevels(levels, speechThreshold(levels, o), fps, o);
 }
 
 std::vector<float> mouthRegionWeights(const Mesh& templ) {

@@ -24,6 +24,9 @@ double speechThreshold(std::vector<double> levels, const SilenceGateOptions& opt
 // Presence of consecutive frames from their levels: smoothstep at the threshold, held and ramped.
 std::vector<float> presenceFromLevels(const std::vector<double>& levels, double threshold, double fps,
                                       const SilenceGateOptions& options);
+// The whole clip's presence from its frame levels: the threshold from those levels, then
+// presenceFromLevels. What speechPresence() does once it has measured the levels.
+std::vector<float> presenceOfClip(const std::vector<double>& levels, double fps, const SilenceGateOptions& options);
 // How many frames of levels on either side a frame's presence depends on: hold + ramp.
 long presenceHoldFrames(double fps, const SilenceGateOptions& options);
 long presenceRampFrames(double fps, const SilenceGateOptions& options);
