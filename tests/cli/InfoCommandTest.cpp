@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 
@@ -146,6 +147,22 @@ TEST(InfoCommand, DescribesAModelAndHowLocalItsElementsAre) {
     EXPECT_THAT(r.output, HasSubstr("W locality:  a median element holds 90% of its magnitude on "));
     EXPECT_THAT(r.output, HasSubstr("% of W's magnitude lies outside the face mask"));
     EXPECT_THAT(r.output, HasSubstr("element 63:"));
+    // The procedural head's rig measured the same way, for comparison.
+    EXPECT_THAT(r.output, HasSubstr("rig reference: the corpus' rig controls, measured the same way: median "));
+    // Heat maps of the used elements, largest first, each 1 at its peak.
+    ScratchDir heat("info-heat");
+    const CliResult h = info(quoted(model) + " --element-heat " + quoted(heat.file("maps")));
+    ASSERT_EQ(h.status, 0) << h.output;
+    EXPECT_THAT(h.output, HasSubstr("element heat:"));
+    std::vector<std::string> maps;
+    for (const auto& e : fs::directory_iterator(heat.file("maps"))) maps.push_back(e.path().filename().string());
+    std::sort(maps.begin(), maps.end());
+    ASSERT_GE(maps.size(), 8u);
+    EXPECT_EQ(maps.front().rfind("element_00_e", 0), 0u) << maps.front();
+    const parley::NpyArray first = parley::readNpy(heat.file("maps") + "/" + maps.front());
+    ASSERT_EQ(first.shape.size(), 1u);
+    EXPECT_EQ(first.shape[0], 5336u);
+    EXPECT_FLOAT_EQ(*std::max_element(first.data.begin(), first.data.end()), 1.f);
     // A model file that is not one names itself.
     ScratchDir dir("info-model");
     const std::string bad = dir.file("broken.parleymodel");

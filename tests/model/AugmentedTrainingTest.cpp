@@ -138,7 +138,8 @@ TEST(AugmentedTraining, ReproducibleAndResumesExactly) {
     std::filesystem::create_directories(dir);
     const std::string config = dir + "/augmented.json";
     std::ofstream(config) << R"({"preset": "tiny", "augment": {"copies": 2, "gain": 0.5, "noise": 0.5,
-                                 "reverb": 0.5, "telephone": 0.3, "speed": 0.5, "vtlp": 0.5}})";
+                                 "reverb": 0.5, "telephone": 0.3, "speed": 0.5, "vtlp": 0.5,
+                                 "colour": 0.5, "mask": 0.5}})";
     auto run = [&](const std::string& name, long steps, bool resume, unsigned seed = 5) {
         TrainOptions o;
         o.dataDir = corpus;

@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include "parley/model/ElementLocality.h"
+#include "parley/synth/FaceRig.h"
+#include "parley/synth/ProceduralHead.h"
+#include "parley/synth/RigFieldMagnitudes.h"
 
 namespace parley {
 namespace {
@@ -46,4 +49,33 @@ TEST(ElementLocality, ZeroElementsAreUnusedAndLeftOutOfTheMedian) {
 }
 
 }  // namespace
+}  // namespace parley
+
+namespace parley {
+
+// The corpus' own "elements", the procedural head's rig controls, measured like W: each moves
+// its own region (the jaw the chin, not the brows), and most are local, which is what lets W's
+// elements be local on this corpus at all (`parley-cli info MODEL` prints the figure).
+TEST(ElementLocality, TheRigControlsOfTheCorpusAreLocal) {
+    const synth::HeadModel head = synth::buildHead();
+    const auto fields = synth::rigFieldMagnitudes(synth::FaceRig(head));
+    ASSERT_EQ(fields.controls.size(), synth::RigControls::fields().size());
+    ASSERT_EQ(fields.vertices, head.mesh.vertexCount());
+    auto field = [&](const std::string& name) {
+        for (std::size_t c = 0; c < fields.controls.size(); ++c)
+            if (fields.controls[c] == name) return fields.magnitudes.data() + c * fields.vertices;
+        ADD_FAILURE() << name;
+        return fields.magnitudes.data();
+    };
+    const float* jaw = field("jawOpen");
+    const float* brow = field("browRaise");
+    EXPECT_GT(jaw[head.lowerLipMid()], 0.003f);  // metres at full opening
+    EXPECT_EQ(jaw[head.upperLid[0].front()], 0.f);
+    EXPECT_EQ(brow[head.lowerLipMid()], 0.f);
+    const ElementLocality l = elementLocality(fields.magnitudes, fields.controls.size(), fields.vertices, nullptr);
+    EXPECT_EQ(l.unused, 1u);  // mouthAsymmetry only scales the others
+    EXPECT_LT(l.median, 0.10);
+    EXPECT_GT(l.median, 0.01);
+}
+
 }  // namespace parley

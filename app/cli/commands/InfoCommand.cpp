@@ -21,6 +21,8 @@
 #include "parley/character/TemplateRegions.h"
 #include "parley/model/Animator.h"
 #include "parley/model/ElementLocality.h"
+#include "parley/synth/ProceduralHead.h"
+#include "parley/synth/RigFieldMagnitudes.h"
 
 namespace parley::cli {
 namespace {
@@ -107,7 +109,31 @@ void printCharacter(const std::string& path) {
         row("residual " + r.region, "rms " + general(r.rms) + ", max " + general(r.max));
 }
 
-void printModel(const std::string& path, bool elements) {
+// Every used element's magnitude per vertex, 1 at its peak, as DIR/element_RR_eCC.npy in order of
+// share of W (RR the rank, CC the row of W): heat maps for `render --heat`, W's regions without
+// the GUI.
+void writeElementHeat(const std::vector<float>& m, const ElementLocality& l, std::size_t vertices,
+                      const std::string& dir) {
+    std::vector<std::size_t> order;
+    for (std::size_t c = 0; c < l.mass.size(); ++c)
+        if (l.mass[c] > 0) order.push_back(c);
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return l.mass[a] > l.mass[b]; });
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (ec) throw Error(dir, "cannot create the folder: " + ec.message());
+    for (std::size_t r = 0; r < order.size(); ++r) {
+        const float* row = m.data() + order[r] * vertices;
+        const float peak = *std::max_element(row, row + vertices);
+        std::vector<float> heat(row, row + vertices);
+        for (float& x : heat) x /= peak;
+        char name[64];
+        std::snprintf(name, sizeof name, "/element_%02zu_e%02zu.npy", r, order[r]);
+        writeNpy(dir + name, heat.data(), {vertices});
+    }
+    row("element heat", std::to_string(order.size()) + " maps in " + dir + " (render --heat FILE)");
+}
+
+void printModel(const std::string& path, bool elements, const std::string& heatDir) {
     const model::Animator animator(path);
     const auto& info = animator.info();
     row("type", "Parley model (.parleymodel)");
@@ -130,6 +156,17 @@ void printModel(const std::string& path, bool elements) {
                           (l.unused ? "; " + std::to_string(l.unused) + " elements are zero (unused)" : std::string()));
     if (l.outsideShare >= 0)
         row("W off face", number(100 * l.outsideShare, 1) + "% of W's magnitude lies outside the face mask");
+    // On the procedural head, the same measure of the corpus' own rig: how local its motion lets
+    // the elements be.
+    if (synth::hasHeadTopology(animator.defaultTemplate())) {
+        const auto fields = synth::rigFieldMagnitudes(synth::FaceRig(synth::buildHead()));
+        const ElementLocality rig =
+            elementLocality(fields.magnitudes, fields.controls.size(), fields.vertices, nullptr);
+        row("rig reference", "the corpus' rig controls, measured the same way: median " + number(100 * rig.median, 1) +
+                                 "% of the vertices (" + std::to_string(fields.controls.size() - rig.unused) +
+                                 " controls)");
+    }
+    if (!heatDir.empty()) writeElementHeat(animator.elementMagnitudes(), l, info.vertexCount, heatDir);
     if (!elements) return;
     // Per element: its concentration and its share of W's magnitude (an element with a small
     // share is one the network hardly uses).
@@ -262,6 +299,7 @@ int runInfo(Arguments& args) {
     options.fps = args.positive("dataset-fps", 0.0);
     const bool allWarnings = args.flag("warnings");
     const bool elements = args.flag("elements");
+    const std::string heatDir = args.option("element-heat", "");
     const std::vector<std::string> paths = args.positionals();
     args.finish();
     if (paths.empty()) throw Error("info needs a FILE or DIR (see parley-cli info --help)");
@@ -286,7 +324,7 @@ int runInfo(Arguments& args) {
                      ext == ".gltf" || ext == ".glb" || ext == ".dae")
                 printMesh(path);
             else if (ext == ".parleychar") printCharacter(path);
-            else if (ext == ".parleymodel") printModel(path, elements);
+            else if (ext == ".parleymodel") printModel(path, elements, heatDir);
             else if (ext == ".pkl" || ext == ".pickle") printPickle(path);
             else if (ext == ".txt") printIndexList(path);
             else printAudio(path);  // libsndfile recognises audio by content, whatever the extension
@@ -322,6 +360,9 @@ options:
   --biwi-unseen-test   for BIWI, count the paper's unseen-subject test as the test split
   --warnings           list every dataset warning (default: the first 5)
   --elements           .parleymodel: also every element of W (concentration, share of W)
+  --element-heat DIR   .parleymodel: write each used element's magnitude per vertex (1 at its
+                       peak) as DIR/element_RR_eCC.npy, largest share of W first, for
+                       `parley-cli render --head --heat FILE`
 
 Errors name the file and the problem; the exit status is then 1.)",
      runInfo}};

@@ -50,7 +50,7 @@ void AugmentationSettings::validate() const {
     };
     need(copies >= 0 && copies <= 64, "copies must be in [0, 64]");
     for (double p : {gainProbability, noiseProbability, reverbProbability, telephoneProbability, speedProbability,
-                     vtlpProbability})
+                     vtlpProbability, colourProbability, maskProbability})
         need(p >= 0 && p <= 1, "probabilities must be in [0, 1]");
     need(validRange(gainDb) && gainDb[0] >= -60 && gainDb[1] <= 20, "gain_db must be a range within [-60, 20]");
     need(validRange(noiseSnrDb) && noiseSnrDb[0] >= -10, "noise_snr_db must be a range from -10 dB up");
@@ -60,6 +60,10 @@ void AugmentationSettings::validate() const {
     need(validRange(drrDb), "reverb_drr_db must be a range");
     need(validRange(speed) && speed[0] >= 0.5 && speed[1] <= 2, "speed must be a range within [0.5, 2]");
     need(validRange(vtlp) && vtlp[0] >= 0.7 && vtlp[1] <= 1.3, "vtlp must be a range within [0.7, 1.3]");
+    need(validRange(colourDb) && colourDb[0] >= -20 && colourDb[1] <= 20, "colour.db must be a range within [-20, 20]");
+    need(validRange(tiltDbPerOctave) && tiltDbPerOctave[0] >= -12 && tiltDbPerOctave[1] <= 12,
+         "colour.tilt_db must be a range within [-12, 12] dB per octave");
+    need(validRange(maskBins) && maskBins[0] >= 1 && maskBins[1] <= 40, "mask.bins must be a range within [1, 40]");
 }
 
 std::string noiseKindName(NoiseKind kind) {

@@ -62,7 +62,9 @@ Json augmentationToJson(const AugmentationSettings& s) {
             {"reverb", {{"p", s.reverbProbability}, {"rt60", range(s.rt60)}, {"drr_db", range(s.drrDb)}}},
             {"telephone", {{"p", s.telephoneProbability}}},
             {"speed", {{"p", s.speedProbability}, {"range", range(s.speed)}}},
-            {"vtlp", {{"p", s.vtlpProbability}, {"range", range(s.vtlp)}}}};
+            {"vtlp", {{"p", s.vtlpProbability}, {"range", range(s.vtlp)}}},
+            {"colour", {{"p", s.colourProbability}, {"db", range(s.colourDb)}, {"tilt_db", range(s.tiltDbPerOctave)}}},
+            {"mask", {{"p", s.maskProbability}, {"bins", range(s.maskBins)}}}};
 }
 
 AugmentationSettings augmentationFromJson(const Json& j) {
@@ -104,6 +106,10 @@ AugmentationSettings augmentationFromJson(const Json& j) {
             readEffect(v, key, s.speedProbability, {{"range", &s.speed}});
         } else if (key == "vtlp") {
             readEffect(v, key, s.vtlpProbability, {{"range", &s.vtlp}});
+        } else if (key == "colour") {
+            readEffect(v, key, s.colourProbability, {{"db", &s.colourDb}, {"tilt_db", &s.tiltDbPerOctave}});
+        } else if (key == "mask") {
+            readEffect(v, key, s.maskProbability, {{"bins", &s.maskBins}});
         } else {
             throw Error("augment: unknown key '" + key + "'");
         }

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "model/SpectralAugmentation.h"
+
 namespace parley::model {
 
 // The generator is drawn from in the order the single-process trainer always has (copies, style
@@ -41,6 +43,9 @@ BatchMaker::Plan BatchMaker::plan(const std::vector<std::size_t>& batch, std::mt
         if (s.styleClip != s.clip)
             s.styleStart = std::uniform_int_distribution<int64_t>(0, clips[s.styleClip].frames - p.styleLength)(rng);
     }
+    // Drawn last and only when on, so runs without them keep every crop they had.
+    if (augment_.spectralEffects())
+        for (auto& s : p.samples) s.spectralSeed = rng();
     return p;
 }
 
@@ -52,7 +57,10 @@ Batch BatchMaker::build(const Plan& p, std::size_t begin, std::size_t end) const
         const PreparedClip& c = clips[s.clip];
         targets.push_back(s.variant ? s.variant->motion(c.vertices, s.start, p.length)
                                     : c.vertices.narrow(0, s.start, p.length));
-        inputs.push_back(cropInput(encoder_, *s.input, double(s.start) / fps_, double(p.length) / fps_));
+        auto input = cropInput(encoder_, *s.input, double(s.start) / fps_, double(p.length) / fps_);
+        if (augment_.spectralEffects())
+            input = applySpectralRecipe(input, drawSpectralRecipe(augment_, s.spectralSeed, int(input.size(0))));
+        inputs.push_back(input);
         templates.push_back(set_.templateOf(c.ref.subject));
         // The clip's own crop is its style reference unless another clip was drawn; every
         // reference is cut to styleLength so the stack lines up.

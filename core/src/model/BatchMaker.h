@@ -23,15 +23,18 @@ struct Batch {
 
 class BatchMaker {
 public:
+    // `augment`'s feature-domain effects (colour, mask), when on, are drawn for every sample.
     BatchMaker(const TrainingSet& set, const AudioEncoderImpl& encoder, int maxCropFrames, bool sameSpeakerStyle,
-               double fps)
-        : set_(set), encoder_(encoder), maxCropFrames_(maxCropFrames), sameSpeakerStyle_(sameSpeakerStyle), fps_(fps) {}
+               double fps, const AugmentationSettings& augment = {})
+        : set_(set), encoder_(encoder), maxCropFrames_(maxCropFrames), sameSpeakerStyle_(sameSpeakerStyle), fps_(fps),
+          augment_(augment) {}
 
     struct Sample {
         std::size_t clip = 0, styleClip = 0;
         const torch::Tensor* input = nullptr;  // the clean clip's or an augmented copy's
         const ClipVariant* variant = nullptr;  // null for the clean clip
         int64_t frames = 0, start = 0, styleStart = 0;
+        std::uint64_t spectralSeed = 0;  // the colour and mask recipe's (when they are on)
     };
     struct Plan {
         std::vector<Sample> samples;
@@ -49,6 +52,7 @@ private:
     int maxCropFrames_;
     bool sameSpeakerStyle_;
     double fps_;
+    AugmentationSettings augment_;
 };
 
 }  // namespace parley::model

@@ -19,6 +19,10 @@ double MelSpectrogram::warpFrequency(double hz, double warp, int sampleRate) {
     return nyquist - (nyquist - high) / (nyquist - knee) * (nyquist - hz);
 }
 
+double MelSpectrogram::centreFrequency(int bin, int bins, int sampleRate) {
+    return melToHz(hzToMel(sampleRate / 2.0) * (bin + 1) / (bins + 1));
+}
+
 MelSpectrogram::MelSpectrogram(int bins, int sampleRate, double warp) : bins_(bins) {
     const int n = kWindow, fftBins = kWindow / 2 + 1;
     auto opts = torch::TensorOptions().dtype(torch::kFloat32);

@@ -31,6 +31,8 @@ public:
     torch::Tensor frames(const torch::Tensor& piece, int64_t offset, int64_t first, int64_t count,
                          int64_t clipLength) const;
     int bins() const { return bins_; }
+    // The centre of mel bin `bin` of a `bins`-bin filterbank, in Hz (unwarped).
+    static double centreFrequency(int bin, int bins, int sampleRate);
     // Log-mel frames of explicit windows (B, F, window) -> (B, bins, F), padding already done by
     // the caller: the live stream frames its own samples exactly as operator() would.
     torch::Tensor ofWindows(const torch::Tensor& windows) const { return logMel(windows); }

@@ -37,6 +37,10 @@ ModelConfig ModelConfig::fromPreset(const std::string& name) {
         // W learns from motion only (docs/model-evaluation.md#w-locality): the template's
         // gradient spread every element over the neck and cost lip accuracy.
         c.templateGrad = false;
+        // W's elements regional by support maps (docs/model-evaluation.md#regional-w-support-maps-2026-12-17):
+        // a median element on 3.7% of the vertices instead of 15.7%, at the same accuracy.
+        c.localityStrength = 1.0;
+        c.localityRadius = {0.06, 0.15};
         c.lrNote =
             "lr 1e-3 instead of the paper's 1e-4: a small corpus and a 20-minute CPU budget "
             "(about 5k steps) need the larger step; Adam stays stable at this size. Crops capped "
@@ -94,6 +98,9 @@ nlohmann::json ModelConfig::toJson() const {
                         {"alpha", alpha},
                         {"beta", beta},
                         {"l1_proximal", l1Proximal},
+                        {"locality_strength", localityStrength},
+                        {"locality_radius", localityRadius},
+                        {"locality_ramp", localityRamp},
                         {"composite", composite},
                         {"modulation", modulation == Modulation::AdaIN ? "adain" : "reference"},
                         {"style_mean", styleMean == StyleMean::Clip ? "clip" : "template"},
@@ -134,6 +141,9 @@ ModelConfig ModelConfig::fromJson(const nlohmann::json& j) {
                                   "alpha",
                                   "beta",
                                   "l1_proximal",
+                                  "locality_strength",
+                                  "locality_radius",
+                                  "locality_ramp",
                                   "composite",
                                   "modulation",
                                   "style_mean",
@@ -174,6 +184,9 @@ ModelConfig ModelConfig::fromJson(const nlohmann::json& j) {
         get("alpha", c.alpha);
         get("beta", c.beta);
         get("l1_proximal", c.l1Proximal);
+        get("locality_strength", c.localityStrength);
+        get("locality_radius", c.localityRadius);
+        get("locality_ramp", c.localityRamp);
         get("composite", c.composite);
         if (j.contains("modulation")) {
             const auto m = j["modulation"].get<std::string>();
@@ -209,6 +222,7 @@ ModelConfig ModelConfig::fromJson(const nlohmann::json& j) {
         if (j.contains("lr_note")) {
             if (!j.contains("template_grad")) c.templateGrad = true;
             if (!j.contains("l1_proximal")) c.l1Proximal = 0.0;
+            if (!j.contains("locality_strength")) c.localityStrength = 0.0;
             if (!j.contains("mel_normalisation")) c.melNormalisation = "none";
         }
     } catch (const nlohmann::json::exception& e) {
@@ -234,6 +248,12 @@ void ModelConfig::validate() const {
     need(alpha > 0, "alpha must be positive");
     need(beta >= 0, "beta must be >= 0");
     need(l1Proximal >= 0 && l1Proximal < 1, "l1_proximal must be in [0, 1)");
+    need(localityStrength >= 0 && localityStrength <= 100, "locality_strength must be in [0, 100]");
+    need(localityRadius[0] >= 0 && localityRadius[0] < localityRadius[1] && localityRadius[1] <= 2,
+         "locality_radius must be [near, far] with 0 <= near < far <= 2 (fractions of the template's diagonal)");
+    need(localityRamp >= 0 && localityRamp <= 1, "locality_ramp must be in [0, 1]");
+    need(!augment.spectralEffects() || encoder == "mel",
+         "augment: colour and mask act on log-mel features, and the hubert encoder reads raw samples");
     need(encoder == "mel" || encoder == "hubert", "encoder must be 'mel' or 'hubert'");
     need(lr > 0 && batch >= 1 && epochs >= 0 && validationInterval >= 1, "training settings out of range");
     need(lrSchedule == "constant" || lrSchedule == "cosine", "lr_schedule must be 'constant' or 'cosine'");

@@ -1,6 +1,7 @@
 #pragma once
 // The network's and the training's configuration as data: presets (paper, default, tiny) or a
 // JSON file, saved verbatim in every checkpoint so a checkpoint alone rebuilds its network.
+#include <array>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -29,6 +30,17 @@ struct ModelConfig {
     // W <- sign(W) max(|W| - lr * l1Proximal, 0): unused entries become exactly zero. beta still
     // names the term's weight in the logged loss.
     double l1Proximal = 0.0;
+    // > 0: W's elements are kept regional by support maps, as in sparse localised deformation
+    // components (Neumann et al. 2013). After each Adam step every vertex of an element is shrunk
+    // towards zero (its x, y, z together) by lr * strength * lambda, where lambda rises from 0 at
+    // locality_radius[0] to 1 at [1] of the distance from the element's peak vertex on the mean
+    // training template, both as fractions of its bounding-box diagonal. Unlike a uniform L1,
+    // an element's own region is not shrunk at all, so small, precise elements (the lips) keep
+    // their magnitude while the far ends of every element are cut. The strength rises from 0
+    // over the first locality_ramp of training, so the elements find their regions first.
+    double localityStrength = 0.0;
+    std::array<double, 2> localityRadius{0.06, 0.15};
+    double localityRamp = 0.25;
     bool composite = true;  // false = "w/o Composite" (sigma 1, mu 0)
     Modulation modulation = Modulation::AdaIN;
     StyleMean styleMean = StyleMean::Clip;

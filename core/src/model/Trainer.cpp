@@ -20,6 +20,7 @@
 #include "model/BatchMaker.h"
 #include "model/Checkpoint.h"
 #include "model/FaceModel.h"
+#include "model/LocalityShrinkage.h"
 #include "model/Loss.h"
 #include "model/Regions.h"
 #include "model/StyleStatistics.h"
@@ -156,8 +157,10 @@ public:
         val_ = std::make_unique<TrainingSet>(*data_, Split::Val, model_->audioEncoder(), norm_,
                                              progress_.sub(0.08, 0.1), 24);
         regions_ = regionsOf(*data_, &regionWarning_);
+        if (config_.localityStrength > 0)
+            locality_ = std::make_unique<LocalityShrinkage>(train_->meanTemplate(), config_.localityRadius);
         batches_ = std::make_unique<BatchMaker>(*train_, model_->audioEncoder(), config_.maxCropFrames,
-                                                opt_.styleReference == "same-speaker", data_->fps());
+                                                opt_.styleReference == "same-speaker", data_->fps(), config_.augment);
 
         if (reader) restore(*reader);
         else if (isRoot()) writeConfig();
@@ -383,6 +386,11 @@ private:
             const auto& W = model_->embedding();
             W.copy_(W.sign() * (W.abs() - last_.lr * config_.l1Proximal).clamp_min(0.0));
         }
+        if (locality_) {
+            const double done = double(step_) / double(std::max(1L, totalSteps()));
+            const double ramp = config_.localityRamp > 0 ? std::min(1.0, done / config_.localityRamp) : 1.0;
+            locality_->apply(model_->embedding(), last_.lr * config_.localityStrength * ramp);
+        }
         ++step_;
 
         last_.step = step_;
@@ -517,6 +525,7 @@ private:
     std::unique_ptr<DataParallel> dp_;
     std::vector<std::string> hosts_;  // every rank's, for the log's start record
     std::unique_ptr<BatchMaker> batches_;
+    std::unique_ptr<LocalityShrinkage> locality_;  // null unless locality_strength > 0
 };
 
 }  // namespace

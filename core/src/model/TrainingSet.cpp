@@ -134,4 +134,11 @@ const std::vector<std::size_t>& TrainingSet::clipsOf(const std::string& subject)
     return it == bySubject_.end() ? none : it->second;
 }
 
+torch::Tensor TrainingSet::meanTemplate() const {
+    if (templates_.empty()) throw Error("the training set has no templates");
+    torch::Tensor sum;
+    for (const auto& [subject, t] : templates_) sum = sum.defined() ? sum + t : t.clone();
+    return sum / double(templates_.size());
+}
+
 }  // namespace parley::model

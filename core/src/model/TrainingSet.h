@@ -49,6 +49,7 @@ public:
 
     const std::vector<PreparedClip>& clips() const { return clips_; }
     const torch::Tensor& templateOf(const std::string& subject) const;  // (3N) normalised
+    torch::Tensor meanTemplate() const;                                 // (3N) over the subjects
     // Indices of the clips of `subject`.
     const std::vector<std::size_t>& clipsOf(const std::string& subject) const;
 

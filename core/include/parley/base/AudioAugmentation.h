@@ -31,6 +31,17 @@ struct AugmentationSettings {
     std::array<double, 2> speed{0.9, 1.1};
     double vtlpProbability = 0;
     std::array<double, 2> vtlp{0.9, 1.1};
+    // Two effects on the log-mel features rather than the audio, drawn anew for every crop a
+    // training step sees (clean clip or copy), so no two steps hear the same channel: a
+    // microphone's colouring (a spectral tilt and three smooth peaks or dips) and frequency
+    // masks (SpecAugment, Park et al. 2019), which keep the encoder from leaning on a narrow
+    // band of the synthetic voices' spectra. Mel encoders only; off unless augmentation is on.
+    double colourProbability = 0;
+    std::array<double, 2> colourDb{-6, 6};         // the gain of each peak or dip
+    std::array<double, 2> tiltDbPerOctave{-3, 3};  // about 1 kHz
+    double maskProbability = 0;
+    std::array<double, 2> maskBins{1, 8};  // the width of each of two masks, in mel bins
+    bool spectralEffects() const { return enabled() && (colourProbability > 0 || maskProbability > 0); }
 
     bool enabled() const { return copies > 0; }
     // "off" (no copies) or "real-voices" (every effect, 4 copies). Throws Error for other names.
