@@ -12,7 +12,7 @@ RigFieldMagnitudes rigFieldMagnitudes(const FaceRig& rig) {
         RigControls c;
         c.*field = 1.0;
         const std::vector<float> posed = rig.evaluate(c);
-        out.controls.push_back(name);
+        out.controls.emplace_back(name);
         for (std::size_t v = 0; v < out.vertices; ++v) {
             const double dx = posed[3 * v] - neutral[3 * v], dy = posed[3 * v + 1] - neutral[3 * v + 1],
                          dz = posed[3 * v + 2] - neutral[3 * v + 2];
