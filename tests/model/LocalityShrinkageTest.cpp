@@ -73,23 +73,13 @@ TEST(LocalityShrinkage, ConfigKeysAreOffByDefaultAndChecked) {
 }
 
 TEST(LocalityShrinkage, AfterTrainingNoElementReachesPastItsFarRadius) {
-    const std::string dir = test::tempDir("locality");
-    std::filesystem::remove_all(dir);
-    std::filesystem::create_directories(dir);
-    const std::string config = dir + "/c.json";
     // A strength that pins every entry past the far radius within one step of the optimiser.
-    std::ofstream(config) << nlohmann::json{
-        {"preset", "tiny"},
-        {"locality_strength", 50.0},
-        {"locality_radius", {0.1, 0.3}},
-        {"locality_ramp", 0.0},
-        {"epochs", 3}}.dump();
-    TrainOptions o;
-    o.dataDir = test::trainedModel().corpus;
-    o.runDir = dir + "/run";
-    o.config = config;
-    o.threads = 1;
-    o.seed = 3;
+    const auto config = nlohmann::json{{"preset", "tiny"},
+                                       {"locality_strength", 50.0},
+                                       {"locality_radius", {0.1, 0.3}},
+                                       {"locality_ramp", 0.0},
+                                       {"epochs", 3}};
+    const TrainOptions o = test::tinyRunWithConfig("locality", config.dump(), 3);
     const FaceModel m = loadModel(train(o, {}, {}));
     EXPECT_EQ(m->config().localityStrength, 50.0);
     // Every subject of the tiny corpus has the same grid, translated: the distances the trainer

@@ -303,18 +303,8 @@ TEST(Training, ProximalL1ZeroesTheEntriesTheMotionDoesNotNeed) {
     // The tiny corpus' grid moves only some vertices; the same short run with the L1 through
     // Adam (the paper) and as a proximal step. Strength 0.5 so that a 30-step run shows it.
     auto run = [](const std::string& name, double proximal) {
-        const std::string dir = test::tempDir(name);
-        std::filesystem::remove_all(dir);
-        std::filesystem::create_directories(dir);
-        const std::string config = dir + "/c.json";
-        std::ofstream(config) << nlohmann::json{{"preset", "tiny"}, {"l1_proximal", proximal}, {"epochs", 5}}.dump();
-        TrainOptions o;
-        o.dataDir = test::trainedModel().corpus;
-        o.runDir = dir + "/run";
-        o.config = config;
-        o.threads = 1;
-        o.seed = 3;
-        return loadModel(train(o, {}, {}));
+        const auto config = nlohmann::json{{"preset", "tiny"}, {"l1_proximal", proximal}, {"epochs", 5}};
+        return loadModel(train(test::tinyRunWithConfig(name, config.dump(), 3), {}, {}));
     };
     const FaceModel paper = run("l1-adam", 0.0), proximal = run("l1-prox", 0.5);
     const auto zeros = [](const FaceModel& m) { return (m->embedding() == 0).sum().item<int64_t>(); };

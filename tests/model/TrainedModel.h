@@ -1,6 +1,7 @@
 #pragma once
 // One tiny model trained once per test binary on the tiny corpus, shared by the tests that need
 // a real checkpoint.
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,15 @@ inline model::TrainOptions tinyRun(const std::string& name, long epochs = 50, un
     o.epochs = epochs;
     o.threads = 1;
     o.seed = seed;
+    return o;
+}
+
+// tinyRun with a config file `json` written beside the run (its epochs count, not tinyRun's).
+inline model::TrainOptions tinyRunWithConfig(const std::string& name, const std::string& json, unsigned seed) {
+    model::TrainOptions o = tinyRun(name, -1, seed);
+    std::filesystem::create_directories(tempDir(name));
+    o.config = tempDir(name) + "/config.json";
+    std::ofstream(o.config) << json;
     return o;
 }
 
