@@ -65,6 +65,9 @@ TEST(LocalityShrinkage, ConfigKeysAreOffByDefaultAndChecked) {
     EXPECT_EQ(c.localityStrength, 2.0);
     EXPECT_EQ(ModelConfig::fromJson(c.toJson()).localityRadius[1], 0.3);
     EXPECT_THROW(ModelConfig::fromJson({{"preset", "tiny"}, {"locality_radius", {0.3, 0.1}}}), Error);
+    EXPECT_THROW(ModelConfig::fromJson({{"preset", "tiny"}, {"locality_radius", {0.1, 0.2, 0.3}}}), Error);
+    // A template whose vertices coincide has no regions: refused, not divided by zero.
+    EXPECT_THROW(LocalityShrinkage(torch::zeros({30}), {0.1, 0.3}), Error);
     EXPECT_THROW(ModelConfig::fromJson({{"preset", "tiny"}, {"locality_strength", -1}}), Error);
     // A checkpoint's config from before the key existed was trained without it.
     auto old = ModelConfig::fromPreset("default").toJson();

@@ -18,7 +18,7 @@ using namespace parley::model;
 
 namespace {
 
-constexpr double kFloor = -13.815510557964274;  // log(1e-6)
+const double kFloor = MelSpectrogram::logFloor();  // digital silence
 
 AugmentationSettings spectral(double colour, double mask) {
     AugmentationSettings s = AugmentationSettings::preset("real-voices");

@@ -20,8 +20,9 @@ public:
     void apply(const torch::Tensor& W, double amount) const;
 
 private:
-    torch::Tensor positions_;  // (N, 3)
-    double near_, far_;        // absolute distances
+    torch::Tensor weightsFor(const torch::Tensor& magnitude) const;  // (C, N) magnitudes -> lambda
+    torch::Tensor positions_;                                        // (N, 3)
+    double near_, far_;                                              // absolute distances
 };
 
 }  // namespace parley::model

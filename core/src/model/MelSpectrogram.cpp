@@ -36,9 +36,9 @@ MelSpectrogram::MelSpectrogram(int bins, int sampleRate, double warp) : bins_(bi
     // Triangles equally spaced on the mel scale between 0 Hz and Nyquist.
     filterbank_ = torch::zeros({fftBins, bins}, opts);
     auto fb = filterbank_.accessor<float, 2>();
-    const double melMax = hzToMel(sampleRate / 2.0);
+    // Edge i is the centre of bin i - 1: 0 Hz, every bin's centre, Nyquist.
     std::vector<double> edges(bins + 2);
-    for (int i = 0; i < bins + 2; ++i) edges[i] = melToHz(melMax * i / (bins + 1));
+    for (int i = 0; i < bins + 2; ++i) edges[i] = centreFrequency(i - 1, bins, sampleRate);
     for (int m = 0; m < bins; ++m) {
         const double lo = edges[m], mid = edges[m + 1], hi = edges[m + 2];
         for (int f = 0; f < fftBins; ++f) {
@@ -90,7 +90,7 @@ torch::Tensor MelSpectrogram::logMel(const torch::Tensor& frames) const {
     const auto re = torch::matmul(windowed, cosBasis_);
     const auto im = torch::matmul(windowed, sinBasis_);
     const auto mel = torch::matmul(re * re + im * im, filterbank_);  // (B, frames, bins)
-    return torch::log(mel + 1e-6).transpose(1, 2);
+    return torch::log(mel + kPowerFloor).transpose(1, 2);
 }
 
 torch::Tensor utteranceNormalised(const torch::Tensor& logMel) {

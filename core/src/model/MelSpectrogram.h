@@ -2,6 +2,8 @@
 // Log-mel filterbank of 16 kHz mono audio at 50 frames/s (25 ms Hann window, hop 320 samples,
 // centred frames with reflect padding), computed with plain torch ops: framing by unfold, a DFT
 // as a matrix product, an HTK-scale triangular filterbank, log with a small floor.
+#include <cmath>
+
 #include <torch/torch.h>
 
 namespace parley::model {
@@ -16,6 +18,9 @@ class MelSpectrogram {
 public:
     static constexpr int kHop = 320;     // 20 ms at 16 kHz -> 50 Hz frames
     static constexpr int kWindow = 400;  // 25 ms
+    // Added to the mel power before the log: digital silence reads as logFloor().
+    static constexpr double kPowerFloor = 1e-6;
+    static double logFloor() { return std::log(kPowerFloor); }
     // `warp` != 1 warps the filterbank's frequency axis for vocal tract length perturbation
     // (VTLP, Jaitly & Hinton 2013): the energy at f Hz is read as if it were at warp * f (up to
     // 4.8 kHz, then linearly back to Nyquist), as a shorter (warp > 1) or longer vocal tract
@@ -31,7 +36,8 @@ public:
     torch::Tensor frames(const torch::Tensor& piece, int64_t offset, int64_t first, int64_t count,
                          int64_t clipLength) const;
     int bins() const { return bins_; }
-    // The centre of mel bin `bin` of a `bins`-bin filterbank, in Hz (unwarped).
+    // The centre of mel bin `bin` of a `bins`-bin filterbank, in Hz (unwarped); -1 and `bins`
+    // give the filterbank's outer edges, 0 Hz and Nyquist.
     static double centreFrequency(int bin, int bins, int sampleRate);
     // Log-mel frames of explicit windows (B, F, window) -> (B, bins, F), padding already done by
     // the caller: the live stream frames its own samples exactly as operator() would.

@@ -185,6 +185,9 @@ ModelConfig ModelConfig::fromJson(const nlohmann::json& j) {
         get("beta", c.beta);
         get("l1_proximal", c.l1Proximal);
         get("locality_strength", c.localityStrength);
+        // Exactly [near, far]: a longer list would otherwise be read by its first two numbers.
+        if (j.contains("locality_radius") && !(j["locality_radius"].is_array() && j["locality_radius"].size() == 2))
+            throw Error("locality_radius must be [near, far]");
         get("locality_radius", c.localityRadius);
         get("locality_ramp", c.localityRamp);
         get("composite", c.composite);

@@ -12,8 +12,6 @@ namespace {
 
 enum Stream : std::uint64_t { kColour = 1, kMask };
 
-constexpr double kFloor = -13.815510557964274;  // log(1e-6), MelSpectrogram's floor
-
 }  // namespace
 
 SpectralRecipe drawSpectralRecipe(const AugmentationSettings& s, std::uint64_t seed, int bins) {
@@ -61,20 +59,21 @@ torch::Tensor applySpectralRecipe(const torch::Tensor& logMel, const SpectralRec
     if (r.empty() || logMel.size(1) == 0) return logMel;
     torch::NoGradGuard guard;
     const int bins = int(logMel.size(0));
-    const auto silent = logMel <= kFloor + 1e-3;
+    const double floor = MelSpectrogram::logFloor();
+    const auto silent = logMel <= floor + 1e-3;
     auto x = logMel.clone();
     if (r.colours()) {
         const auto db = colouringDb(r, bins);
         auto curve = torch::empty({bins, 1}, logMel.options());
         auto c = curve.accessor<float, 2>();
         for (int m = 0; m < bins; ++m) c[m][0] = float(db[std::size_t(m)] * std::log(10.0) / 10.0);  // dB -> ln power
-        x = torch::where(silent, x, (x + curve).clamp_min(kFloor));
+        x = torch::where(silent, x, (x + curve).clamp_min(floor));
     }
     for (const auto& [first, width] : r.masks) {
-        const auto band = x.narrow(0, first, width);
+        auto band = x.narrow(0, first, width);  // a view: copy_ writes into x
         const auto heard = silent.narrow(0, first, width).logical_not().to(x.dtype());
         const auto mean = (band * heard).sum(1, /*keepdim=*/true) / heard.sum(1, /*keepdim=*/true).clamp_min(1.0);
-        x.narrow(0, first, width).copy_(torch::where(heard > 0, mean.expand_as(band), band));
+        band.copy_(torch::where(heard > 0, mean.expand_as(band), band));
     }
     return x;
 }
