@@ -25,30 +25,35 @@ namespace {
 const char* kPlyBody =
     "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
 
+// The error of reading `text` as the PLY file `name` in `dir`; every such error names the file.
+std::string plyError(const ScratchDir& dir, const std::string& name, const std::string& text) {
+    const std::string path = dir.file(name);
+    writeBytes(path, text);
+    const std::string message = errorOf([&] { readMesh(path); });
+    EXPECT_THAT(message, HasSubstr(path));
+    return message;
+}
+
 // ply-fuzz: OpenMesh appends a property to the last element without checking there is one.
 TEST(FuzzFindings, PlyPropertyBeforeAnyElementIsAnErrorNotACrash) {
     ScratchDir dir("fuzz-finding");
-    const std::string path = dir.file("early-property.ply");
-    writeBytes(path, std::string("ply\nformat ascii 1.0\nproperty double z\nelement vertex 3\nproperty float x\n"
-                                 "property float y\n") +
-                         kPlyBody);
-    const std::string message = errorOf([&] { readMesh(path); });
-    EXPECT_THAT(message, HasSubstr(path));
-    EXPECT_THAT(message, HasSubstr("a property comes before any element"));
+    EXPECT_THAT(plyError(dir, "early-property.ply",
+                         std::string("ply\nformat ascii 1.0\nproperty double z\nelement vertex 3\nproperty float x\n"
+                                     "property float y\n") +
+                             kPlyBody),
+                HasSubstr("a property comes before any element"));
 }
 
 // ply-fuzz: OpenMesh's header loop never ends when the file runs out before end_header, also
 // when the magic is upper case (which OpenMesh accepts and the check used to skip).
 TEST(FuzzFindings, PlyHeaderWithoutEndHeaderIsAnErrorNotAHang) {
     ScratchDir dir("fuzz-finding");
-    for (const char* magic : {"ply", "PLY"}) {
-        const std::string path = dir.file(std::string("no-end-") + magic + ".ply");
-        writeBytes(path,
-                   std::string(magic) + "\nformat binary_little_endian 1.0\nelement vertex 5\nproperty float x\n");
-        const std::string message = errorOf([&] { readMesh(path); });
-        EXPECT_THAT(message, HasSubstr(path)) << magic;
-        EXPECT_THAT(message, HasSubstr("no end_header line")) << magic;
-    }
+    for (const char* magic : {"ply", "PLY"})
+        EXPECT_THAT(
+            plyError(dir, std::string("no-end-") + magic + ".ply",
+                     std::string(magic) + "\nformat binary_little_endian 1.0\nelement vertex 5\nproperty float x\n"),
+            HasSubstr("no end_header line"))
+            << magic;
 }
 
 // ply-fuzz: a header line OpenMesh's >> cannot read hung it too: a version that is not a number
@@ -63,19 +68,18 @@ TEST(FuzzFindings, PlyHeaderLinesOpenMeshCannotParseAreErrorsNotHangs) {
         {"format binary_little_endian 1.0\nproperter\n", "unknown header line 'properter'"},
         {"format ascii 1.0\nelement vertex 3 junk\n", "unexpected 'junk'"},
     };
-    for (const auto& [header, problem] : cases) {
-        const std::string path = dir.file("bad-header.ply");
-        writeBytes(path, "ply\n" + std::string(header) + vertex + kPlyBody);
-        EXPECT_THAT(errorOf([&] { readMesh(path); }), HasSubstr(problem)) << header;
-    }
+    for (const auto& [header, problem] : cases)
+        EXPECT_THAT(plyError(dir, "bad-header.ply", "ply\n" + std::string(header) + vertex + kPlyBody),
+                    HasSubstr(problem))
+            << header;
 }
 
 TEST(FuzzFindings, PlyWithoutAKnownFormatIsAnError) {
     ScratchDir dir("fuzz-finding");
-    const std::string path = dir.file("no-format.ply");
-    writeBytes(path,
-               std::string("ply\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n") + kPlyBody);
-    EXPECT_THAT(errorOf([&] { readMesh(path); }), HasSubstr("corrupt ply header (no format line)"));
+    EXPECT_THAT(plyError(dir, "no-format.ply",
+                         std::string("ply\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n") +
+                             kPlyBody),
+                HasSubstr("corrupt ply header (no format line)"));
 }
 
 // ply-fuzz (2026-12-16 campaign): a second format line. OpenMesh read the file by the first
@@ -83,13 +87,11 @@ TEST(FuzzFindings, PlyWithoutAKnownFormatIsAnError) {
 // and OpenMesh ran out of memory reserving the vertices.
 TEST(FuzzFindings, PlyWithTwoFormatLinesIsAnErrorNotAMemoryBomb) {
     ScratchDir dir("fuzz-finding");
-    const std::string path = dir.file("two-formats.ply");
-    writeBytes(path, std::string("ply\nformat ascii 1.0\nformat binary_little_endian 1.0\nelement vertex "
-                                 "888888888888883\nproperty float x\nproperty float y\nproperty float z\n") +
-                         kPlyBody);
-    const std::string message = errorOf([&] { readMesh(path); });
-    EXPECT_THAT(message, HasSubstr(path));
-    EXPECT_THAT(message, HasSubstr("more than one format line"));
+    EXPECT_THAT(plyError(dir, "two-formats.ply",
+                         std::string("ply\nformat ascii 1.0\nformat binary_little_endian 1.0\nelement vertex "
+                                     "888888888888883\nproperty float x\nproperty float y\nproperty float z\n") +
+                             kPlyBody),
+                HasSubstr("more than one format line"));
 }
 
 // zip-fuzz: an archive with an empty directory made the check memcpy from a null pointer.

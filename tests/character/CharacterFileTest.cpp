@@ -117,12 +117,6 @@ TEST(CharacterFile, OtherFilesAndNewerVersionsAreRefused) {
     EXPECT_NE(readError(path).find("truncated"), std::string::npos);
 }
 
-}  // namespace
-}  // namespace parley::test
-
-namespace parley::test {
-namespace {
-
 // Found by fuzzing (characterfile-fuzz): a file that is one line, without the newline that ends
 // it, made the header's size wrap around and allocate 2^64 bytes (an exception naming nothing).
 TEST(CharacterFile, AFileOfOneLineIsATruncatedHeader) {
