@@ -9,6 +9,7 @@
 
 #include "CommandRegistry.h"
 #include "DeviceOption.h"
+#include "PrecisionOption.h"
 #include "ResourcePaths.h"
 #include "StyleOptions.h"
 #include "parley/base/Audio.h"
@@ -41,7 +42,7 @@ int runAnimate(parley::cli::Arguments& args) {
     const std::string device = parley::cli::deviceOption(args);
     const bool dense = args.flag("dense");
     const bool keepSilenceMotion = args.flag("keep-silence-motion");
-    const auto precision = parley::hubert::parsePrecision(args.option("precision", "fp32"));
+    const auto requestedPrecision = parley::hubert::parsePrecision(args.option("precision", "fp32"));
     const double sparseThreshold = args.number("sparse-threshold", 0.0);
     args.finish();
     if (!(sparseThreshold >= 0) || sparseThreshold >= 1) throw parley::Error("--sparse-threshold must be in [0, 1)");
@@ -49,6 +50,7 @@ int runAnimate(parley::cli::Arguments& args) {
         throw parley::Error(
             "give --template or --character, not both (a character carries the template it was fitted to)");
 
+    const auto precision = parley::cli::precisionFor(requestedPrecision, device);
     parley::model::setComputeThreads(threads);
     const std::string checkpoint = modelPath.empty() ? parley::cli::defaultModelPath() : modelPath;
     parley::model::Animator animator(checkpoint, hubert, device);
@@ -153,8 +155,9 @@ const parley::cli::RegisterCommand reg{
      "  --threads N           compute threads (default: all cores)\n"
      "  --device D            auto | cpu | cuda | cuda:N (default auto: CUDA when libtorch has it)\n"
      "  --precision P         fp32 (default) | bf16: the audio encoder's and decoder's convolutions in\n"
-     "                        bf16 (faster on CPUs with AVX-512 BF16; vertices within about 1% of\n"
-     "                        the largest fp32 motion, see parley-cli bench)\n"
+     "                        bf16 (faster on CPUs with AVX-512 BF16; vertices within about 2% of\n"
+     "                        the largest fp32 motion, see parley-cli bench). A CPU without bf16\n"
+     "                        instructions runs fp32 instead (emulated bf16 is several times slower)\n"
      "  --dense               glTF: store every morph target densely (default: sparse where smaller)\n"
      "  --sparse-threshold F  glTF: leave out of sparse targets the vertices that move less than F x\n"
      "                        the element's largest displacement (default 0: only exact zeros)\n",

@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "parley/base/Error.h"
+#include "parley/hubert/Precision.h"
 #include "parley/model/Benchmark.h"
 #include "parley/model/Device.h"
 #include "parley/model/Distributed.h"
@@ -172,7 +173,11 @@ int runBench(parley::cli::Arguments& args) {
         return 0;
     }
 
-    std::cout << "CPU: " << parley::model::cpuModel() << "\n";
+    std::cout << "CPU: " << parley::model::cpuModel()
+              << (parley::hubert::cpuHasNativeBf16()
+                      ? ""
+                      : " (no bf16 instructions: the bf16 figures are libtorch's emulation)")
+              << "\n";
     for (const auto& preset : presets) {
         o.preset = preset;
         const auto r = parley::model::benchmark(o);

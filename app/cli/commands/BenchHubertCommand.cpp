@@ -12,6 +12,7 @@
 #include "CommandRegistry.h"
 #include "parley/base/Error.h"
 #include "parley/hubert/Benchmark.h"
+#include "parley/hubert/Precision.h"
 
 namespace parley::cli {
 namespace {
@@ -104,9 +105,10 @@ int runBenchHubert(Arguments& args) {
     std::cout << buf;
     if (o.bf16) {
         std::snprintf(buf, sizeof buf,
-                      "parley bf16: %.3f s per second of audio (%.2fx fp32; oneDNN %s)\n"
+                      "parley bf16: %.3f s per second of audio (%.2fx fp32; oneDNN %s%s)\n"
                       "bf16 error vs fp32, last layer: max %.4g, mean %.4g (max |fp32| %.3g)\n",
                       r.bf16PerSecond, r.fp32PerSecond / r.bf16PerSecond, r.mkldnnBf16 ? "on" : "off",
+                      hubert::cpuHasNativeBf16() ? "" : "; this CPU has no bf16 instructions: emulated",
                       r.bf16MaxAbsError, r.bf16MeanAbsError, r.fp32MaxAbs);
         std::cout << buf << "bf16 max error per layer:";
         for (double e : r.bf16LayerMaxAbsError) std::snprintf(buf, sizeof buf, " %.3g", e), std::cout << buf;

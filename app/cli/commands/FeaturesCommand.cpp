@@ -6,6 +6,7 @@
 
 #include "CommandRegistry.h"
 #include "DeviceOption.h"
+#include "PrecisionOption.h"
 #include "parley/base/Audio.h"
 #include "parley/base/Error.h"
 #include "parley/base/Npy.h"
@@ -36,6 +37,7 @@ int runFeatures(Arguments& args) {
     if (precision == hubert::Precision::BFloat16 && device != "cpu")
         throw Error("--dtype bf16 runs on the CPU only (libtorch's CPU autocast); use --dtype fp32 with --device " +
                     device);
+    const auto run = precisionFor(precision, device);
     if (encoder != "hubert" && encoder != "wav2vec2")
         throw Error("unknown --encoder '" + encoder + "' (supported: hubert, which also runs wav2vec2 checkpoints)");
     if (window < 1.0) throw Error("--window must be at least 1 second");
@@ -46,7 +48,7 @@ int runFeatures(Arguments& args) {
     const auto start = std::chrono::steady_clock::now();
     auto extractor = hubert::FeatureExtractor::load(path, device);
     const auto loaded = std::chrono::steady_clock::now();
-    const auto features = extractor.extract(clip.mono16k, layer, precision, {}, window, overlap);
+    const auto features = extractor.extract(clip.mono16k, layer, run, {}, window, overlap);
     const auto done = std::chrono::steady_clock::now();
     writeNpy(outPath, features.data.data(), {features.frames, features.channels});
 
@@ -60,7 +62,7 @@ int runFeatures(Arguments& args) {
                       "%s: %zu frames x %zu channels at %.0f Hz (layer %d of %d, %s, %s-norm, %s input, %s)\n"
                       "weights %s; load %.2f s, extract %.2f s for %.2f s of audio (%.3f s per second)\n",
                       outPath.c_str(), features.frames, features.channels, features.frameRate, shown, c.numHiddenLayers,
-                      hubert::precisionName(precision), c.doStableLayerNorm ? "pre" : "post",
+                      hubert::precisionName(run), c.doStableLayerNorm ? "pre" : "post",
                       extractor.doNormalize() ? "normalised" : "raw", device.c_str(), extractor.weightsFile().c_str(),
                       std::chrono::duration<double>(loaded - start).count(), compute, seconds,
                       seconds > 0 ? compute / seconds : 0.0);

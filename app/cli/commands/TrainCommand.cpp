@@ -12,6 +12,7 @@
 #include "CommandRegistry.h"
 #include "DeviceOption.h"
 #include "LocalRanks.h"
+#include "PrecisionOption.h"
 #include "ProgressJson.h"
 #include "parley/hubert/Precision.h"
 #include "parley/hubert/WeightsLocation.h"
@@ -124,7 +125,7 @@ int train(parley::cli::Arguments& args, bool json) {
     o.shipPath = args.option("ship", "");
     o.keepEvery = args.atLeast("keep-every", 0, 0);
     o.augment = args.option("augment", "");
-    o.precision = parley::hubert::parsePrecision(args.option("precision", "fp32"));
+    o.precision = parley::cli::precisionFor(parley::hubert::parsePrecision(args.option("precision", "fp32")), o.device);
     o.vertexSpaceLoss = args.flag("vertex-loss");
     const bool root = o.distributed.rank == 0;
     // One progress line on the terminal: rank 0's; none with --progress-json.
@@ -216,7 +217,8 @@ const parley::cli::RegisterCommand reg{
      "  --device D           auto | cpu | cuda | cuda:N (default auto: CUDA when available)\n"
      "  --precision P        fp32 (default) | bf16: the audio encoder's and decoder's convolutions,\n"
      "                       forward and backward, in bf16 (CPU autocast; fp32 master weights, norms,\n"
-     "                       W and loss; faster on CPUs with AVX-512 BF16, see parley-cli bench)\n"
+     "                       W and loss; faster on CPUs with AVX-512 BF16, see parley-cli bench; a CPU\n"
+     "                       without bf16 instructions trains in fp32 instead)\n"
      "  --vertex-loss        compute the loss through the predicted vertices, its definition, instead\n"
      "                       of the equal and faster form on the motion features (for comparison)\n"
      "\n"

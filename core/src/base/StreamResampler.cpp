@@ -4,13 +4,17 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <string>
 
+#include "base/PolyphaseResampler.h"
 #include "parley/base/Error.h"
 
 namespace parley {
 
 struct StreamResampler::State {
-    SRC_STATE* src = nullptr;
+    std::unique_ptr<PolyphaseResampler> polyphase;  // the usual rates: whole numbers, small ratio
+    SRC_STATE* src = nullptr;                       // any other
     ~State() {
         if (src) src_delete(src);
     }
@@ -21,6 +25,16 @@ StreamResampler::StreamResampler(double fromRate, double toRate, Quality quality
     if (!(fromRate > 0) || !(toRate > 0) || !src_is_valid_ratio(ratio_))
         throw Error("cannot resample audio from " + std::to_string(fromRate) + " Hz to " + std::to_string(toRate) +
                     " Hz");
+    // One design for both qualities: it costs little enough for the live input, and the
+    // microphone then gives the model the features a file does.
+    // PARLEY_RESAMPLER=libsamplerate keeps every rate on libsamplerate (the baseline of
+    // `parley-cli bench-audio`, and a way to rule the converter out when a result looks wrong).
+    const char* engine = std::getenv("PARLEY_RESAMPLER");
+    const bool libsamplerateOnly = engine && std::string(engine) == "libsamplerate";
+    if (!libsamplerateOnly && PolyphaseResampler::supports(fromRate, toRate)) {
+        state_->polyphase = std::make_unique<PolyphaseResampler>(fromRate, toRate, PolyphaseResampler::Design{});
+        return;
+    }
     int error = 0;
     state_->src = src_new(quality == Quality::Best ? SRC_SINC_BEST_QUALITY : SRC_SINC_MEDIUM_QUALITY, 1, &error);
     if (!state_->src) throw Error(std::string("audio resampler: ") + src_strerror(error));
@@ -62,9 +76,13 @@ void run(SRC_STATE* src, double ratio, const float* in, std::size_t count, bool 
 
 void StreamResampler::process(const float* in, std::size_t count, std::vector<float>& out) {
     if (count == 0) return;
+    if (state_->polyphase) return state_->polyphase->process(in, count, out);
     run(state_->src, ratio_, in, count, false, out);
 }
 
-void StreamResampler::flush(std::vector<float>& out) { run(state_->src, ratio_, nullptr, 0, true, out); }
+void StreamResampler::flush(std::vector<float>& out) {
+    if (state_->polyphase) return state_->polyphase->flush(out);
+    run(state_->src, ratio_, nullptr, 0, true, out);
+}
 
 }  // namespace parley
