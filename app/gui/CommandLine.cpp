@@ -62,9 +62,9 @@ CommandLine parseCommandLine(const QStringList& arguments) {
         QStringLiteral("N"));
     const QCommandLineOption benchViewport(
         QStringLiteral("bench-viewport"),
-        QCoreApplication::translate(
-            "main",
-            "Time N frames of playback rendering (5k and 21k vertices, with and without MSAA), print fps, exit."),
+        QCoreApplication::translate("main",
+                                    "Time N frames of playback rendering (5k to 100k vertices, with and without MSAA, "
+                                    "and the level of detail of the big ones), print fps, exit."),
         QStringLiteral("N"));
     const QCommandLineOption train(
         QStringLiteral("train"),

@@ -11,6 +11,7 @@
 #include <numeric>
 
 #include "parley/synth/ProceduralHead.h"
+#include "viewport/LevelOfDetail.h"
 #include "viewport/MeshGeometry.h"
 #include "viewport/OffscreenRenderer.h"
 
@@ -72,15 +73,22 @@ parley::Mesh denserFace(const parley::Mesh& mesh, std::size_t targetVertices) {
     return widgets::subdivideMidpoint(mesh, refine);
 }
 
+// With `lod`, each full frame is gathered to the LOD's vertices first, as the viewport does.
 void run(OffscreenRenderer& renderer, const std::vector<std::vector<float>>& frames, int first, int count,
-         const widgets::Camera& camera, QSize size, Timing* timing) {
+         const widgets::Camera& camera, QSize size, Timing* timing, const widgets::LevelOfDetail* lod = nullptr) {
     const RenderStyle style;
+    std::vector<float> gathered(lod ? lod->vertexCount() * 3 : 0);
     renderer.finish();
     QElapsedTimer timer;
     timer.start();
     const std::clock_t cpu = std::clock();  // all of the process's threads: llvmpipe rasterises on its own
     for (int f = first; f < first + count; ++f) {
-        renderer.draw(frames[f % frames.size()].data(), {}, camera, size, style);
+        const float* positions = frames[f % frames.size()].data();
+        if (lod) {
+            lod->gather(positions, 3, gathered.data());
+            positions = gathered.data();
+        }
+        renderer.draw(positions, {}, camera, size, style);
         renderer.finish();  // a window's buffer swap waits for its frame: frames do not overlap
     }
     if (!timing) return;
@@ -119,6 +127,39 @@ void compare(const parley::Mesh& mesh, int samples, double movingShare, int fram
     std::fflush(stdout);
 }
 
+// The full mesh against its level of detail (what the viewport draws while playing on a software
+// renderer), in alternating rounds as above; the LOD's build is timed once.
+void compareLevelOfDetail(const parley::Mesh& mesh, double movingShare, int frames, QSize size) {
+    QElapsedTimer built;
+    built.start();
+    const widgets::LevelOfDetail lod = widgets::LevelOfDetail::build(mesh);
+    const double buildSeconds = double(built.nsecsElapsed()) / 1e9;
+    if (!lod.valid()) return;
+    const auto poses = wobble(mesh, movingShare);
+    OffscreenRenderer full(0), light(0);
+    widgets::Camera camera;
+    const widgets::Bounds b = widgets::boundsOf(mesh.positions.data(), mesh.vertexCount());
+    camera.frame(b.center, b.radius);
+    full.setMesh(mesh);
+    light.setMesh(lod.mesh());
+    run(full, poses, 0, 3, camera, size, nullptr);
+    run(light, poses, 0, 3, camera, size, nullptr, &lod);
+    Timing timing[2];
+    const int perRound = std::max(1, frames / kRounds);
+    for (int round = 0; round < kRounds; ++round)
+        for (int k = 0; k < 2; ++k) {
+            const int which = (round + k) % 2;
+            run(which == 0 ? light : full, poses, 3 + round * perRound, perRound, camera, size, &timing[which],
+                which == 0 ? &lod : nullptr);
+        }
+    std::printf(
+        "  %6zu vertices, no MSAA, %3.0f%% moving, level of detail: %6zu vertices, %6zu triangles (built in %.2f s):"
+        " %6.1f fps, %5.1f ms CPU (full mesh %6.1f fps, %5.1f ms CPU): %.2fx fps\n",
+        mesh.vertexCount(), 100 * movingShare, lod.vertexCount(), lod.mesh().faceCount(), buildSeconds, timing[0].fps(),
+        timing[0].cpuMs(), timing[1].fps(), timing[1].cpuMs(), timing[0].fps() / std::max(timing[1].fps(), 1e-9));
+    std::fflush(stdout);
+}
+
 }  // namespace
 
 int runViewportBenchmark(int frames) {
@@ -142,6 +183,9 @@ int runViewportBenchmark(int frames) {
     // The app turns multisampling off on software renderers; big meshes are timed without it.
     for (const parley::Mesh* mesh : {&denser, &character})
         for (double share : {1.0, 0.3}) compare(*mesh, 0, share, frames, size);
+    // What the viewport draws of them while playing on a software renderer.
+    for (const parley::Mesh* mesh : {&denser, &character})
+        for (double share : {1.0, 0.3}) compareLevelOfDetail(*mesh, share, frames, size);
     return 0;
 }
 

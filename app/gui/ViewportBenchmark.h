@@ -8,7 +8,9 @@
 // the one before issue 17 (MeshRenderer::setLegacyPath) in alternating rounds in the same run, so a
 // busy machine slows both alike, and prints their ratio; wall-clock fps and the process's CPU
 // time per frame (less sensitive to other jobs on a shared machine). Each frame is waited for, as
-// a window's buffer swap does.
+// a window's buffer swap does. The big meshes are also timed as the viewport draws them while playing
+// on a software renderer, as their level of detail (LevelOfDetail, its build timed), in alternating
+// rounds with the full mesh.
 namespace parley::gui {
 
 int runViewportBenchmark(int frames);

@@ -22,6 +22,7 @@
 #include "parley/model/Trainer.h"
 #include "timeline/AudioPlayer.h"
 #include "training/TrainingMonitor.h"
+#include "viewport/RendererKind.h"
 #include "viewport/Viewport.h"
 
 namespace {
@@ -38,12 +39,20 @@ void chooseMultisampling() {
         if (probe.create() && probe.makeCurrent(&surface)) {
             const QString renderer =
                 QString::fromLatin1(reinterpret_cast<const char*>(probe.functions()->glGetString(GL_RENDERER)));
-            if (renderer.contains(QLatin1String("llvmpipe")) || renderer.contains(QLatin1String("softpipe")) ||
-                renderer.contains(QLatin1String("swrast")))
-                parley::widgets::Viewport::setPreferredSamples(0);
+            if (parley::widgets::isSoftwareRenderer(renderer)) parley::widgets::Viewport::setPreferredSamples(0);
             probe.doneCurrent();
         }
     }
+}
+
+// The viewports draw big meshes with a level of detail while they move on software renderers;
+// PARLEY_VIEWPORT_LOD=0 turns that off, =1 on for every renderer.
+void chooseLevelOfDetail() {
+    using parley::widgets::Viewport;
+    if (!qEnvironmentVariableIsSet("PARLEY_VIEWPORT_LOD")) return;
+    Viewport::setDetailPolicy(qEnvironmentVariableIntValue("PARLEY_VIEWPORT_LOD") == 0
+                                  ? Viewport::DetailPolicy::Off
+                                  : Viewport::DetailPolicy::Always);
 }
 }  // namespace
 
@@ -64,6 +73,7 @@ int main(int argc, char** argv) {
     QApplication::setApplicationVersion(QStringLiteral(PARLEY_VERSION));
     parley::widgets::applyDarkTheme(app);
     chooseMultisampling();
+    chooseLevelOfDetail();
     // libtorch starts with one thread here; animate and re-decode on every core (and keep its big
     // activation blocks on the heap). Training sets its own count from its options.
     parley::model::setComputeThreads(0);

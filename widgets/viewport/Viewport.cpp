@@ -11,18 +11,26 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/CoreJob.h"
 #include "viewport/Colormap.h"
 #include "viewport/MotionUnits.h"
+#include "viewport/RendererKind.h"
 
 namespace parley::widgets {
 namespace {
 const QColor kBackgroundTop(58, 62, 70);
 const QColor kBackgroundBottom(24, 25, 29);
 constexpr float kBrushPixels = 18.f;
+// Playback at 8+ fps, a drag's mouse moves and a live stream's frames come closer than this.
+constexpr int kMotionGapMs = 150;
+constexpr int kSettleMs = 250;
 int gPreferredSamples = -1;
+Viewport::DetailPolicy gDetailPolicy = Viewport::DetailPolicy::Automatic;
 }  // namespace
 
 void Viewport::setPreferredSamples(int samples) { gPreferredSamples = samples; }
+
+void Viewport::setDetailPolicy(DetailPolicy policy) { gDetailPolicy = policy; }
 
 Viewport::Viewport(QWidget* parent) : QOpenGLWidget(parent) {
     if (gPreferredSamples >= 0) {
@@ -33,6 +41,18 @@ Viewport::Viewport(QWidget* parent) : QOpenGLWidget(parent) {
     setFocusPolicy(Qt::StrongFocus);
     setMinimumSize(320, 240);
     fpsClock_.start();
+    motionClock_.start();
+    motionStream_.setGap(kMotionGapMs);
+    settleTimer_.setSingleShot(true);
+    settleTimer_.setTimerType(Qt::PreciseTimer);
+    settleTimer_.setInterval(kSettleMs);
+    connect(&settleTimer_, &QTimer::timeout, this, [this] {
+        motionStream_.settle();
+        if (drewLod_) update();  // the full mesh, now that the picture is still
+    });
+    lodJob_ = std::make_unique<CoreJob>();
+    connect(lodJob_.get(), &CoreJob::failed, this,
+            [](const QString& message) { qWarning("Parley viewport: no level of detail: %s", qPrintable(message)); });
     connect(this, &QOpenGLWidget::frameSwapped, this, [this] {
         ++fpsFrames_;
         const qint64 ms = fpsClock_.elapsed();
@@ -52,8 +72,49 @@ Viewport::~Viewport() {
 }
 
 void Viewport::releaseGL() {
-    primary_.reset();
-    secondary_.reset();
+    for (Layer* layer : {&full_, &detail_}) {
+        layer->primary.reset();
+        layer->secondary.reset();
+    }
+}
+
+void Viewport::markStale(bool positions, bool scalars, bool colors) {
+    for (Layer* layer : {&full_, &detail_}) {
+        layer->positionsStale |= positions;
+        layer->scalarsStale |= scalars;
+        layer->colorsStale |= colors;
+    }
+}
+
+void Viewport::setMotionTimings(int gapMs, int settleMs) {
+    motionStream_.setGap(gapMs);
+    settleTimer_.setInterval(settleMs);
+}
+
+void Viewport::noteChange() {
+    motionStream_.change(motionClock_.elapsed());
+    if (motionStream_.moving()) settleTimer_.start();
+}
+
+bool Viewport::waitForLevelOfDetail(int timeoutMs) { return lodJob_->wait(timeoutMs); }
+
+// Built once per template mesh (setting the same mesh again keeps it), on the job's thread; a
+// newer mesh supersedes it and the result of an older one is dropped.
+void Viewport::requestLevelOfDetail() {
+    const bool wanted =
+        gDetailPolicy == DetailPolicy::Always || (gDetailPolicy == DetailPolicy::Automatic && softwareRenderer_);
+    if (!wanted || !mesh_ || mesh_ == lodMesh_ || !LevelOfDetail::worthBuilding(*mesh_)) return;
+    std::shared_ptr<const parley::Mesh> mesh = lodMesh_ = mesh_;
+    lodJob_->supersede([this, mesh](const parley::Progress& progress) -> CoreJob::Delivery {
+        auto lod = std::make_shared<const LevelOfDetail>(
+            LevelOfDetail::build(*mesh, LevelOfDetail::kTargetVertices, progress));
+        return [this, mesh, lod] {
+            if (mesh != mesh_ || !lod->valid()) return;
+            lod_ = lod;
+            lodTopologyDirty_ = true;
+            update();
+        };
+    });
 }
 
 void Viewport::initializeGL() {
@@ -62,9 +123,15 @@ void Viewport::initializeGL() {
         qWarning("Parley viewport: OpenGL 3.3 core profile is not available");
         return;
     }
-    primary_ = std::make_unique<MeshRenderer>(gl_);
-    secondary_ = std::make_unique<MeshRenderer>(gl_);
-    topologyDirty_ = positionsDirty_ = scalarsDirty_ = true;
+    for (Layer* layer : {&full_, &detail_}) {
+        layer->primary = std::make_unique<MeshRenderer>(gl_);
+        layer->secondary = std::make_unique<MeshRenderer>(gl_);
+    }
+    softwareRenderer_ =
+        isSoftwareRenderer(QString::fromLatin1(reinterpret_cast<const char*>(gl_->glGetString(GL_RENDERER))));
+    topologyDirty_ = true;
+    lodTopologyDirty_ = lod_ != nullptr;
+    markStale(true, true, true);
     connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, [this] {
         makeCurrent();
         releaseGL();
@@ -74,7 +141,14 @@ void Viewport::initializeGL() {
 
 void Viewport::setMesh(std::shared_ptr<const parley::Mesh> mesh) {
     mesh_ = std::move(mesh);
-    topologyDirty_ = positionsDirty_ = scalarsDirty_ = true;
+    topologyDirty_ = true;
+    markStale(true, true, false);
+    if (mesh_ != lodMesh_) {  // the old mesh's LOD is no use; paintGL asks for the new one's
+        lod_.reset();
+        lodMesh_.reset();
+        drewLod_ = false;
+        if (lodJob_->isRunning()) lodJob_->abandon();
+    }
     painted_.assign(mesh_ ? mesh_->vertexCount() : 0, 0);
     updateMotion();
     if (!framed_) frameAll();
@@ -84,14 +158,15 @@ void Viewport::setMesh(std::shared_ptr<const parley::Mesh> mesh) {
 void Viewport::setAnimation(std::shared_ptr<const parley::VertexSequence> animation) {
     animation_ = std::move(animation);
     updateMotion();
-    positionsDirty_ = scalarsDirty_ = true;
+    markStale(true, true, false);
+    noteChange();  // a live stream sends one-frame animations
     update();
 }
 
 void Viewport::setFrameMapper(std::shared_ptr<const FrameMapper> mapper) {
     mapper_ = std::move(mapper);
     updateMotion();
-    positionsDirty_ = scalarsDirty_ = true;
+    markStale(true, true, false);
     update();
 }
 
@@ -122,13 +197,13 @@ void Viewport::updateMotion() {
 void Viewport::setReference(std::shared_ptr<const parley::VertexSequence> reference, const QString& label) {
     reference_ = std::move(reference);
     referenceLabel_ = label;
-    positionsDirty_ = true;
+    markStale(true, false, false);
     update();
 }
 
 void Viewport::setVertexColors(std::vector<float> colors) {
     colors_ = std::move(colors);
-    colorsDirty_ = true;
+    markStale(false, false, true);
     update();
 }
 
@@ -136,7 +211,8 @@ void Viewport::setFrame(int frame) {
     frame = std::max(0, frame);
     if (frame == frame_) return;
     frame_ = frame;
-    positionsDirty_ = true;
+    markStale(true, false, false);
+    noteChange();
     update();
 }
 
@@ -148,14 +224,14 @@ void Viewport::setTime(double seconds) {
 void Viewport::setDisplayMode(DisplayMode mode) {
     mode_ = mode;
     if (mode_ == DisplayMode::MotionHeat && motionStale_) updateMotion();
-    scalarsDirty_ = true;
+    markStale(false, true, false);
     update();
 }
 
 void Viewport::setScalars(std::vector<float> scalars, const QString& label) {
     scalars_ = std::move(scalars);
     scalarLabel_ = label;
-    scalarsDirty_ = true;
+    markStale(false, true, false);
     update();
 }
 
@@ -189,7 +265,7 @@ void Viewport::setSideBySide(bool on) {
 
 void Viewport::setPaintMode(bool on) {
     paintMode_ = on;
-    scalarsDirty_ = true;
+    markStale(false, true, false);
     setCursor(on ? Qt::CrossCursor : Qt::ArrowCursor);
     update();
 }
@@ -205,7 +281,7 @@ void Viewport::setPaintedVertices(const QVector<int>& vertices) {
     std::fill(painted_.begin(), painted_.end(), 0);
     for (int v : vertices)
         if (v >= 0 && std::size_t(v) < painted_.size()) painted_[v] = 1;
-    scalarsDirty_ = true;
+    markStale(false, true, false);
     emit paintedChanged(vertices.size());
     update();
 }
@@ -254,76 +330,104 @@ float Viewport::robustMax(const std::vector<float>& s) {
     return std::max(sorted[k], 1e-12f);
 }
 
+void Viewport::setLayerTopology(Layer& layer, const RenderTopology& topology) {
+    layer.primary->setTopology(topology);
+    layer.secondary->setTopology(topology);
+    layer.positionsStale = layer.scalarsStale = layer.colorsStale = true;
+}
+
+const float* Viewport::forLayer(const Layer& layer, const float* full, std::vector<float>& scratch) const {
+    if (&layer != &detail_) return full;
+    scratch.resize(lod_->vertexCount() * 3);
+    lod_->gather(full, 3, scratch.data());
+    return scratch.data();
+}
+
+std::vector<float> Viewport::forLayer(const Layer& layer, const std::vector<float>& full,
+                                      std::size_t components) const {
+    return &layer == &detail_ ? lod_->gather(full, components) : full;
+}
+
+// Brings the layer about to be drawn up to date; the other catches up when it is drawn next.
+void Viewport::refreshLayer(Layer& layer, bool split) {
+    if (layer.colorsStale) {
+        const bool fits = colors_.size() == mesh_->vertexCount() * 3;
+        const std::vector<float> colors = fits ? forLayer(layer, colors_, 3) : std::vector<float>{};
+        layer.primary->setColors(colors);
+        layer.secondary->setColors(colors);
+        layer.colorsStale = false;
+    }
+    if (layer.positionsStale) {
+        layer.primary->setPositions(
+            forLayer(layer, positionsFor(animation_.get(), frame_, primaryScratch_), primaryLodScratch_));
+        if (split) {
+            // The reference is shown at the same time, not the same frame index: rates may differ.
+            const double t = animation_ ? frame_ / animation_->fps : frame_ / 30.0;
+            const float* reference =
+                positionsFor(reference_.get(), int(std::floor(t * reference_->fps)), secondaryScratch_);
+            layer.secondary->setPositions(forLayer(layer, reference, secondaryLodScratch_));
+        }
+        layer.positionsStale = false;
+    }
+    if (layer.scalarsStale) {
+        if (paintMode_) {
+            layer.primary->setScalars(forLayer(layer, std::vector<float>(painted_.begin(), painted_.end()), 1));
+        } else if (mode_ == DisplayMode::MotionHeat) {
+            layer.primary->setScalars(forLayer(layer, motion_, 1));
+            layer.secondary->setScalars(reference_ ? forLayer(layer, motionOf(*reference_), 1) : std::vector<float>{});
+        } else if (mode_ == DisplayMode::Scalars) {
+            layer.primary->setScalars(forLayer(layer, scalars_, 1));
+        }
+        layer.scalarsStale = false;
+    }
+}
+
 void Viewport::paintGL() {
-    if (!gl_ || !primary_) return;
+    if (!gl_ || !full_.primary) return;
     const qreal dpr = devicePixelRatioF();
     const int w = int(width() * dpr), h = int(height() * dpr);
     gl_->glViewport(0, 0, w, h);
     gl_->glClearColor(0.1f, 0.1f, 0.12f, 1.f);
     gl_->glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    primary_->drawBackground(kBackgroundTop, kBackgroundBottom);
+    full_.primary->drawBackground(kBackgroundTop, kBackgroundBottom);
     if (!mesh_ || mesh_->vertexCount() == 0) {
         drawOverlay(width(), false);
         return;
     }
     if (topologyDirty_) {
-        const RenderTopology topo = buildRenderTopology(*mesh_);
-        primary_->setTopology(topo);
-        secondary_->setTopology(topo);
+        setLayerTopology(full_, buildRenderTopology(*mesh_));
         topologyDirty_ = false;
-        uploadedFrame_ = -1;
-        colorsDirty_ = true;
+        requestLevelOfDetail();
     }
-    if (colorsDirty_) {
-        const bool fits = colors_.size() == mesh_->vertexCount() * 3;
-        primary_->setColors(fits ? colors_ : std::vector<float>{});
-        secondary_->setColors(fits ? colors_ : std::vector<float>{});
-        colorsDirty_ = false;
+    if (lodTopologyDirty_ && lod_) {
+        setLayerTopology(detail_, buildRenderTopology(lod_->mesh()));
+        lodTopologyDirty_ = false;
     }
+    // Painting picks the full mesh's vertices, so it always shows them.
+    drewLod_ = lod_ && motionStream_.moving() && !paintMode_;
+    Layer& layer = drewLod_ ? detail_ : full_;
     const bool split = sideBySide_ && shows(reference_.get());
-    if (positionsDirty_ || uploadedFrame_ != frame_) {
-        primary_->setPositions(positionsFor(animation_.get(), frame_, primaryScratch_));
-        if (split) {
-            // The reference is shown at the same time, not the same frame index: rates may differ.
-            const double t = animation_ ? frame_ / animation_->fps : frame_ / 30.0;
-            secondary_->setPositions(
-                positionsFor(reference_.get(), int(std::floor(t * reference_->fps)), secondaryScratch_));
-        }
-        uploadedFrame_ = frame_;
-        positionsDirty_ = false;
-    }
+    refreshLayer(layer, split);
     RenderStyle style;
     style.wireframe = wireframe_;
-    if (scalarsDirty_) {
-        if (paintMode_) {
-            std::vector<float> mask(painted_.begin(), painted_.end());
-            primary_->setScalars(mask);
-        } else if (mode_ == DisplayMode::MotionHeat) {
-            primary_->setScalars(motion_);
-            secondary_->setScalars(reference_ ? motionOf(*reference_) : std::vector<float>{});
-        } else if (mode_ == DisplayMode::Scalars) {
-            primary_->setScalars(scalars_);
-        }
-        scalarsDirty_ = false;
-    }
     if (paintMode_) {
         style.shading = RenderStyle::Shading::Highlight;
     } else if ((mode_ == DisplayMode::MotionHeat && !motion_.empty()) ||
                (mode_ == DisplayMode::Scalars && !scalars_.empty())) {
         style.shading = RenderStyle::Shading::Heat;
-        style.scalarMax = scalarMax();
+        style.scalarMax = scalarMax();  // of the full mesh's values, so both layers share one scale
     }
 
     const int halfW = split ? w / 2 : w;
     const glm::mat4 view = modelView();
     const glm::mat4 proj = camera_.projection(float(halfW) / float(std::max(1, h)));
     gl_->glViewport(0, 0, halfW, h);
-    primary_->draw(view, proj, style);
+    layer.primary->draw(view, proj, style);
     if (split) {
         gl_->glViewport(halfW, 0, w - halfW, h);
         RenderStyle refStyle = style;
         if (refStyle.shading == RenderStyle::Shading::Highlight) refStyle.shading = RenderStyle::Shading::Lit;
-        secondary_->draw(view, proj, refStyle);
+        layer.secondary->draw(view, proj, refStyle);
     }
     gl_->glViewport(0, 0, w, h);
     drawOverlay(split ? width() / 2 : width(), split);
@@ -369,6 +473,7 @@ void Viewport::drawOverlay(int halfWidth, bool split) {
     }
     // Frames mean something only with an animation: a still (a W element) shows no "frame 1 / 1".
     QString info = tr("%1 vertices").arg(mesh_->vertexCount());
+    if (lod_) info += tr(" (%1 while moving)").arg(lod_->vertexCount());
     if (!frameText_.isEmpty()) info += QStringLiteral(" · ") + frameText_;
     else if (animation_) info += QStringLiteral(" · ") + frameLabel(frame_, int(animation_->frames));
     label({10, height() - 32}, info);
@@ -394,14 +499,14 @@ void Viewport::drawOverlay(int halfWidth, bool split) {
 }
 
 void Viewport::paintAt(const QPointF& pos, bool erase) {
-    if (!mesh_ || !primary_ || primary_->positions().empty()) return;
+    if (!mesh_ || !full_.primary || full_.primary->positions().empty()) return;
     const bool split = sideBySide_ && reference_;
     const float w = float(split ? width() / 2 : width()), h = float(height());
     if (pos.x() > w) return;
     const glm::mat4 mvp = camera_.projection(w / std::max(1.f, h)) * modelView();
     const glm::vec3 eye = glm::transpose(modelRotation_) * camera_.eye();  // in the mesh's coordinates
-    const std::vector<float>& p = primary_->positions();
-    const std::vector<float>& n = primary_->normals();
+    const std::vector<float>& p = full_.primary->positions();
+    const std::vector<float>& n = full_.primary->normals();
     bool changed = false;
     for (std::size_t v = 0; v < painted_.size() && v * 3 + 2 < p.size(); ++v) {
         const glm::vec3 x(p[v * 3], p[v * 3 + 1], p[v * 3 + 2]);
@@ -417,7 +522,7 @@ void Viewport::paintAt(const QPointF& pos, bool erase) {
         }
     }
     if (changed) {
-        scalarsDirty_ = true;
+        markStale(false, true, false);
         update();
     }
 }
@@ -441,6 +546,7 @@ void Viewport::mouseMoveEvent(QMouseEvent* e) {
     else if ((b & Qt::LeftButton) || (paintMode_ && (b & Qt::RightButton))) camera_.orbit(float(d.x()), float(d.y()));
     else if (b & Qt::RightButton) camera_.zoom(-float(d.y()) / 40.f);
     else return;
+    noteChange();
     update();
 }
 
@@ -453,6 +559,7 @@ void Viewport::mouseDoubleClickEvent(QMouseEvent*) { frameAll(); }
 
 void Viewport::wheelEvent(QWheelEvent* e) {
     camera_.zoom(float(e->angleDelta().y()) / 120.f);
+    noteChange();
     update();
 }
 

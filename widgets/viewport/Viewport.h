@@ -7,8 +7,13 @@
 // The mesh may have another topology than the animation (a user's character bound to the
 // model's template): a FrameMapper then turns each shown frame into the mesh's topology, one
 // frame at a time, so a new animation costs nothing until a frame is drawn.
+// On a software renderer a mesh of 30k+ vertices gets a level of detail (LevelOfDetail, built in
+// the background), drawn while the picture moves (MotionStream: playback, scrubbing, a camera
+// drag); once it has been still for a moment the full mesh is drawn again, so stills, screenshots
+// and paint mode always show every vertex.
 #include <QElapsedTimer>
 #include <QOpenGLWidget>
+#include <QTimer>
 #include <functional>
 #include <memory>
 #include <vector>
@@ -16,11 +21,15 @@
 #include "parley/base/Mesh.h"
 #include "parley/base/VertexSequence.h"
 #include "viewport/Camera.h"
+#include "viewport/LevelOfDetail.h"
 #include "viewport/MeshRenderer.h"
+#include "viewport/MotionStream.h"
 
 class QOpenGLFunctions_3_3_Core;
 
 namespace parley::widgets {
+
+class CoreJob;
 
 // Frames of `sourceVertices` vertices (the animation's topology) to the shown mesh's topology.
 struct FrameMapper {
@@ -37,6 +46,16 @@ public:
     ~Viewport() override;
     // Multisampling for viewports created from now on (-1: the default surface format's).
     static void setPreferredSamples(int samples);
+    // When viewports build and draw a level of detail of big meshes while the picture moves: on
+    // software renderers (Automatic), never, or on any renderer. PARLEY_VIEWPORT_LOD=0/1 in the app.
+    enum class DetailPolicy { Automatic, Off, Always };
+    static void setDetailPolicy(DetailPolicy policy);
+    // Changes closer than `gapMs` are motion; the full mesh returns `settleMs` after the last one.
+    void setMotionTimings(int gapMs, int settleMs);
+    bool hasLevelOfDetail() const { return lod_ != nullptr; }
+    std::size_t levelOfDetailVertices() const { return lod_ ? lod_->vertexCount() : 0; }
+    bool waitForLevelOfDetail(int timeoutMs);            // the background build, if one runs (tests)
+    bool drewLevelOfDetail() const { return drewLod_; }  // the last paint drew the LOD
 
     void setMesh(std::shared_ptr<const parley::Mesh> mesh);  // topology + rest pose
     void setAnimation(std::shared_ptr<const parley::VertexSequence> animation);
@@ -118,7 +137,22 @@ protected:
     void keyPressEvent(QKeyEvent* e) override;
 
 private:
+    // Renderers for the prediction and the side-by-side reference, of the full mesh or of its
+    // level of detail, and which of their buffers lag behind the viewport's state.
+    struct Layer {
+        std::unique_ptr<MeshRenderer> primary, secondary;
+        bool positionsStale = true, scalarsStale = true, colorsStale = true;
+    };
+
     void releaseGL();
+    void markStale(bool positions, bool scalars, bool colors);
+    void noteChange();  // a new frame or camera: motion when it follows another closely
+    void requestLevelOfDetail();
+    void setLayerTopology(Layer& layer, const RenderTopology& topology);
+    void refreshLayer(Layer& layer, bool split);
+    // Full-mesh values for `layer`'s vertices (gathered for the LOD; `scratch` holds them).
+    const float* forLayer(const Layer& layer, const float* full, std::vector<float>& scratch) const;
+    std::vector<float> forLayer(const Layer& layer, const std::vector<float>& full, std::size_t components) const;
     const float* positionsFor(const parley::VertexSequence* seq, int frame, std::vector<float>& scratch) const;
     static float robustMax(const std::vector<float>& values);  // the 99th percentile
     bool shows(const parley::VertexSequence* seq) const;       // in the mesh's topology, or mapped to it
@@ -129,7 +163,14 @@ private:
     float scalarMax() const;
 
     QOpenGLFunctions_3_3_Core* gl_ = nullptr;
-    std::unique_ptr<MeshRenderer> primary_, secondary_;
+    Layer full_, detail_;
+    std::shared_ptr<const LevelOfDetail> lod_;
+    std::shared_ptr<const parley::Mesh> lodMesh_;  // the mesh lod_ was built (or is being built) for
+    bool lodTopologyDirty_ = false, drewLod_ = false, softwareRenderer_ = false;
+    std::vector<float> primaryLodScratch_, secondaryLodScratch_;
+    MotionStream motionStream_;
+    QElapsedTimer motionClock_;
+    QTimer settleTimer_;  // single shot, restarted by every change while moving
     Camera camera_;
     glm::mat3 modelRotation_{1.f};
     std::shared_ptr<const parley::Mesh> mesh_;
@@ -146,14 +187,13 @@ private:
     float fixedMotionMax_ = 0.f;
     double metresPerUnit_ = 1.0;
     bool wireframe_ = false, sideBySide_ = false, paintMode_ = false, overlay_ = true;
-    bool colorsDirty_ = true, topologyDirty_ = true, positionsDirty_ = true, scalarsDirty_ = true, framed_ = false,
-         drawnMesh_ = false;
-    int uploadedFrame_ = -1;
+    bool topologyDirty_ = true, framed_ = false, drawnMesh_ = false;
     QPoint lastMouse_;
     Qt::MouseButtons dragButtons_;
     QElapsedTimer fpsClock_;
     int fpsFrames_ = 0;
     double displayFps_ = 0;
+    std::unique_ptr<CoreJob> lodJob_;  // last: destroyed (cancelled, waited for) first
 };
 
 }  // namespace parley::widgets

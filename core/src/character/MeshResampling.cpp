@@ -2,7 +2,10 @@
 
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 #include <OpenMesh/Tools/Decimater/DecimaterT.hh>
+#include <OpenMesh/Tools/Decimater/ModAspectRatioT.hh>
+#include <OpenMesh/Tools/Decimater/ModNormalFlippingT.hh>
 #include <OpenMesh/Tools/Decimater/ModQuadricT.hh>
+#include <OpenMesh/Tools/Decimater/Observer.hh>
 #include <algorithm>
 #include <map>
 
@@ -39,8 +42,26 @@ ResampledMesh subdivideMidpoints(const Mesh& input) {
     return out;
 }
 
-ResampledMesh decimateMesh(const Mesh& input, std::size_t vertices) {
-    using TriMesh = OpenMesh::TriMesh_ArrayKernelT<>;
+namespace {
+
+using TriMesh = OpenMesh::TriMesh_ArrayKernelT<>;
+
+// Stops the decimater at a consistent state once the job is cancelled.
+class CancelObserver : public OpenMesh::Decimater::Observer {
+public:
+    explicit CancelObserver(const Progress& progress) : Observer(4096), progress_(progress) {}
+    void notify(std::size_t) override {}
+    bool abort() const override { return progress_.cancelled(); }
+
+private:
+    const Progress& progress_;
+};
+
+}  // namespace
+
+ResampledMesh decimateMesh(const Mesh& input, std::size_t vertices, const DecimationOptions& options,
+                           const Progress& progress) {
+    progress.checkCancelled();
     TriMesh mesh;
     OpenMesh::VPropHandleT<int> original;
     mesh.add_property(original);
@@ -51,27 +72,55 @@ ResampledMesh decimateMesh(const Mesh& input, std::size_t vertices) {
         mesh.property(original, handles.back()) = int(v);
     }
     const auto tri = render::triangulate(input);
+    std::vector<std::uint32_t> refused;  // triangles OpenMesh would not take (non-manifold)
     for (std::size_t i = 0; i < tri.size(); i += 3)
-        mesh.add_face(handles[tri[i]], handles[tri[i + 1]],
-                      handles[tri[i + 2]]);  // OpenMesh refuses non-manifold faces
-    OpenMesh::Decimater::DecimaterT<TriMesh> decimater(mesh);
+        if (!mesh.add_face(handles[tri[i]], handles[tri[i + 1]], handles[tri[i + 2]]).is_valid())
+            refused.insert(refused.end(), {tri[i], tri[i + 1], tri[i + 2]});
+    OpenMesh::Decimater::DecimaterT<TriMesh> decimater(mesh);  // requests the status flags locked below
+    if (options.keepBorders) {
+        for (const auto& v : mesh.vertices())
+            if (mesh.is_boundary(v)) mesh.status(v).set_locked(true);  // a locked vertex is never removed
+        for (std::uint32_t v : refused) mesh.status(handles[v]).set_locked(true);
+    }
     OpenMesh::Decimater::ModQuadricT<TriMesh>::Handle quadric;
     decimater.add(quadric);
+    OpenMesh::Decimater::ModNormalFlippingT<TriMesh>::Handle flipping;
+    OpenMesh::Decimater::ModAspectRatioT<TriMesh>::Handle aspect;
+    if (options.wellShaped) {
+        mesh.request_face_normals();  // the flipping module compares them before and after each collapse
+        mesh.update_face_normals();
+        decimater.add(flipping);
+        decimater.module(flipping).set_max_normal_deviation(45.0);
+        decimater.add(aspect);  // binary, refuses triangles thinner than 1:5 unless a collapse improves them
+    }
+    CancelObserver observer(progress);
+    decimater.set_observer(&observer);
     decimater.initialize();
     decimater.decimate_to(vertices);
-    mesh.garbage_collection();
+    progress.checkCancelled();
+    mesh.garbage_collection();  // moves vertices around: the output is sorted back into input order
 
+    std::vector<std::pair<std::uint32_t, int>> survivors;  // (input vertex, OpenMesh index)
+    for (const auto& v : mesh.vertices()) survivors.emplace_back(std::uint32_t(mesh.property(original, v)), v.idx());
+    std::sort(survivors.begin(), survivors.end());
+    std::vector<std::uint32_t> fromOpenMesh(mesh.n_vertices());
+    std::map<std::uint32_t, std::uint32_t> fromInput;  // only for the refused faces' vertices
     ResampledMesh out;
-    for (const auto& v : mesh.vertices()) {
-        const auto p = mesh.point(v);
+    for (std::size_t i = 0; i < survivors.size(); ++i) {
+        const auto p = mesh.point(TriMesh::VertexHandle(survivors[i].second));
         out.mesh.positions.insert(out.mesh.positions.end(), {p[0], p[1], p[2]});
-        out.source.push_back({{std::uint32_t(mesh.property(original, v)), 1.f}});
+        out.source.push_back({{survivors[i].first, 1.f}});
+        fromOpenMesh[std::size_t(survivors[i].second)] = std::uint32_t(i);
+        if (!refused.empty()) fromInput.emplace(survivors[i].first, std::uint32_t(i));
     }
     for (const auto& f : mesh.faces()) {
         std::vector<std::uint32_t> corners;
-        for (const auto& v : mesh.fv_range(f)) corners.push_back(std::uint32_t(v.idx()));
+        for (const auto& v : mesh.fv_range(f)) corners.push_back(fromOpenMesh[std::size_t(v.idx())]);
         out.mesh.addFace({corners[0], corners[1], corners[2]});
     }
+    if (options.keepBorders)
+        for (std::size_t i = 0; i < refused.size(); i += 3)
+            out.mesh.addFace({fromInput.at(refused[i]), fromInput.at(refused[i + 1]), fromInput.at(refused[i + 2])});
     return out;
 }
 
