@@ -15,6 +15,8 @@ TEST(Precision, ParsesItsNamesAndRefusesOthers) {
     EXPECT_EQ(parsePrecision("fp32"), Precision::Float32);
     EXPECT_EQ(parsePrecision("bfloat16"), Precision::BFloat16);
     EXPECT_STREQ(precisionName(parsePrecision("bf16")), "bf16");
+    EXPECT_EQ(parsePrecision("int8"), Precision::Int8);
+    EXPECT_STREQ(precisionName(Precision::Int8), "int8");
     EXPECT_THROW(parsePrecision("fp16"), Error);
 }
 
@@ -28,6 +30,8 @@ TEST(Precision, TheCpuFlagIsReadFromCpuinfo) {
 TEST(Precision, Bf16RunsOnlyWhereTheCpuHasIt) {
     std::string notice = "stale";
     EXPECT_EQ(precisionForThisCpu(Precision::Float32, notice), Precision::Float32);
+    EXPECT_TRUE(notice.empty());
+    EXPECT_EQ(precisionForThisCpu(Precision::Int8, notice), Precision::Int8);  // every x86-64 CPU runs it
     EXPECT_TRUE(notice.empty());
     const Precision chosen = precisionForThisCpu(Precision::BFloat16, notice);
     if (cpuHasNativeBf16()) {

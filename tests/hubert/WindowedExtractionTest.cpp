@@ -6,7 +6,9 @@
 #include <atomic>
 
 #include "HubertFixtures.h"
+#include "hubert/Dense.h"
 #include "hubert/HubertModel.h"
+#include "hubert/Int8Scope.h"
 
 using namespace parley::hubert;
 using parley::test::fixtureInput;
@@ -57,26 +59,76 @@ TEST(WindowedExtraction, CancelStopsBeforeWork) {
     EXPECT_THROW(extractLayersWindowed(model, fixtureInput(), {-1}, {}, progress), parley::Cancelled);
 }
 
-TEST(WindowedExtraction, Bfloat16StaysCloseToFloat32) {
+// The first three layers of both fixtures in `precision` against fp32: different (the reduced
+// path really ran), within `bound` of the largest fp32 value, fp32 tensors out, and the same model
+// in fp32 again afterwards.
+void expectCloseToFloat32(Precision precision, double bound) {
+    const char* tag = precisionName(precision);
     for (const char* name : {"base_like", "large_like"}) {
         auto loaded = loadHubert(hubertData(name));
         auto wave = fixtureInput();
         if (loaded.doNormalize) wave = normalizeWaveform(wave);
-        WindowOptions bf16;
-        bf16.precision = Precision::BFloat16;
+        WindowOptions reduced;
+        reduced.precision = precision;
         const auto a = extractLayersWindowed(loaded.module, wave, {1, 2, 3});
-        const auto b = extractLayersWindowed(loaded.module, wave, {1, 2, 3}, bf16);
+        const auto b = extractLayersWindowed(loaded.module, wave, {1, 2, 3}, reduced);
         for (std::size_t k = 0; k < a.size(); ++k) {
             EXPECT_EQ(b[k].scalar_type(), torch::kFloat32);
             const double err = maxAbsDiff(a[k], b[k]);
             const double scale = a[k].abs().max().item<double>();
-            EXPECT_GT(err, 0.0) << "bf16 must actually run in bf16";
-            EXPECT_LT(err, 0.1 * scale) << name << " layer " << k + 1;
-            std::printf("[ bf16 ] %s layer %zu: max |bf16 - fp32| = %.4g (max |fp32| = %.3g)\n", name, k + 1, err,
+            EXPECT_GT(err, 0.0) << tag << " must actually run";
+            EXPECT_LT(err, bound * scale) << tag << " " << name << " layer " << k + 1;
+            std::printf("[ %s ] %s layer %zu: max |%s - fp32| = %.4g (max |fp32| = %.3g)\n", tag, name, k + 1, tag, err,
                         scale);
         }
         EXPECT_FALSE(at::autocast::is_cpu_enabled()) << "autocast must be restored";
+        EXPECT_FALSE(Int8Scope::active()) << "the int8 scope must be left";
+        EXPECT_LT(maxAbsDiff(extractLayersWindowed(loaded.module, wave, {3})[0], a[2]), 1e-6);
     }
+}
+
+TEST(WindowedExtraction, Bfloat16StaysCloseToFloat32) { expectCloseToFloat32(Precision::BFloat16, 0.1); }
+
+TEST(WindowedExtraction, Int8StaysCloseToFloat32) {
+    if (!int8Available()) GTEST_SKIP() << "this libtorch has no oneDNN int8";
+    expectCloseToFloat32(Precision::Int8, 0.2);
+}
+
+TEST(WindowedExtraction, Int8PacksTheWeightsAgainWhenTheyChange) {
+    if (!int8Available()) GTEST_SKIP() << "this libtorch has no oneDNN int8";
+    WindowOptions int8;
+    int8.precision = Precision::Int8;
+    const auto wave = fixtureInput();
+    auto halve = [](HubertModel& model) {
+        torch::NoGradGuard noGrad;
+        for (auto& p : model->named_parameters())
+            if (p.key().find("output_dense.weight") != std::string::npos) p.value().mul_(0.5);
+    };
+    // One model runs in int8 (packing its weights), then has weights changed and runs again...
+    auto model = loadHubert(hubertData("base_like")).module;
+    const auto before = extractLayersWindowed(model, wave, {-1}, int8)[0];
+    halve(model);
+    const auto after = extractLayersWindowed(model, wave, {-1}, int8)[0];
+    // ...and must give what a model that never ran before gives with the changed weights.
+    auto fresh = loadHubert(hubertData("base_like")).module;
+    halve(fresh);
+    const auto expected = extractLayersWindowed(fresh, wave, {-1}, int8)[0];
+    EXPECT_LT(maxAbsDiff(after, expected), 1e-6);
+    EXPECT_GT(maxAbsDiff(before, expected), 0.1);  // the change is large enough to see
+}
+
+TEST(WindowedExtraction, Int8LeavesTrainingInFloat) {
+    // With autograd recording (fine-tuning), the linear layers stay float even inside the scope.
+    auto model = loadHubert(hubertData("base_like")).module;
+    const auto wave = fixtureInput().unsqueeze(0);
+    const torch::Tensor plain = model->forward(wave).back().detach();
+    torch::Tensor scoped;
+    {
+        Int8Scope int8(true);
+        scoped = model->forward(wave).back();
+    }
+    EXPECT_TRUE(scoped.requires_grad());
+    EXPECT_LT(maxAbsDiff(scoped.detach(), plain), 1e-6);
 }
 
 TEST(HubertModel, LayerIndicesResolveOneBasedAndFromTheEnd) {

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "parley/base/Audio.h"
+#include "parley/base/Error.h"
 #include "parley/model/Animator.h"
 
 namespace parley::model {
@@ -38,6 +39,20 @@ TEST(ReducedPrecision, Bf16FramesStayWithinThreePercentOfTheFp32Motion) {
     // 2026-12-17).
     EXPECT_LT(largest, 0.03 * motion);
     EXPECT_LT(sum / double(reference.data.size()), 0.002 * motion);
+}
+
+TEST(ReducedPrecision, Int8IsRefusedForAModelWithoutHubert) {
+    // int8 quantises HuBERT's linear layers; the mel-encoder model has none, so it would be fp32
+    // under another name. The message names the checkpoint and says what to use.
+    Animator animator(kModel, {}, "cpu");
+    try {
+        animator.setPrecision(hubert::Precision::Int8);
+        FAIL() << "int8 accepted for a mel-encoder model";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find(kModel), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("fp32 or bf16"), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(animator.precision(), hubert::Precision::Float32);
 }
 
 }  // namespace

@@ -158,6 +158,7 @@ const parley::cli::RegisterCommand reg{
      "                        bf16 (faster on CPUs with AVX-512 BF16; vertices within about 2% of\n"
      "                        the largest fp32 motion, see parley-cli bench). A CPU without bf16\n"
      "                        instructions runs fp32 instead (emulated bf16 is several times slower)\n"
+     "                        | int8: a HuBERT-encoder checkpoint's linear layers as int8 GEMMs (CPU)\n"
      "  --dense               glTF: store every morph target densely (default: sparse where smaller)\n"
      "  --sparse-threshold F  glTF: leave out of sparse targets the vertices that move less than F x\n"
      "                        the element's largest displacement (default 0: only exact zeros)\n",

@@ -88,6 +88,7 @@ int runBenchHubert(Arguments& args) {
     o.overlapSeconds = args.number("overlap", 2.0);
     const bool skipTorchaudio = args.flag("no-torchaudio");
     o.bf16 = !args.flag("no-bf16");
+    o.int8 = !args.flag("no-int8");
     args.finish();
     if (shape == "large") o.config = hubert::HubertConfig::large();
     else if (shape == "base") o.config = hubert::HubertConfig::base();
@@ -114,6 +115,17 @@ int runBenchHubert(Arguments& args) {
         for (double e : r.bf16LayerMaxAbsError) std::snprintf(buf, sizeof buf, " %.3g", e), std::cout << buf;
         std::cout << "\n";
     }
+    if (o.int8 && r.int8PerSecond == 0.0) std::cout << "parley int8: not run (this libtorch has no oneDNN int8)\n";
+    if (r.int8PerSecond > 0.0) {
+        std::snprintf(buf, sizeof buf,
+                      "parley int8: %.3f s per second of audio (%.2fx fp32; linear layers int8 on oneDNN)\n"
+                      "int8 error vs fp32, last layer: max %.4g, mean %.4g (max |fp32| %.3g)\n",
+                      r.int8PerSecond, r.fp32PerSecond / r.int8PerSecond, r.int8MaxAbsError, r.int8MeanAbsError,
+                      r.fp32MaxAbs);
+        std::cout << buf << "int8 max error per layer:";
+        for (double e : r.int8LayerMaxAbsError) std::snprintf(buf, sizeof buf, " %.3g", e), std::cout << buf;
+        std::cout << "\n";
+    }
     if (skipTorchaudio) return 0;
     std::cout << "running torchaudio fp32 (" << kPython << ") on the same shape...\n" << std::flush;
     const auto ta = runTorchaudio(o.seconds, r.threads, shape == "large", o.repeats, false);
@@ -135,6 +147,8 @@ int runBenchHubert(Arguments& args) {
         std::snprintf(buf, sizeof buf, "speed-up vs torchaudio (%s): fp32 %.2fx", label, reference / r.fp32PerSecond);
         std::cout << buf;
         if (o.bf16) std::snprintf(buf, sizeof buf, ", bf16 %.2fx", reference / r.bf16PerSecond), std::cout << buf;
+        if (r.int8PerSecond > 0.0)
+            std::snprintf(buf, sizeof buf, ", int8 %.2fx", reference / r.int8PerSecond), std::cout << buf;
         std::cout << "\n";
     };
     ratios("default allocator", ta.perSecond);
@@ -143,13 +157,14 @@ int runBenchHubert(Arguments& args) {
 }
 
 const RegisterCommand reg{
-    {"bench-hubert", "time the HuBERT encoder (fp32, bf16) against torchaudio on this CPU",
+    {"bench-hubert", "time the HuBERT encoder (fp32, bf16, int8) against torchaudio on this CPU",
      "usage: parley-cli bench-hubert [--shape large|base] [--seconds S] [--weights PATH] [options]\n"
      "\n"
      "Runs the HuBERT encoder with random weights of the given shape (default large: 24 layers, 1024\n"
      "channels; random weights cost what real ones do) on S seconds (default 10) of audio, all layers\n"
-     "out, and prints compute seconds per second of audio for fp32 and bf16, bf16's error against\n"
-     "fp32 (max and mean absolute difference of the last layer, and the max per layer), then the same\n"
+     "out, and prints compute seconds per second of audio for fp32, bf16 and int8 (the linear layers\n"
+     "as oneDNN's dynamically quantised int8 GEMMs), the error of each against fp32 (max and mean\n"
+     "absolute difference of the last layer, and the max per layer), then the same\n"
      "timing for torchaudio's fp32 model of the same shape, run by /usr/bin/python3 in this run with\n"
      "the same thread count: once as it comes, once with the glibc allocator settings Parley makes\n"
      "(parley/base/HeapTuning.h). Without python3/torchaudio it says so and prints only Parley's\n"
@@ -164,6 +179,7 @@ const RegisterCommand reg{
      "  --window S       window length for long audio (default 20)\n"
      "  --overlap S      window overlap (default 2)\n"
      "  --no-bf16        skip bf16\n"
+     "  --no-int8        skip int8\n"
      "  --no-torchaudio  skip the torchaudio comparison",
      runBenchHubert}};
 

@@ -34,9 +34,9 @@ int runFeatures(Arguments& args) {
     const std::string device = parley::model::resolveDevice(deviceOption(args));
     args.finish();
     // bf16 is CPU autocast (AutocastScope); on a GPU it would silently run in fp32.
-    if (precision == hubert::Precision::BFloat16 && device != "cpu")
-        throw Error("--dtype bf16 runs on the CPU only (libtorch's CPU autocast); use --dtype fp32 with --device " +
-                    device);
+    if (precision != hubert::Precision::Float32 && device != "cpu")
+        throw Error(std::string("--dtype ") + hubert::precisionName(precision) +
+                    " runs on the CPU only (CPU autocast, oneDNN's int8); use --dtype fp32 with --device " + device);
     const auto run = precisionFor(precision, device);
     if (encoder != "hubert" && encoder != "wav2vec2")
         throw Error("unknown --encoder '" + encoder + "' (supported: hubert, which also runs wav2vec2 checkpoints)");
@@ -74,7 +74,7 @@ int runFeatures(Arguments& args) {
 const RegisterCommand reg{
     {"features", "write one HuBERT / wav2vec 2.0 layer's features of an audio file as .npy",
      "usage: parley-cli features --encoder hubert [--weights FILE|DIR] --audio AUDIO --out FEATS.npy\n"
-     "                           [--layer K] [--dtype fp32|bf16] [--device D] [--window S] [--overlap S]\n"
+     "                           [--layer K] [--dtype fp32|bf16|int8] [--device D] [--window S] [--overlap S]\n"
      "\n"
      "Runs a pretrained HuBERT or wav2vec 2.0 encoder on the audio (any format and rate libsndfile\n"
      "reads; mixed to mono and resampled to 16 kHz) and writes the output of transformer layer K as a\n"
@@ -96,7 +96,8 @@ const RegisterCommand reg{
      "  --audio AUDIO    input audio file\n"
      "  --out FILE       output .npy, shape (frames, channels)\n"
      "  --layer K        1-based transformer layer; negative counts from the end (default -1, the last)\n"
-     "  --dtype D        fp32 (default) or bf16 (matmuls and convolutions in bfloat16; CPU only)\n"
+     "  --dtype D        fp32 (default), bf16 (matmuls and convolutions in bfloat16) or int8 (the\n"
+     "                   linear layers as dynamically quantised int8 GEMMs); both CPU only\n"
      "  --device D       auto | cpu | cuda | cuda:N (default auto: CUDA when available)\n"
      "  --window S       long audio runs in overlapping windows of S seconds (default 20)\n"
      "  --overlap S      cross-faded overlap between windows in seconds (default 2)\n"

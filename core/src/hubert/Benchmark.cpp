@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 
+#include "hubert/Dense.h"
 #include "hubert/HubertModel.h"
 #include "parley/base/Error.h"
 
@@ -61,6 +62,16 @@ HubertBenchResult benchmarkHubert(const HubertBenchOptions& options) {
             result.bf16LayerMaxAbsError.push_back((a[k] - b[k]).abs().max().item<double>());
         result.bf16MaxAbsError = result.bf16LayerMaxAbsError.back();
         result.bf16MeanAbsError = (a.back() - b.back()).abs().mean().item<double>();
+    }
+    if (options.int8 && int8Available()) {
+        WindowOptions int8 = fp32;
+        int8.precision = Precision::Int8;
+        timeRuns(model, wave.narrow(0, 0, 16000), {-1}, int8, 1, warm);  // packs the weights
+        result.int8PerSecond = timeRuns(model, wave, layers, int8, options.repeats, b) / options.seconds;
+        for (std::size_t k = 0; k < a.size(); ++k)
+            result.int8LayerMaxAbsError.push_back((a[k] - b[k]).abs().max().item<double>());
+        result.int8MaxAbsError = result.int8LayerMaxAbsError.back();
+        result.int8MeanAbsError = (a.back() - b.back()).abs().mean().item<double>();
     }
     return result;
 }

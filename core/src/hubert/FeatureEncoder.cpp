@@ -97,7 +97,7 @@ FeatureProjectionImpl::FeatureProjectionImpl(const HubertConfig& config) {
         layerNorm = register_module(
             "layer_norm",
             torch::nn::LayerNorm(torch::nn::LayerNormOptions({config.convDim.back()}).eps(config.layerNormEps)));
-    projection = register_module("projection", torch::nn::Linear(config.convDim.back(), config.hiddenSize));
+    projection = register_module("projection", Dense(config.convDim.back(), config.hiddenSize));
     dropout = register_module("dropout", torch::nn::Dropout(config.featProjDropout));
 }
 

@@ -10,6 +10,7 @@
 #include <functional>
 #include <string>
 
+#include "hubert/Dense.h"
 #include "parley/hubert/HubertConfig.h"
 
 namespace parley::hubert {
@@ -69,7 +70,7 @@ public:
 
 private:
     torch::nn::LayerNorm layerNorm{nullptr};
-    torch::nn::Linear projection{nullptr};
+    Dense projection{nullptr};
     torch::nn::Dropout dropout{nullptr};
 };
 TORCH_MODULE(FeatureProjection);
@@ -117,7 +118,7 @@ private:
     int numHeads_;
     int headDim_;
     double dropout_;
-    torch::nn::Linear qProj{nullptr}, kProj{nullptr}, vProj{nullptr}, outProj{nullptr};
+    Dense qProj{nullptr}, kProj{nullptr}, vProj{nullptr}, outProj{nullptr};
 };
 TORCH_MODULE(SelfAttention);
 
@@ -128,8 +129,8 @@ public:
     torch::Tensor forward(const torch::Tensor& x);
 
 private:
-    torch::nn::Linear intermediateDense{nullptr};
-    torch::nn::Linear outputDense{nullptr};
+    Dense intermediateDense{nullptr};
+    Dense outputDense{nullptr};
     torch::nn::Dropout dropout{nullptr};
     double activationDropout_;
     Activation activation_;

@@ -10,10 +10,18 @@ namespace parley::hubert {
 Precision parsePrecision(const std::string& text) {
     if (text == "fp32" || text == "float32" || text == "f32") return Precision::Float32;
     if (text == "bf16" || text == "bfloat16") return Precision::BFloat16;
-    throw Error("unknown precision '" + text + "' (expected fp32 or bf16)");
+    if (text == "int8") return Precision::Int8;
+    throw Error("unknown precision '" + text + "' (expected fp32, bf16 or int8)");
 }
 
-const char* precisionName(Precision precision) { return precision == Precision::BFloat16 ? "bf16" : "fp32"; }
+const char* precisionName(Precision precision) {
+    switch (precision) {
+        case Precision::BFloat16: return "bf16";
+        case Precision::Int8: return "int8";
+        case Precision::Float32: break;
+    }
+    return "fp32";
+}
 
 bool cpuHasNativeBf16() {
     static const bool has = [] {

@@ -40,10 +40,10 @@ torch::Tensor PositionalConvEmbeddingImpl::forward(const torch::Tensor& x) {
 
 SelfAttentionImpl::SelfAttentionImpl(int embedDim, int numHeads, double dropout)
     : numHeads_(numHeads), headDim_(embedDim / numHeads), dropout_(dropout) {
-    qProj = register_module("q_proj", torch::nn::Linear(embedDim, embedDim));
-    kProj = register_module("k_proj", torch::nn::Linear(embedDim, embedDim));
-    vProj = register_module("v_proj", torch::nn::Linear(embedDim, embedDim));
-    outProj = register_module("out_proj", torch::nn::Linear(embedDim, embedDim));
+    qProj = register_module("q_proj", Dense(embedDim, embedDim));
+    kProj = register_module("k_proj", Dense(embedDim, embedDim));
+    vProj = register_module("v_proj", Dense(embedDim, embedDim));
+    outProj = register_module("out_proj", Dense(embedDim, embedDim));
 }
 
 torch::Tensor SelfAttentionImpl::forward(const torch::Tensor& x, const torch::Tensor& keyPaddingMask) {
@@ -65,9 +65,8 @@ torch::Tensor SelfAttentionImpl::forward(const torch::Tensor& x, const torch::Te
 
 FeedForwardImpl::FeedForwardImpl(const HubertConfig& config)
     : activationDropout_(config.activationDropout), activation_(activationByName(config.hiddenAct)) {
-    intermediateDense =
-        register_module("intermediate_dense", torch::nn::Linear(config.hiddenSize, config.intermediateSize));
-    outputDense = register_module("output_dense", torch::nn::Linear(config.intermediateSize, config.hiddenSize));
+    intermediateDense = register_module("intermediate_dense", Dense(config.hiddenSize, config.intermediateSize));
+    outputDense = register_module("output_dense", Dense(config.intermediateSize, config.hiddenSize));
     dropout = register_module("output_dropout", torch::nn::Dropout(config.hiddenDropout));
 }
 

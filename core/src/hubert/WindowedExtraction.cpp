@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "AutocastScope.h"
+#include "Int8Scope.h"
 #include "hubert/HubertModel.h"
 #include "parley/base/Error.h"
 
@@ -60,6 +61,7 @@ std::vector<torch::Tensor> extractLayersWindowed(HubertModel& model, const torch
 
     torch::NoGradGuard noGrad;
     AutocastScope autocast(options.precision == Precision::BFloat16);
+    Int8Scope int8(options.precision == Precision::Int8);
     auto input = wave.to(torch::kFloat32).contiguous();
 
     if (total <= window) {

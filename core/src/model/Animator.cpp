@@ -8,6 +8,7 @@
 #include <functional>
 
 #include "hubert/AutocastScope.h"
+#include "hubert/Int8Scope.h"
 #include "model/AnimatorImpl.h"
 #include "model/FeatureStream.h"
 #include "model/SpeechPresence.h"
@@ -95,6 +96,7 @@ AudioFeatures Animator::encodeAudio(const AudioClip& audio, const Progress& prog
         torch::Tensor y;
         {
             hubert::AutocastScope reduced(impl_->precision == hubert::Precision::BFloat16);
+            hubert::Int8Scope int8(impl_->precision == hubert::Precision::Int8);
             y = enc.forward(input.narrow(1, b, n).unsqueeze(0).to(impl_->device))[0];
         }
         y = y.to(torch::kCPU, torch::kFloat32);  // (Cf, ~len)
@@ -355,7 +357,16 @@ std::size_t Animator::animateStreaming(const AudioFeatures& features, const Styl
 }
 
 void Animator::setRestInSilence(bool enabled) { impl_->restInSilence = enabled; }
-void Animator::setPrecision(hubert::Precision precision) { impl_->precision = precision; }
+void Animator::setPrecision(hubert::Precision precision) {
+    if (precision == hubert::Precision::Int8) {
+        if (impl_->info.audioEncoder != "hubert")
+            throw Error(impl_->path, "has the " + impl_->info.audioEncoder +
+                                         " audio encoder; int8 quantises HuBERT's linear layers, which it has none of "
+                                         "(use fp32 or bf16)");
+        if (!impl_->device.is_cpu()) throw Error("int8 runs on the CPU; on " + impl_->device.str() + " use fp32");
+    }
+    impl_->precision = precision;
+}
 hubert::Precision Animator::precision() const { return impl_->precision; }
 bool Animator::restsInSilence() const { return impl_->restInSilence; }
 

@@ -144,6 +144,8 @@ public:
         model_ = FaceModel(config_, int64_t(data_->vertexCount()), hubertWeights);
         model_->setFps(data_->fps());
         model_->to(device_);
+        if (opt_.precision == hubert::Precision::Int8)
+            throw Error("int8 is an inference precision (HuBERT's linear layers); train in fp32 or bf16");
         if (opt_.precision == hubert::Precision::BFloat16 && !device_.is_cpu())
             throw Error("bf16 training runs under CPU autocast; on " + device_.str() + " train in fp32");
         model_->setReducedPrecision(opt_.precision == hubert::Precision::BFloat16);

@@ -16,6 +16,7 @@ struct HubertBenchOptions {
     double windowSeconds = 20.0;
     double overlapSeconds = 2.0;
     bool bf16 = true;  // also time bf16 and measure its error against fp32
+    bool int8 = true;  // also time int8 (the linear layers) and measure its error
 };
 
 struct HubertBenchResult {
@@ -29,6 +30,9 @@ struct HubertBenchResult {
     double fp32MaxAbs = 0.0;                   // scale of the last layer's values
     std::vector<double> bf16LayerMaxAbsError;  // per layer
     bool mkldnnBf16 = false;                   // oneDNN bf16 kernels available on this CPU
+    double int8PerSecond = 0.0;                // 0 when not run (or libtorch has no oneDNN int8)
+    double int8MaxAbsError = 0.0, int8MeanAbsError = 0.0;
+    std::vector<double> int8LayerMaxAbsError;
 };
 
 HubertBenchResult benchmarkHubert(const HubertBenchOptions& options);

@@ -1,13 +1,15 @@
 #pragma once
 // Numeric precision of HuBERT inference. BFloat16 runs the matmuls and convolutions in bf16
 // (oneDNN uses AVX-512 BF16 / AMX where the CPU has them) and keeps norms and softmax in fp32.
+// Int8 runs HuBERT's linear layers as dynamically quantised int8 GEMMs (oneDNN, CPU only) and
+// everything else in fp32; it changes nothing in a model without HuBERT.
 #include <string>
 
 namespace parley::hubert {
 
-enum class Precision { Float32, BFloat16 };
+enum class Precision { Float32, BFloat16, Int8 };
 
-// "fp32"/"float32" or "bf16"/"bfloat16"; throws parley::Error for anything else.
+// "fp32"/"float32", "bf16"/"bfloat16" or "int8"; throws parley::Error for anything else.
 Precision parsePrecision(const std::string& text);
 const char* precisionName(Precision precision);
 
