@@ -94,6 +94,21 @@ TEST(FuzzFindings, PlyWithTwoFormatLinesIsAnErrorNotAMemoryBomb) {
                 HasSubstr("more than one format line"));
 }
 
+// ply-fuzz: the walk stopped at the faces, as OpenMesh's data reading does, but OpenMesh's header
+// reading loops over every element's count: 5.6e17 items of an element after the faces hung it
+// and grew its memory past 2 GB.
+TEST(FuzzFindings, PlyElementAfterTheFacesWithAHugeCountIsAnErrorNotAHang) {
+    ScratchDir dir("fuzz-finding");
+    const std::string faceFirst =
+        "ply\nformat binary_little_endian 1.0\nelement face 1\nproperty list uchar int vertex_indices\n";
+    const std::string faceData("\x03\x00\x00\x00\x00\x01\x00\x00\x00\x02\x00\x00\x00", 13);
+    EXPECT_THAT(plyError(dir, "huge-after-faces.ply",
+                         faceFirst + "element extra 555555555555575559\nproperty uchar v\nend_header\n" + faceData),
+                HasSubstr("element 'extra' declares 555555555555575559 items; 13 bytes of data follow"));
+    EXPECT_THAT(plyError(dir, "empty-element.ply", faceFirst + "element extra 7\nend_header\n" + faceData),
+                HasSubstr("element 'extra' has 7 items but no properties"));
+}
+
 // zip-fuzz: an archive with an empty directory made the check memcpy from a null pointer.
 TEST(FuzzFindings, ZipWithAnEmptyDirectoryPassesTheSizeCheck) {
     std::string endRecord = "PK\x05\x06";

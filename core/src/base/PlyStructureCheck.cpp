@@ -221,10 +221,25 @@ DeclaredCounts checkPlyStructure(const std::string& path, std::string_view bytes
     const PlyWalker walker(path, bytes, declared);
     std::size_t pos = header.position();
     TextScanner data(bytes, pos);
-    for (const Element& e : elements) {
+    std::size_t walked = 0;
+    while (walked < elements.size()) {
+        const Element& e = elements[walked++];
         if (format == Ascii) walker.ascii(e, data);
         else walker.binary(e, pos, format == Big);
         if (e.name == "face") break;  // OpenMesh stops reading after the faces
+    }
+    // ...but its header reading loops over every element's count: 5.6e17 items of an element
+    // after the faces hung it and ran it out of memory (found by fuzzing). Each item of those
+    // takes a byte at least, in either format.
+    const std::uint64_t dataBytes = bytes.size() - header.position();
+    for (std::size_t k = walked; k < elements.size(); ++k) {
+        const Element& e = elements[k];
+        if (e.count > 0 && e.properties.empty())
+            throw corruptHeader("element '" + e.name + "' has " + std::to_string(e.count) + " items but no properties");
+        if (e.count > dataBytes)
+            throw Error(path, "corrupt or truncated ply mesh (element '" + e.name + "' declares " +
+                                  std::to_string(e.count) + " items; " + std::to_string(dataBytes) +
+                                  " bytes of data follow the header)");
     }
     return declared;
 }
