@@ -65,7 +65,7 @@ void writeTestAudio(const std::filesystem::path& path, double seconds, int rate,
         v = 0.1 * (envelope * v * 0.5 + 0.05 * gauss(noise));
         const auto sample = std::int16_t(std::lround(std::clamp(v, -1.0, 1.0) * 32767));
         for (int c = 0; c < channels; ++c) block.push_back(sample);
-        if (block.size() >= std::size_t(rate * channels) || i + 1 == frames) {
+        if (block.size() >= std::size_t(rate) * std::size_t(channels) || i + 1 == frames) {
             out.write(reinterpret_cast<const char*>(block.data()), std::streamsize(block.size() * 2));
             block.clear();
         }
