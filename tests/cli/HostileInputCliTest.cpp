@@ -52,6 +52,17 @@ const std::string& defaultAnimation(const ScratchDir& dir) {
 
 }  // namespace
 
+TEST(HostileCli, Int8WhereItMeansNothingIsRefused) {
+    // int8 quantises HuBERT's linear layers: training and the bundled mel model have none.
+    ScratchDir dir("hostile-cli");
+    expectRefused(runCli(dir, {"train", "--data", dir.file("none"), "--out", dir.file("run"), "--precision", "int8"}),
+                  "--precision int8 is for inference");
+    expectRefused(runCli(dir, {"animate", "--audio", speech(dir), "--out", dir.file("o.npy"), "--precision", "int8"}),
+                  "default.parleymodel: has the mel audio encoder; int8 quantises HuBERT's linear layers");
+    expectRefused(runCli(dir, {"animate", "--audio", speech(dir), "--out", dir.file("o.npy"), "--precision", "fp16"}),
+                  "unknown precision 'fp16' (expected fp32, bf16 or int8)");
+}
+
 TEST(HostileCli, NonsenseCountsAndRatesAreRefusedNotDefaulted) {
     ScratchDir dir("hostile-cli");
     const std::string wav = speech(dir);

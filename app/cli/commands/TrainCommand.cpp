@@ -126,6 +126,8 @@ int train(parley::cli::Arguments& args, bool json) {
     o.keepEvery = args.atLeast("keep-every", 0, 0);
     o.augment = args.option("augment", "");
     o.precision = parley::cli::precisionFor(parley::hubert::parsePrecision(args.option("precision", "fp32")), o.device);
+    if (o.precision == parley::hubert::Precision::Int8)
+        throw parley::Error("--precision int8 is for inference (HuBERT's linear layers); train in fp32 or bf16");
     o.vertexSpaceLoss = args.flag("vertex-loss");
     const bool root = o.distributed.rank == 0;
     // One progress line on the terminal: rank 0's; none with --progress-json.
