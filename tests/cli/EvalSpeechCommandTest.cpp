@@ -50,6 +50,24 @@ TEST(EvalSpeechCommand, WrongTranscriptSaysItDoesNotMatch) {
     EXPECT_THAT(r.output, HasSubstr("librivox-0930.wav: the transcript does not match the audio"));
 }
 
+TEST(EvalSpeechCommand, SkipUnalignedScoresTheRestOfABatch) {
+    // The same recording twice, the first with a transcript that does not match it.
+    const std::string args = "eval-speech --audio " + shellQuote(kWav) +
+                             " --transcript 'the cat sat on the mat' --audio " + shellQuote(kWav) + " --transcript " +
+                             shellQuote(kText);
+    const auto strict = runCliCombined(args);
+    EXPECT_EQ(strict.status, 1) << strict.output;
+    const auto lenient = runCliCombined(args + " --skip-unaligned");
+    ASSERT_EQ(lenient.status, 0) << lenient.output;
+    EXPECT_THAT(lenient.output, HasSubstr("skipped: " + kWav + ": the transcript does not match the audio"));
+    EXPECT_THAT(lenient.output, HasSubstr("1 of 2 recordings skipped"));
+    EXPECT_THAT(lenient.output, HasSubstr("/6)"));  // the matching copy is scored
+    const auto none = runCliCombined("eval-speech --audio " + shellQuote(kWav) +
+                                     " --transcript 'the cat sat on the mat' --skip-unaligned");
+    EXPECT_EQ(none.status, 1);
+    EXPECT_THAT(none.output, HasSubstr("no recording could be aligned (1 skipped)"));
+}
+
 TEST(EvalSpeechCommand, SilenceAndUnsupportedLanguageAreClearErrors) {
     ScratchDir dir("cli-eval-speech");
     parley::writeWav(dir.file("silence.wav"), std::vector<float>(32000, 0.f), 16000);

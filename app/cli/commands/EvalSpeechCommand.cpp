@@ -94,7 +94,7 @@ void writePhoneLabels(const std::string& dir, const std::string& audioPath, cons
 
 Output evalRecordings(const std::vector<std::string>& audio, const std::vector<std::string>& transcripts,
                       model::Animator& animator, const std::string& language, const std::string& lipVertices,
-                      const std::string& phonesDir) {
+                      const std::string& phonesDir, bool skipUnaligned) {
     if (!transcripts.empty() && transcripts.size() != 1 && transcripts.size() != audio.size())
         throw Error("give one --transcript per --audio (" + std::to_string(audio.size()) +
                     "), or one transcription file for all");
@@ -104,6 +104,7 @@ Output evalRecordings(const std::vector<std::string>& audio, const std::vector<s
     const auto style = animator.neutralStyle();
     Output out;
     std::vector<LipMetricsReport> all;
+    std::vector<std::string> skipped;
     for (std::size_t i = 0; i < audio.size(); ++i) {
         const AudioClip clip = loadAudio(audio[i]);
         PhoneAlignment phones;
@@ -113,7 +114,16 @@ Output evalRecordings(const std::vector<std::string>& audio, const std::vector<s
                      audio[i] + ": " + std::to_string(phones.phones.size()) + " phones decoded (no transcript)");
         } else {
             const std::string text = transcriptFor(transcripts.size() == 1 ? transcripts[0] : transcripts[i], audio[i]);
-            phones = aligner.align(clip.mono16k, text, audio[i]);
+            try {
+                phones = aligner.align(clip.mono16k, text, audio[i]);
+            } catch (const SpeechError& e) {
+                // A batch of prompts has the odd clip whose text the aligner cannot use (a word
+                // not in its dictionary, a transcript that does not match): say so, score the rest.
+                if (!skipUnaligned) throw;
+                skipped.push_back(e.what());
+                std::cerr << "  skipped: " << e.what() << "\n";
+                continue;
+            }
             char score[32];
             std::snprintf(score, sizeof score, "%.2f", phones.scorePerSpeechFrame);
             progress(i, audio.size(),
@@ -126,13 +136,17 @@ Output evalRecordings(const std::vector<std::string>& audio, const std::vector<s
         all.push_back(computeLipMetrics(sequence, templ.positions, geometry, phones.phones, envelope));
         out.clips.push_back({fs::path(audio[i]).stem().string(), all.back()});
     }
+    if (all.empty()) throw Error("no recording could be aligned (" + std::to_string(skipped.size()) + " skipped)");
     out.rows = out.clips;
-    if (audio.size() > 1)
-        out.rows.push_back({"all (" + std::to_string(audio.size()) + " clips)", combineLipMetrics(all)});
+    if (all.size() > 1) out.rows.push_back({"all (" + std::to_string(all.size()) + " clips)", combineLipMetrics(all)});
+    if (!skipped.empty())
+        std::cerr << "note: " << skipped.size() << " of " << audio.size()
+                  << " recordings skipped (--skip-unaligned), listed above\n";
     out.info = {{"mode", "recordings"},
                 {"phones", transcripts.empty() ? "PocketSphinx phone decoding" : "PocketSphinx forced alignment"},
                 {"acousticModel", aligner.modelName()},
                 {"style", "neutral (the checkpoint's)"}};
+    if (!skipped.empty()) out.info.push_back({"skipped (not aligned)", std::to_string(skipped.size())});
     return out;
 }
 
@@ -223,6 +237,7 @@ int runEvalSpeech(cli::Arguments& args) {
     const bool noModel = args.flag("no-model");
     const bool markdown = args.flag("markdown");
     const bool keepSilenceMotion = args.flag("keep-silence-motion");
+    const bool skipUnaligned = args.flag("skip-unaligned");
     const int threads = args.threads();
     args.finish();
     if (audio.empty() == dataDir.empty()) throw Error("give --audio WAV (repeatable) or --data CORPUS, not both");
@@ -230,6 +245,8 @@ int runEvalSpeech(cli::Arguments& args) {
         throw Error("--transcript goes with --audio; the corpus has its own texts");
     if (!phonesDir.empty() && !dataDir.empty())
         throw Error("--phones goes with --audio (the corpus' phones are in its parley-corpus.json)");
+    if (skipUnaligned && transcripts.empty())
+        throw Error("--skip-unaligned goes with --audio and --transcript (it skips what cannot be aligned)");
     if (noModel && dataDir.empty())
         throw Error("--no-model goes with --data (recordings have no ground truth to measure)");
     Split split = Split::Test;
@@ -245,8 +262,9 @@ int runEvalSpeech(cli::Arguments& args) {
         animator = std::make_unique<model::Animator>(checkpoint, hubert, device);
         animator->setRestInSilence(!keepSilenceMotion);
     }
-    Output out = dataDir.empty() ? evalRecordings(audio, transcripts, *animator, language, lipVertices, phonesDir)
-                                 : evalCorpus(dataDir, split, splitName, animator.get(), align, language, lipVertices);
+    Output out = dataDir.empty()
+                     ? evalRecordings(audio, transcripts, *animator, language, lipVertices, phonesDir, skipUnaligned)
+                     : evalCorpus(dataDir, split, splitName, animator.get(), align, language, lipVertices);
     if (animator) out.info.push_back({"model", checkpoint});
     if (animator && keepSilenceMotion) out.info.push_back({"silence gate", "off (--keep-silence-motion)"});
     report(out, markdown, jsonPath);
@@ -286,6 +304,9 @@ const cli::RegisterCommand reg{
      "  --markdown            print the table as Markdown\n"
      "  --phones DIR          recordings: also write each one's phones as DIR/<stem>.phones.txt, an\n"
      "                        Audacity label track (start, end, phone), to check the alignment by ear\n"
+     "  --skip-unaligned      recordings: skip (and list) those whose transcript cannot be aligned (a\n"
+     "                        word not in the dictionary, a transcript that does not match) instead of\n"
+     "                        stopping at the first; the rest are scored\n"
      "  --keep-silence-motion the network's own motion in silence, without the rest-in-silence gate that\n"
      "                        `animate` applies by default (to measure the model itself)\n"
      "  --hubert DIR|FILE     HuBERT weights, for checkpoints with the hubert audio encoder\n"
