@@ -129,7 +129,6 @@ void PolyphaseResampler::process(const float* in, std::size_t count, std::vector
     if (count == 0) return;
     history_.insert(history_.end(), in, in + count);
     received_ += std::int64_t(count);
-    out.reserve(out.size() + std::size_t(double(count) * double(up_) / double(down_)) + 1);
     produce(out, received_, std::numeric_limits<std::int64_t>::max());
 }
 

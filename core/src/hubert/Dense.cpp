@@ -14,7 +14,17 @@ thread_local bool Int8Scope::active_ = false;
 
 namespace {
 
-c10::OperatorHandle op(const char* name) { return c10::Dispatcher::singleton().findSchemaOrThrow(name, ""); }
+// Looked up once: the dispatcher's table is searched by name.
+const c10::OperatorHandle& prepackOp() {
+    static const c10::OperatorHandle handle =
+        c10::Dispatcher::singleton().findSchemaOrThrow("quantized::linear_prepack", "");
+    return handle;
+}
+const c10::OperatorHandle& linearDynamicOp() {
+    static const c10::OperatorHandle handle =
+        c10::Dispatcher::singleton().findSchemaOrThrow("quantized::linear_dynamic", "");
+    return handle;
+}
 
 }  // namespace
 
@@ -34,12 +44,12 @@ torch::Tensor DenseImpl::forward(const torch::Tensor& x) {
         // Per-tensor scale: per-channel scales measured 2-5x the error on this libtorch.
         const double scale = std::max(weight.abs().max().item<double>(), 1e-12) / 127.0;
         std::vector<c10::IValue> stack{at::quantize_per_tensor(weight.contiguous(), scale, 0, at::kQInt8), bias};
-        op("quantized::linear_prepack").callBoxed(stack);
+        prepackOp().callBoxed(stack);
         packed_ = stack[0];
         packedVersion_ = int64_t(weight._version());
     }
     std::vector<c10::IValue> stack{x.to(torch::kFloat32).contiguous(), packed_, false};
-    op("quantized::linear_dynamic").callBoxed(stack);
+    linearDynamicOp().callBoxed(stack);
     return stack[0].toTensor();
 }
 
