@@ -65,7 +65,7 @@ target_precompile_headers(parley_hubert PRIVATE <torch/torch.h>)
 # The paper's network, training, inference, checkpoints. Public headers never include
 # torch (pimpl), so widgets/ and the GUI never compile torch headers.
 parley_area(parley_model model)
-target_link_libraries(parley_model PUBLIC parley_base PRIVATE parley_hubert parley_synth parley::torch nlohmann_json::nlohmann_json)
+target_link_libraries(parley_model PUBLIC parley_base PRIVATE parley_hubert parley_synth parley_speech parley::torch nlohmann_json::nlohmann_json)
 target_precompile_headers(parley_model PRIVATE <torch/torch.h>)
 # Data-parallel training on c10d (TCPStore, ProcessGroupGloo, Reducer), all inside libtorch (whose
 # CMake config defines USE_C10D_GLOO); its Gloo headers come from libgloo-dev. Debian's libtorch-dev lacks one header reducer.hpp includes:

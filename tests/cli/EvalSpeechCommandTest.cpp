@@ -28,10 +28,12 @@ TEST(EvalSpeechCommand, AlignsAnimatesAndPrintsTheMetrics) {
     ASSERT_EQ(r.status, 0) << r.output;
     EXPECT_THAT(r.output, HasSubstr("8 words"));
     EXPECT_THAT(r.output, HasSubstr("p b m closed"));
+    EXPECT_THAT(r.output, HasSubstr("lips shut elsewhere"));
     EXPECT_THAT(r.output, HasSubstr("librivox-0930"));
     EXPECT_THAT(r.output, HasSubstr("/6)"));  // six bilabials: might, been, made, amiable (2), himself
     const std::string written = parley::test::readBytes(json);
     EXPECT_THAT(written, HasSubstr("\"bilabialClosure\""));
+    EXPECT_THAT(written, HasSubstr("\"closedElsewhere\""));
     EXPECT_THAT(written, HasSubstr("\"PocketSphinx forced alignment\""));
 }
 

@@ -48,17 +48,42 @@ LipTracks speakingTracks() {
     return t;
 }
 
+// The same, shut exactly during /p/ and /m/.
+LipTracks shutOnTheBilabials() {
+    LipTracks t = speakingTracks();
+    set(t.gap, 0.5, 0.6, 0.0);
+    set(t.gap, 1.2, 1.4, 0.0);
+    return t;
+}
+
 const std::vector<double> kNoEnvelope;
 
 }  // namespace
 
 TEST(LipMetrics, LipsClosedExactlyDuringEveryBilabialGiveClosureOne) {
-    LipTracks t = speakingTracks();
-    set(t.gap, 0.5, 0.6, 0.0);
-    set(t.gap, 1.2, 1.4, 0.0);
-    const auto r = computeLipMetrics(t, restPose(), bilabialPhones(), kNoEnvelope);
+    const auto r = computeLipMetrics(shutOnTheBilabials(), restPose(), bilabialPhones(), kNoEnvelope);
     EXPECT_EQ(r.bilabialClosure.count, 2u);
     EXPECT_DOUBLE_EQ(r.bilabialClosure.rate(), 1.0);
+}
+
+// Closure's false-alarm side: speech frames outside every p b m (and f v) window +-1 frame.
+// Speech is frames 15-59; the windows of /p/ (0.5-0.6 s) and /m/ (1.2-1.4 s) are 14-19 and
+// 35-43, which leaves 31 frames.
+TEST(LipMetrics, LipsShutElsewhereCountsClosedFramesOutsideTheBilabials) {
+    LipTracks t = shutOnTheBilabials();
+    const auto exact = computeLipMetrics(t, restPose(), bilabialPhones(), kNoEnvelope);
+    EXPECT_EQ(exact.closedElsewhere.count, 31u);
+    EXPECT_EQ(exact.closedElsewhere.hits, 0u);
+    // A mouth that never opens closes on every bilabial, and on every other frame too.
+    const auto shut = computeLipMetrics(restTracks(), restPose(), bilabialPhones(), kNoEnvelope);
+    EXPECT_DOUBLE_EQ(shut.bilabialClosure.rate(), 1.0);
+    EXPECT_EQ(shut.closedElsewhere.count, 31u);
+    EXPECT_DOUBLE_EQ(shut.closedElsewhere.rate(), 1.0);
+    // Shut for a third of the open frames (every third one).
+    for (std::size_t i = frameAt(0.7); i < frameAt(1.2) - 1; i += 3) t.gap[i] = 0.0;
+    const auto some = computeLipMetrics(t, restPose(), bilabialPhones(), kNoEnvelope);
+    EXPECT_EQ(some.closedElsewhere.hits, 5u);  // frames 21, 24, 27, 30, 33
+    EXPECT_DOUBLE_EQ(combineLipMetrics({exact, some}).closedElsewhere.rate(), 5.0 / 62.0);
 }
 
 TEST(LipMetrics, LipsThatNeverCloseGiveClosureZero) {

@@ -39,6 +39,7 @@ void handle(const QJsonObject& r, const TrainingProcesses& run, const parley::mo
         p.total = num("total");
         p.reconstruction = num("rec");
         p.l1 = num("l1");
+        p.contact = num("contact");  // absent (0) when the lip contact term is off
         p.lr = num("lr");
         events.onLoss(p);
     } else if (type == QLatin1String("val") && events.onValidation) {

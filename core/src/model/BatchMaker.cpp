@@ -51,7 +51,7 @@ BatchMaker::Plan BatchMaker::plan(const std::vector<std::size_t>& batch, std::mt
 
 Batch BatchMaker::build(const Plan& p, std::size_t begin, std::size_t end) const {
     const auto& clips = set_.clips();
-    std::vector<torch::Tensor> inputs, targets, styles, templates;
+    std::vector<torch::Tensor> inputs, targets, styles, templates, contacts;
     for (std::size_t b = begin; b < end; ++b) {
         const Sample& s = p.samples[b];
         const PreparedClip& c = clips[s.clip];
@@ -61,6 +61,9 @@ Batch BatchMaker::build(const Plan& p, std::size_t begin, std::size_t end) const
         if (augment_.spectralEffects())
             input = applySpectralRecipe(input, drawSpectralRecipe(augment_, s.spectralSeed, int(input.size(0))));
         inputs.push_back(input);
+        if (c.contact.defined())
+            contacts.push_back(s.variant ? s.variant->contact(c.contact, s.start, p.length)
+                                         : c.contact.narrow(0, s.start, p.length));
         templates.push_back(set_.templateOf(c.ref.subject));
         // The clip's own crop is its style reference unless another clip was drawn; every
         // reference is cut to styleLength so the stack lines up.
@@ -68,7 +71,12 @@ Batch BatchMaker::build(const Plan& p, std::size_t begin, std::size_t end) const
             s.styleClip == s.clip ? targets.back() : clips[s.styleClip].vertices.narrow(0, s.styleStart, p.styleLength);
         styles.push_back(style.narrow(0, 0, std::min<int64_t>(style.size(0), p.styleLength)));
     }
-    return {torch::stack(inputs), torch::stack(targets), torch::stack(styles), torch::stack(templates), p.length};
+    return {torch::stack(inputs),
+            torch::stack(targets),
+            torch::stack(styles),
+            torch::stack(templates),
+            p.length,
+            contacts.size() == inputs.size() ? torch::stack(contacts) : torch::Tensor()};
 }
 
 }  // namespace parley::model

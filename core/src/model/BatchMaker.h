@@ -16,8 +16,11 @@ namespace parley::model {
 struct Batch {
     torch::Tensor input, target, style, templ;
     int64_t length = 0;
+    torch::Tensor contact;  // (B, T) lip contact frames; undefined when the set has none marked
     Batch to(const torch::Device& device) const {
-        return {input.to(device), target.to(device), style.to(device), templ.to(device), length};
+        return {input.to(device), target.to(device),
+                style.to(device), templ.to(device),
+                length,           contact.defined() ? contact.to(device) : contact};
     }
 };
 

@@ -106,6 +106,9 @@ nlohmann::json ModelConfig::toJson() const {
                         {"style_mean", styleMean == StyleMean::Clip ? "clip" : "template"},
                         {"adain_eps", adainEps},
                         {"template_grad", templateGrad},
+                        {"lip_contact", lipContact},
+                        {"lip_contact_pairs", lipContactPairs},
+                        {"lip_contact_elsewhere", lipContactElsewhere},
                         {"encoder", encoder},
                         {"mel_bins", melBins},
                         {"mel_channels", melChannels},
@@ -149,6 +152,9 @@ ModelConfig ModelConfig::fromJson(const nlohmann::json& j) {
                                   "style_mean",
                                   "adain_eps",
                                   "template_grad",
+                                  "lip_contact",
+                                  "lip_contact_pairs",
+                                  "lip_contact_elsewhere",
                                   "encoder",
                                   "mel_bins",
                                   "mel_channels",
@@ -203,6 +209,9 @@ ModelConfig ModelConfig::fromJson(const nlohmann::json& j) {
         }
         get("adain_eps", c.adainEps);
         get("template_grad", c.templateGrad);
+        get("lip_contact", c.lipContact);
+        get("lip_contact_pairs", c.lipContactPairs);
+        get("lip_contact_elsewhere", c.lipContactElsewhere);
         get("encoder", c.encoder);
         get("mel_bins", c.melBins);
         get("mel_channels", c.melChannels);
@@ -227,6 +236,7 @@ ModelConfig ModelConfig::fromJson(const nlohmann::json& j) {
             if (!j.contains("l1_proximal")) c.l1Proximal = 0.0;
             if (!j.contains("locality_strength")) c.localityStrength = 0.0;
             if (!j.contains("mel_normalisation")) c.melNormalisation = "none";
+            if (!j.contains("lip_contact")) c.lipContact = 0.0;
         }
     } catch (const nlohmann::json::exception& e) {
         throw Error(std::string("model config: wrong type: ") + e.what());
@@ -255,6 +265,11 @@ void ModelConfig::validate() const {
     need(localityRadius[0] >= 0 && localityRadius[0] < localityRadius[1] && localityRadius[1] <= 2,
          "locality_radius must be [near, far] with 0 <= near < far <= 2 (fractions of the template's diagonal)");
     need(localityRamp >= 0 && localityRamp <= 1, "locality_ramp must be in [0, 1]");
+    need(lipContact >= 0 && lipContact <= 1000, "lip_contact must be in [0, 1000]");
+    need(lipContactElsewhere >= 0 && lipContactElsewhere <= 1, "lip_contact_elsewhere must be in [0, 1]");
+    for (const auto& p : lipContactPairs)
+        need(p[0] != p[1], "lip_contact_pairs: [" + std::to_string(p[0]) + ", " + std::to_string(p[1]) +
+                               "] names one vertex twice (an upper and a lower lip vertex are needed)");
     need(!augment.spectralEffects() || encoder == "mel",
          "augment: colour and mask act on log-mel features, and the hubert encoder reads raw samples");
     need(encoder == "mel" || encoder == "hubert", "encoder must be 'mel' or 'hubert'");

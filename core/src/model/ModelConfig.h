@@ -2,7 +2,9 @@
 // The network's and the training's configuration as data: presets (paper, default, tiny) or a
 // JSON file, saved verbatim in every checkpoint so a checkpoint alone rebuilds its network.
 #include <array>
+#include <cstdint>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -50,6 +52,16 @@ struct ModelConfig {
     // included, so its gradient reaches every column of W and spreads the elements that the L1
     // keeps local; false uses the same W in the forward pass but lets only motion shape it.
     bool templateGrad = true;
+    // > 0: the lip contact term (LipContact.h) at the frames of bilabial phones, read from the
+    // corpus' phone timings (parley-corpus.json); 1 weighs the lip pairs' error per coordinate
+    // like the whole face's. Datasets without timings train without it, with a warning.
+    double lipContact = 0.0;
+    // The same term's weight at all other frames, as a fraction of lip_contact: without it the
+    // term only asks the lips to close, and lips that close where the target's are apart cost
+    // nothing more than the reconstruction.
+    double lipContactElsewhere = 0.0;
+    // [upper, lower] vertex pairs of the lips; empty: the procedural head's lip rows.
+    std::vector<std::array<std::uint32_t, 2>> lipContactPairs;
     // Audio encoder.
     std::string encoder = "mel";  // "mel" | "hubert"
     int melBins = 80;

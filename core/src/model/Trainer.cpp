@@ -20,6 +20,7 @@
 #include "model/BatchMaker.h"
 #include "model/Checkpoint.h"
 #include "model/FaceModel.h"
+#include "model/LipContact.h"
 #include "model/LocalityShrinkage.h"
 #include "model/Loss.h"
 #include "model/Regions.h"
@@ -35,6 +36,9 @@
 #include "parley/base/Metrics.h"
 #include "parley/hubert/WeightsLocation.h"
 #include "parley/model/Device.h"
+#include "parley/speech/CorpusPhones.h"
+#include "parley/speech/PhoneClass.h"
+#include "parley/synth/ProceduralHead.h"
 
 namespace parley::model {
 
@@ -161,6 +165,7 @@ public:
         regions_ = regionsOf(*data_, &regionWarning_);
         if (config_.localityStrength > 0)
             locality_ = std::make_unique<LocalityShrinkage>(train_->meanTemplate(), config_.localityRadius);
+        if (config_.lipContact > 0) setUpLipContact();
         batches_ = std::make_unique<BatchMaker>(*train_, model_->audioEncoder(), config_.maxCropFrames,
                                                 opt_.styleReference == "same-speaker", data_->fps(), config_.augment);
 
@@ -176,6 +181,40 @@ private:
     bool isRoot() const { return !dp_ || dp_->rank() == 0; }
     int worldSize() const { return dp_ ? dp_->size() : 1; }
     std::size_t globalBatch() const { return std::size_t(config_.batch) * std::size_t(worldSize()); }
+
+    // The lip contact term needs the corpus' phone timings and the topology's lip pairs; a
+    // dataset with neither trains without it and says so (the default preset asks for it, and
+    // VOCASET-style data has no timings).
+    void setUpLipContact() {
+        auto skip = [&](const std::string& why) {
+            contactNote_ = "lip contact term off: " + why;
+            if (events_.onWarning && isRoot()) events_.onWarning(opt_.dataDir + ": " + contactNote_);
+        };
+        std::vector<LipPair> pairs(config_.lipContactPairs.begin(), config_.lipContactPairs.end());
+        if (pairs.empty()) {
+            pairs = proceduralHeadLipPairs();
+            if (data_->vertexCount() != synth::buildHead().rest.size())
+                return skip("the dataset's topology is not the procedural head's; name its lips in lip_contact_pairs");
+        }
+        contact_ =
+            std::make_unique<LipContact>(config_.lipContact, pairs, data_->vertexCount(), config_.lipContactElsewhere);
+        std::map<std::string, speech::CorpusClipPhones> phones;
+        try {
+            phones = speech::readCorpusPhones(opt_.dataDir);
+        } catch (const Error& e) {
+            contact_.reset();
+            return skip(std::string("no phone timings (") + e.what() + ")");
+        }
+        auto spansOf = [&](const ClipRef& ref) {
+            std::vector<std::pair<double, double>> spans;
+            const auto it = phones.find(ref.subject + "_" + ref.sentence);
+            if (it == phones.end()) return spans;
+            for (const auto& p : it->second.phones)
+                if (speech::phoneClassOf(p.phone) == speech::PhoneClass::Bilabial) spans.emplace_back(p.start, p.end);
+            return spans;
+        };
+        train_->markContactFrames(spansOf, data_->fps());
+    }
 
     void writeConfig() {
         writeFileAtomically((fs::path(opt_.runDir) / "config.json").string(), config_.toJson().dump(2) + "\n");
@@ -243,8 +282,9 @@ private:
             // The epoch in progress, 1-based (epoch_ counts the completed ones).
             msg << "epoch " << std::min<long>(epoch_ + 1, config_.epochs) << "/" << config_.epochs << " step " << step_
                 << "/" << totalSteps() << " loss " << last_.total << " (rec " << last_.reconstruction << ", l1 "
-                << last_.l1 << ") " << rate << " steps/s ETA "
-                << formatDuration((totalSteps() - step_) / std::max(rate, 1e-9));
+                << last_.l1;
+            if (contact_) msg << ", contact " << last_.contact;
+            msg << ") " << rate << " steps/s ETA " << formatDuration((totalSteps() - step_) / std::max(rate, 1e-9));
             progress_.report(0.1 + 0.9 * double(step_) / std::max(1L, totalSteps()), msg.str());
             if (step_ % config_.validationInterval == 0) {
                 validate();
@@ -363,8 +403,11 @@ private:
             GradientReducer* reducer = dp_ ? &dp_->reducer(*model_, !config_.composite) : nullptr;
             if (reducer) reducer->beforeForward();
             const auto motion = model_->forwardMotion(batch.input, batch.length, batch.style, batch.templ);
-            loss = opt_.vertexSpaceLoss ? trainingLoss(*model_, model_->toVertices(motion, batch.templ), batch.target)
-                                        : trainingLossOfMotion(*model_, motion, batch.templ, batch.target);
+            const LipContact* contact = contact_.get();
+            loss = opt_.vertexSpaceLoss
+                       ? trainingLoss(*model_, model_->toVertices(motion, batch.templ), batch.target, contact,
+                                      batch.contact)
+                       : trainingLossOfMotion(*model_, motion, batch.templ, batch.target, contact, batch.contact);
             if (reducer) {
                 // Each rank's loss weighted by its share, summed by the reducer: the global batch's
                 // mean loss and gradient, even for uneven shares.
@@ -400,10 +443,12 @@ private:
         last_.reconstruction = loss.reconstruction.item<double>();
         last_.l1 = loss.l1.item<double>();
         last_.total = loss.total.item<double>();
+        last_.contact = loss.contact.item<double>();
         if (dp_) {
             const auto w = share.weight;
-            const auto global = dp_->sum({last_.reconstruction * w, last_.l1 * w, last_.total * w});
-            std::tie(last_.reconstruction, last_.l1, last_.total) = std::tie(global[0], global[1], global[2]);
+            const auto global = dp_->sum({last_.reconstruction * w, last_.l1 * w, last_.total * w, last_.contact * w});
+            std::tie(last_.reconstruction, last_.l1, last_.total, last_.contact) =
+                std::tie(global[0], global[1], global[2], global[3]);
         }
         if (events_.onLoss && isRoot()) events_.onLoss(last_);
         appendLog(lossRecord(last_));
@@ -485,8 +530,8 @@ private:
             const auto path = (fs::path(opt_.runDir) / "log.jsonl").string();
             log_.open(path, std::ios::app);
             if (!log_) throw Error(path, "cannot append to the training log");
-            if (!regionWarning_.empty())
-                log_ << nlohmann::json{{"type", "note"}, {"message", regionWarning_}}.dump() << "\n";
+            for (const std::string* note : {&regionWarning_, &contactNote_})
+                if (!note->empty()) log_ << nlohmann::json{{"type", "note"}, {"message", *note}}.dump() << "\n";
             nlohmann::json start{{"type", "start"},
                                  {"step", step_},
                                  {"threads", threads_},
@@ -528,6 +573,8 @@ private:
     std::vector<std::string> hosts_;  // every rank's, for the log's start record
     std::unique_ptr<BatchMaker> batches_;
     std::unique_ptr<LocalityShrinkage> locality_;  // null unless locality_strength > 0
+    std::unique_ptr<LipContact> contact_;          // null unless lip_contact > 0 and the data allow it
+    std::string contactNote_;                      // why the contact term is off, for the log
 };
 
 }  // namespace

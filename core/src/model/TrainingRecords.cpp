@@ -3,8 +3,10 @@
 namespace parley::model {
 
 nlohmann::json lossRecord(const LossPoint& p) {
-    return {{"type", "loss"},          {"step", p.step}, {"epoch", p.epoch}, {"total", p.total},
-            {"rec", p.reconstruction}, {"l1", p.l1},     {"lr", p.lr}};
+    nlohmann::json r = {{"type", "loss"},          {"step", p.step}, {"epoch", p.epoch}, {"total", p.total},
+                        {"rec", p.reconstruction}, {"l1", p.l1},     {"lr", p.lr}};
+    if (p.contact != 0) r["contact"] = p.contact;
+    return r;
 }
 
 nlohmann::json validationRecord(const ValidationPoint& v) {

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "model/LipContact.h"
 #include "parley/base/Audio.h"
 #include "parley/base/AudioEffects.h"
 #include "parley/base/Error.h"
@@ -120,6 +121,18 @@ torch::Tensor ClipVariant::motion(const torch::Tensor& clean, int64_t start, int
     auto ia = a.to(torch::kLong), ib = (ia + 1).clamp_max(last);
     auto fa = clean.index_select(0, ia), fb = clean.index_select(0, ib);
     return fa + w * (fb - fa);
+}
+
+torch::Tensor ClipVariant::contact(const torch::Tensor& clean, int64_t start, int64_t length) const {
+    if (speed == 1.0) return clean.narrow(0, start, length);
+    const int64_t last = clean.size(0) - 1;
+    const auto at = (torch::arange(start, start + length, torch::kFloat64) * speed).round().clamp_max(double(last));
+    return clean.index_select(0, at.to(torch::kLong));
+}
+
+void TrainingSet::markContactFrames(
+    const std::function<std::vector<std::pair<double, double>>(const ClipRef&)>& spansOf, double fps) {
+    for (PreparedClip& clip : clips_) clip.contact = contactFrames(spansOf(clip.ref), clip.frames, fps);
 }
 
 const torch::Tensor& TrainingSet::templateOf(const std::string& subject) const {

@@ -2,6 +2,7 @@
 // A split of a dataset preloaded for training: each clip's prepared audio input (log-mel frames
 // for the mel encoder: computed once, not per step) and its normalised vertices, plus the
 // normalised template of every subject. Small corpora fit in memory easily.
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -27,6 +28,9 @@ struct ClipVariant {
     // Frames [start, start + length) of the copy's motion, from the clean clip's (T, 3N) motion:
     // the same linear resampling as speedPerturbMotion.
     torch::Tensor motion(const torch::Tensor& clean, int64_t start, int64_t length) const;
+    // The same frames of the clean clip's (T) contact mask: each copy frame takes the clean
+    // frame nearest its time, so a sped-up bilabial keeps its frames.
+    torch::Tensor contact(const torch::Tensor& clean, int64_t start, int64_t length) const;
 };
 
 struct PreparedClip {
@@ -34,6 +38,7 @@ struct PreparedClip {
     torch::Tensor input;     // (D, F) encoder input at encoder.inputRate()
     torch::Tensor vertices;  // (T, 3N) normalised
     int64_t frames = 0;
+    torch::Tensor contact;              // (T) lip contact frames (LipContact.h); undefined: none marked
     std::vector<ClipVariant> variants;  // augmented copies (training split with "augment" only)
 };
 
@@ -52,6 +57,11 @@ public:
     torch::Tensor meanTemplate() const;                                 // (3N) over the subjects
     // Indices of the clips of `subject`.
     const std::vector<std::size_t>& clipsOf(const std::string& subject) const;
+
+    // Marks every clip's lip contact frames from `spansOf(clip)` (seconds; contactFrames()).
+    void markContactFrames(const std::function<std::vector<std::pair<double, double>>(const ClipRef&)>& spansOf,
+                           double fps);
+    bool hasContactFrames() const { return !clips_.empty() && clips_.front().contact.defined(); }
 
     // The per-axis mean and global std of a split's vertices (data units).
     static Normalisation statistics(const Dataset& data, Split split, const Progress& progress);

@@ -109,15 +109,17 @@ LipMetricsReport computeLipMetrics(const LipTracks& tracks, const LipTracks& res
     r.gapRange = gap.range;
     const double closedRef = std::min(rest.gap[0], gap.low);
 
+    const double closedGap = closedRef + o.closedFraction * gap.range;
+    std::vector<char> labial(frames, 0);  // inside a p b m or f v window
     for (const auto& p : phones) {
         const PhoneClass c = phoneClassOf(p.phone);
         if (c == PhoneClass::Silence || c == PhoneClass::Other) continue;
         const auto w = window(p, fps, frames);
         if (w.first > w.second) continue;
+        if (c == PhoneClass::Bilabial || c == PhoneClass::Labiodental)
+            std::fill(labial.begin() + long(w.first), labial.begin() + long(w.second) + 1, char(1));
         switch (c) {
-            case PhoneClass::Bilabial:
-                score(r.bilabialClosure, minOver(tracks.gap, w) <= closedRef + o.closedFraction * gap.range);
-                break;
+            case PhoneClass::Bilabial: score(r.bilabialClosure, minOver(tracks.gap, w) <= closedGap); break;
             case PhoneClass::Labiodental:
                 score(r.labiodentalContact, minOver(tracks.gap, w) <= closedRef + o.labiodentalFraction * gap.range);
                 break;
@@ -130,6 +132,9 @@ LipMetricsReport computeLipMetrics(const LipTracks& tracks, const LipTracks& res
             default: break;
         }
     }
+
+    for (std::size_t t = 0; t < frames; ++t)
+        if (speech[t] && !labial[t]) score(r.closedElsewhere, tracks.gap[t] <= closedGap);
 
     double lipOpen = 0, jawOpen = 0;
     for (std::size_t t = 0; t < frames; ++t) {
@@ -175,6 +180,7 @@ LipMetricsReport combineLipMetrics(const std::vector<LipMetricsReport>& clips) {
         add(out.labiodentalContact, c.labiodentalContact);
         add(out.rounding, c.rounding);
         add(out.openVowelAperture, c.openVowelAperture);
+        add(out.closedElsewhere, c.closedElsewhere);
         out.frames += c.frames, out.speechFrames += c.speechFrames, out.silentFrames += c.silentFrames;
         range += c.gapRange;
         if (std::isfinite(c.envelopeCorrelation)) correlation += c.envelopeCorrelation, ++correlated;

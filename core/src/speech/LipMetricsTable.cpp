@@ -38,6 +38,7 @@ std::vector<std::string> cells(const LipMetricsRow& row) {
     const LipMetricsReport& r = row.report;
     return {row.name,
             rateCell(r.bilabialClosure),
+            rateCell(r.closedElsewhere),
             rateCell(r.labiodentalContact),
             rateCell(r.rounding),
             rateCell(r.openVowelAperture),
@@ -63,6 +64,7 @@ nlohmann::ordered_json rowJson(const LipMetricsRow& row) {
             {"silentFrames", r.silentFrames},
             {"gapRange", number(r.gapRange)},
             {"bilabialClosure", rate(r.bilabialClosure)},
+            {"closedElsewhere", rate(r.closedElsewhere)},
             {"labiodentalContact", rate(r.labiodentalContact)},
             {"rounding", rate(r.rounding)},
             {"openVowelAperture", rate(r.openVowelAperture)},
@@ -75,7 +77,7 @@ nlohmann::ordered_json rowJson(const LipMetricsRow& row) {
 
 std::string formatLipMetricsTable(const std::vector<LipMetricsRow>& rows, bool markdown) {
     const std::vector<std::string> heads = {
-        "clip",        "p b m closed",      "f v contact",          "uw w ow round",
+        "clip",        "p b m closed",      "lips shut elsewhere",  "f v contact",        "uw w ow round",
         "open vowels", "r(lips, loudness)", "lips open in silence", "jaw open in silence"};
     std::vector<std::vector<std::string>> table = {heads};
     for (const auto& row : rows) table.push_back(cells(row));

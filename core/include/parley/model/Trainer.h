@@ -52,7 +52,8 @@ struct LossPoint {
     long step = 0;
     double epoch = 0;
     double total = 0, reconstruction = 0, l1 = 0;
-    double lr = 0;  // the learning rate this step used
+    double contact = 0;  // the lip contact term (0 when it is off)
+    double lr = 0;       // the learning rate this step used
 };
 
 struct ValidationPoint {

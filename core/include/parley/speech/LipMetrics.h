@@ -18,6 +18,9 @@
 //
 // The metrics, each over every phone of its class (PhoneClass.h) in the clip:
 //  * bilabialClosure (p b m): the fraction whose window reaches min g <= c + closedFraction R(g).
+//  * closedElsewhere: the fraction of speech frames outside every p b m and f v window whose
+//    gap is as closed as bilabialClosure asks, g <= c + closedFraction R(g). Closure alone
+//    rewards a mouth that stays shut; this is its false-alarm side (frames, not phones).
 //  * labiodentalContact (f v): min g <= c + labiodentalFraction R(g) in the window: the lower
 //    lip rises to (nearly) the upper lip and teeth.
 //  * rounding (uw w ow): min w < med(w) - marginFraction R(w): the mouth narrows.
@@ -54,6 +57,7 @@ struct RateMetric {
 
 struct LipMetricsReport {
     RateMetric bilabialClosure, labiodentalContact, rounding, openVowelAperture;
+    RateMetric closedElsewhere;  // counts frames
     double envelopeCorrelation = std::nan("");
     double silenceLipOpening = std::nan("");
     double silenceJawOpening = std::nan("");
