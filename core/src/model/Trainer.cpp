@@ -37,8 +37,8 @@
 #include "parley/hubert/WeightsLocation.h"
 #include "parley/model/Device.h"
 #include "parley/speech/CorpusPhones.h"
+#include "parley/speech/LipGeometry.h"
 #include "parley/speech/PhoneClass.h"
-#include "parley/synth/ProceduralHead.h"
 
 namespace parley::model {
 
@@ -183,8 +183,7 @@ private:
     std::size_t globalBatch() const { return std::size_t(config_.batch) * std::size_t(worldSize()); }
 
     // The lip contact term needs the corpus' phone timings and the topology's lip pairs; a
-    // dataset with neither trains without it and says so (the default preset asks for it, and
-    // VOCASET-style data has no timings).
+    // dataset without either trains without it and says so (VOCASET-style data has no timings).
     void setUpLipContact() {
         auto skip = [&](const std::string& why) {
             contactNote_ = "lip contact term off: " + why;
@@ -192,19 +191,19 @@ private:
         };
         std::vector<LipPair> pairs(config_.lipContactPairs.begin(), config_.lipContactPairs.end());
         if (pairs.empty()) {
-            pairs = proceduralHeadLipPairs();
-            if (data_->vertexCount() != synth::buildHead().rest.size())
+            // The lip geometry already knows the procedural head's vertex count; the head is built once.
+            if (data_->vertexCount() != speech::proceduralHeadLipGeometry().vertexCount)
                 return skip("the dataset's topology is not the procedural head's; name its lips in lip_contact_pairs");
+            pairs = proceduralHeadLipPairs();
         }
-        contact_ =
-            std::make_unique<LipContact>(config_.lipContact, pairs, data_->vertexCount(), config_.lipContactElsewhere);
         std::map<std::string, speech::CorpusClipPhones> phones;
         try {
             phones = speech::readCorpusPhones(opt_.dataDir);
         } catch (const Error& e) {
-            contact_.reset();
             return skip(std::string("no phone timings (") + e.what() + ")");
         }
+        contact_ =
+            std::make_unique<LipContact>(config_.lipContact, pairs, data_->vertexCount(), config_.lipContactElsewhere);
         auto spansOf = [&](const ClipRef& ref) {
             std::vector<std::pair<double, double>> spans;
             const auto it = phones.find(ref.subject + "_" + ref.sentence);
