@@ -13,9 +13,11 @@ export CCACHE_SLOPPINESS="${CCACHE_SLOPPINESS:-pch_defines,time_macros,include_f
 export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$PWD}"
 jobs=$(nproc)
 
-echo "== build: release (core, CLI, GUI, tests)"
+# The release build makes the GUI, the CLI and the GUI suites only (target parley-gui-tests): the
+# core suites are compiled once, in the core build below, where they run.
+echo "== build: release (core, CLI, GUI, GUI tests)"
 cmake --preset release >/dev/null
-cmake --build --preset release -j "$jobs"
+cmake --build --preset release -j "$jobs" --target parley-gui-tests
 
 echo "== build: core (no Qt)"
 cmake --preset core >/dev/null

@@ -110,4 +110,12 @@ if(PARLEY_WITH_GUI AND TARGET parley_widgets)
     target_sources(parley_tests_app PRIVATE $<TARGET_OBJECTS:parley_gui_objects>)
     target_include_directories(parley_tests_app PRIVATE ${CMAKE_SOURCE_DIR}/app/gui ${CMAKE_CURRENT_SOURCE_DIR}/widgets)
   endif()
+  # What packaging/run-tests.sh builds in this build: the GUI, the CLI and the GUI suites. The core
+  # suites run in the Qt-free core build, so compiling them here as well would only cost CI time.
+  add_custom_target(parley-gui-tests)
+  foreach(_target parley parley-cli parley_tests_widgets parley_tests_gl parley_tests_app)
+    if(TARGET ${_target})
+      add_dependencies(parley-gui-tests ${_target})
+    endif()
+  endforeach()
 endif()

@@ -24,7 +24,8 @@ const character::CharacterBinding& fitted() {
         target.mesh.groupNames = {"Face"};
         target.mesh.faceGroup.assign(target.mesh.faceCount(), 0);
         moveInto(target.mesh, characterFrame());
-        return character::fitCharacter(target.mesh, landmarksOnTarget(target.mesh, rig, characterFrame()), rig);
+        return character::fitCharacter(target.mesh, landmarksOnTarget(target.mesh, rig, characterFrame()), rig,
+                                       quickFitOptions());
     }();
     return binding;
 }

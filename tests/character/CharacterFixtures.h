@@ -11,6 +11,7 @@
 #include "character/TriangleBvh.h"
 #include "parley/base/Mesh.h"
 #include "parley/base/VertexSequence.h"
+#include "parley/character/CharacterFitter.h"
 #include "parley/character/Landmarks.h"
 #include "parley/character/MeshResampling.h"
 #include "parley/character/Similarity.h"
@@ -123,6 +124,16 @@ inline character::LandmarkSet landmarksOnTarget(const Mesh& target, const charac
         set.landmarks.push_back(placed);
     }
     return set;
+}
+
+// One stiff ICP step instead of the full schedule, for tests that need a binding, not a good fit
+// (file round trips, consistency of two transfer paths): the full fit costs ~45 s a test.
+inline character::FitOptions quickFitOptions() {
+    character::FitOptions quick;
+    quick.stiffness = {50};
+    quick.landmarkWeight = {10};
+    quick.iterationsPerStage = 1;
+    return quick;
 }
 
 // A performance on the head's rig: the jaw opening and closing, a smile, a pucker, raised brows,

@@ -14,8 +14,8 @@ TEST(MorphTransfer, TransferredShapesMatchTheFrameTransferToFirstOrder) {
     const character::SourceRig rig = character::sourceRigFor(head.mesh);
     DerivedTarget target = decimatedTarget(head.mesh, head.mesh.vertexCount() / 3);
     moveInto(target.mesh, characterFrame());
-    const auto binding =
-        character::fitCharacter(target.mesh, landmarksOnTarget(target.mesh, rig, characterFrame()), rig);
+    const auto binding = character::fitCharacter(target.mesh, landmarksOnTarget(target.mesh, rig, characterFrame()),
+                                                 rig, quickFitOptions());
 
     // Three shapes: displacements of a rig performance from rest (jaw, lips, brows all move).
     const VertexSequence perf = headPerformance(head, 12);

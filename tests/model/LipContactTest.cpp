@@ -220,3 +220,31 @@ TEST(LipContactTraining, UsesTheCorpusTimingsAndSaysWhenThereAreNone) {
     ASSERT_FALSE(warnings.empty());
     EXPECT_NE(warnings.back().find("parley-corpus.json"), std::string::npos) << warnings.back();
 }
+
+TEST(LipContactTraining, PairsOutOfRangeAreRefusedAgainstTheConfigBeforeAnyClipIsRead) {
+    const std::string dir = test::tempDir("lip-contact-range");
+    const std::string corpus = test::writeTinyCorpus(dir + "/corpus", 2, 4, 1.2);
+    writePhoneTimings(corpus);
+    const std::string config = dir + "/contact.json";
+    std::ofstream(config) << nlohmann::json{
+        {"preset", "tiny"}, {"lip_contact", 1.0}, {"lip_contact_pairs", {{1, 999999}}}};
+    TrainOptions o;
+    o.dataDir = corpus;
+    o.runDir = dir + "/run";
+    o.config = config;
+    o.maxSteps = 2;
+    o.threads = 1;
+    std::vector<std::string> stages;
+    const Progress progress([&](double, const std::string& m) { stages.push_back(m); }, nullptr);
+    try {
+        train(o, {}, progress);
+        FAIL() << "out-of-range pairs accepted";
+    } catch (const Error& e) {
+        const std::string message = e.what();
+        EXPECT_EQ(message.find(config), 0u) << message;
+        EXPECT_NE(message.find("[1, 999999] is out of range"), std::string::npos) << message;
+        EXPECT_NE(message.find(corpus), std::string::npos) << message;
+    }
+    EXPECT_TRUE(stages.empty()) << "reported '" << stages.front() << "' before refusing";
+    EXPECT_FALSE(std::filesystem::exists(std::filesystem::path(o.runDir) / "config.json"));
+}

@@ -137,6 +137,7 @@ public:
         data_ = std::make_unique<Dataset>(Dataset::open(opt_.dataDir));
         if (events_.onWarning && isRoot())
             for (const std::string& w : data_->warnings()) events_.onWarning(opt_.dataDir + ": " + w);
+        if (config_.lipContact > 0) checkLipContactPairs(reader ? ckpt : opt_.config);
         torch::manual_seed(opt_.seed);
         rng_.seed(opt_.seed);
         norm_ = reader ? reader->meta().normalisation
@@ -181,6 +182,18 @@ private:
     bool isRoot() const { return !dp_ || dp_->rank() == 0; }
     int worldSize() const { return dp_ ? dp_->size() : 1; }
     std::size_t globalBatch() const { return std::size_t(config_.batch) * std::size_t(worldSize()); }
+
+    // Pairs named in the config are checked against the dataset's vertex count before any clip is
+    // read, and refused against the file they came from (the config, or the checkpoint resumed).
+    void checkLipContactPairs(const std::string& source) const {
+        if (config_.lipContactPairs.empty()) return;
+        const std::vector<LipPair> pairs(config_.lipContactPairs.begin(), config_.lipContactPairs.end());
+        try {
+            LipContact(config_.lipContact, pairs, data_->vertexCount(), config_.lipContactElsewhere);
+        } catch (const Error& e) {
+            throw Error(source, std::string(e.what()) + " of the dataset " + opt_.dataDir);
+        }
+    }
 
     // The lip contact term needs the corpus' phone timings and the topology's lip pairs; a
     // dataset without either trains without it and says so (VOCASET-style data has no timings).
