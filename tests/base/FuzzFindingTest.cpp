@@ -109,6 +109,28 @@ TEST(FuzzFindings, PlyElementAfterTheFacesWithAHugeCountIsAnErrorNotAHang) {
                 HasSubstr("element 'extra' has 7 items but no properties"));
 }
 
+// ply-fuzz (2026-12-17 campaign): OpenMesh reads an obj_info line's words as header keywords,
+// wherever they stand. An 'element' there (the fuzzer's 'obj_info element') hung it, growing its
+// memory without end; a 'property' crashed it. Ordinary obj_info lines still read.
+TEST(FuzzFindings, PlyObjInfoHoldingAHeaderKeywordIsAnErrorNotAHangOrACrash) {
+    ScratchDir dir("fuzz-finding");
+    const std::string vertex = "element vertex 3\nproperty float x\nproperty float y\nproperty float z\n";
+    const std::pair<const char*, const char*> cases[] = {
+        {"obj_info element\n", "obj_info line 'obj_info element' holds the header keyword 'element'"},
+        {"obj_info made by element data\n", "holds the header keyword 'element'"},
+        {"obj_info a b c property\n", "holds the header keyword 'property'"},
+        {"obj_info x end_header\n", "holds the header keyword 'end_header'"},
+        {"obj_info format binary_big_endian 1.0\n", "holds the header keyword 'format'"},
+    };
+    for (const auto& [info, problem] : cases)
+        EXPECT_THAT(plyError(dir, "obj-info.ply", "ply\nformat ascii 1.0\n" + std::string(info) + vertex + kPlyBody),
+                    HasSubstr(problem))
+            << info;
+    const std::string path = dir.file("fine.ply");
+    writeBytes(path, "ply\nformat ascii 1.0\nobj_info num_cols 640\ncomment element property\n" + vertex + kPlyBody);
+    EXPECT_EQ(readMesh(path).vertexCount(), 3u);
+}
+
 // zip-fuzz: an archive with an empty directory made the check memcpy from a null pointer.
 TEST(FuzzFindings, ZipWithAnEmptyDirectoryPassesTheSizeCheck) {
     std::string endRecord = "PK\x05\x06";

@@ -157,7 +157,16 @@ DeclaredCounts checkPlyStructure(const std::string& path, std::string_view bytes
         TextScanner words(line);
         std::string_view keyword, a, b, c, name, extra;
         if (!words.token(keyword)) continue;
-        if (keyword == "comment" || keyword == "obj_info") continue;
+        if (keyword == "comment") continue;
+        if (keyword == "obj_info") {
+            // OpenMesh skips a comment's line but reads an obj_info's words as header keywords:
+            // an 'element' there hung it and a 'property' crashed it (found by fuzzing).
+            for (std::string_view word; words.token(word);)
+                if (word == "element" || word == "property" || word == "format" || word == "end_header")
+                    throw corruptHeader("obj_info line '" + std::string(trimmed(line)) +
+                                        "' holds the header keyword '" + std::string(word) + "'");
+            continue;
+        }
         if (keyword == "end_header") {
             ended = true;
         } else if (keyword == "format") {
