@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <initializer_list>
 #include <string>
+#include <utility>
 
 #include "ErrorOf.h"
 #include "ScratchDir.h"
@@ -34,6 +36,15 @@ std::string plyError(const ScratchDir& dir, const std::string& name, const std::
     return message;
 }
 
+// Each header (after "ply") with three vertices and a face must be refused with its problem.
+void expectPlyHeaderProblems(const ScratchDir& dir, std::initializer_list<std::pair<const char*, const char*>> cases) {
+    const std::string vertex = "element vertex 3\nproperty float x\nproperty float y\nproperty float z\n";
+    for (const auto& [header, problem] : cases)
+        EXPECT_THAT(plyError(dir, "bad-header.ply", "ply\n" + std::string(header) + vertex + kPlyBody),
+                    HasSubstr(problem))
+            << header;
+}
+
 // ply-fuzz: OpenMesh appends a property to the last element without checking there is one.
 TEST(FuzzFindings, PlyPropertyBeforeAnyElementIsAnErrorNotACrash) {
     ScratchDir dir("fuzz-finding");
@@ -60,18 +71,14 @@ TEST(FuzzFindings, PlyHeaderWithoutEndHeaderIsAnErrorNotAHang) {
 // or overflows its float, an unknown keyword, a stray word after a count.
 TEST(FuzzFindings, PlyHeaderLinesOpenMeshCannotParseAreErrorsNotHangs) {
     ScratchDir dir("fuzz-finding");
-    const std::string vertex = "element vertex 3\nproperty float x\nproperty float y\nproperty float z\n";
-    const std::pair<const char*, const char*> cases[] = {
-        {"format ascii ly\n", "the format line must be 'format TYPE VERSION'"},
-        {"format ascii 1888888888888888888888888888888888888888888888888888.0\n", "(version 1.0)"},
-        {"format ascii 1.0\nelemenuble y\n", "unknown header line 'elemenuble y'"},
-        {"format binary_little_endian 1.0\nproperter\n", "unknown header line 'properter'"},
-        {"format ascii 1.0\nelement vertex 3 junk\n", "unexpected 'junk'"},
-    };
-    for (const auto& [header, problem] : cases)
-        EXPECT_THAT(plyError(dir, "bad-header.ply", "ply\n" + std::string(header) + vertex + kPlyBody),
-                    HasSubstr(problem))
-            << header;
+    expectPlyHeaderProblems(
+        dir, {
+                 {"format ascii ly\n", "the format line must be 'format TYPE VERSION'"},
+                 {"format ascii 1888888888888888888888888888888888888888888888888888.0\n", "(version 1.0)"},
+                 {"format ascii 1.0\nelemenuble y\n", "unknown header line 'elemenuble y'"},
+                 {"format binary_little_endian 1.0\nproperter\n", "unknown header line 'properter'"},
+                 {"format ascii 1.0\nelement vertex 3 junk\n", "unexpected 'junk'"},
+             });
 }
 
 TEST(FuzzFindings, PlyWithoutAKnownFormatIsAnError) {
@@ -114,18 +121,16 @@ TEST(FuzzFindings, PlyElementAfterTheFacesWithAHugeCountIsAnErrorNotAHang) {
 // memory without end; a 'property' crashed it. Ordinary obj_info lines still read.
 TEST(FuzzFindings, PlyObjInfoHoldingAHeaderKeywordIsAnErrorNotAHangOrACrash) {
     ScratchDir dir("fuzz-finding");
+    expectPlyHeaderProblems(
+        dir, {
+                 {"format ascii 1.0\nobj_info element\n",
+                  "obj_info line 'obj_info element' holds the header keyword 'element'"},
+                 {"format ascii 1.0\nobj_info made by element data\n", "holds the header keyword 'element'"},
+                 {"format ascii 1.0\nobj_info a b c property\n", "holds the header keyword 'property'"},
+                 {"format ascii 1.0\nobj_info x end_header\n", "holds the header keyword 'end_header'"},
+                 {"format ascii 1.0\nobj_info format binary_big_endian 1.0\n", "holds the header keyword 'format'"},
+             });
     const std::string vertex = "element vertex 3\nproperty float x\nproperty float y\nproperty float z\n";
-    const std::pair<const char*, const char*> cases[] = {
-        {"obj_info element\n", "obj_info line 'obj_info element' holds the header keyword 'element'"},
-        {"obj_info made by element data\n", "holds the header keyword 'element'"},
-        {"obj_info a b c property\n", "holds the header keyword 'property'"},
-        {"obj_info x end_header\n", "holds the header keyword 'end_header'"},
-        {"obj_info format binary_big_endian 1.0\n", "holds the header keyword 'format'"},
-    };
-    for (const auto& [info, problem] : cases)
-        EXPECT_THAT(plyError(dir, "obj-info.ply", "ply\nformat ascii 1.0\n" + std::string(info) + vertex + kPlyBody),
-                    HasSubstr(problem))
-            << info;
     const std::string path = dir.file("fine.ply");
     writeBytes(path, "ply\nformat ascii 1.0\nobj_info num_cols 640\ncomment element property\n" + vertex + kPlyBody);
     EXPECT_EQ(readMesh(path).vertexCount(), 3u);
