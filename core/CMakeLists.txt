@@ -61,12 +61,24 @@ parley_area(parley_hubert hubert)
 # itself and the boundary is checked by the build (the layer and model headers live in src/).
 target_link_libraries(parley_hubert PUBLIC parley_base PRIVATE parley::torch nlohmann_json::nlohmann_json)
 target_precompile_headers(parley_hubert PRIVATE <torch/torch.h>)
+# The precompiled torch header pays only in sources that use torch: forced into one that does not,
+# it costs as much again as the source itself (ModelConfig.cpp: 20 s alone, 37 s with it).
+set_source_files_properties(
+  src/hubert/HubertConfig.cpp src/hubert/Precision.cpp src/hubert/SafeTensors.cpp src/hubert/WeightNames.cpp
+  src/hubert/WeightsLocation.cpp
+  PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 
 # The paper's network, training, inference, checkpoints. Public headers never include
 # torch (pimpl), so widgets/ and the GUI never compile torch headers.
 parley_area(parley_model model)
 target_link_libraries(parley_model PUBLIC parley_base PRIVATE parley_hubert parley_synth parley_speech parley::torch nlohmann_json::nlohmann_json)
 target_precompile_headers(parley_model PRIVATE <torch/torch.h>)
+set_source_files_properties(
+  src/model/AugmentationConfig.cpp src/model/BlasThreads.cpp src/model/ElementLocality.cpp src/model/Evaluation.cpp
+  src/model/ModelConfig.cpp src/model/Regions.cpp src/model/RunningSpeechLevel.cpp src/model/SilenceGate.cpp
+  src/model/TrainingRecords.cpp src/model/Windowing.cpp src/model/distributed/DistributedEnvironment.cpp
+  src/model/distributed/LocalLauncher.cpp
+  PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 # Data-parallel training on c10d (TCPStore, ProcessGroupGloo, Reducer), all inside libtorch (whose
 # CMake config defines USE_C10D_GLOO); its Gloo headers come from libgloo-dev. Debian's libtorch-dev lacks one header reducer.hpp includes:
 # a stand-in (model/distributed/compat) fills in only when the real one is absent.

@@ -17,11 +17,17 @@ find_package(TinyGLTF REQUIRED)
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 set(_core ${PROJECT_SOURCE_DIR}/core)
-# The data layer exactly as parley_base compiles it (every .cpp of core/src/base, so a reader
-# split into new files needs no change here), plus the torch-free safetensors reader of the
+# The data layer as parley_base compiles it (every .cpp of core/src/base, so a reader split into
+# new files needs no change here), plus the torch-free safetensors reader of the
 # hubert area and the character binding file. No libtorch, Qt, rendering or speech code: the build
 # stays a few minutes.
 file(GLOB_RECURSE _parsers CONFIGURE_DEPENDS ${_core}/src/base/*.cpp)
+# ...less what no reader calls: augmentation, metrics, glTF and blend-shape code, tuning. Under the
+# sanitizers each costs as much to compile as a reader, and CI builds this tree on two cores.
+foreach(_file AudioAugmentation AudioNoise BlendShapeProjection GltfVertices GltfWriter HeapTuning Metrics RankPercentile
+              RoomReverb RuntimeTuning SpeedPerturbation TelephoneChannel)
+  list(REMOVE_ITEM _parsers ${_core}/src/base/${_file}.cpp)
+endforeach()
 list(APPEND _parsers ${_core}/src/hubert/SafeTensors.cpp)
 # The .parleychar reader and what a binding needs to be read, checked and applied.
 foreach(_file CharacterFile CharacterBinding Retargeter Landmarks Similarity)
