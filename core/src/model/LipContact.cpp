@@ -19,8 +19,7 @@ torch::Tensor coordinatesOf(const std::vector<LipPair>& pairs, int side) {
 
 }  // namespace
 
-LipContact::LipContact(double weight, const std::vector<LipPair>& pairs, std::size_t vertexCount, double elsewhere)
-    : weight_(weight), elsewhere_(elsewhere) {
+void checkLipPairs(const std::vector<LipPair>& pairs, std::size_t vertexCount) {
     if (pairs.empty()) throw Error("lip contact: no lip vertex pairs");
     for (const auto& p : pairs) {
         if (p[0] >= vertexCount || p[1] >= vertexCount)
@@ -30,6 +29,11 @@ LipContact::LipContact(double weight, const std::vector<LipPair>& pairs, std::si
             throw Error("lip contact: vertex pair [" + std::to_string(p[0]) + ", " + std::to_string(p[1]) +
                         "] names one vertex twice (an upper and a lower lip vertex are needed)");
     }
+}
+
+LipContact::LipContact(double weight, const std::vector<LipPair>& pairs, std::size_t vertexCount, double elsewhere)
+    : weight_(weight), elsewhere_(elsewhere) {
+    checkLipPairs(pairs, vertexCount);
     upper_ = coordinatesOf(pairs, 0);
     lower_ = coordinatesOf(pairs, 1);
     scale_ = double(vertexCount) / double(pairs.size());

@@ -17,6 +17,9 @@ namespace parley::model {
 
 using LipPair = std::array<std::uint32_t, 2>;  // upper-lip vertex, lower-lip vertex
 
+// Throws parley::Error for no pairs, a pair beyond vertexCount or one naming a vertex twice.
+void checkLipPairs(const std::vector<LipPair>& pairs, std::size_t vertexCount);
+
 class LipContact {
 public:
     // `weight` 1: at a contact frame the pairs' error per coordinate counts as much as the whole

@@ -189,7 +189,7 @@ private:
         if (config_.lipContactPairs.empty()) return;
         const std::vector<LipPair> pairs(config_.lipContactPairs.begin(), config_.lipContactPairs.end());
         try {
-            LipContact(config_.lipContact, pairs, data_->vertexCount(), config_.lipContactElsewhere);
+            checkLipPairs(pairs, data_->vertexCount());
         } catch (const Error& e) {
             throw Error(source, std::string(e.what()) + " of the dataset " + opt_.dataDir);
         }
